@@ -1,0 +1,74 @@
+#include "quench/averaging.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "averaging_kernels.hpp"
+#include "quench/error.hpp"
+
+namespace quench {
+
+namespace detail {
+double jump_term(double static_level, double a_T, double g_at_tau1) {
+  return 2.0 * static_level / (std::numbers::pi * a_T * g_at_tau1);
+}
+}  // namespace detail
+
+namespace {
+
+// a_T = 0: the effective law is the law itself.
+class LawKernel final : public AveragingKernel {
+ public:
+  explicit LawKernel(const FrictionLaw& law) : law_(law) {}
+  EffectiveFrictionPoint evaluate_nonnegative(double w) const override {
+    require(w > 0.0, "v", "effective friction at zero slip without dither (a_T = 0) is set-valued");
+    EffectiveFrictionPoint p;
+    p.value = law_.mu_plus(w);
+    p.slope = law_.dmu_plus(w);
+    return p;
+  }
+  const char* name() const override { return "law"; }
+
+ private:
+  const FrictionLaw& law_;
+};
+
+}  // namespace
+
+double sign_change_time(const Waveform& waveform, double a_T, double w) {
+  // H(τ1) = G_max − w/a_T, written as (a_T G_max − w)/a_T so the difference is formed once.
+  const double d = a_T * waveform.G_max() - w;
+  return waveform.shape().solve_H(d / (a_T * waveform.scale()));
+}
+
+EffectiveFriction::EffectiveFriction(const FrictionLaw& law, const Waveform& waveform, double a_T,
+                                     const AveragingOptions& options)
+    : law_(&law), a_T_(a_T) {
+  require_nonnegative(a_T, "a_T");
+  require(options.panel_nodes >= 2 && options.panel_nodes <= 64, "panel_nodes", "must be in 2..64");
+  require(options.panel_resolution > 0.0 && options.panel_resolution <= 4.0, "panel_resolution", "must be in (0, 4]");
+  if (a_T == 0.0) {
+    kernel_ = std::make_unique<LawKernel>(law);
+    return;
+  }
+  if (options.method == AveragingMethod::automatic) {
+    kernel_ = detail::make_stribeck_kernel(law, waveform, a_T);
+    if (!kernel_) kernel_ = detail::make_decreasing_kernel(law, waveform, a_T, options);
+  }
+  if (!kernel_) kernel_ = detail::make_quadrature_kernel(law, waveform, a_T, options);
+}
+
+EffectiveFriction::~EffectiveFriction() = default;
+EffectiveFriction::EffectiveFriction(EffectiveFriction&&) noexcept = default;
+EffectiveFriction& EffectiveFriction::operator=(EffectiveFriction&&) noexcept = default;
+
+EffectiveFrictionPoint EffectiveFriction::evaluate(double v) const {
+  require_finite(v, "v");
+  EffectiveFrictionPoint p = kernel_->evaluate_nonnegative(std::abs(v));
+  if (v < 0.0) p.value = -p.value;  // μ̄ odd, μ̄' even
+  return p;
+}
+
+const char* EffectiveFriction::kernel_name() const { return kernel_->name(); }
+
+}  // namespace quench

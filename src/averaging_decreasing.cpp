@@ -1,0 +1,229 @@
+// Decreasing law μ₊(w) = μ_m + Δ e^{−w/v_m}, Δ = μ_s − μ_m. With κ = a_T/v_m and d = a_T G_max − v:
+//   v ≥ a_T G_max:  S = e^{−v/v_m} ∫_0^π e^{−κG} (one integral per a_T for every such v),
+//                   μ̄ = μ_m + (Δ/π) S,  μ̄' = −(Δ/(π v_m)) S                       (28), (41);
+//   v < a_T G_max:  S₊ = ∫_{τ1}^π e^{−u/v_m},  S₋ = ∫_0^{τ1} e^{−|u|/v_m},
+//                   μ̄ = μ_m (1 − 2τ1/π) + (Δ/π)(S₊ − S₋),
+//                   μ̄' = 2μ_s/(π a_T g(τ1)) − (Δ/(π v_m))(S₊ + S₋)                 (29), (43).
+// Every S is formed from exponents ≤ 0, so nothing overflows whatever a_T/v_m.
+// Closed forms re-derived here (not copied from the paper's appendix B, which has misprints):
+//   square,  G = c(τ − π/2), β = κc:  S₊ = −expm1(−(v + a_T G_max)/v_m)/β,  S₋ = −expm1(−d/v_m)/β,
+//            I = 2 sinh(βπ/2)/β;
+//   sine,    G = −c cos τ:           I = π I0(κc)  (lower branch by panels: no closed form);
+//   triangle, x² = a_T G_max/v_m, x1² = d/v_m, F = Dawson's integral:
+//            S₋ = √(π/β) F(x1),  S₊ = √(π/β) [ (√π/2) e^{x1²}(erf x − erf x1) + e^{−v/v_m} F(x) ],
+//            I = √(π/β) [ F(x) + (√π/2) e^{x²} erf x ].
+#include <gsl/gsl_sf_bessel.h>
+#include <gsl/gsl_sf_dawson.h>
+#include <gsl/gsl_sf_erf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "averaging_kernels.hpp"
+#include "gsl_guard.hpp"
+#include "quench/error.hpp"
+
+namespace quench {
+
+namespace {
+
+using std::numbers::pi;
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+
+double log_add_exp(double a, double b) {
+  if (a == kNegInf) return b;
+  if (b == kNegInf) return a;
+  const double m = std::max(a, b);
+  return m + std::log1p(std::exp(-std::abs(a - b)));
+}
+
+// Composite Gauss–Legendre panels over [0, π] with log-domain prefix sums of ∫ e^{+κH} and
+// suffix sums of ∫ e^{−κH}: after this per-a_T set-up, a point costs one partial panel.
+class PanelSums {
+ public:
+  PanelSums(const Waveform& w, double kappa, const AveragingOptions& o) : w_(w), kappa_(kappa) {
+    const GaussLegendreRule rule = gauss_legendre(o.panel_nodes);
+    nodes_ = rule.nodes;
+    weights_ = rule.weights;
+    const double K = static_cast<double>(std::max<std::size_t>(w.sine_coefficients().size(), 1));
+    const double rate = kappa * w.peak() + 2.0 * K - 1.0;
+    const double h_max = o.panel_resolution / (rate + 1.0);
+    std::vector<double> cuts{0.0};
+    for (double b : w.shape().breakpoints()) cuts.push_back(b);
+    cuts.push_back(pi);
+    edges_.push_back(0.0);
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      const double len = cuts[i + 1] - cuts[i];
+      const int m = std::max(1, static_cast<int>(std::ceil(len / h_max)));
+      for (int j = 1; j <= m; ++j) edges_.push_back(j == m ? cuts[i + 1] : cuts[i] + len * j / m);
+    }
+    const std::size_t M = edges_.size() - 1;
+    prefix_plus_.assign(M + 1, kNegInf);
+    suffix_minus_.assign(M + 1, kNegInf);
+    std::vector<double> lp(M), lm(M);
+    std::vector<double> H(nodes_.size());
+    for (std::size_t j = 0; j < M; ++j) {
+      const double a = edges_[j], b = edges_[j + 1];
+      for (std::size_t q = 0; q < nodes_.size(); ++q) H[q] = w.H(0.5 * (a + b) + 0.5 * (b - a) * nodes_[q]);
+      const double hmax = *std::max_element(H.begin(), H.end()), hmin = *std::min_element(H.begin(), H.end());
+      double sp = 0.0, sm = 0.0;
+      for (std::size_t q = 0; q < nodes_.size(); ++q) {
+        sp += weights_[q] * std::exp(kappa * (H[q] - hmax));
+        sm += weights_[q] * std::exp(-kappa * (H[q] - hmin));
+      }
+      lp[j] = kappa * hmax + std::log(0.5 * (b - a) * sp);
+      lm[j] = -kappa * hmin + std::log(0.5 * (b - a) * sm);
+    }
+    for (std::size_t j = 0; j < M; ++j) prefix_plus_[j + 1] = log_add_exp(prefix_plus_[j], lp[j]);
+    for (std::size_t j = M; j-- > 0;) suffix_minus_[j] = log_add_exp(suffix_minus_[j + 1], lm[j]);
+  }
+
+  /// ln ∫_0^π e^{−κG} = κ G_max + ln ∫_0^π e^{−κH}.
+  double log_I() const { return kappa_ * w_.G_max() + suffix_minus_[0]; }
+
+  /// {S₊, S₋} for the sign change τ1 with δ = d/v_m = κ H(τ1).
+  std::pair<double, double> lower(double tau1, double delta) const {
+    const auto it = std::upper_bound(edges_.begin(), edges_.end(), tau1);
+    const std::size_t p = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - edges_.begin() - 1, 0)),
+                                                edges_.size() - 2);
+    double s_minus = std::exp(prefix_plus_[p] - delta) + partial(edges_[p], tau1, +1.0, delta);
+    double s_plus = std::exp(suffix_minus_[p + 1] + delta) + partial(tau1, edges_[p + 1], -1.0, delta);
+    return {s_plus, s_minus};
+  }
+
+  std::size_t panels() const { return edges_.size() - 1; }
+
+ private:
+  // ∫_a^b exp(sign·(κH − δ)) dτ on one partial panel (exponent ≤ 0 there by monotonicity of H).
+  double partial(double a, double b, double sign, double delta) const {
+    if (!(b > a)) return 0.0;
+    double s = 0.0;
+    for (std::size_t q = 0; q < nodes_.size(); ++q) {
+      const double t = 0.5 * (a + b) + 0.5 * (b - a) * nodes_[q];
+      s += weights_[q] * std::exp(std::min(sign * (kappa_ * w_.H(t) - delta), 0.0));
+    }
+    return 0.5 * (b - a) * s;
+  }
+
+  Waveform w_;
+  double kappa_;
+  std::vector<double> nodes_, weights_, edges_;
+  std::vector<double> prefix_plus_;   // ln ∫_0^{edge_j} e^{+κH}
+  std::vector<double> suffix_minus_;  // ln ∫_{edge_j}^π e^{−κH}
+};
+
+// e^{x1²}(erf x − erf x1) for 0 ≤ x1 ≤ x, without overflow: through log erfc for x1 ≥ 1.
+double scaled_erf_difference(double x1, double x) {
+  if (x1 < 1.0) return std::exp(x1 * x1) * (gsl_sf_erf(x) - gsl_sf_erf(x1));
+  return std::exp(x1 * x1 + gsl_sf_log_erfc(x1)) - std::exp(x1 * x1 + gsl_sf_log_erfc(x));
+}
+
+// Closed-form ln I and, where one exists, the lower-branch sums; nullopt for other shapes.
+class ClosedForm {
+ public:
+  ClosedForm(const Waveform& w, double kappa) : w_(w), kind_(w.kind()), beta_(kappa * w.scale()) {}
+
+  static bool available(const Waveform& w) {
+    return w.kind() == WaveformKind::sine || w.kind() == WaveformKind::square || w.kind() == WaveformKind::triangle;
+  }
+  bool has_lower() const { return kind_ != WaveformKind::sine; }
+
+  double log_I() const {
+    switch (kind_) {
+      case WaveformKind::sine: return std::log(pi * gsl_sf_bessel_I0_scaled(beta_)) + beta_;
+      case WaveformKind::square: return 0.5 * pi * beta_ + std::log(-std::expm1(-pi * beta_) / beta_);
+      case WaveformKind::triangle: {
+        const double x = std::sqrt(beta_ * pi) / 2.0;
+        return 0.5 * std::log(pi / beta_) + x * x +
+               std::log(std::exp(-x * x) * gsl_sf_dawson(x) + 0.5 * std::sqrt(pi) * gsl_sf_erf(x));
+      }
+      default: return 0.0;
+    }
+  }
+
+  /// {S₊, S₋} at slip v with d = a_T G_max − v > 0, v_m given.
+  std::pair<double, double> lower(double v, double d, double v_m, double a_T) const {
+    if (kind_ == WaveformKind::square) {
+      return {-std::expm1(-(v + a_T * w_.G_max()) / v_m) / beta_, -std::expm1(-d / v_m) / beta_};
+    }
+    const double x = std::sqrt(beta_ * pi) / 2.0, x1 = std::sqrt(d / v_m);
+    const double root = std::sqrt(pi / beta_);
+    const double s_minus = root * gsl_sf_dawson(x1);
+    const double s_plus = root * (0.5 * std::sqrt(pi) * scaled_erf_difference(x1, x) + std::exp(-v / v_m) * gsl_sf_dawson(x));
+    return {s_plus, s_minus};
+  }
+
+ private:
+  Waveform w_;
+  WaveformKind kind_;
+  double beta_;
+};
+
+class DecreasingKernel final : public AveragingKernel {
+ public:
+  DecreasingKernel(const DecreasingLaw& law, const Waveform& w, double a_T, const AveragingOptions& o)
+      : law_(law), w_(w), a_(a_T), kappa_(a_T / law.v_m()) {
+    detail::disable_gsl_abort();
+    const bool closed = ClosedForm::available(w);
+    if (closed) closed_.emplace(w, kappa_);
+    if (!closed || !closed_->has_lower()) panels_.emplace(w, kappa_, o);
+    log_I_ = closed ? closed_->log_I() : panels_->log_I();
+    name_ = closed ? (closed_->has_lower() ? "decreasing_closed_form" : "decreasing_closed_form+panels")
+                   : "decreasing_panels";
+  }
+
+  EffectiveFrictionPoint evaluate_nonnegative(double v) const override {
+    const double delta_mu = law_.mu_s() - law_.mu_m(), v_m = law_.v_m();
+    const double d = a_ * w_.G_max() - v;
+    EffectiveFrictionPoint p;
+    if (d <= 0.0) {
+      const double S = std::exp(-v / v_m + log_I_);
+      p.value = law_.mu_m() + delta_mu / pi * S;
+      p.slope = -delta_mu / (pi * v_m) * S;
+      return p;
+    }
+    p.sign_change = true;
+    p.tau1 = sign_change_time(w_, a_, v);
+    const auto [s_plus, s_minus] =
+        (closed_ && closed_->has_lower()) ? closed_->lower(v, d, v_m, a_) : panels_->lower(p.tau1, d / v_m);
+    p.jump_term = detail::jump_term(law_.mu_s(), a_, w_.g_half(p.tau1));
+    p.value = law_.mu_m() * (1.0 - 2.0 * p.tau1 / pi) + delta_mu / pi * (s_plus - s_minus);
+    p.slope = p.jump_term - delta_mu / (pi * v_m) * (s_plus + s_minus);
+    return p;
+  }
+  const char* name() const override { return name_; }
+
+ private:
+  const DecreasingLaw& law_;
+  Waveform w_;
+  double a_, kappa_;
+  double log_I_ = 0.0;
+  std::optional<ClosedForm> closed_;
+  std::optional<PanelSums> panels_;
+  const char* name_ = "";
+};
+
+}  // namespace
+
+double decreasing_log_integral(const Waveform& waveform, double kappa, const AveragingOptions& options) {
+  require_nonnegative(kappa, "a_T/v_m");
+  detail::disable_gsl_abort();
+  if (kappa == 0.0) return std::log(pi);
+  if (options.method == AveragingMethod::automatic && ClosedForm::available(waveform))
+    return ClosedForm(waveform, kappa).log_I();
+  return PanelSums(waveform, kappa, options).log_I();
+}
+
+namespace detail {
+std::unique_ptr<AveragingKernel> make_decreasing_kernel(const FrictionLaw& law, const Waveform& w, double a_T,
+                                                        const AveragingOptions& options) {
+  const auto* d = dynamic_cast<const DecreasingLaw*>(&law);
+  if (d == nullptr) return nullptr;
+  return std::make_unique<DecreasingKernel>(*d, w, a_T, options);
+}
+}  // namespace detail
+
+}  // namespace quench

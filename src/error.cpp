@@ -1,0 +1,29 @@
+#include "quench/error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace quench {
+
+namespace {
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+void require_finite(double value, const std::string& key) {
+  require(std::isfinite(value), key, "must be a finite number, got " + show(value));
+}
+void require_positive(double value, const std::string& key) {
+  require_finite(value, key);
+  require(value > 0.0, key, "must be > 0, got " + show(value));
+}
+void require_nonnegative(double value, const std::string& key) {
+  require_finite(value, key);
+  require(value >= 0.0, key, "must be >= 0, got " + show(value));
+}
+
+}  // namespace quench
