@@ -47,14 +47,15 @@ double StabilityProblem::damping(double a_T, double v0) const {
 }
 
 std::vector<Interval> StabilityProblem::negative_intervals(const std::function<double(double)>& D,
-                                                           std::vector<double> cuts) const {
+                                                           std::vector<double> cuts,
+                                                           std::optional<double> separate_at) const {
   // cuts: sorted piece ends; the first and last are the range ends, the inner ones are points
   // where D may jump (evaluated just inside each piece so each side's limit is used).
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   std::vector<Interval> out;
   auto add = [&](double lo, double hi) {
-    if (!out.empty() && out.back().hi == lo) out.back().hi = hi;  // continues across a cut
+    if (!out.empty() && out.back().hi == lo && lo != separate_at) out.back().hi = hi;  // continues across a cut
     else out.push_back({lo, hi});
   };
   const int n = options_.scan_points;
@@ -94,7 +95,7 @@ std::vector<Interval> StabilityProblem::unstable_v0(double a_T, double v_lo, dou
   for (double c : {0.0, edge, -edge})
     if (c > v_lo && c < v_hi) cuts.push_back(c);
   if (a_T == 0.0 && v_lo == 0.0) cuts.front() = 1e-300;  // v0 = 0 without dither is not sliding
-  return negative_intervals(D, cuts);
+  return negative_intervals(D, cuts, a_T == 0.0 ? std::optional<double>(0.0) : std::nullopt);
 }
 
 std::vector<Interval> StabilityProblem::unstable_a_T(double v0, double a_lo, double a_hi) const {
@@ -105,7 +106,7 @@ std::vector<Interval> StabilityProblem::unstable_a_T(double v0, double a_lo, dou
   const double edge = std::abs(v0) / waveform_.G_max();
   if (edge > a_lo && edge < a_hi) cuts.push_back(edge);
   if (v0 == 0.0 && a_lo == 0.0) cuts.front() = 1e-300;
-  return negative_intervals(D, cuts);
+  return negative_intervals(D, cuts, std::nullopt);
 }
 
 AreaResult StabilityProblem::unstable_area(const Window& window) const {

@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "quench/error.hpp"
-#include "quench/stability.hpp"
+#include "quench/thresholds.hpp"
 
 namespace quench {
 
