@@ -17,6 +17,8 @@
 #include <gsl/gsl_sf_erf.h>
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -33,6 +35,17 @@ namespace {
 using std::numbers::pi;
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
+// P_0(x) … P_{n−1}(x) into out (n = out.size()), by the three-term recurrence.
+void legendre(double x, std::span<double> out) {
+  if (out.empty()) return;
+  out[0] = 1.0;
+  if (out.size() > 1) out[1] = x;
+  for (std::size_t n = 1; n + 1 < out.size(); ++n) {
+    const double dn = static_cast<double>(n);
+    out[n + 1] = ((2.0 * dn + 1.0) * x * out[n] - dn * out[n - 1]) / (dn + 1.0);
+  }
+}
+
 double log_add_exp(double a, double b) {
   if (a == kNegInf) return b;
   if (b == kNegInf) return a;
@@ -41,13 +54,23 @@ double log_add_exp(double a, double b) {
 }
 
 // Composite Gauss–Legendre panels over [0, π] with log-domain prefix sums of ∫ e^{+κH} and
-// suffix sums of ∫ e^{−κH}: after this per-a_T set-up, a point costs one partial panel.
+// suffix sums of ∫ e^{−κH}. On each panel the integrands are also kept as Legendre series (the
+// interpolants through the Gauss nodes), so the partial panel cut by τ1 is integrated exactly
+// from those series: after the per-a_T set-up a point costs τ1 and O(nodes) flops — no
+// exponentials, no waveform evaluations. Hand-written: no library offers this cumulative,
+// log-scaled quadrature, and it is the map's inner loop.
 class PanelSums {
  public:
-  PanelSums(const Waveform& w, double kappa, const AveragingOptions& o) : w_(w), kappa_(kappa) {
-    const GaussLegendreRule rule = gauss_legendre(o.panel_nodes);
-    nodes_ = rule.nodes;
-    weights_ = rule.weights;
+  PanelSums(const Waveform& w, double kappa, const AveragingOptions& o) : w_(w), kappa_(kappa), p_(o.panel_nodes) {
+    const GaussLegendreRule rule = gauss_legendre(p_);
+    const std::size_t p = static_cast<std::size_t>(p_);
+    // T[n][q] = (2n+1)/2 · w_q P_n(x_q): node values → Legendre coefficients (exact for degree < p).
+    std::vector<double> T(p * p), P(p + 1);
+    for (std::size_t q = 0; q < p; ++q) {
+      legendre(rule.nodes[q], P);
+      for (std::size_t n = 0; n < p; ++n)
+        T[n * p + q] = 0.5 * (2.0 * static_cast<double>(n) + 1.0) * rule.weights[q] * P[n];
+    }
     const double K = static_cast<double>(std::max<std::size_t>(w.sine_coefficients().size(), 1));
     const double rate = kappa * w.peak() + 2.0 * K - 1.0;
     const double h_max = o.panel_resolution / (rate + 1.0);
@@ -63,19 +86,27 @@ class PanelSums {
     const std::size_t M = edges_.size() - 1;
     prefix_plus_.assign(M + 1, kNegInf);
     suffix_minus_.assign(M + 1, kNegInf);
-    std::vector<double> lp(M), lm(M);
-    std::vector<double> H(nodes_.size());
+    h_max_.resize(M);
+    h_min_.resize(M);
+    c_plus_.assign(M * p, 0.0);
+    c_minus_.assign(M * p, 0.0);
+    std::vector<double> H(p), fp(p), fm(p), lp(M), lm(M);
     for (std::size_t j = 0; j < M; ++j) {
       const double a = edges_[j], b = edges_[j + 1];
-      for (std::size_t q = 0; q < nodes_.size(); ++q) H[q] = w.H(0.5 * (a + b) + 0.5 * (b - a) * nodes_[q]);
-      const double hmax = *std::max_element(H.begin(), H.end()), hmin = *std::min_element(H.begin(), H.end());
-      double sp = 0.0, sm = 0.0;
-      for (std::size_t q = 0; q < nodes_.size(); ++q) {
-        sp += weights_[q] * std::exp(kappa * (H[q] - hmax));
-        sm += weights_[q] * std::exp(-kappa * (H[q] - hmin));
+      for (std::size_t q = 0; q < p; ++q) H[q] = w.H(0.5 * (a + b) + 0.5 * (b - a) * rule.nodes[q]);
+      h_max_[j] = *std::max_element(H.begin(), H.end());
+      h_min_[j] = *std::min_element(H.begin(), H.end());
+      for (std::size_t q = 0; q < p; ++q) {
+        fp[q] = std::exp(kappa * (H[q] - h_max_[j]));
+        fm[q] = std::exp(-kappa * (H[q] - h_min_[j]));
       }
-      lp[j] = kappa * hmax + std::log(0.5 * (b - a) * sp);
-      lm[j] = -kappa * hmin + std::log(0.5 * (b - a) * sm);
+      for (std::size_t n = 0; n < p; ++n)
+        for (std::size_t q = 0; q < p; ++q) {
+          c_plus_[j * p + n] += T[n * p + q] * fp[q];
+          c_minus_[j * p + n] += T[n * p + q] * fm[q];
+        }
+      lp[j] = kappa * h_max_[j] + std::log((b - a) * c_plus_[j * p]);
+      lm[j] = -kappa * h_min_[j] + std::log((b - a) * c_minus_[j * p]);
     }
     for (std::size_t j = 0; j < M; ++j) prefix_plus_[j + 1] = log_add_exp(prefix_plus_[j], lp[j]);
     for (std::size_t j = M; j-- > 0;) suffix_minus_[j] = log_add_exp(suffix_minus_[j + 1], lm[j]);
@@ -87,32 +118,37 @@ class PanelSums {
   /// {S₊, S₋} for the sign change τ1 with δ = d/v_m = κ H(τ1).
   std::pair<double, double> lower(double tau1, double delta) const {
     const auto it = std::upper_bound(edges_.begin(), edges_.end(), tau1);
-    const std::size_t p = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - edges_.begin() - 1, 0)),
+    const std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - edges_.begin() - 1, 0)),
                                                 edges_.size() - 2);
-    double s_minus = std::exp(prefix_plus_[p] - delta) + partial(edges_[p], tau1, +1.0, delta);
-    double s_plus = std::exp(suffix_minus_[p + 1] + delta) + partial(tau1, edges_[p + 1], -1.0, delta);
+    const double a = edges_[j], b = edges_[j + 1];
+    const double s1 = std::clamp(2.0 * (tau1 - a) / (b - a) - 1.0, -1.0, 1.0);
+    // ∫_{-1}^{s1} P_n = (P_{n+1}(s1) − P_{n−1}(s1))/(2n+1) for n ≥ 1, s1 + 1 for n = 0;
+    // ∫_{s1}^{1} P_n is its negative for n ≥ 1 and 1 − s1 for n = 0.
+    const std::size_t p = static_cast<std::size_t>(p_);
+    std::array<double, 66> P{};
+    legendre(s1, std::span<double>(P.data(), p + 1));
+    double left = c_plus_[j * p] * (s1 + 1.0), right = c_minus_[j * p] * (1.0 - s1);
+    for (std::size_t n = 1; n < p; ++n) {
+      const double il = (P[n + 1] - P[n - 1]) / (2.0 * static_cast<double>(n) + 1.0);
+      left += c_plus_[j * p + n] * il;
+      right -= c_minus_[j * p + n] * il;
+    }
+    const double half = 0.5 * (b - a);
+    const double s_minus = std::exp(prefix_plus_[j] - delta) + half * std::exp(kappa_ * h_max_[j] - delta) * left;
+    const double s_plus = std::exp(suffix_minus_[j + 1] + delta) + half * std::exp(delta - kappa_ * h_min_[j]) * right;
     return {s_plus, s_minus};
   }
 
   std::size_t panels() const { return edges_.size() - 1; }
 
  private:
-  // ∫_a^b exp(sign·(κH − δ)) dτ on one partial panel (exponent ≤ 0 there by monotonicity of H).
-  double partial(double a, double b, double sign, double delta) const {
-    if (!(b > a)) return 0.0;
-    double s = 0.0;
-    for (std::size_t q = 0; q < nodes_.size(); ++q) {
-      const double t = 0.5 * (a + b) + 0.5 * (b - a) * nodes_[q];
-      s += weights_[q] * std::exp(std::min(sign * (kappa_ * w_.H(t) - delta), 0.0));
-    }
-    return 0.5 * (b - a) * s;
-  }
-
   Waveform w_;
   double kappa_;
-  std::vector<double> nodes_, weights_, edges_;
-  std::vector<double> prefix_plus_;   // ln ∫_0^{edge_j} e^{+κH}
-  std::vector<double> suffix_minus_;  // ln ∫_{edge_j}^π e^{−κH}
+  int p_;
+  std::vector<double> edges_, h_max_, h_min_;
+  std::vector<double> c_plus_, c_minus_;  // Legendre coefficients of e^{±κ(H − H_ref)} per panel
+  std::vector<double> prefix_plus_;       // ln ∫_0^{edge_j} e^{+κH}
+  std::vector<double> suffix_minus_;      // ln ∫_{edge_j}^π e^{−κH}
 };
 
 // e^{x1²}(erf x − erf x1) for 0 ≤ x1 ≤ x, without overflow: through log erfc for x1 ≥ 1.

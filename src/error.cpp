@@ -14,16 +14,17 @@ std::string show(double v) {
 }
 }  // namespace
 
+// Messages are built only on failure: these checks sit on hot paths.
 void require_finite(double value, const std::string& key) {
-  require(std::isfinite(value), key, "must be a finite number, got " + show(value));
+  if (!std::isfinite(value)) throw InputError(key, "must be a finite number, got " + show(value));
 }
 void require_positive(double value, const std::string& key) {
   require_finite(value, key);
-  require(value > 0.0, key, "must be > 0, got " + show(value));
+  if (!(value > 0.0)) throw InputError(key, "must be > 0, got " + show(value));
 }
 void require_nonnegative(double value, const std::string& key) {
   require_finite(value, key);
-  require(value >= 0.0, key, "must be >= 0, got " + show(value));
+  if (!(value >= 0.0)) throw InputError(key, "must be >= 0, got " + show(value));
 }
 
 }  // namespace quench

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "quench/error.hpp"
@@ -37,9 +38,76 @@ WaveformMoments TriangleShape::moments() const { return {0.25 * pi, pi * pi / 30
 WaveformMoments SquareShape::moments() const { return {0.5 * pi, pi * pi / 12.0, 1.0, 1.0}; }
 
 // ---- Fourier series --------------------------------------------------------------------------
+namespace {
+constexpr std::size_t kTableIntervals = 128;
+}
+
 FourierShape::FourierShape(std::vector<double> b) : b_(std::move(b)) {
   require(!b_.empty(), "b", "a Fourier waveform needs at least one coefficient");
   for (std::size_t j = 0; j < b_.size(); ++j) require_finite(b_[j], "b[" + std::to_string(j) + "]");
+  table_H_.resize(kTableIntervals + 1);
+  table_g_.resize(kTableIntervals + 1);
+  for (std::size_t i = 0; i <= kTableIntervals; ++i) {
+    const double t = 0.5 * pi * static_cast<double>(i) / static_cast<double>(kTableIntervals);
+    table_H_[i] = H(t);
+    table_g_[i] = g_half(t);
+  }
+}
+
+std::pair<double, double> FourierShape::H_and_g(double tau) const {
+  // x = τ/2: H = Σ (2b_k/k) sin²(kx), g = Σ b_k sin(2kx) = Σ 2 b_k sin(kx) cos(kx), with
+  // sin(kx) and cos(kx) by the same three-term recurrence.
+  const double x = 0.5 * tau;
+  const double s1 = std::sin(x), c1 = std::cos(x);
+  const double c2 = 2.0 * (c1 * c1 - s1 * s1);  // 2 cos 2x
+  double sp = -s1, s = s1, cp = c1, c = c1, H = 0.0, g = 0.0;
+  for (std::size_t j = 0; j < b_.size(); ++j) {
+    H += 2.0 * b_[j] / static_cast<double>(2 * j + 1) * s * s;
+    g += 2.0 * b_[j] * s * c;
+    const double sn = c2 * s - sp, cn = c2 * c - cp;
+    sp = s;
+    s = sn;
+    cp = c;
+    c = cn;
+  }
+  return {H, g};
+}
+
+double FourierShape::solve_H(double h) const {
+  if (h <= 0.0) return 0.0;
+  if (h >= table_H_.back()) return 0.5 * pi;
+  const double step = 0.5 * pi / static_cast<double>(kTableIntervals);
+  // The table is increasing wherever assumption 5 holds; upper_bound finds the bracket.
+  const auto it = std::upper_bound(table_H_.begin(), table_H_.end(), h);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - table_H_.begin() - 1, 0)),
+                                              kTableIntervals - 1);
+  double lo = step * static_cast<double>(i), hi = lo + step;
+  const double H0 = table_H_[i], H1 = table_H_[i + 1];
+  // Initial guess: inverse cubic Hermite (τ as a function of H, slopes 1/g) where g > 0 at both
+  // ends, else the local quadratic H ≈ cτ² (g(0) = 0 for a series). Error ~1e-8, so one or two
+  // Newton steps reach rounding.
+  double tau;
+  const double g0 = table_g_[i], g1 = table_g_[i + 1], dH = H1 - H0;
+  if (g0 > 0.0 && g1 > 0.0 && dH > 0.0) {
+    const double s = (h - H0) / dH, s2 = s * s, s3 = s2 * s;
+    tau = (2 * s3 - 3 * s2 + 1) * lo + (s3 - 2 * s2 + s) * dH / g0 + (-2 * s3 + 3 * s2) * hi + (s3 - s2) * dH / g1;
+  } else {
+    tau = i == 0 ? hi * std::sqrt(h / H1) : lo + step * (h - H0) / dH;
+  }
+  tau = std::clamp(tau, lo, hi);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const auto [Hv, g] = H_and_g(tau);
+    const double r = Hv - h;
+    if (r > 0.0) hi = tau; else lo = tau;
+    double next = g > 0.0 ? tau - r / g : 0.5 * (lo + hi);
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);  // safeguard: bisect
+    // Quadratic convergence: once a Newton step is below 1e-9 τ, the step just taken leaves an
+    // error ~ (step/τ)² τ below rounding, so return it without another evaluation.
+    if (std::abs(next - tau) <= 1e-9 * tau || hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi)
+      return next;
+    tau = next;
+  }
+  return tau;
 }
 
 namespace {

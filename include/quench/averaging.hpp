@@ -43,9 +43,10 @@ struct AveragingOptions {
   QuadratureOptions quadrature{};  ///< for the general kernel
   /// Gauss–Legendre nodes per panel of the structured decreasing-law kernel, 2…64.
   int panel_nodes = 10;
-  /// Panel length bound: h ≤ panel_resolution / (rate + 1), where rate = a_T·peak/v_m + 2K is the
-  /// integrand's fastest variation; 0.5 gives ~1e-13 relative (see the accuracy study).
-  double panel_resolution = 0.5;
+  /// Panel length bound: h ≤ panel_resolution / (rate + 1), where rate = a_T·peak/v_m + 2K − 1 is
+  /// the integrand's fastest variation (K harmonics), in (0, 4]. With 10 nodes, 2.0 gives ~1e-14
+  /// relative in μ̄' and 3.0 ~ 2e-12 (bench/panel_accuracy; tested to 1e-10).
+  double panel_resolution = 2.0;
 };
 
 /// One evaluation of the effective friction at slow slip velocity v.

@@ -26,6 +26,10 @@ class InputError : public std::invalid_argument {
 inline void require(bool ok, const std::string& key, const std::string& message) {
   if (!ok) throw InputError(key, message);
 }
+/// The same for literal texts: nothing is allocated unless it throws (hot paths use this one).
+inline void require(bool ok, const char* key, const char* message) {
+  if (!ok) throw InputError(key, message);
+}
 
 /// Finite-and-positive check used for physical parameters.
 void require_finite(double value, const std::string& key);

@@ -48,11 +48,16 @@ class FourierShape final : public WaveformShape {
   double g_half(double t) const override;
   double H(double tau) const override;  ///< Σ (2 b_k / k) sin²(kτ/2)
   double dg(double t) const;            ///< g'(t) = Σ k b_k cos(kt)
+  /// τ with H(τ) = h: bracket from a 129-node table of H on [0, π/2], then safeguarded Newton
+  /// on one joint recurrence for H and g (2–3 steps to |Δτ| ≤ 4 eps).
+  double solve_H(double h) const override;
   WaveformMoments moments() const override;
   std::vector<double> sine_coefficients() const override { return b_; }
 
  private:
+  std::pair<double, double> H_and_g(double tau) const;
   std::vector<double> b_;
+  std::vector<double> table_H_, table_g_;  // H and g at τ_i = i (π/2)/128
 };
 
 /// Samples y_i = g(iπ/(n−1)) over [0, π], linear interpolation; H exact (piecewise quadratic).
