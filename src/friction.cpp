@@ -13,18 +13,18 @@ double FrictionLaw::mu(double v) const {
 }
 double FrictionLaw::dmu(double v) const { return dmu_plus(std::abs(v)); }
 
-namespace {
-void validate_levels(double mu_s, double mu_m, double v_m) {
+LevelsLaw::LevelsLaw(double mu_s, double mu_m, double v_m) : mu_s_(mu_s), mu_m_(mu_m), v_m_(v_m) {
   require_positive(mu_s, "mu_s");
   require_nonnegative(mu_m, "mu_m");
   require_positive(v_m, "v_m");
   require(mu_m <= mu_s, "mu_m", "must not exceed mu_s (the law must not rise from its static level)");
 }
-}  // namespace
-
-StribeckLaw::StribeckLaw(double mu_s, double mu_m, double v_m) : mu_s_(mu_s), mu_m_(mu_m), v_m_(v_m) {
-  validate_levels(mu_s, mu_m, v_m);
+std::vector<LawParameter> LevelsLaw::parameters() const {
+  return {{"mu_s", mu_s_, "static coefficient, > 0"},
+          {"mu_m", mu_m_, "minimum (Stribeck) or large-slip limit (decreasing), 0 <= mu_m <= mu_s"},
+          {"v_m", v_m_, "velocity scale, > 0 (units of v0)"}};
 }
+
 double StribeckLaw::mu_plus(double w) const {
   const double x = w / v_m_;
   return mu_s_ - 1.5 * (mu_s_ - mu_m_) * (x - x * x * x / 3.0);
@@ -33,21 +33,8 @@ double StribeckLaw::dmu_plus(double w) const {
   const double x = w / v_m_;
   return -1.5 * (mu_s_ - mu_m_) / v_m_ * (1.0 - x * x);
 }
-std::vector<LawParameter> StribeckLaw::parameters() const {
-  return {{"mu_s", mu_s_, "static coefficient, > 0"},
-          {"mu_m", mu_m_, "minimum coefficient (at slip v_m), 0 <= mu_m <= mu_s"},
-          {"v_m", v_m_, "slip velocity of the minimum, > 0 (units of v0)"}};
-}
 
-DecreasingLaw::DecreasingLaw(double mu_s, double mu_m, double v_m) : mu_s_(mu_s), mu_m_(mu_m), v_m_(v_m) {
-  validate_levels(mu_s, mu_m, v_m);
-}
 double DecreasingLaw::mu_plus(double w) const { return mu_m_ + (mu_s_ - mu_m_) * std::exp(-w / v_m_); }
 double DecreasingLaw::dmu_plus(double w) const { return -(mu_s_ - mu_m_) / v_m_ * std::exp(-w / v_m_); }
-std::vector<LawParameter> DecreasingLaw::parameters() const {
-  return {{"mu_s", mu_s_, "static coefficient, > 0"},
-          {"mu_m", mu_m_, "limit at large slip, 0 <= mu_m <= mu_s"},
-          {"v_m", v_m_, "decay velocity, > 0 (units of v0)"}};
-}
 
 }  // namespace quench

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "quench/error.hpp"
 #include "quench/quadrature.hpp"
@@ -14,12 +13,7 @@ namespace quench {
 using std::numbers::pi;
 
 namespace {
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+std::string fmt(double x) { return format_number(x, 6); }
 }  // namespace
 
 // ---- shared code for every shape ---------------------------------------------------------------

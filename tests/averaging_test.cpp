@@ -8,6 +8,7 @@
 #include "brute_force.hpp"
 #include "quench/averaging.hpp"
 #include "quench/error.hpp"
+#include "paper_params.hpp"
 #include "tolerances.hpp"
 
 using namespace quench;
@@ -15,8 +16,8 @@ using std::numbers::pi;
 
 namespace {
 
-const StribeckLaw stribeck(0.4, 0.29, 0.2);
-const DecreasingLaw decreasing(0.4, 0.29, 0.2);
+using test::stribeck;
+using test::decreasing;
 const FrictionLaw* const laws[] = {&stribeck, &decreasing};
 
 // Scale of the terms summed in μ̄' (the jump term and the smooth part): the slope crosses zero on

@@ -6,15 +6,16 @@
 #include "quench/error.hpp"
 #include "quench/roots.hpp"
 #include "quench/thresholds.hpp"
+#include "paper_params.hpp"
 #include "tolerances.hpp"
 
 using namespace quench;
 using std::numbers::pi;
 
 namespace {
-const SystemParams paper{0.005, 1.0};
-const StribeckLaw stribeck(0.4, 0.29, 0.2);
-const DecreasingLaw decreasing(0.4, 0.29, 0.2);
+using test::paper;
+using test::stribeck;
+using test::decreasing;
 
 std::vector<Waveform> named(Normalisation n) {
   return {Waveform::sine().normalised(n), Waveform::triangle().normalised(n), Waveform::square().normalised(n)};

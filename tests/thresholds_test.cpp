@@ -4,15 +4,16 @@
 #include <numbers>
 
 #include "quench/thresholds.hpp"
+#include "paper_params.hpp"
 #include "tolerances.hpp"
 
 using namespace quench;
 using std::numbers::pi;
 
 namespace {
-const SystemParams paper{0.005, 1.0};
-const StribeckLaw stribeck(0.4, 0.29, 0.2);
-const DecreasingLaw decreasing(0.4, 0.29, 0.2);
+using test::paper;
+using test::stribeck;
+using test::decreasing;
 }  // namespace
 
 TEST_CASE("v_2^S, a_T^L and v_1^S: closed forms (36), (37) against the numerical search", "[thresholds]") {

@@ -39,44 +39,39 @@ class FrictionLaw {
   double dmu(double v) const;
 };
 
-/// Stribeck law (3): μ₊(w) = μ_s − (3/2)(μ_s − μ_m)[w/v_m − (w/v_m)³/3]; minimum μ_m at w = v_m.
-class StribeckLaw final : public FrictionLaw {
+/// The two built-in laws share their parameters: static level μ_s, limiting level μ_m and a
+/// velocity scale v_m. Requires 0 ≤ μ_m ≤ μ_s, μ_s > 0, v_m > 0, all finite (InputError).
+class LevelsLaw : public FrictionLaw {
  public:
-  /// Requires 0 ≤ μ_m ≤ μ_s, μ_s > 0, v_m > 0, all finite (InputError otherwise).
-  StribeckLaw(double mu_s, double mu_m, double v_m);
-  std::string name() const override { return "stribeck"; }
-  double mu_plus(double w) const override;
-  double dmu_plus(double w) const override;
   double velocity_scale() const override { return v_m_; }
   std::vector<LawParameter> parameters() const override;
-
   double mu_s() const { return mu_s_; }
   double mu_m() const { return mu_m_; }
   double v_m() const { return v_m_; }
-  double a1() const { return -1.5 * (mu_s_ - mu_m_) / v_m_; }                  ///< (22)
-  double a3() const { return 0.5 * (mu_s_ - mu_m_) / (v_m_ * v_m_ * v_m_); }  ///< (22)
 
- private:
+ protected:
+  LevelsLaw(double mu_s, double mu_m, double v_m);
   double mu_s_, mu_m_, v_m_;
 };
 
-/// Decreasing exponential law (4): μ₊(w) = μ_m + (μ_s − μ_m) exp(−w/v_m).
-class DecreasingLaw final : public FrictionLaw {
+/// Stribeck law (3): μ₊(w) = μ_s − (3/2)(μ_s − μ_m)[w/v_m − (w/v_m)³/3]; minimum μ_m at w = v_m.
+class StribeckLaw final : public LevelsLaw {
  public:
-  /// Requires 0 ≤ μ_m ≤ μ_s, μ_s > 0, v_m > 0, all finite (InputError otherwise).
-  DecreasingLaw(double mu_s, double mu_m, double v_m);
+  StribeckLaw(double mu_s, double mu_m, double v_m) : LevelsLaw(mu_s, mu_m, v_m) {}
+  std::string name() const override { return "stribeck"; }
+  double mu_plus(double w) const override;
+  double dmu_plus(double w) const override;
+  double a1() const { return -1.5 * (mu_s_ - mu_m_) / v_m_; }                  ///< (22)
+  double a3() const { return 0.5 * (mu_s_ - mu_m_) / (v_m_ * v_m_ * v_m_); }  ///< (22)
+};
+
+/// Decreasing exponential law (4): μ₊(w) = μ_m + (μ_s − μ_m) exp(−w/v_m).
+class DecreasingLaw final : public LevelsLaw {
+ public:
+  DecreasingLaw(double mu_s, double mu_m, double v_m) : LevelsLaw(mu_s, mu_m, v_m) {}
   std::string name() const override { return "decreasing"; }
   double mu_plus(double w) const override;
   double dmu_plus(double w) const override;
-  double velocity_scale() const override { return v_m_; }
-  std::vector<LawParameter> parameters() const override;
-
-  double mu_s() const { return mu_s_; }
-  double mu_m() const { return mu_m_; }
-  double v_m() const { return v_m_; }
-
- private:
-  double mu_s_, mu_m_, v_m_;
 };
 
 /// Registry entry: a law's name, its scene keys with defaults, and its factory.
