@@ -62,8 +62,8 @@ std::vector<Interval> StabilityProblem::negative_intervals(const std::function<d
   for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
     const double c0 = cuts[piece], c1 = cuts[piece + 1];
     const double nudge = 1e-12 * std::max({std::abs(c0), std::abs(c1), c1 - c0});
-    const double lo = piece == 0 ? c0 : c0 + nudge;
-    const double hi = piece + 2 == cuts.size() ? c1 : c1 - nudge;
+    const double lo = piece == 0 && c0 != separate_at ? c0 : c0 + nudge;
+    const double hi = piece + 2 == cuts.size() && c1 != separate_at ? c1 : c1 - nudge;
     if (!(hi > lo)) continue;
     double x_prev = lo, d_prev = D(lo);
     double start = d_prev < 0.0 ? c0 : 0.0;
@@ -94,7 +94,7 @@ std::vector<Interval> StabilityProblem::unstable_v0(double a_T, double v_lo, dou
   const double edge = a_T * waveform_.G_max();
   for (double c : {0.0, edge, -edge})
     if (c > v_lo && c < v_hi) cuts.push_back(c);
-  if (a_T == 0.0 && v_lo == 0.0) cuts.front() = 1e-300;  // v0 = 0 without dither is not sliding
+  // v0 = 0 without dither is not sliding: evaluated only beside it, never merged across it.
   return negative_intervals(D, cuts, a_T == 0.0 ? std::optional<double>(0.0) : std::nullopt);
 }
 
@@ -105,8 +105,7 @@ std::vector<Interval> StabilityProblem::unstable_a_T(double v0, double a_lo, dou
   std::vector<double> cuts{a_lo, a_hi};
   const double edge = std::abs(v0) / waveform_.G_max();
   if (edge > a_lo && edge < a_hi) cuts.push_back(edge);
-  if (v0 == 0.0 && a_lo == 0.0) cuts.front() = 1e-300;
-  return negative_intervals(D, cuts, std::nullopt);
+  return negative_intervals(D, cuts, v0 == 0.0 ? std::optional<double>(0.0) : std::nullopt);
 }
 
 AreaResult StabilityProblem::unstable_area(const Window& window) const {

@@ -61,14 +61,25 @@ NumericalThresholds numerical_thresholds(const StabilityProblem& problem, double
       first_stable_after = a;
     }
   }
-  if (last_unstable < 0.0 || first_stable_after < 0.0) return t;  // never unstable, or not quenched by a_hi
+  if (last_unstable < 0.0) {
+    t.note = "no unstable belt speed in the v0 range for a_T in [0, a_T_max]";
+    return t;
+  }
+  if (first_stable_after < 0.0) {
+    t.note = "still unstable at a_T_max";
+    return t;
+  }
   double lo = last_unstable, hi = first_stable_after;
   for (int it = 0; it < 100 && hi - lo > 1e-13 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
     (unstable_at(mid) ? lo : hi) = mid;
   }
-  t.a_full_quench = 0.5 * (lo + hi);
   const auto last = problem.unstable_v0(lo, v_lo, v_hi);
+  if (!last.empty() && last.back().hi >= v_hi) {
+    t.note = "the unstable region leaves the v0 range at its upper end: not quenched, only out of range";
+    return t;
+  }
+  t.a_full_quench = 0.5 * (lo + hi);
   if (!last.empty()) t.v_nose = 0.5 * (last.back().lo + last.back().hi);
   return t;
 }

@@ -119,7 +119,8 @@ TEST_CASE("app: run_scene computes exactly the sections asked, and reports carry
   CHECK(j["quench_version"] == std::string(quench::version));
   CHECK(j["inputs"]["friction"]["v_m"] == 0.2);
   CHECK(j["inputs"]["waveforms"][0]["moments"]["G_max"].get<double>() == Approx(1.0));
-  CHECK(j["outputs"]["friction_curves"]["curves"][0]["mu_bar"][2].is_null());
+  CHECK(j["outputs"]["friction_curves"]["file"] == "friction_curves.csv");  // curves live in the CSV
+  CHECK(j["outputs"]["friction_curves"]["curves"][0]["points"] == r.friction_curves->curves[0].points.size());
   CHECK(j["outputs"].contains("map"));
   CHECK_FALSE(j["outputs"].contains("intervals"));
 

@@ -156,7 +156,7 @@ TEST_CASE("jump term: exact sine reference and growth as v -> a_T G_max from bel
   }
 }
 
-TEST_CASE("a_T = 0 returns the law; zero slip without dither is an error", "[averaging][hard]") {
+TEST_CASE("a_T = 0 returns the law, and zero slip without dither is an error", "[averaging][hard]") {
   const EffectiveFriction ef(stribeck, Waveform::sine(), 0.0);
   CHECK(ef.value(0.1) == stribeck.mu(0.1));
   CHECK(ef.slope(-0.1) == stribeck.dmu(0.1));

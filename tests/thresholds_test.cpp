@@ -68,3 +68,12 @@ TEST_CASE("decreasing log-integral: closed forms vs panels, and no overflow at h
   // sine: I = π I0(κ) (Abramowitz & Stegun 9.6.19); I0(1) = 1.2660658777520082
   CHECK(std::exp(decreasing_log_integral(Waveform::sine(), 1.0)) == Approx(pi * 1.2660658777520082).epsilon(1e-14));
 }
+
+TEST_CASE("a region that leaves the v0 range is not reported as quenched", "[thresholds]") {
+  // Decreasing law, square wave: the upper boundary rises past v0 = 3 while the lower line
+  // a_T G_max = v0 crosses v0 = 3 at a_T = 6/π: the empty set beyond is the range, not a quench.
+  const StabilityProblem problem(decreasing, Waveform::square(), paper);
+  const NumericalThresholds n = numerical_thresholds(problem, 0.0, 3.0, 2.0);
+  CHECK_FALSE(n.a_full_quench.has_value());
+  CHECK_THAT(n.note, Catch::Matchers::Contains("leaves the v0 range"));
+}

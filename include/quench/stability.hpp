@@ -83,8 +83,9 @@ class StabilityProblem {
   const StabilityOptions& options() const { return options_; }
 
  private:
-  // {D < 0} over the pieces between sorted cuts; intervals touching at a cut are merged unless
-  // the cut is `separate_at` (v0 = 0 without dither, which is not sliding).
+  // {D < 0} over the pieces between sorted cuts; inner cuts are evaluated just beside them, and
+  // intervals touching at a cut are merged — except at `separate_at` (v0 = 0 without dither,
+  // which is not sliding), which is only ever evaluated beside, even as a range end.
   std::vector<Interval> negative_intervals(const std::function<double(double)>& D, std::vector<double> cuts,
                                            std::optional<double> separate_at) const;
   const FrictionLaw* law_;

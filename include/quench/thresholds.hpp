@@ -2,6 +2,7 @@
 // Named figures of the paper: v_2^S, a_T^L, v_1^S (Stribeck), v_2^D (decreasing), the closed-form
 // boundaries (35) and (41), and the same figures found numerically from D by StabilityProblem.
 #include <optional>
+#include <string>
 
 #include "quench/stability.hpp"
 
@@ -35,6 +36,9 @@ struct NumericalThresholds {
   std::optional<double> v_upper_undithered;  ///< sup of the unstable v0 set at a_T = 0 (v_2)
   std::optional<double> a_full_quench;       ///< least a_T above which no v0 in range is unstable
   std::optional<double> v_nose;              ///< v0 of the last unstable interval at a_full_quench
+  /// Why a_full_quench is absent: "" when found, else e.g. that the region leaves the v0 range
+  /// (it is then not quenched, only out of sight, as for the decreasing law's rising boundary).
+  std::string note;
 };
 NumericalThresholds numerical_thresholds(const StabilityProblem& problem, double v_lo, double v_hi, double a_hi);
 

@@ -1,0 +1,40 @@
+#pragma once
+// All-or-nothing output directories: files are written into a fresh staging directory next to
+// the destination, then the staging directory is renamed into place. Until commit() the
+// destination is untouched; if anything throws before commit(), the staging directory is removed.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace quench::app {
+
+class AtomicOutput {
+ public:
+  /// Creates the parent of `destination` if needed and a unique staging directory beside it.
+  explicit AtomicOutput(std::filesystem::path destination);
+  ~AtomicOutput();  ///< removes the staging directory unless committed
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  const std::filesystem::path& destination() const { return destination_; }
+  const std::filesystem::path& staging() const { return staging_; }
+  /// Path of `name` inside the staging directory (for tools that write files themselves).
+  std::filesystem::path path(std::string_view name) const;
+  /// Writes `content` to staging/name; throws std::runtime_error on any failure.
+  void write(std::string_view name, std::string_view content);
+  /// Replaces the destination by the staging directory (an existing destination is moved aside
+  /// first and removed after the swap).
+  void commit();
+  bool committed() const { return committed_; }
+
+ private:
+  std::filesystem::path destination_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+/// Runs `writer` on a staging directory for `destination` and commits when it returns normally.
+void write_atomically(const std::filesystem::path& destination, const std::function<void(AtomicOutput&)>& writer);
+
+}  // namespace quench::app

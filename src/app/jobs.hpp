@@ -1,0 +1,132 @@
+#pragma once
+// run_scene: the one place that calls the library for a scene. It computes exactly the output
+// sections the scene has and returns everything the report writers need (they never recompute).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene.hpp"
+#include "quench/thresholds.hpp"
+
+namespace quench::app {
+
+/// Moments and resolved description of one scene waveform.
+struct WaveformInfo {
+  WaveformSpec spec;
+  WaveformMoments moments;
+  double scale = 1.0;                 ///< factor applied to the shape by the normalisation
+  std::vector<double> coefficients;   ///< scaled sine coefficients when the shape is a series
+  std::size_t sample_count = 0;       ///< sampled: number of samples kept (half period)
+};
+
+struct TableRow {
+  std::string label;
+  std::string shape;
+  Normalisation normalisation = Normalisation::unit_peak;
+  WaveformMoments moments;
+};
+struct SeriesRow {
+  int harmonics = 0;
+  Normalisation normalisation = Normalisation::unit_peak;
+  WaveformMoments moments;
+};
+struct TableOutput {
+  std::vector<TableRow> rows;      ///< one per scene waveform
+  std::vector<SeriesRow> series;   ///< band-limited square series, unit_peak and unit_rms per K
+};
+
+struct CurvePoint {
+  double v = 0.0;
+  bool defined = true;  ///< false only at v = 0 with a_T = 0 (friction is set-valued there)
+  double mu_bar = 0.0;
+  double slope = 0.0;
+  bool sign_change = false;
+};
+struct FrictionCurve {
+  std::string waveform;
+  double a_T = 0.0;
+  std::string kernel;
+  std::vector<CurvePoint> points;
+};
+struct FrictionCurvesOutput {
+  std::vector<FrictionCurve> curves;  ///< waveform-major, then a_T in scene order
+};
+
+/// A value that may not exist, with the reason when it does not.
+struct MaybeValue {
+  std::optional<double> value;
+  std::string reason;  ///< why there is no value (empty when there is one)
+};
+struct WaveformThresholds {
+  std::string waveform;
+  // closed forms (law-specific; absent entries carry reasons)
+  std::string closed_form_law;  ///< "stribeck", "decreasing" or "" (none for this law)
+  MaybeValue v2S, aL, v1S;      ///< Stribeck (36), (37), v_1^S
+  MaybeValue v2D;               ///< decreasing (45)
+  // numerical, from D by the general machinery
+  MaybeValue v_upper_undithered, a_full_quench, v_nose;
+};
+struct ThresholdsOutput {
+  std::vector<WaveformThresholds> waveforms;
+};
+
+struct IntervalsAt {
+  std::string waveform;
+  double at = 0.0;  ///< the fixed a_T (for v0 intervals) or v0 (for a_T intervals)
+  std::vector<Interval> intervals;
+};
+struct IntervalsOutput {
+  std::vector<IntervalsAt> v0_at_a_T;  ///< unstable v0 intervals at fixed a_T
+  std::vector<IntervalsAt> a_T_at_v0;  ///< unstable a_T intervals at fixed v0
+};
+
+struct PointVerdict {
+  std::string waveform;
+  double a_T = 0.0;
+  double v0 = 0.0;
+  double D = 0.0;
+  bool unstable = false;  ///< D < 0
+};
+struct PointsOutput {
+  std::vector<PointVerdict> verdicts;
+};
+
+struct BoundaryColumn {
+  double a_T = 0.0;
+  std::vector<Interval> unstable_v0;
+};
+struct WaveformMap {
+  std::string waveform;
+  StabilityMap map;
+  std::vector<BoundaryColumn> boundaries;  ///< empty when boundary_points = 0
+  std::optional<AreaResult> area;          ///< when area = true
+};
+struct MapOutput {
+  std::vector<WaveformMap> waveforms;
+};
+
+struct SceneResults {
+  Scene scene;
+  std::vector<WaveformInfo> waveforms;
+  std::optional<TableOutput> table;
+  std::optional<FrictionCurvesOutput> friction_curves;
+  std::optional<ThresholdsOutput> thresholds;
+  std::optional<IntervalsOutput> intervals;
+  std::optional<PointsOutput> points;
+  std::optional<MapOutput> map;
+  double seconds = 0.0;  ///< wall time of run_scene
+};
+
+/// Makes a progress callback for a named long loop ("map sine", "boundaries sine"); may return
+/// an empty function (no progress wanted).
+using ProgressFactory = std::function<ProgressCallback(const std::string& label)>;
+
+/// Computes every output section of a validated scene. Library InputErrors are re-thrown as
+/// SceneErrors pointing at the section (and key) of the scene they came from.
+SceneResults run_scene(const Scene& scene, const ProgressFactory& progress = {});
+
+/// n equally spaced values from lo to hi inclusive (n ≥ 2).
+std::vector<double> linspace(double lo, double hi, int n);
+
+}  // namespace quench::app

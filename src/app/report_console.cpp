@@ -1,0 +1,158 @@
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+namespace {
+
+std::string fixed(int precision, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, x);
+  return buf;
+}
+std::string general(int precision, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
+  return buf;
+}
+std::string sci(int precision, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", precision, x);
+  return buf;
+}
+std::string g(double x) { return std::isfinite(x) ? general(6, x) : std::string("-"); }
+std::string f4(double x) { return std::isfinite(x) ? fixed(4, x) : std::string("-"); }
+
+std::string pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+std::string maybe(const MaybeValue& m) { return m.value ? g(*m.value) : std::string("none"); }
+
+std::string intervals_text(const std::vector<Interval>& v) {
+  if (v.empty()) return "none";
+  std::string out;
+  for (const auto& i : v) {
+    if (!out.empty()) out.append(" U ");
+    out.append("[").append(g(i.lo)).append(", ").append(g(i.hi)).append("]");
+  }
+  return out;
+}
+
+std::size_t label_width(const SceneResults& r) {
+  std::size_t w = 8;
+  for (const auto& info : r.waveforms) w = std::max(w, info.spec.label.size() + 2);
+  return w;
+}
+
+}  // namespace
+
+std::string console_summary(const SceneResults& r) {
+  std::ostringstream os;
+  const Scene& s = r.scene;
+  const std::size_t lw = label_width(r);
+  os << "scene " << s.name << (s.title.empty() ? "" : ": " + s.title) << "\n";
+  os << "  system zeta = " << g(s.system.zeta) << ", F = " << g(s.system.F) << "; friction " << s.friction.law;
+  for (const auto& p : s.friction.parameters) os << " " << p.name << " = " << g(p.value);
+  os << "\n  computed: ";
+  const auto sections = s.output_sections();
+  for (std::size_t i = 0; i < sections.size(); ++i) os << (i ? ", " : "") << sections[i];
+  os << " (" << fixed(2, r.seconds) << " s)\n";
+
+  if (r.table) {
+    os << "\nwaveform moments (Table 2)\n  " << pad("waveform", lw) << pad("normalisation", 14) << pad("G_max", 10)
+       << pad("<G^2>", 10) << pad("peak", 10) << "rms\n";
+    for (const auto& row : r.table->rows)
+      os << "  " << pad(row.label, lw) << pad(std::string(to_string(row.normalisation)), 14) << pad(f4(row.moments.G_max), 10)
+         << pad(f4(row.moments.mean_G2), 10) << pad(f4(row.moments.peak), 10) << f4(row.moments.rms) << "\n";
+    if (!r.table->series.empty()) {
+      os << "\nband-limited square-wave series b_k = 4/(pi k), K harmonics (exact square: G_max = pi/2 = "
+         << f4(M_PI / 2) << ", <G^2> = pi^2/12 = " << f4(M_PI * M_PI / 12) << ")\n"
+         << "  " << pad("K", 7) << pad("unit_peak: G_max", 18) << pad("<G^2>", 10) << pad("peak*", 10)
+         << pad("| unit_rms: G_max", 19) << pad("<G^2>", 10) << "peak\n";
+      for (std::size_t i = 0; i + 1 < r.table->series.size(); i += 2) {
+        const SeriesRow& p = r.table->series[i];
+        const SeriesRow& q = r.table->series[i + 1];
+        os << "  " << pad(std::to_string(p.harmonics), 7) << pad(f4(p.moments.G_max), 18) << pad(f4(p.moments.mean_G2), 10)
+           << pad(f4(p.moments.peak), 10) << pad("| " + f4(q.moments.G_max), 19) << pad(f4(q.moments.mean_G2), 10)
+           << f4(q.moments.peak) << "\n";
+      }
+      os << "  (*unit_peak scales the Gibbs overshoot to 1, so it does not converge to the square wave;"
+            " unit_rms does)\n";
+    }
+  }
+  if (r.friction_curves) {
+    const auto& c = r.friction_curves->curves;
+    os << "\nfriction curves: " << c.size() << " curves (waveform x a_T)";
+    if (!c.empty()) os << ", " << c.front().points.size() << " points each";
+    os << "\n";
+    for (const auto& curve : c) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& p : curve.points)
+        if (p.defined) {
+          lo = std::min(lo, p.slope);
+          hi = std::max(hi, p.slope);
+        }
+      os << "  " << pad(curve.waveform, lw) << "a_T = " << pad(g(curve.a_T), 10) << "kernel " << pad(curve.kernel, 24)
+         << "slope in [" << g(lo) << ", " << g(hi) << "]\n";
+    }
+  }
+  if (r.thresholds) {
+    os << "\nthresholds\n";
+    for (const auto& t : r.thresholds->waveforms) {
+      os << "  " << pad(t.waveform, lw);
+      if (t.closed_form_law == "stribeck")
+        os << "closed form: v2S = " << maybe(t.v2S) << ", aL = " << maybe(t.aL) << ", v1S = " << maybe(t.v1S) << "\n  "
+           << pad("", lw);
+      else if (t.closed_form_law == "decreasing")
+        os << "closed form: v2D = " << maybe(t.v2D) << "\n  " << pad("", lw);
+      os << "numerical:   v2 = " << maybe(t.v_upper_undithered) << ", a_full_quench = " << maybe(t.a_full_quench)
+         << ", v_nose = " << maybe(t.v_nose) << "\n";
+    }
+  }
+  if (r.intervals) {
+    os << "\nunstable intervals\n";
+    for (const auto& x : r.intervals->v0_at_a_T)
+      os << "  " << pad(x.waveform, lw) << "a_T = " << pad(g(x.at), 10) << "v0 in " << intervals_text(x.intervals) << "\n";
+    for (const auto& x : r.intervals->a_T_at_v0)
+      os << "  " << pad(x.waveform, lw) << "v0 = " << pad(g(x.at), 11) << "a_T in " << intervals_text(x.intervals) << "\n";
+  }
+  if (r.points) {
+    os << "\nstability verdicts (D = 2 zeta + F mu_bar'(v0); unstable where D < 0)\n";
+    for (const auto& v : r.points->verdicts)
+      os << "  " << pad(v.waveform, lw) << "a_T = " << pad(g(v.a_T), 10) << "v0 = " << pad(g(v.v0), 10)
+         << "D = " << pad(g(v.D), 14) << (v.unstable ? "UNSTABLE" : "stable") << "\n";
+  }
+  if (r.map) {
+    const MapSpec& m = *s.map;
+    os << "\nstability map a_T in [" << g(m.a_T_range[0]) << ", " << g(m.a_T_range[1]) << "], v0 in [" << g(m.v0_range[0])
+       << ", " << g(m.v0_range[1]) << "], " << m.cells[0] << " x " << m.cells[1] << " cells\n";
+    for (const auto& w : r.map->waveforms) {
+      os << "  " << pad(w.waveform, lw) << "unstable cells " << pad(fixed(2, 100.0 * w.map.unstable_fraction) + "%", 9);
+      if (w.area)
+        os << "area = " << g(w.area->area) << " (+- " << sci(1, w.area->abs_error) << ", "
+           << to_string(w.area->status) << ")";
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::string friction_table(const SceneResults& r) {
+  std::ostringstream os;
+  if (!r.friction_curves) return {};
+  for (const auto& c : r.friction_curves->curves) {
+    os << "# " << c.waveform << ", a_T = " << g(c.a_T) << ", law " << r.scene.friction.law << " (kernel " << c.kernel
+       << ")\n"
+       << pad("v", 16) << pad("mu_bar", 22) << "slope\n";
+    for (const auto& p : c.points)
+      os << pad(fixed(6, p.v), 16) << pad(p.defined ? general(15, p.mu_bar) : "set-valued", 22)
+         << (p.defined ? general(15, p.slope) : "-") << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace quench::app

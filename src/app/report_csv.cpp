@@ -1,0 +1,110 @@
+#include <charconv>
+#include <cmath>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[32];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, ptr) : std::string();
+}
+
+namespace {
+
+class Csv {
+ public:
+  explicit Csv(const std::string& header) { text_ = header + "\n"; }
+  Csv& field(const std::string& s) {
+    sep();
+    text_ += s;  // labels are validated free of commas and quotes
+    return *this;
+  }
+  Csv& num(double x) { return field(csv_number(x)); }
+  Csv& integer(long long x) { return field(std::to_string(x)); }
+  void end() {
+    text_ += "\n";
+    first_ = true;
+  }
+  std::string take() { return std::move(text_); }
+
+ private:
+  void sep() {
+    if (!first_) text_ += ",";
+    first_ = false;
+  }
+  std::string text_;
+  bool first_ = true;
+};
+
+std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : std::string(); }
+
+}  // namespace
+
+std::vector<OutputFile> csv_files(const SceneResults& r) {
+  std::vector<OutputFile> files;
+  if (r.table) {
+    Csv t("waveform,shape,normalisation,G_max,mean_G2,peak,rms");
+    for (const auto& row : r.table->rows) {
+      t.field(row.label).field(row.shape).field(std::string(to_string(row.normalisation)));
+      t.num(row.moments.G_max).num(row.moments.mean_G2).num(row.moments.peak).num(row.moments.rms).end();
+    }
+    files.push_back({"table.csv", t.take()});
+    if (!r.table->series.empty()) {
+      Csv s("harmonics,normalisation,G_max,mean_G2,peak,rms");
+      for (const auto& row : r.table->series) {
+        s.integer(row.harmonics).field(std::string(to_string(row.normalisation)));
+        s.num(row.moments.G_max).num(row.moments.mean_G2).num(row.moments.peak).num(row.moments.rms).end();
+      }
+      files.push_back({"series.csv", s.take()});
+    }
+  }
+  if (r.friction_curves) {
+    Csv c("waveform,a_T,v,mu_bar,slope");
+    for (const auto& curve : r.friction_curves->curves)
+      for (const auto& p : curve.points) {
+        c.field(curve.waveform).num(curve.a_T).num(p.v);
+        c.field(empty_or(p.defined, p.mu_bar)).field(empty_or(p.defined, p.slope)).end();
+      }
+    files.push_back({"friction_curves.csv", c.take()});
+  }
+  if (r.intervals) {
+    Csv c("waveform,fixed,fixed_value,lo,hi");
+    for (const auto& x : r.intervals->v0_at_a_T)
+      for (const auto& i : x.intervals) c.field(x.waveform).field("a_T").num(x.at).num(i.lo).num(i.hi).end();
+    for (const auto& x : r.intervals->a_T_at_v0)
+      for (const auto& i : x.intervals) c.field(x.waveform).field("v0").num(x.at).num(i.lo).num(i.hi).end();
+    files.push_back({"intervals.csv", c.take()});
+  }
+  if (r.points) {
+    Csv c("waveform,a_T,v0,D,unstable");
+    for (const auto& v : r.points->verdicts) c.field(v.waveform).num(v.a_T).num(v.v0).num(v.D).integer(v.unstable ? 1 : 0).end();
+    files.push_back({"points.csv", c.take()});
+  }
+  if (r.map) {
+    Csv m("waveform,a_T,v0,D,unstable");
+    for (const auto& w : r.map->waveforms) {
+      const std::size_t nv = w.map.v0.size();
+      for (std::size_t i = 0; i < w.map.a_T.size(); ++i)
+        for (std::size_t j = 0; j < nv; ++j) {
+          const double D = w.map.D[i * nv + j];
+          m.field(w.waveform).num(w.map.a_T[i]).num(w.map.v0[j]).num(D).integer(D < 0.0 ? 1 : 0).end();
+        }
+    }
+    files.push_back({"map.csv", m.take()});
+    bool any_boundaries = false;
+    for (const auto& w : r.map->waveforms) any_boundaries = any_boundaries || !w.boundaries.empty();
+    if (any_boundaries) {
+      Csv b("waveform,a_T,v_lo,v_hi");
+      for (const auto& w : r.map->waveforms)
+        for (const auto& col : w.boundaries)
+          for (const auto& i : col.unstable_v0) b.field(w.waveform).num(col.a_T).num(i.lo).num(i.hi).end();
+      files.push_back({"boundaries.csv", b.take()});
+    }
+  }
+  return files;
+}
+
+}  // namespace quench::app

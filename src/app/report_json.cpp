@@ -1,0 +1,230 @@
+#include <cmath>
+
+#include "app/reports.hpp"
+#include "quench/version.hpp"
+
+namespace quench::app {
+
+using nlohmann::json;
+
+json json_number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+namespace {
+
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(json_number(x));
+  return a;
+}
+json range(const Range& r) { return json::array({json_number(r[0]), json_number(r[1])}); }
+
+json moments(const WaveformMoments& m) {
+  return {{"G_max", json_number(m.G_max)}, {"mean_G2", json_number(m.mean_G2)},
+          {"peak", json_number(m.peak)}, {"rms", json_number(m.rms)}};
+}
+
+json intervals(const std::vector<Interval>& v) {
+  json a = json::array();
+  for (const auto& i : v) a.push_back(json::array({json_number(i.lo), json_number(i.hi)}));
+  return a;
+}
+
+void put_maybe(json& j, const std::string& key, const MaybeValue& m) {
+  if (m.value) {
+    j[key] = json_number(*m.value);
+  } else {
+    j[key] = nullptr;
+    j[key + "_reason"] = m.reason;
+  }
+}
+
+json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
+  json j{{"label", w.label}, {"shape", std::string(to_string(w.shape))},
+         {"normalisation", std::string(to_string(w.normalisation))}};
+  switch (w.shape) {
+    case ShapeKeyword::fourier: j["b"] = numbers(w.b); break;
+    case ShapeKeyword::square_series: j["harmonics"] = w.harmonics; break;
+    case ShapeKeyword::sampled:
+      j["span"] = std::string(to_string(w.span));
+      j["symmetrize"] = w.symmetrize;
+      j["samples_count"] = w.samples.size();
+      if (!w.file.empty()) {
+        j["file"] = w.file;
+        j["column"] = w.column;
+      } else {
+        j["samples"] = numbers(w.samples);
+      }
+      break;
+    default: break;
+  }
+  if (info != nullptr) {
+    j["moments"] = moments(info->moments);
+    j["scale"] = json_number(info->scale);
+    if (!info->coefficients.empty()) j["sine_coefficients"] = numbers(info->coefficients);
+    if (info->sample_count != 0) j["half_period_samples"] = info->sample_count;
+  }
+  return j;
+}
+
+json table_json(const TableOutput& t) {
+  json rows = json::array();
+  for (const auto& r : t.rows)
+    rows.push_back({{"waveform", r.label}, {"shape", r.shape},
+                    {"normalisation", std::string(to_string(r.normalisation))}, {"moments", moments(r.moments)}});
+  json series = json::array();
+  for (const auto& s : t.series)
+    series.push_back({{"harmonics", s.harmonics}, {"normalisation", std::string(to_string(s.normalisation))},
+                      {"moments", moments(s.moments)}});
+  return {{"rows", rows}, {"square_series", series}};
+}
+
+json curves_json(const FrictionCurvesOutput& c) {
+  // The curves themselves are in friction_curves.csv (shortest round-trip numbers); the JSON
+  // keeps one summary per curve so result.json stays small.
+  json curves = json::array();
+  for (const auto& curve : c.curves) {
+    std::size_t crossing = 0;
+    for (const auto& p : curve.points) crossing += p.sign_change ? 1 : 0;
+    curves.push_back({{"waveform", curve.waveform}, {"a_T", json_number(curve.a_T)}, {"kernel", curve.kernel},
+                      {"points", curve.points.size()}, {"points_with_sign_change", crossing}});
+  }
+  return {{"curves", curves}, {"file", "friction_curves.csv"},
+          {"columns", {"waveform", "a_T", "v", "mu_bar", "slope"}},
+          {"note", "mu_bar and slope are empty in the CSV where friction is set-valued (v = 0 with a_T = 0)"}};
+}
+
+json thresholds_json(const ThresholdsOutput& t) {
+  json list = json::array();
+  for (const auto& w : t.waveforms) {
+    json closed = json::object();
+    if (w.closed_form_law == "stribeck") {
+      put_maybe(closed, "v2S", w.v2S);
+      put_maybe(closed, "aL", w.aL);
+      put_maybe(closed, "v1S", w.v1S);
+    } else if (w.closed_form_law == "decreasing") {
+      put_maybe(closed, "v2D", w.v2D);
+    }
+    json numerical = json::object();
+    put_maybe(numerical, "v_upper_undithered", w.v_upper_undithered);
+    put_maybe(numerical, "a_full_quench", w.a_full_quench);
+    put_maybe(numerical, "v_nose", w.v_nose);
+    json entry{{"waveform", w.waveform}, {"numerical", numerical}};
+    if (w.closed_form_law.empty()) {
+      entry["closed_form"] = nullptr;
+      entry["closed_form_reason"] = "no closed forms for this friction law";
+    } else {
+      entry["closed_form"] = closed;
+    }
+    list.push_back(entry);
+  }
+  return {{"waveforms", list}};
+}
+
+json intervals_json(const IntervalsOutput& iv) {
+  json a = json::array(), v = json::array();
+  for (const auto& x : iv.v0_at_a_T)
+    a.push_back({{"waveform", x.waveform}, {"a_T", json_number(x.at)}, {"unstable_v0", intervals(x.intervals)}});
+  for (const auto& x : iv.a_T_at_v0)
+    v.push_back({{"waveform", x.waveform}, {"v0", json_number(x.at)}, {"unstable_a_T", intervals(x.intervals)}});
+  return {{"at_a_T", a}, {"at_v0", v}, {"file", "intervals.csv"}};
+}
+
+json points_json(const PointsOutput& p) {
+  json list = json::array();
+  for (const auto& v : p.verdicts)
+    list.push_back({{"waveform", v.waveform}, {"a_T", json_number(v.a_T)}, {"v0", json_number(v.v0)},
+                    {"D", json_number(v.D)}, {"verdict", v.unstable ? "unstable" : "stable"}});
+  return {{"verdicts", list}};
+}
+
+json map_json(const MapOutput& m) {
+  json list = json::array();
+  for (const auto& w : m.waveforms) {
+    json entry{{"waveform", w.waveform},
+               {"cells", json::array({w.map.a_T.size(), w.map.v0.size()})},
+               {"cell_area", json_number(w.map.cell_area())},
+               {"unstable_fraction", json_number(w.map.unstable_fraction)},
+               {"boundary_columns", w.boundaries.size()}};
+    if (w.area) {
+      entry["area"] = {{"value", json_number(w.area->area)}, {"abs_error", json_number(w.area->abs_error)},
+                       {"evaluations", w.area->evaluations},
+                       {"status", std::string(to_string(w.area->status))}};
+    } else {
+      entry["area"] = nullptr;
+      entry["area_reason"] = "area = false";
+    }
+    list.push_back(entry);
+  }
+  return {{"waveforms", list}, {"files", {"map.csv", "boundaries.csv"}}};
+}
+
+}  // namespace
+
+json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
+  json j;
+  j["scene"] = {{"name", s.name}, {"title", s.title}, {"description", s.description}};
+  j["system"] = {{"zeta", json_number(s.system.zeta)}, {"F", json_number(s.system.F)}};
+  json friction{{"law", s.friction.law}};
+  for (const auto& p : s.friction.parameters) friction[p.name] = json_number(p.value);
+  j["friction"] = friction;
+  json waves = json::array();
+  for (std::size_t i = 0; i < s.waveforms.size(); ++i)
+    waves.push_back(waveform_json(s.waveforms[i], i < infos.size() ? &infos[i] : nullptr));
+  j["waveforms"] = waves;
+  const AveragingOptions& a = s.averaging;
+  j["averaging"] = {{"method", std::string(to_string(a.method))},
+                    {"rel_tol", json_number(a.quadrature.rel_tol)},
+                    {"abs_tol", json_number(a.quadrature.abs_tol)},
+                    {"max_subintervals", a.quadrature.max_subintervals},
+                    {"panel_nodes", a.panel_nodes},
+                    {"panel_resolution", json_number(a.panel_resolution)}};
+  const StabilityOptions& st = s.stability;
+  j["stability"] = {{"scan_points", st.scan_points},
+                    {"area_rel_tol", json_number(st.area_rel_tol)},
+                    {"root_x_abs_tol", json_number(st.roots.x_abs_tol)},
+                    {"root_x_rel_tol", json_number(st.roots.x_rel_tol)},
+                    {"root_max_iterations", st.roots.max_iterations}};
+  if (s.table) {
+    json h = json::array();
+    for (int K : s.table->series_harmonics) h.push_back(K);
+    j["table"] = {{"series_harmonics", h}};
+  }
+  if (const auto& fc = s.friction_curves) {
+    j["friction_curves"] = {{"a_T", numbers(fc->a_T)}, {"v_range", range(fc->v_range)}, {"points", fc->points}};
+    if (fc->a_T_given_over_v_m) j["friction_curves"]["a_T_over_v_m"] = numbers(fc->a_T_over_v_m);
+  }
+  if (const auto& t = s.thresholds)
+    j["thresholds"] = {{"v0_range", range(t->v0_range)}, {"a_T_max", json_number(t->a_T_max)}};
+  if (const auto& iv = s.intervals)
+    j["intervals"] = {{"a_T", numbers(iv->a_T)}, {"v0", numbers(iv->v0)},
+                      {"v0_range", range(iv->v0_range)}, {"a_T_range", range(iv->a_T_range)}};
+  if (const auto& p = s.points) {
+    json at = json::array();
+    for (const auto& [a_T, v0] : p->at) at.push_back(json::array({json_number(a_T), json_number(v0)}));
+    j["points"] = {{"at", at}};
+  }
+  if (const auto& m = s.map)
+    j["map"] = {{"a_T_range", range(m->a_T_range)}, {"v0_range", range(m->v0_range)},
+                {"cells", json::array({m->cells[0], m->cells[1]})}, {"boundary_points", m->boundary_points},
+                {"area", m->area}};
+  return j;
+}
+
+json results_json(const SceneResults& r) {
+  json j;
+  j["quench_version"] = quench::version;
+  j["scene_file"] = r.scene.file.empty() ? json(nullptr) : json(r.scene.file);
+  j["inputs"] = inputs_json(r.scene, r.waveforms);
+  json out = json::object();
+  if (r.table) out["table"] = table_json(*r.table);
+  if (r.friction_curves) out["friction_curves"] = curves_json(*r.friction_curves);
+  if (r.thresholds) out["thresholds"] = thresholds_json(*r.thresholds);
+  if (r.intervals) out["intervals"] = intervals_json(*r.intervals);
+  if (r.points) out["points"] = points_json(*r.points);
+  if (r.map) out["map"] = map_json(*r.map);
+  j["outputs"] = out;
+  j["seconds"] = json_number(r.seconds);
+  return j;
+}
+
+}  // namespace quench::app

@@ -1,0 +1,177 @@
+// gnuplot scripts (saved next to the images so a researcher can restyle and rerun them) and their
+// invocation. Scripts read the CSV files; they never contain computed data themselves.
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "app/reports.hpp"
+#include "quench/error.hpp"
+
+namespace quench::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A gnuplot single-quoted string literal ('' escapes a quote).
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string header(const SceneResults& r, const std::string& what, const std::string& data,
+                   const std::string& image, int width, int height) {
+  std::ostringstream os;
+  os << "# " << what << "\n"
+     << "# Scene: " << r.scene.name << (r.scene.title.empty() ? "" : " - " + r.scene.title) << "\n"
+     << "# Data: " << data << " (written by quench). Restyle freely, then rerun: gnuplot " << image.substr(0, image.size() - 4)
+     << ".gp\n"
+     << "set terminal pngcairo size " << width << "," << height << " enhanced font 'Sans,10'\n"
+     << "set output " << quote(image) << "\n"
+     << "set datafile separator ','\n"
+     << "set datafile missing ''\n"
+     << "set grid\n";
+  return os.str();
+}
+
+std::string scene_title(const SceneResults& r) { return r.scene.title.empty() ? r.scene.name : r.scene.title; }
+
+PlotScript friction_script(const SceneResults& r) {
+  const auto& curves = r.friction_curves->curves;
+  std::vector<std::string> waveforms;
+  for (const auto& c : curves)
+    if (waveforms.empty() || waveforms.back() != c.waveform) waveforms.push_back(c.waveform);
+  const int n = static_cast<int>(waveforms.size());
+  const int cols = n == 1 ? 1 : 2;
+  const int rows = (n + cols - 1) / cols;
+  const int height = rows <= 1 ? 600 : 380 * rows;
+  std::ostringstream os;
+  os << header(r, "Effective friction mu_bar(v) (13): one panel per waveform, one curve per a_T.",
+               "friction_curves.csv (waveform,a_T,v,mu_bar,slope)", "friction_curves.png", 900, height);
+  os << "set xlabel 'slow slip velocity v'\nset ylabel 'effective friction {/:Italic μ̄}(v)'\n"
+     << "set key top left font ',8'\n"
+     << "set multiplot layout " << rows << "," << cols << " title " << quote(scene_title(r)) << " noenhanced\n";
+  for (const auto& w : waveforms) {
+    os << "set title " << quote(w) << " noenhanced\n";
+    os << "plot ";
+    bool first = true;
+    int lt = 1;
+    for (const auto& c : curves) {
+      if (c.waveform != w) continue;
+      if (!first) os << ", \\\n     ";
+      first = false;
+      const std::string a = csv_number(c.a_T);
+      os << "'friction_curves.csv' using 3:((strcol(1) eq " << quote(w) << " && strcol(2) eq " << quote(a)
+         << ") ? $4 : NaN) with lines lt " << lt++ << " lw 1.5 title " << quote("a_T = " + format_number(c.a_T, 6));
+    }
+    os << "\n";
+  }
+  os << "unset multiplot\n";
+  return {"friction_curves.gp", "friction_curves.png", os.str()};
+}
+
+PlotScript map_script(const SceneResults& r) {
+  const MapSpec& spec = *r.scene.map;
+  bool boundaries = false;
+  for (const auto& w : r.map->waveforms) boundaries = boundaries || !w.boundaries.empty();
+  std::ostringstream os;
+  os << header(r,
+               boundaries ? "Unstable region {D < 0} of steady sliding: traced boundaries v0_lo, v0_hi vs a_T, one colour per waveform."
+                          : "Unstable region {D < 0} of steady sliding: unstable map cells, one colour per waveform.",
+               boundaries ? "boundaries.csv (waveform,a_T,v_lo,v_hi)" : "map.csv (waveform,a_T,v0,D,unstable)",
+               "map.png", 900, 600);
+  os << "set title " << quote(scene_title(r)) << " noenhanced\n"
+     << "set xlabel 'dither strength a_T'\nset ylabel 'belt speed v_0'\n"
+     << "set xrange [" << csv_number(spec.a_T_range[0]) << ":" << csv_number(spec.a_T_range[1]) << "]\n"
+     << "set yrange [" << csv_number(spec.v0_range[0]) << ":" << csv_number(spec.v0_range[1]) << "]\n"
+     << "set key top right noenhanced\n"
+     << "plot ";
+  int lt = 1;
+  bool first = true;
+  for (const auto& w : r.map->waveforms) {
+    if (!first) os << ", \\\n     ";
+    first = false;
+    const std::string label = quote(w.waveform);
+    if (boundaries) {
+      // The unstable band shaded between its traced boundaries, edged by lines.
+      os << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $3 : NaN):4 with filledcurves fs transparent solid 0.12 lc "
+         << lt << " notitle, \\\n     "
+         << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $3 : NaN) with lines lw 2 lc " << lt
+         << " title " << label << ", \\\n     "
+         << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $4 : NaN) with lines lw 2 lc " << lt
+         << " notitle";
+    } else {
+      os << "'map.csv' using 2:((strcol(1) eq " << label << " && $5 == 1) ? $3 : NaN) with points pt 5 ps 0.25 lc "
+         << lt << " title " << label;
+    }
+    ++lt;
+  }
+  os << "\n";
+  return {"map.gp", "map.png", os.str()};
+}
+
+}  // namespace
+
+std::vector<PlotScript> plot_scripts(const SceneResults& r) {
+  std::vector<PlotScript> out;
+  if (r.friction_curves && !r.friction_curves->curves.empty()) out.push_back(friction_script(r));
+  if (r.map && !r.map->waveforms.empty()) out.push_back(map_script(r));
+  return out;
+}
+
+fs::path find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return {};
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const fs::path candidate = fs::path(dir) / name;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec) && access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return {};
+}
+
+std::string run_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name) {
+  const fs::path log = directory / ".gnuplot.log";
+  const std::string command = "cd " + shell_quote(directory.string()) + " && " + shell_quote(gnuplot.string()) + " " +
+                              shell_quote(script_name) + " >" + shell_quote(log.string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::string output;
+  {
+    std::ifstream in(log);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    output = buffer.str();
+  }
+  std::error_code ec;
+  fs::remove(log, ec);
+  if (status == -1) return "could not start gnuplot";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (output.size() > 600) output = output.substr(0, 600) + "...";
+    return "gnuplot failed on " + script_name + (output.empty() ? std::string() : ": " + output);
+  }
+  return {};
+}
+
+}  // namespace quench::app

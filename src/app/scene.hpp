@@ -1,0 +1,155 @@
+#pragma once
+// A scene: what to compute, as plain structs with every default filled in. Parsed from TOML by
+// parse_scene_file (which also validates, building the friction law and every waveform once so
+// the library's own checks run before anything is computed), or built in code by a subcommand.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scene_errors.hpp"
+#include "quench/averaging.hpp"
+#include "quench/friction.hpp"
+#include "quench/stability.hpp"
+#include "quench/vocabulary.hpp"
+#include "quench/waveform.hpp"
+
+namespace quench::app {
+
+/// The `shape` keyword of a [[waveform]]: the library's kinds plus the band-limited square series.
+enum class ShapeKeyword { sine, triangle, square, fourier, square_series, sampled };
+/// `span` of sampled data: half period [0, π] or a full period [0, 2π).
+enum class SampleSpan { half, period };
+
+}  // namespace quench::app
+
+namespace quench {
+template <>
+struct EnumNames<app::ShapeKeyword> {
+  static constexpr std::array<std::pair<app::ShapeKeyword, std::string_view>, 6> table{
+      {{app::ShapeKeyword::sine, "sine"},
+       {app::ShapeKeyword::triangle, "triangle"},
+       {app::ShapeKeyword::square, "square"},
+       {app::ShapeKeyword::fourier, "fourier"},
+       {app::ShapeKeyword::square_series, "square_series"},
+       {app::ShapeKeyword::sampled, "sampled"}}};
+};
+template <>
+struct EnumNames<app::SampleSpan> {
+  static constexpr std::array<std::pair<app::SampleSpan, std::string_view>, 2> table{
+      {{app::SampleSpan::half, "half"}, {app::SampleSpan::period, "period"}}};
+};
+}  // namespace quench
+
+namespace quench::app {
+
+using Range = std::array<double, 2>;  ///< [lo, hi], lo < hi
+
+struct FrictionSpec {
+  std::string law = "stribeck";
+  /// Every parameter of the law (registry defaults filled in), in registry order.
+  std::vector<LawParameter> parameters;
+  std::map<std::string, double> parameter_map() const;
+  double parameter(const std::string& name) const;  ///< throws std::out_of_range
+};
+
+struct WaveformSpec {
+  std::string label;  ///< unique within the scene
+  ShapeKeyword shape = ShapeKeyword::sine;
+  Normalisation normalisation = Normalisation::unit_peak;
+  std::vector<double> b;     ///< fourier: b_1, b_3, b_5, ...
+  int harmonics = 0;         ///< square_series: K
+  std::vector<double> samples;  ///< sampled: the values (loaded from `file` when given)
+  std::string file;          ///< sampled: data file as written in the scene ("" = inline samples)
+  int column = 1;            ///< sampled: 1-based column of `file`
+  SampleSpan span = SampleSpan::half;
+  bool symmetrize = false;   ///< sampled: enforce the symmetries of assumptions 3–4 instead of checking them
+};
+
+/// Builds the library waveform a spec describes (normalised). Throws quench::InputError.
+Waveform build_waveform(const WaveformSpec& spec);
+/// "sine", "square_series K=8", ...
+std::string default_label(const WaveformSpec& spec);
+
+// ---- outputs: each present section is computed, absent ones are not ----------------------------
+
+struct TableSpec {
+  std::vector<int> series_harmonics;  ///< band-limited square-wave series K values (may be empty)
+};
+
+struct FrictionCurvesSpec {
+  bool a_T_given_over_v_m = true;     ///< the scene used a_T_over_v_m (else a_T)
+  std::vector<double> a_T_over_v_m;   ///< as given (empty when a_T was given)
+  std::vector<double> a_T;            ///< resolved dither strengths
+  Range v_range{-0.6, 0.6};
+  int points = 601;
+};
+
+struct ThresholdsSpec {
+  Range v0_range{0.0, 1.0};
+  double a_T_max = 1.0;
+};
+
+struct IntervalsSpec {
+  std::vector<double> a_T;  ///< unstable v0 intervals at these a_T
+  std::vector<double> v0;   ///< unstable a_T intervals at these v0
+  Range v0_range{0.0, 2.5};
+  Range a_T_range{0.0, 2.0};
+};
+
+struct PointsSpec {
+  std::vector<std::array<double, 2>> at;  ///< (a_T, v0) pairs
+};
+
+struct MapSpec {
+  Range a_T_range{0.0, 1.0};
+  Range v0_range{0.0, 1.0};
+  std::array<int, 2> cells{200, 200};  ///< [n_a, n_v]
+  int boundary_points = 200;           ///< 0 = no traced boundaries
+  bool area = true;
+};
+
+struct Scene {
+  std::string file;         ///< scene file ("" when built in code)
+  std::string name;         ///< results go to <out>/<name>/
+  std::string title;
+  std::string description;  ///< the comment lines at the top of the file
+  SystemParams system;
+  FrictionSpec friction;
+  std::vector<WaveformSpec> waveforms;
+  AveragingOptions averaging;
+  StabilityOptions stability;  ///< its `averaging` member is kept equal to `averaging`
+  std::optional<TableSpec> table;
+  std::optional<FrictionCurvesSpec> friction_curves;
+  std::optional<ThresholdsSpec> thresholds;
+  std::optional<IntervalsSpec> intervals;
+  std::optional<PointsSpec> points;
+  std::optional<MapSpec> map;
+  /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
+  /// found later (while computing) point at the file position.
+  std::map<std::string, int> lines;
+
+  /// Where a dotted key is: its own line, else its section's, else the file alone.
+  SourceRef where(const std::string& key) const;
+  /// Names of the output sections present, in schema order.
+  std::vector<std::string> output_sections() const;
+};
+
+/// Reads, parses and validates a scene file. Throws SceneError (file:line:key) for anything wrong.
+Scene parse_scene_file(const std::filesystem::path& path);
+/// Same from TOML text; `file` names it in messages and anchors relative data paths.
+Scene parse_scene_string(const std::string& toml_text, const std::filesystem::path& file);
+
+/// A scene with the defaults of every always-present section (system, friction, averaging,
+/// stability) and no waveform and no outputs: for scenes built in code.
+Scene default_scene(const std::string& name);
+/// Validates a scene built in code the same way a parsed one is (laws, waveforms, ranges, labels).
+void validate_scene(Scene& scene);
+
+/// Throws a SceneError for an InputError raised by the library while working on `section`:
+/// maps the library key to "section.key" when that key exists, else to the section line.
+[[noreturn]] void rethrow_in_scene(const Scene& scene, const std::string& section, const InputError& error);
+
+}  // namespace quench::app

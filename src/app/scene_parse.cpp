@@ -1,0 +1,419 @@
+// TOML → Scene: types, unknown keys and file positions. Value checks are in validate_scene.
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "app/sampled_data.hpp"
+#include "app/scene.hpp"
+
+namespace quench::app {
+
+namespace {
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    case toml::node_type::array: return "array";
+    case toml::node_type::table: return "table";
+    case toml::node_type::date: return "date";
+    case toml::node_type::time: return "time";
+    case toml::node_type::date_time: return "date-time";
+    default: return "nothing";
+  }
+}
+
+int line_of(const toml::source_region& r) { return static_cast<int>(r.begin.line); }
+
+std::string value_text(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&](auto&& v) { os << v; });
+  return os.str();
+}
+
+/// One TOML table of the scene: typed getters that record lines and reject wrong types, NaN/Inf
+/// and unknown keys.
+class Section {
+ public:
+  Section(const toml::table& table, std::string path, Scene& scene)
+      : table_(table), path_(std::move(path)), scene_(scene) {
+    scene_.lines[path_] = line_of(table.source());
+    for (auto&& [k, v] : table_) scene_.lines[key(std::string(k.str()))] = line_of(k.source());
+  }
+
+  std::string key(const std::string& k) const { return path_ + "." + k; }
+
+  [[noreturn]] void fail(const std::string& k, const std::string& problem) const {
+    throw SceneError(scene_.where(key(k)), key(k), problem);
+  }
+
+  void allow(const std::vector<std::string>& valid) const {
+    for (auto&& [k, v] : table_) {
+      const std::string name(k.str());
+      if (std::find(valid.begin(), valid.end(), name) == valid.end())
+        fail(name, unknown_name_message("key", name, valid));
+    }
+  }
+
+  bool has(const std::string& k) const { return table_.contains(k); }
+  const toml::node* node(const std::string& k) const { return table_.get(k); }
+
+  [[noreturn]] void wrong_type(const std::string& k, const std::string& expected, const toml::node& n) const {
+    fail(k, "expected " + expected + ", got " + type_name(n) + " (" + value_text(n) + ")");
+  }
+
+  double to_number(const std::string& k, const toml::node& n) const {
+    double x = 0.0;
+    if (auto i = n.as_integer()) x = static_cast<double>(i->get());
+    else if (auto f = n.as_floating_point()) x = f->get();
+    else wrong_type(k, "a number", n);
+    if (!std::isfinite(x)) fail(k, "must be a finite number, got " + value_text(n));
+    return x;
+  }
+
+  std::optional<double> number(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    return to_number(k, *n);
+  }
+
+  std::optional<int> integer(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    return to_int(k, *n);
+  }
+
+  int to_int(const std::string& k, const toml::node& n) const {
+    auto i = n.as_integer();
+    if (!i) wrong_type(k, "an integer", n);
+    const std::int64_t v = i->get();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      fail(k, "integer out of range: " + std::to_string(v));
+    return static_cast<int>(v);
+  }
+
+  std::optional<std::string> string(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    auto s = n->as_string();
+    if (!s) wrong_type(k, "a string", *n);
+    return s->get();
+  }
+
+  std::optional<bool> boolean(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    auto b = n->as_boolean();
+    if (!b) wrong_type(k, "a boolean (true or false)", *n);
+    return b->get();
+  }
+
+  const toml::array& array(const std::string& k, const toml::node& n) const {
+    auto a = n.as_array();
+    if (!a) wrong_type(k, "an array", n);
+    return *a;
+  }
+
+  std::optional<std::vector<double>> numbers(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    std::vector<double> out;
+    for (const auto& e : array(k, *n)) out.push_back(to_number(k, e));
+    return out;
+  }
+
+  std::optional<std::vector<int>> integers(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    std::vector<int> out;
+    for (const auto& e : array(k, *n)) out.push_back(to_int(k, e));
+    return out;
+  }
+
+  std::optional<Range> range(const std::string& k) const {
+    auto v = numbers(k);
+    if (!v) return std::nullopt;
+    if (v->size() != 2) fail(k, "expected [lo, hi] (2 numbers), got " + std::to_string(v->size()) + " numbers");
+    return Range{(*v)[0], (*v)[1]};
+  }
+
+  std::optional<std::vector<std::array<double, 2>>> pairs(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    std::vector<std::array<double, 2>> out;
+    for (const auto& e : array(k, *n)) {
+      const toml::array& p = array(k, e);
+      if (p.size() != 2) fail(k, "expected pairs [a_T, v0], got an array of " + std::to_string(p.size()));
+      out.push_back({to_number(k, *p.get(0)), to_number(k, *p.get(1))});
+    }
+    return out;
+  }
+
+  template <class E>
+  std::optional<E> enumeration(const std::string& k) const {
+    auto s = string(k);
+    if (!s) return std::nullopt;
+    for (const auto& [v, name] : EnumNames<E>::table)
+      if (name == *s) return v;
+    std::vector<std::string> names;
+    for (const auto& [v, name] : EnumNames<E>::table) names.emplace_back(name);
+    fail(k, unknown_name_message("value", *s, names));
+  }
+
+  const toml::table& table() const { return table_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  const toml::table& table_;
+  std::string path_;
+  Scene& scene_;
+};
+
+const toml::table* sub_table(const toml::table& root, const std::string& name, Scene& scene) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  auto t = n->as_table();
+  if (!t)
+    throw SceneError(scene.where(name), name, "expected a table [" + name + "], got " + type_name(*n));
+  return t;
+}
+
+std::string leading_comments(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos) {
+      if (!out.empty()) break;
+      continue;
+    }
+    if (line[b] != '#') break;
+    std::string c = line.substr(b + 1);
+    if (!c.empty() && c.front() == ' ') c.erase(0, 1);
+    while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
+    out += c + "\n";
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+void read_waveform(const Section& sec, Scene& scene, const std::filesystem::path& scene_dir) {
+  WaveformSpec w;
+  auto shape = sec.enumeration<ShapeKeyword>("shape");
+  if (!shape) sec.fail("shape", "missing: every [[waveform]] needs shape = " + enum_choices<ShapeKeyword>());
+  w.shape = *shape;
+  std::vector<std::string> valid{"label", "shape", "normalisation"};
+  switch (w.shape) {
+    case ShapeKeyword::fourier: valid.emplace_back("b"); break;
+    case ShapeKeyword::square_series: valid.emplace_back("harmonics"); break;
+    case ShapeKeyword::sampled:
+      for (const char* k : {"samples", "file", "column", "span", "symmetrize"}) valid.emplace_back(k);
+      break;
+    default: break;
+  }
+  sec.allow(valid);
+  if (auto l = sec.string("label")) {
+    if (l->empty()) sec.fail("label", "must not be empty (omit it for the default)");
+    w.label = *l;
+  }
+  if (auto n = sec.enumeration<Normalisation>("normalisation")) w.normalisation = *n;
+  if (w.shape == ShapeKeyword::fourier) {
+    auto b = sec.numbers("b");
+    if (!b) sec.fail("b", "missing: a fourier waveform needs b = [b_1, b_3, b_5, ...]");
+    w.b = *b;
+  }
+  if (w.shape == ShapeKeyword::square_series) {
+    auto K = sec.integer("harmonics");
+    if (!K) sec.fail("harmonics", "missing: a square_series waveform needs harmonics = K");
+    w.harmonics = *K;
+  }
+  if (w.shape == ShapeKeyword::sampled) {
+    if (auto sp = sec.enumeration<SampleSpan>("span")) w.span = *sp;
+    if (auto s = sec.boolean("symmetrize")) w.symmetrize = *s;
+    if (auto c = sec.integer("column")) {
+      if (*c < 1) sec.fail("column", "columns are numbered from 1, got " + std::to_string(*c));
+      w.column = *c;
+    }
+    const bool inline_samples = sec.has("samples");
+    const bool from_file = sec.has("file");
+    if (inline_samples == from_file) sec.fail(inline_samples ? "file" : "samples", "give exactly one of samples = [...] or file = \"...\"");
+    if (inline_samples) {
+      if (sec.has("column")) sec.fail("column", "only applies with file = \"...\"");
+      w.samples = *sec.numbers("samples");
+    } else {
+      w.file = *sec.string("file");
+      const std::filesystem::path p = std::filesystem::path(w.file).is_absolute() ? std::filesystem::path(w.file) : scene_dir / w.file;
+      try {
+        w.samples = read_data_column(p, w.column);
+      } catch (const std::runtime_error& e) {
+        sec.fail("file", e.what());
+      }
+    }
+  }
+  scene.waveforms.push_back(std::move(w));
+}
+
+}  // namespace
+
+Scene parse_scene_string(const std::string& text, const std::filesystem::path& file) {
+  Scene scene = default_scene(file.stem().string());
+  scene.file = file.string();
+  scene.description = leading_comments(text);
+
+  toml::table root;
+  try {
+    root = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw SceneError({scene.file, line_of(e.source())}, "", "TOML syntax error: " + std::string(e.description()));
+  }
+
+  const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
+                                          "table",  "friction_curves", "thresholds", "intervals", "points", "map"};
+  for (auto&& [k, v] : root) {
+    const std::string name(k.str());
+    scene.lines[name] = line_of(k.source());
+    if (std::find(sections.begin(), sections.end(), name) == sections.end())
+      throw SceneError(scene.where(name), name, unknown_name_message("section", name, sections));
+  }
+
+  if (auto t = sub_table(root, "scene", scene)) {
+    Section s(*t, "scene", scene);
+    s.allow({"name", "title"});
+    if (auto n = s.string("name")) scene.name = *n;
+    if (auto ti = s.string("title")) scene.title = *ti;
+  }
+  if (auto t = sub_table(root, "system", scene)) {
+    Section s(*t, "system", scene);
+    s.allow({"zeta", "F"});
+    if (auto z = s.number("zeta")) scene.system.zeta = *z;
+    if (auto F = s.number("F")) scene.system.F = *F;
+  }
+  if (auto t = sub_table(root, "friction", scene)) {
+    Section s(*t, "friction", scene);
+    if (auto law = s.string("law")) scene.friction.law = *law;
+    std::vector<std::string> valid{"law"};
+    std::vector<std::string> names;
+    for (const auto& info : friction_laws()) {
+      names.push_back(info.name);
+      if (info.name == scene.friction.law)
+        for (const auto& p : info.defaults) valid.push_back(p.name);
+    }
+    if (std::find(names.begin(), names.end(), scene.friction.law) == names.end())
+      s.fail("law", unknown_name_message("friction law", scene.friction.law, names));
+    s.allow(valid);
+    scene.friction.parameters.clear();
+    for (std::size_t i = 1; i < valid.size(); ++i)
+      if (auto x = s.number(valid[i])) scene.friction.parameters.push_back({valid[i], *x, ""});
+  }
+  if (const toml::node* n = root.get("waveform")) {
+    const toml::array* arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables())
+      throw SceneError(scene.where("waveform"), "waveform", "expected [[waveform]] tables, got " + type_name(*n));
+    const std::filesystem::path dir = file.parent_path();
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      Section s(*arr->get(i)->as_table(), "waveform[" + std::to_string(i + 1) + "]", scene);
+      read_waveform(s, scene, dir);
+    }
+  }
+  if (auto t = sub_table(root, "averaging", scene)) {
+    Section s(*t, "averaging", scene);
+    s.allow({"method", "rel_tol", "panel_nodes"});
+    if (auto m = s.enumeration<AveragingMethod>("method")) scene.averaging.method = *m;
+    if (auto r = s.number("rel_tol")) scene.averaging.quadrature.rel_tol = *r;
+    if (auto p = s.integer("panel_nodes")) scene.averaging.panel_nodes = *p;
+  }
+  if (auto t = sub_table(root, "stability", scene)) {
+    Section s(*t, "stability", scene);
+    s.allow({"scan_points", "area_rel_tol"});
+    if (auto p = s.integer("scan_points")) scene.stability.scan_points = *p;
+    if (auto r = s.number("area_rel_tol")) scene.stability.area_rel_tol = *r;
+  }
+  if (auto t = sub_table(root, "table", scene)) {
+    Section s(*t, "table", scene);
+    s.allow({"series_harmonics"});
+    TableSpec spec;
+    if (auto h = s.integers("series_harmonics")) spec.series_harmonics = *h;
+    scene.table = spec;
+  }
+  if (auto t = sub_table(root, "friction_curves", scene)) {
+    Section s(*t, "friction_curves", scene);
+    s.allow({"a_T_over_v_m", "a_T", "v_range", "points"});
+    FrictionCurvesSpec spec;
+    if (s.has("a_T_over_v_m") && s.has("a_T")) s.fail("a_T", "give exactly one of a_T_over_v_m and a_T");
+    if (auto a = s.numbers("a_T")) {
+      spec.a_T_given_over_v_m = false;
+      spec.a_T_over_v_m.clear();
+      spec.a_T = *a;
+    } else {
+      spec.a_T_over_v_m = s.numbers("a_T_over_v_m").value_or(std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0});
+    }
+    if (auto r = s.range("v_range")) spec.v_range = *r;
+    if (auto p = s.integer("points")) spec.points = *p;
+    scene.friction_curves = spec;
+  }
+  if (auto t = sub_table(root, "thresholds", scene)) {
+    Section s(*t, "thresholds", scene);
+    s.allow({"v0_range", "a_T_max"});
+    ThresholdsSpec spec;
+    if (auto r = s.range("v0_range")) spec.v0_range = *r;
+    if (auto a = s.number("a_T_max")) spec.a_T_max = *a;
+    scene.thresholds = spec;
+  }
+  if (auto t = sub_table(root, "intervals", scene)) {
+    Section s(*t, "intervals", scene);
+    s.allow({"a_T", "v0", "v0_range", "a_T_range"});
+    IntervalsSpec spec;
+    if (auto a = s.numbers("a_T")) spec.a_T = *a;
+    if (auto v = s.numbers("v0")) spec.v0 = *v;
+    if (auto r = s.range("v0_range")) spec.v0_range = *r;
+    if (auto r = s.range("a_T_range")) spec.a_T_range = *r;
+    scene.intervals = spec;
+  }
+  if (auto t = sub_table(root, "points", scene)) {
+    Section s(*t, "points", scene);
+    s.allow({"at"});
+    PointsSpec spec;
+    if (auto at = s.pairs("at")) spec.at = *at;
+    scene.points = spec;
+  }
+  if (auto t = sub_table(root, "map", scene)) {
+    Section s(*t, "map", scene);
+    s.allow({"a_T_range", "v0_range", "cells", "boundary_points", "area"});
+    MapSpec spec;
+    auto a = s.range("a_T_range");
+    auto v = s.range("v0_range");
+    if (!a) s.fail("a_T_range", "missing: a map needs a_T_range = [lo, hi]");
+    if (!v) s.fail("v0_range", "missing: a map needs v0_range = [lo, hi]");
+    spec.a_T_range = *a;
+    spec.v0_range = *v;
+    if (auto c = s.integers("cells")) {
+      if (c->size() != 2) s.fail("cells", "expected [n_a, n_v], got " + std::to_string(c->size()) + " integers");
+      spec.cells = {(*c)[0], (*c)[1]};
+    }
+    if (auto b = s.integer("boundary_points")) spec.boundary_points = *b;
+    if (auto ar = s.boolean("area")) spec.area = *ar;
+    scene.map = spec;
+  }
+  if (scene.output_sections().empty())
+    throw SceneError({scene.file, 0}, "",
+                     "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
+                     "[intervals], [points], [map]");
+
+  validate_scene(scene);
+  return scene;
+}
+
+Scene parse_scene_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError({path.string(), 0}, "", "cannot open scene file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parse_scene_string(buffer.str(), path);
+}
+
+}  // namespace quench::app

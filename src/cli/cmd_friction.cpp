@@ -1,0 +1,52 @@
+#include <memory>
+
+#include "app/reports.hpp"
+#include "commands.hpp"
+
+namespace quench::cli {
+
+namespace {
+struct FrictionArgs {
+  LawOptions law;
+  WaveformOptions waveform;
+  std::vector<double> a_T{0.1};
+  std::vector<double> v_range{-0.6, 0.6};
+  int points = 13;
+  std::string out;
+  bool no_plots = false;
+};
+}  // namespace
+
+Command add_friction_command(CLI::App& parent) {
+  auto args = std::make_shared<FrictionArgs>();
+  CLI::App* sub = parent.add_subcommand(
+      "friction", "Print the effective friction mu_bar(v) and its slope for one waveform and dither strength(s).");
+  add_law_options(*sub, args->law);
+  add_waveform_options(*sub, args->waveform);
+  sub->add_option("--a-T", args->a_T, "dither strength(s) a_T >= 0")->capture_default_str();
+  sub->add_option("--v-range", args->v_range, "slow slip velocity range LO HI")->expected(2)->capture_default_str();
+  sub->add_option("--points", args->points, "number of v values (>= 2)")->capture_default_str();
+  sub->add_option("--out", args->out, "also write results (CSV, JSON, plot) to OUT/friction/");
+  sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
+  return {sub, [args] {
+            app::Scene scene = app::default_scene("friction");
+            scene.title = "Effective friction, law " + args->law.law;
+            apply_law_options(scene, args->law);
+            apply_waveform_options(scene, args->waveform);
+            app::FrictionCurvesSpec spec;
+            spec.a_T_given_over_v_m = false;
+            spec.a_T = args->a_T;
+            spec.v_range = {args->v_range[0], args->v_range[1]};
+            spec.points = args->points;
+            scene.friction_curves = spec;
+            app::validate_scene(scene);
+            ExecuteOptions options;
+            options.summary = false;
+            options.extra = [](const app::SceneResults& r) { return app::friction_table(r); };
+            if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
+            options.plots = !args->no_plots;
+            return execute_scene(scene, options);
+          }};
+}
+
+}  // namespace quench::cli

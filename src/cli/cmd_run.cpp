@@ -1,0 +1,34 @@
+#include <memory>
+
+#include "commands.hpp"
+
+namespace quench::cli {
+
+namespace {
+struct RunArgs {
+  std::string scene;
+  std::string out;
+  bool no_plots = false;
+};
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = parent.add_subcommand("run", "Run a scene: compute every output section it has and write results.");
+  sub->add_option("scene", args->scene, "scene file (default: problems/default.toml)")->check(CLI::ExistingFile);
+  sub->add_option("--out", args->out,
+                  "parent directory of the results (default: results/ beside the scene's problems/ directory); "
+                  "results go to OUT/<scene name>/");
+  sub->add_flag("--no-plots", args->no_plots, "write data and .gp scripts but do not run gnuplot");
+  return {sub, [args] {
+            const std::filesystem::path file =
+                args->scene.empty() ? default_root() / "problems" / "default.toml" : std::filesystem::path(args->scene);
+            const app::Scene scene = app::parse_scene_file(file);
+            ExecuteOptions options;
+            options.out_parent = args->out.empty() ? default_results_parent(file) : std::filesystem::path(args->out);
+            options.plots = !args->no_plots;
+            return execute_scene(scene, options);
+          }};
+}
+
+}  // namespace quench::cli

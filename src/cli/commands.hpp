@@ -1,0 +1,64 @@
+#pragma once
+// The subcommands of `quench`. Each one registers itself on the CLI11 app and returns the action
+// to run when it was chosen; every action builds or reads a Scene and goes through the same
+// run_scene → report path (execute_scene).
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/jobs.hpp"
+
+namespace quench::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_run_command(CLI::App& parent);
+Command add_check_command(CLI::App& parent);
+Command add_table_command(CLI::App& parent);
+Command add_friction_command(CLI::App& parent);
+Command add_map_command(CLI::App& parent);
+
+/// How a scene's results are reported.
+struct ExecuteOptions {
+  std::optional<std::filesystem::path> out_parent;  ///< write to <out_parent>/<scene name>/ (none: print only)
+  bool plots = true;
+  bool summary = true;  ///< print the console summary
+  /// Extra text printed after the summary (e.g. the v, mu_bar, slope table of `quench friction`).
+  std::function<std::string(const app::SceneResults&)> extra;
+};
+/// Runs the scene with progress on stderr, prints, writes; returns the exit status (0).
+int execute_scene(const app::Scene& scene, const ExecuteOptions& options);
+
+/// The repository root for defaults: the current directory if it has problems/, else QUENCH_SOURCE_DIR.
+std::filesystem::path default_root();
+/// Default parent of results for a scene file: the results/ directory beside the nearest
+/// enclosing problems/ directory, else results/ beside the scene file.
+std::filesystem::path default_results_parent(const std::filesystem::path& scene_file);
+
+/// Law options shared by subcommands: --law and repeated --param KEY=VALUE, plus --zeta and --F.
+struct LawOptions {
+  std::string law = "stribeck";
+  std::vector<std::string> params;
+  double zeta = 0.005;
+  double F = 1.0;
+};
+void add_law_options(CLI::App& app, LawOptions& options);
+/// Applies LawOptions to a scene (throws quench::InputError for a malformed --param).
+void apply_law_options(app::Scene& scene, const LawOptions& options);
+
+/// Waveform options shared by subcommands: --waveform (repeatable), --normalisation, --harmonics.
+struct WaveformOptions {
+  std::vector<std::string> shapes{"sine"};
+  std::string normalisation = "unit_peak";
+  int harmonics = 8;  ///< for square_series
+};
+void add_waveform_options(CLI::App& app, WaveformOptions& options);
+void apply_waveform_options(app::Scene& scene, const WaveformOptions& options);
+
+}  // namespace quench::cli

@@ -1,0 +1,37 @@
+// quench: averaging analysis of dithered friction oscillators (Michaux, Ferri & Cunefare 2008).
+#include <iostream>
+
+#include "app/scene_errors.hpp"
+#include "commands.hpp"
+#include "quench/error.hpp"
+#include "quench/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"quench: stability of steady sliding under tangential dither, by the method of averaging.\n"
+               "Scenes (TOML) say what to compute; results go to results/<scene name>/."};
+  app.set_version_flag("--version", std::string(quench::version));
+  app.require_subcommand(1);
+  std::vector<quench::cli::Command> commands{
+      quench::cli::add_run_command(app), quench::cli::add_check_command(app), quench::cli::add_table_command(app),
+      quench::cli::add_friction_command(app), quench::cli::add_map_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& c : commands)
+      if (c.app->parsed()) return c.run();
+  } catch (const quench::app::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const quench::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

@@ -1,0 +1,72 @@
+#pragma once
+// Helpers for the app-layer tests: a fresh temporary directory per test, file writing, and
+// running the quench binary.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace quench::app::test {
+
+/// A fresh directory under the system temp dir, removed with everything in it at scope exit.
+class TempDir {
+ public:
+  TempDir() {
+    std::mt19937_64 rng{std::random_device{}()};
+    for (;;) {
+      path_ = std::filesystem::temp_directory_path() / ("quench-app-test-" + std::to_string(rng()));
+      if (std::filesystem::create_directory(path_)) break;
+    }
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline std::filesystem::path write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+  return p;
+}
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+struct RunResult {
+  int status = -1;  ///< exit status
+  std::string output;  ///< stdout and stderr
+};
+
+/// Runs `quench ARGS` (args already shell-quoted) with an optional environment prefix.
+inline RunResult run_quench(const std::string& args, const std::filesystem::path& log_dir, const std::string& env = "") {
+  const auto log = log_dir / "quench-output.log";
+  const std::string cmd = env + " " + shell_quote(QUENCH_BINARY) + " " + args + " >" + shell_quote(log.string()) + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  RunResult r;
+  r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+  r.output = read_file(log);
+  std::filesystem::remove(log);
+  return r;
+}
+
+}  // namespace quench::app::test
