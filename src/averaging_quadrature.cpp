@@ -20,6 +20,12 @@ class QuadratureKernel final : public AveragingKernel {
     // Many kinks (a long sampled waveform) are left to the adaptive bisection: the integrand is
     // C¹ there, and splitting at each would multiply the cost by their number.
     if (b.size() <= 64) breaks_ = b;
+    // A series of K harmonics puts up to 2K−1 oscillations into the integrand; one GK21 rule
+    // across many of them can agree with its own Kronrod estimate and still be wrong (seen: 8e-5
+    // relative on a piece spanning 13 periods). Pieces of length π/K hold two periods at most.
+    const std::size_t K = w.sine_coefficients().size();
+    for (std::size_t i = 1; K > 1 && i < K; ++i) breaks_.push_back(pi * static_cast<double>(i) / static_cast<double>(K));
+    std::sort(breaks_.begin(), breaks_.end());
     // Absolute floors at the relative tolerance of each integrand's own scale: a piece whose
     // integral cancels to ~0 cannot meet a purely relative tolerance.
     q_value_.abs_tol = std::max(q_value_.abs_tol, q_value_.rel_tol * std::abs(law.mu_plus(0.0)));
@@ -31,7 +37,7 @@ class QuadratureKernel final : public AveragingKernel {
     const double d = a_ * w_.G_max() - v;  // u(τ) = a_T H(τ) − d
     auto u = [&](double t) { return a_ * w_.H(t) - d; };
     if (d <= 0.0) {
-      const auto pts = points(0.0, pi, layers(-d, +1.0, 0.0));
+      const auto pts = points(0.0, pi, layers(-d, +1.0, d));
       const QuadratureResult val = integrate_pieces([&](double t) { return law_.mu_plus(std::max(u(t), 0.0)); }, pts, q_value_);
       const QuadratureResult slo = integrate_pieces([&](double t) { return law_.dmu_plus(std::max(u(t), 0.0)); }, pts, q_slope_);
       p.value = val.value / pi;

@@ -93,6 +93,20 @@ TEST_CASE("the general quadrature agrees with a brute-force full-period average"
         }
 }
 
+TEST_CASE("regression: a 32-harmonic waveform's oscillations do not fool the general quadrature", "[averaging][hard]") {
+  // Found by bench/map_bench's full reference: one Gauss–Kronrod rule over [1.87, π] (13 periods
+  // of harmonic 63) reported 8e-16 error and was 8e-5 wrong on that piece.
+  const Waveform w = Waveform::square_series(32).normalised(Normalisation::unit_peak);
+  const double a = 1.015, v = 2.14125;
+  AveragingOptions general;
+  general.method = AveragingMethod::quadrature;
+  const auto p = EffectiveFriction(decreasing, w, a, general).evaluate(v);
+  const auto q = EffectiveFriction(decreasing, w, a).evaluate(v);
+  const auto ref = test::brute_average(decreasing, w, a, v);
+  CHECK(std::abs(p.slope - ref.slope) <= 1e-12 * slope_scale(decreasing, p));
+  CHECK(std::abs(q.slope - ref.slope) <= 1e-12 * slope_scale(decreasing, p));
+}
+
 TEST_CASE("effective friction is odd in v and its slope even", "[averaging]") {
   for (const FrictionLaw* law : laws)
     for (const Waveform& w : named_waveforms()) {

@@ -26,6 +26,10 @@ inline BruteAverage brute_average(const FrictionLaw& law, const Waveform& w, dou
     pts.push_back(2 * pi - b);
   }
   pts.push_back(pi);
+  // 256 uniform pieces: no single Gauss–Kronrod rule spans more than a fraction of a period of
+  // any harmonic up to 127 (a rule spanning many periods can agree with its own error estimate
+  // and still be wrong).
+  for (int i = 1; i < 256; ++i) pts.push_back(2 * pi * i / 256);
   std::vector<double> crossings;
   const int n = 8192;
   for (int i = 0; i < n; ++i) {
