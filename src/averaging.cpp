@@ -66,6 +66,7 @@ EffectiveFrictionPoint EffectiveFriction::evaluate(double v) const {
   require_finite(v, "v");
   EffectiveFrictionPoint p = kernel_->evaluate_nonnegative(std::abs(v));
   if (v < 0.0) p.value = -p.value;  // μ̄ odd, μ̄' even
+  if (v == 0.0) p.value = 0.0;      // exactly, by oddness (the kernels leave rounding there)
   return p;
 }
 

@@ -1,11 +1,17 @@
 #include "quench/error.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 namespace quench {
 
 std::string format_number(double value, int precision) {
+  if (precision <= 0) {  // shortest text that reads back as the same double
+    char buf[32];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
+    if (ec == std::errc()) return std::string(buf, end);
+  }
   std::ostringstream s;
   s.precision(precision);
   s << value;

@@ -115,7 +115,7 @@ TEST_CASE("effective friction is odd in v and its slope even", "[averaging]") {
         CHECK(ef.value(-v) == -ef.value(v));
         CHECK(ef.slope(-v) == ef.slope(v));
       }
-      CHECK(ef.value(0.0) == Approx(0.0).margin(1e-15));  // τ1 = π/2: ⟨sign u⟩ = 0 and S₊ = S₋
+      CHECK(ef.value(0.0) == 0.0);  // oddness, exactly
     }
 }
 

@@ -31,8 +31,9 @@ inline void require(bool ok, const char* key, const char* message) {
   if (!ok) throw InputError(key, message);
 }
 
-/// A number for messages: shortest round-trip-ish form with `precision` significant digits.
-std::string format_number(double value, int precision = 17);
+/// A number for messages: `precision` significant digits, or (precision ≤ 0) the shortest text
+/// that reads back as the same double.
+std::string format_number(double value, int precision = 0);
 
 /// Finite-and-positive check used for physical parameters.
 void require_finite(double value, const std::string& key);

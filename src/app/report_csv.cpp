@@ -1,16 +1,11 @@
-#include <charconv>
 #include <cmath>
 
 #include "app/reports.hpp"
+#include "quench/error.hpp"
 
 namespace quench::app {
 
-std::string csv_number(double x) {
-  if (!std::isfinite(x)) return "";
-  char buf[32];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string();
-}
+std::string csv_number(double x) { return std::isfinite(x) ? format_number(x) : std::string(); }
 
 namespace {
 
