@@ -1,0 +1,259 @@
+// The exchange loop around the local solvers, starting points, multistart and the Summary.
+#include "quench/optimize.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "optimize_backend.hpp"
+#include "quench/error.hpp"
+
+namespace quench {
+
+using std::numbers::pi;
+using Clock = std::chrono::steady_clock;
+
+namespace detail {
+
+double LocalProblem::violation(const std::vector<double>& b) const {
+  double worst = 0.0;
+  const std::size_t n = static_cast<std::size_t>(K);
+  for (std::size_t i = 0; i < cuts(); ++i) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < n; ++j) s += rows[i * n + j] * b[j];
+    worst = std::max(worst, s - rhs[i]);
+  }
+  return std::max(worst, finite_constraint_violation(b, *constraints));
+}
+
+double LocalProblem::objective_value(const double* b, double* grad) const {
+  const auto t0 = Clock::now();
+  const std::span<const double> x(b, static_cast<std::size_t>(K));
+  const double f = grad ? objective->evaluate(x, std::span<double>(grad, static_cast<std::size_t>(K)))
+                        : objective->evaluate(x, {});
+  if (evaluations) ++*evaluations;
+  if (objective_seconds) *objective_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  return f;
+}
+
+}  // namespace detail
+
+void OptimizerOptions::validate() const {
+  require(harmonics >= 1 && harmonics <= 256, "harmonics", "must be in 1..256");
+  constraints.validate();
+  require(starts >= 1 && starts <= 10000, "starts", "must be in 1..10000");
+  require(x_tol_rel > 0.0 && x_tol_rel < 1.0, "x_tol_rel", "must be in (0, 1)");
+  require(f_tol_rel >= 0.0 && f_tol_rel < 1.0, "f_tol_rel", "must be in [0, 1)");
+  require(max_evaluations >= 10, "max_evaluations", "must be >= 10");
+  require(feasibility_tol > 0.0 && feasibility_tol < 1.0, "feasibility_tol", "must be in (0, 1)");
+  require(max_exchange_rounds >= 1 && max_exchange_rounds <= 1000, "max_exchange_rounds", "must be in 1..1000");
+  require(initial_cuts >= 0 && initial_cuts <= 100000, "initial_cuts", "must be in 0..100000");
+  if (!start_coefficients.empty()) {
+    require(static_cast<int>(start_coefficients.size()) == harmonics, "start_coefficients",
+            "needs exactly `harmonics` values");
+    for (double x : start_coefficients) require_finite(x, "start_coefficients");
+  }
+}
+
+std::string OptimizerSummary::brief_report() const {
+  std::ostringstream s;
+  s << solver << ": " << to_string(termination) << " — " << message << "; " << exchange_rounds << " exchange round(s), "
+    << cuts << " cuts, " << evaluations << " objective evaluations, worst continuum violation "
+    << format_number(worst_violation, 3);
+  if (peak_rescale != 1.0) s << ", peak projection x" << format_number(peak_rescale, 15);
+  s << ", " << format_number(seconds, 3) << " s (" << format_number(objective_seconds, 3) << " s in the objective)";
+  return s.str();
+}
+
+namespace {
+
+double half_sum_squares(const std::vector<double>& b) {
+  double s = 0.0;
+  for (double x : b) s += 0.5 * x * x;
+  return s;
+}
+
+std::vector<double> normalise(std::vector<double> b, Normalisation n) {
+  const Waveform w = Waveform::fourier(b);
+  const double f = n == Normalisation::unit_rms ? 1.0 / w.rms() : 1.0 / w.peak();
+  for (double& x : b) x *= f;
+  return b;
+}
+
+std::vector<ConstraintCut> initial_grid(const OptimizerOptions& o) {
+  const int n = o.initial_cuts > 0 ? o.initial_cuts : 4 * o.harmonics + 16;
+  std::vector<ConstraintCut> cuts;
+  for (ConstraintFamily f : constraint_families(o.constraints))
+    for (int i = 0; i < n; ++i) {
+      if (f == ConstraintFamily::peak && i == 0) continue;  // g(0) = 0: an all-zero row
+      cuts.push_back({f, 0.5 * pi * i / std::max(n - 1, 1)});
+    }
+  return cuts;
+}
+
+detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& objective,
+                                   const std::vector<ConstraintCut>& cuts, int& evaluations, double& seconds) {
+  detail::LocalProblem p;
+  p.K = o.harmonics;
+  p.objective = &objective;
+  p.constraints = &o.constraints;
+  p.evaluations = &evaluations;
+  p.objective_seconds = &seconds;
+  const std::size_t K = static_cast<std::size_t>(o.harmonics);
+  p.rows.resize(cuts.size() * K);
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    const std::span<double> row(p.rows.data() + i * K, K);
+    double rhs = constraint_row(cuts[i], o.constraints, row);
+    // Rows scaled to unit max-norm: positivity rows grow like k, and SQP subproblems stall on
+    // badly scaled constraint sets.
+    double norm = 0.0;
+    for (double a : row) norm = std::max(norm, std::abs(a));
+    if (norm > 0.0) {
+      for (double& a : row) a /= norm;
+      rhs /= norm;
+    }
+    p.rhs.push_back(rhs);
+  }
+  return p;
+}
+
+detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOptions& o, const std::vector<double>& x0,
+                                bool first_round) {
+  if (o.solver == SolverKind::ipopt) return detail::solve_ipopt(p, x0, o);
+  if (o.algorithm != NloptAlgorithm::multistart) return detail::solve_nlopt(p, o.algorithm, x0, o);
+  // Multistart: SLSQP from the given start and from `starts − 1` seeded random points (first
+  // round only; later rounds refine the best from there). Best feasible value wins.
+  detail::LocalResult best = detail::solve_nlopt(p, NloptAlgorithm::slsqp, x0, o);
+  if (!first_round) return best;
+  for (int s = 1; s < o.starts; ++s) {
+    auto start = start_coefficients(StartKind::random, o.harmonics, o.constraints.normalisation,
+                                    o.seed + static_cast<unsigned>(s));
+    if (o.constraints.normalisation == Normalisation::unit_peak)
+      for (double& v : start) v *= 0.95;
+    detail::LocalResult r = detail::solve_nlopt(p, NloptAlgorithm::slsqp, start, o);
+    auto usable = [&](const detail::LocalResult& x) {
+      return (x.termination == Termination::converged || x.termination == Termination::roundoff_limited) &&
+             p.violation(x.b) <= 1e-8;
+    };
+    const bool ok = usable(r), best_ok = usable(best);
+    if (ok && (!best_ok || r.value < best.value)) best = r;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<double> start_coefficients(StartKind kind, int K, Normalisation normalisation, unsigned seed) {
+  require(K >= 1, "harmonics", "must be >= 1");
+  std::vector<double> b(static_cast<std::size_t>(K), 0.0);
+  switch (kind) {
+    case StartKind::sine: b[0] = 1.0; break;
+    case StartKind::square_series:
+      for (int j = 0; j < K; ++j) b[static_cast<std::size_t>(j)] = 4.0 / (pi * (2 * j + 1));
+      break;
+    case StartKind::triangle_series:  // b_k = 8 (−1)^{(k−1)/2} / (π² k²)
+      for (int j = 0; j < K; ++j)
+        b[static_cast<std::size_t>(j)] = (j % 2 == 0 ? 8.0 : -8.0) / (pi * pi * (2 * j + 1) * (2 * j + 1));
+      break;
+    case StartKind::random: {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> U(-1.0, 1.0);
+      b[0] = 1.0;
+      for (int j = 1; j < K; ++j) b[static_cast<std::size_t>(j)] = U(rng) / (2 * j + 1);
+      break;
+    }
+  }
+  return normalise(b, normalisation);
+}
+
+OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveContext& context) {
+  o.validate();
+  const auto t0 = Clock::now();
+  const auto objective = make_objective(o.objective, context);
+  OptimizationResult result;
+  OptimizerSummary& s = result.summary;
+  s.solver = o.solver == SolverKind::ipopt ? "ipopt" : "nlopt " + std::string(to_string(o.algorithm));
+  s.gradient = objective->gradient_method();
+
+  // Contradictory finite constraints are caught before any solve.
+  if (o.constraints.normalisation == Normalisation::unit_rms && o.constraints.coefficient_bound &&
+      0.5 * o.harmonics * *o.constraints.coefficient_bound * *o.constraints.coefficient_bound < 1.0) {
+    s.termination = Termination::infeasible;
+    s.message = "unit rms needs 1/2 sum b_k^2 = 1, but |b_k| <= coefficient_bound allows at most " +
+                format_number(0.5 * o.harmonics * *o.constraints.coefficient_bound * *o.constraints.coefficient_bound, 6);
+    s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  }
+
+  std::vector<double> x = o.start_coefficients.empty()
+                              ? start_coefficients(o.start, o.harmonics, o.constraints.normalisation, o.seed)
+                              : o.start_coefficients;
+  if (o.start_coefficients.empty() && o.constraints.normalisation == Normalisation::unit_peak)
+    for (double& v : x) v *= 0.95;  // strictly inside: see StartKind
+  std::vector<ConstraintCut> cuts = initial_grid(o);
+  detail::LocalResult local;
+  ContinuumCheck check;
+  double worst = HUGE_VAL;
+  for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
+    const detail::LocalProblem p = local_problem(o, *objective, cuts, s.evaluations, s.objective_seconds);
+    local = solve_local(p, o, x, s.exchange_rounds == 1);
+    x = local.b;
+    check = check_continuum(x, o.constraints);
+    worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
+    s.cuts = static_cast<int>(cuts.size());
+    if (worst <= o.feasibility_tol || local.termination == Termination::failed) break;
+    // Exchange: add every violated local maximum not already a cut.
+    int added = 0;
+    for (std::size_t i = 0; i < check.maxima.size(); ++i) {
+      if (check.maxima_violation[i] <= o.feasibility_tol) break;
+      const ConstraintCut& c = check.maxima[i];
+      const bool known = std::any_of(cuts.begin(), cuts.end(), [&](const ConstraintCut& k) {
+        return k.family == c.family && std::abs(k.t - c.t) <= 1e-15;
+      });
+      if (!known) {
+        cuts.push_back(c);
+        ++added;
+      }
+    }
+    if (added == 0) break;  // the violation sits on a cut already: the solver's tolerance limits it
+  }
+  s.exchange_rounds = std::min(s.exchange_rounds, o.max_exchange_rounds);
+
+  // Exact projection onto unit peak, or exact unit rms, when an objective improves with scale.
+  if (o.constraints.normalisation == Normalisation::unit_peak) {
+    const double peak = Waveform::fourier(x).peak();
+    if (peak > 1.0) {
+      s.peak_rescale = 1.0 / peak;
+      for (double& v : x) v /= peak;
+    }
+  } else if (objective->monotone_in_scale()) {
+    const double f = 1.0 / std::sqrt(half_sum_squares(x));
+    if (std::isfinite(f) && f > 0.0)
+      for (double& v : x) v *= f;
+  }
+  check = check_continuum(x, o.constraints);
+  worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
+  s.worst_violation = worst;
+
+  result.b = x;
+  result.objective = objective->reported(objective->evaluate(x, {}));
+  result.moments = Waveform::fourier(x).moments();
+  s.message = local.message;
+  if (local.termination != Termination::converged) {
+    s.termination = local.termination;
+  } else if (worst > o.feasibility_tol) {
+    // The solver converged but the continuum constraints still fail by more than asked.
+    s.termination = worst > 1e-6 ? Termination::infeasible : Termination::max_iterations;
+    s.message += "; continuum violation " + format_number(worst, 3) + " exceeds feasibility_tol " +
+                 format_number(o.feasibility_tol, 3);
+  } else {
+    s.termination = Termination::converged;
+  }
+  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace quench

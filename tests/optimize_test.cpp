@@ -1,0 +1,166 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "paper_params.hpp"
+#include "quench/optimize.hpp"
+
+using namespace quench;
+using std::numbers::pi;
+
+namespace {
+OptimizerOptions options(ObjectiveKind objective, Normalisation n, int K, SolverKind solver = SolverKind::nlopt) {
+  OptimizerOptions o;
+  o.objective = objective;
+  o.constraints.normalisation = n;
+  o.harmonics = K;
+  o.solver = solver;
+  return o;
+}
+
+// Independent dense scan: max g and min g/sin t over 200 001 points of [0, π].
+std::pair<double, double> dense_scan(const std::vector<double>& b) {
+  const Waveform w = Waveform::fourier(b);
+  double gmax = -HUGE_VAL, qmin = HUGE_VAL;
+  for (int i = 1; i < 200000; ++i) {
+    const double t = pi * i / 200000;
+    gmax = std::max(gmax, w.g_half(t));
+    qmin = std::min(qmin, w.g_half(t) / std::sin(t));
+  }
+  return {gmax, qmin};
+}
+}  // namespace
+
+TEST_CASE("unit rms, g2: the sine sqrt(2) sin t for every K (Table 1)", "[optimize][paper]") {
+  for (int K : {1, 2, 5, 12}) {
+    const auto r = optimize_waveform(options(ObjectiveKind::g2, Normalisation::unit_rms, K));
+    INFO("K " << K << ": " << r.summary.brief_report());
+    REQUIRE(r.optimal());
+    CHECK(r.objective == Approx(1.0).epsilon(1e-10));
+    CHECK(r.b[0] == Approx(std::sqrt(2.0)).epsilon(1e-8));
+    for (std::size_t j = 1; j < r.b.size(); ++j) CHECK(std::abs(r.b[j]) <= 1e-6);
+  }
+}
+
+TEST_CASE("unit rms, gmax: b_k proportional to 1/k, G_max -> pi/2 (Table 1)", "[optimize][paper]") {
+  // Lagrange: maximise Σ b_k/k on ½Σb_k² = 1 → b_k = c/k, c = √(2/Σ1/k²), G_max = √(2 Σ 1/k²).
+  for (int K : {1, 3, 8, 32}) {
+    const auto r = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_rms, K));
+    double s = 0.0;
+    for (int j = 0; j < K; ++j) s += 1.0 / ((2.0 * static_cast<double>(j) + 1) * (2.0 * static_cast<double>(j) + 1));
+    INFO("K " << K << ": " << r.summary.brief_report());
+    REQUIRE(r.optimal());
+    CHECK(r.objective == Approx(std::sqrt(2 * s)).epsilon(1e-10));
+    for (int j = 0; j < K; ++j)
+      CHECK(r.b[static_cast<std::size_t>(j)] == Approx(std::sqrt(2 / s) / (2 * j + 1)).epsilon(1e-7));
+    CHECK(r.objective < pi / 2);
+  }
+}
+
+TEST_CASE("unit peak, gmax: NLopt and Ipopt agree, optimum feasible on the continuum, rising to pi/2",
+          "[optimize][paper]") {
+  double previous = 0.0;
+  for (int K : {2, 4, 8}) {
+    const auto a = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, K));
+    const auto b = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, K, SolverKind::ipopt));
+    INFO("K " << K << ": " << a.summary.brief_report() << " | " << b.summary.brief_report());
+    REQUIRE(a.optimal());
+    REQUIRE(b.optimal());
+    CHECK(a.objective == Approx(b.objective).epsilon(1e-6));
+    CHECK(a.objective > previous);
+    CHECK(a.objective < pi / 2);
+    previous = a.objective;
+    const auto [gmax, qmin] = dense_scan(a.b);
+    CHECK(gmax <= 1.0 + 1e-9);
+    CHECK(qmin >= -1e-9);
+  }
+  // K = 2 has a closed form: G_max = √(3/2) (at b1 = 3√6/8·…; checked by both solvers above).
+  CHECK(optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 2)).objective ==
+        Approx(std::sqrt(1.5)).epsilon(1e-9));
+}
+
+TEST_CASE("unit peak, g2 from random starts: below the square's pi^2/12 and rising with K", "[optimize][paper]") {
+  double previous = 0.0;
+  for (int K : {1, 4, 8}) {
+    OptimizerOptions o = options(ObjectiveKind::g2, Normalisation::unit_peak, K);
+    o.algorithm = NloptAlgorithm::multistart;
+    o.starts = 8;
+    const auto r = optimize_waveform(o);
+    INFO(r.summary.brief_report());
+    REQUIRE(r.optimal());
+    CHECK(r.objective > previous);
+    CHECK(r.objective < pi * pi / 12);
+    previous = r.objective;
+    const auto [gmax, qmin] = dense_scan(r.b);
+    CHECK(gmax <= 1.0 + 1e-9);
+    CHECK(qmin >= -1e-9);
+  }
+  CHECK(previous > 0.80);  // K = 8: 0.8037 (the square: 0.8225)
+}
+
+TEST_CASE("the same seed gives the same result", "[optimize]") {
+  OptimizerOptions o = options(ObjectiveKind::g2, Normalisation::unit_peak, 5);
+  o.algorithm = NloptAlgorithm::multistart;
+  o.starts = 6;
+  o.seed = 42;
+  const auto a = optimize_waveform(o), b = optimize_waveform(o);
+  CHECK(a.b == b.b);
+  CHECK(a.objective == b.objective);
+}
+
+TEST_CASE("contradictory constraints end as infeasible with no optimum", "[optimize]") {
+  OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_rms, 4);
+  o.constraints.coefficient_bound = 0.1;  // ½ Σ b² ≤ 0.02 < 1
+  const auto r = optimize_waveform(o);
+  CHECK(r.summary.termination == Termination::infeasible);
+  CHECK_FALSE(r.optimal());
+  CHECK(r.b.empty());
+  CHECK_THAT(r.summary.message, Catch::Matchers::Contains("coefficient_bound"));
+}
+
+TEST_CASE("a start that breaks the constraints still reaches the optimum", "[optimize]") {
+  OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 4);
+  const double reference = optimize_waveform(o).objective;
+  o.start_coefficients = {2.0, -1.5, 1.0, 3.0};  // negative lobes and a peak far above 1
+  const auto r = optimize_waveform(o);
+  INFO(r.summary.brief_report());
+  REQUIRE(r.optimal());
+  CHECK(r.objective == Approx(reference).epsilon(1e-8));
+}
+
+TEST_CASE("a slew-rate bound is honoured on the continuum", "[optimize]") {
+  OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 6);
+  o.constraints.slew_rate = 3.0;
+  const auto r = optimize_waveform(o);
+  INFO(r.summary.brief_report());
+  REQUIRE(r.optimal());
+  double worst = 0.0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double t = pi * i / 100000;
+    double gp = 0.0;
+    for (std::size_t j = 0; j < r.b.size(); ++j) gp += (2.0 * static_cast<double>(j) + 1) * r.b[j] * std::cos((2.0 * static_cast<double>(j) + 1) * t);
+    worst = std::max(worst, std::abs(gp));
+  }
+  CHECK(worst <= 3.0 + 1e-9);
+  // the bound costs G_max against the unconstrained optimum
+  CHECK(r.objective < optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 6)).objective);
+}
+
+TEST_CASE("Stribeck area and full quench optima under unit rms beat sine and square", "[optimize]") {
+  ObjectiveContext c;
+  c.law = &test::stribeck;
+  c.system = test::paper;
+  for (ObjectiveKind k : {ObjectiveKind::stribeck_area, ObjectiveKind::full_quench}) {
+    const auto r = optimize_waveform(options(k, Normalisation::unit_rms, 8), c);
+    INFO(r.summary.brief_report());
+    REQUIRE(r.optimal());
+    const auto f = make_objective(k, c);
+    const std::vector<double> sine{std::sqrt(2.0), 0, 0, 0, 0, 0, 0, 0};
+    std::vector<double> square(8);
+    for (std::size_t j = 0; j < 8; ++j) square[j] = 4.0 / (pi * (2.0 * static_cast<double>(j) + 1));
+    const Waveform sq = Waveform::fourier(square).normalised(Normalisation::unit_rms);
+    CHECK(r.objective <= f->evaluate(sine, {}) + 1e-12);
+    CHECK(r.objective <= f->evaluate(sq.sine_coefficients(), {}) + 1e-12);
+  }
+}

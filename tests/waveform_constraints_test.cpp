@@ -1,0 +1,36 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "quench/waveform_constraints.hpp"
+
+using namespace quench;
+using std::numbers::pi;
+
+TEST_CASE("constraint rows evaluate g, g/sin t and g' exactly", "[constraints]") {
+  const std::vector<double> b{1.0, -0.2, 0.05, 0.01};
+  const Waveform w = Waveform::fourier(b);
+  WaveformConstraints c;
+  c.slew_rate = 2.0;
+  for (double t : {0.0, 1e-6, 0.4, 1.2, 0.5 * pi}) {
+    const double g = w.g_half(t);
+    double gp = 0.0;
+    for (std::size_t j = 0; j < b.size(); ++j) gp += (2.0 * static_cast<double>(j) + 1) * b[j] * std::cos((2.0 * static_cast<double>(j) + 1) * t);
+    const double q = t > 0 ? g / std::sin(t) : 1.0 - 0.6 + 0.25 + 0.07;  // q(0) = Σ k b_k
+    CHECK(constraint_violation({ConstraintFamily::positivity, t}, c, b) == Approx(-q).epsilon(1e-10));
+    CHECK(constraint_violation({ConstraintFamily::peak, t}, c, b) == Approx(g - 1.0).margin(1e-14));
+    CHECK(constraint_violation({ConstraintFamily::slew_up, t}, c, b) == Approx(gp - 2.0).margin(1e-13));
+    CHECK(constraint_violation({ConstraintFamily::slew_down, t}, c, b) == Approx(-gp - 2.0).margin(1e-13));
+  }
+}
+
+TEST_CASE("the continuum check finds the Gibbs overshoot of a square-wave series", "[constraints]") {
+  const Waveform s = Waveform::square_series(32);
+  const ContinuumCheck check = check_continuum(s.sine_coefficients(), WaveformConstraints{});
+  REQUIRE(!check.maxima.empty());
+  CHECK(check.maxima.front().family == ConstraintFamily::peak);
+  CHECK(check.worst == Approx(s.peak() - 1.0).epsilon(1e-10));  // Waveform's own peak search, independent scan
+  // a positive waveform under its peak: feasible
+  CHECK(check_continuum(std::vector<double>{0.9}, WaveformConstraints{}).worst <= 0.0);
+}
