@@ -73,8 +73,10 @@ class RequiredStrength final : public Objective {
     return "cut: analytic; root of D: implicit function theorem with central differences of D";
   }
 
-  double evaluate(std::span<const double> b, std::span<double> grad) const override {
-    const Waveform w = Waveform::fourier(std::vector<double>(b.begin(), b.end()));
+  double reported_for(const Waveform& w) const override { return strongest(w).first; }
+
+  /// {max a*, the speed that sets it}.
+  std::pair<double, double> strongest(const Waveform& w) const {
     const StabilityProblem problem(*c_.law, w, c_.system, c_.stability);
     double worst = 0.0, worst_v = 0.0;
     for (double v0 : c_.belt_speeds) {
@@ -85,6 +87,12 @@ class RequiredStrength final : public Objective {
         worst_v = v0;
       }
     }
+    return {worst, worst_v};
+  }
+
+  double evaluate(std::span<const double> b, std::span<double> grad) const override {
+    const Waveform w = Waveform::fourier(std::vector<double>(b.begin(), b.end()));
+    const auto [worst, worst_v] = strongest(w);
     if (!grad.empty()) {
       std::fill(grad.begin(), grad.end(), 0.0);
       if (worst > 0.0 && worst < c_.a_T_max) {
@@ -123,6 +131,15 @@ class WindowArea final : public Objective {
   bool monotone_in_scale() const override { return false; }
   const char* gradient_method() const override {
     return "cut: analytic; root of D: implicit function theorem with central differences of D";
+  }
+
+  double reported_for(const Waveform& w) const override {
+    const StabilityProblem problem(*c_.law, w, c_.system, c_.stability);
+    double area = 0.0;
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      for (const Interval& iv : problem.unstable_v0(nodes_[i], c_.window.v_lo, c_.window.v_hi))
+        area += weights_[i] * iv.length();
+    return area;
   }
 
   double evaluate(std::span<const double> b, std::span<double> grad) const override {

@@ -4,6 +4,7 @@
 #include "quench/objectives.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "objective_numerical.hpp"
 #include "quench/error.hpp"
@@ -38,6 +39,10 @@ class MomentObjective : public Objective {
       grad[j] = dG / k + dm * b[j] / (k * k);
     }
     return value;
+  }
+  double reported_for(const Waveform& w) const final {
+    double dG = 0.0, dm = 0.0;
+    return reported(phi(w.G_max(), w.mean_G2(), dG, dm));
   }
 
  protected:
@@ -111,6 +116,20 @@ double stribeck_v2(const ObjectiveContext& c, const char* objective) {
 }
 
 }  // namespace
+
+double l2_distance_to_square(std::span<const double> b) {
+  // Parseval over the odd harmonics; the square's energy beyond the series, ½Σ_{j≥K} 16/(π²k²),
+  // is 1 − (8/π²) Σ_{j<K} 1/(2j+1)² (since Σ_{all odd} 1/k² = π²/8).
+  double inside = 0.0, covered = 0.0;
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    const double k = static_cast<double>(2 * j + 1);
+    const double d = b[j] - 4.0 / (std::numbers::pi * k);
+    inside += 0.5 * d * d;
+    covered += 1.0 / (k * k);
+  }
+  const double tail = std::max(0.0, 1.0 - 8.0 / (std::numbers::pi * std::numbers::pi) * covered);
+  return std::sqrt(inside + tail);
+}
 
 std::unique_ptr<Objective> make_objective(ObjectiveKind kind, const ObjectiveContext& context) {
   switch (kind) {

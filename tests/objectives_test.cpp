@@ -95,3 +95,25 @@ TEST_CASE("required_strength of the decreasing law is the cut v0/G_max at the fa
   const double G = Waveform::fourier(b_test).G_max();
   CHECK(make_objective(ObjectiveKind::required_strength, d)->evaluate(b_test, {}) == Approx(1.0 / G).epsilon(1e-11));
 }
+
+TEST_CASE("L2 distance to the square wave: zero in the limit, exact for its own series", "[objectives]") {
+  // The K-term square series differs from the square by its tail only: distance² = tail energy
+  // = 1 − (8/π²) Σ_{j<K} 1/(2j+1)², which → 0 like 4/(π² K).
+  for (int K : {1, 8, 64}) {
+    const auto b = Waveform::square_series(K).sine_coefficients();
+    double s = 0.0;
+    for (int j = 0; j < K; ++j) s += 1.0 / ((2.0 * j + 1) * (2.0 * j + 1));
+    CHECK(l2_distance_to_square(b) == Approx(std::sqrt(1.0 - 8.0 / (pi * pi) * s)).epsilon(1e-12));
+  }
+  CHECK(l2_distance_to_square(Waveform::square_series(4096).sine_coefficients()) < 0.011);
+}
+
+TEST_CASE("objectives evaluate named waveforms consistently with their coefficients", "[objectives]") {
+  const ObjectiveContext c = stribeck_context();
+  const Waveform w = Waveform::fourier(b_test);
+  for (ObjectiveKind k : {ObjectiveKind::gmax, ObjectiveKind::g2, ObjectiveKind::stribeck_area,
+                          ObjectiveKind::full_quench, ObjectiveKind::required_strength}) {
+    const auto f = make_objective(k, c);
+    CHECK(f->reported_for(w) == Approx(f->reported(f->evaluate(b_test, {}))).epsilon(1e-12));
+  }
+}

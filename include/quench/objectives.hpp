@@ -58,7 +58,13 @@ class Objective {
   virtual const char* gradient_method() const { return "analytic"; }
   /// Whether the objective improves when b is scaled up (so a norm bound is active at the optimum).
   virtual bool monotone_in_scale() const { return true; }
+  /// The reported value for any waveform (exact shapes included), for comparison tables.
+  virtual double reported_for(const Waveform& w) const = 0;
 };
+
+/// rms distance over a period between the series b and the exact unit square wave,
+/// √((1/2π)∫(g − square)²) = √(½Σ(b_k − 4/(πk))² + ½Σ_{k>2K−1}(4/(πk))²), the tail exactly.
+double l2_distance_to_square(std::span<const double> b);
 
 /// Builds an objective; throws InputError when the context lacks what it needs.
 std::unique_ptr<Objective> make_objective(ObjectiveKind kind, const ObjectiveContext& context);
