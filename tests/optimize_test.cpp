@@ -164,3 +164,27 @@ TEST_CASE("Stribeck area and full quench optima under unit rms beat sine and squ
     CHECK(r.objective <= f->evaluate(sq.sine_coefficients(), {}) + 1e-12);
   }
 }
+
+TEST_CASE("NLopt and Ipopt agree to 1e-6 on (b), (c) and (d), and unit-rms optima are positive on the continuum",
+          "[optimize][paper]") {
+  for (auto [objective, n] : {std::pair{ObjectiveKind::g2, Normalisation::unit_rms},
+                              std::pair{ObjectiveKind::gmax, Normalisation::unit_rms},
+                              std::pair{ObjectiveKind::g2, Normalisation::unit_peak}}) {
+    OptimizerOptions o = options(objective, n, 4);
+    if (n == Normalisation::unit_peak) {
+      o.algorithm = NloptAlgorithm::multistart;
+      o.starts = 8;
+    }
+    const auto a = optimize_waveform(o);
+    o.solver = SolverKind::ipopt;
+    o.start_coefficients = a.b;  // Ipopt is local: (d) is non-convex, so it starts where multistart ended
+    const auto b = optimize_waveform(o);
+    INFO(to_string(objective) << " " << to_string(n) << ": " << a.summary.brief_report() << " | " << b.summary.brief_report());
+    REQUIRE(a.optimal());
+    REQUIRE(b.optimal());
+    CHECK(a.objective == Approx(b.objective).epsilon(1e-6));
+    const auto [gmax, qmin] = dense_scan(a.b);
+    CHECK(qmin >= -1e-9);
+    if (n == Normalisation::unit_peak) CHECK(gmax <= 1.0 + 1e-9);
+  }
+}
