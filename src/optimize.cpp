@@ -197,6 +197,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   detail::LocalResult local;
   ContinuumCheck check;
   double worst = HUGE_VAL;
+  bool reached = false, stalled = false;
   for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
     const detail::LocalProblem p = local_problem(o, *objective, cuts, s.evaluations, s.objective_seconds);
     local = solve_local(p, o, x, s.exchange_rounds == 1);
@@ -204,7 +205,8 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
     check = check_continuum(x, o.constraints);
     worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
     s.cuts = static_cast<int>(cuts.size());
-    if (worst <= o.feasibility_tol || local.termination == Termination::failed) break;
+    reached = worst <= o.feasibility_tol;
+    if (reached || local.termination == Termination::failed) break;
     // Exchange: add every violated local maximum not already a cut.
     int added = 0;
     for (std::size_t i = 0; i < check.maxima.size(); ++i) {
@@ -218,8 +220,15 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
         ++added;
       }
     }
-    if (added == 0) break;  // the violation sits on a cut already: the solver's tolerance limits it
+    if (added == 0) {  // the violation sits on a cut already: the solver's tolerance limits it
+      stalled = true;
+      break;
+    }
   }
+  // Whether the exchange loop itself finished: the projection below makes any point feasible, so
+  // feasibility after it says nothing about optimality.
+  const double worst_before_projection = worst;
+  const bool exchange_done = reached || (stalled && worst_before_projection <= 1e-8);
   s.exchange_rounds = std::min(s.exchange_rounds, o.max_exchange_rounds);
 
   // Exact projection onto unit peak, or exact unit rms, when an objective improves with scale.
@@ -244,6 +253,11 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   s.message = local.message;
   if (local.termination != Termination::converged) {
     s.termination = local.termination;
+  } else if (!exchange_done) {
+    s.termination = Termination::max_iterations;
+    s.message += "; the exchange loop ended (" + std::to_string(s.exchange_rounds) +
+                 " round(s)) with continuum violation " + format_number(worst_before_projection, 3) +
+                 " before the final projection, so optimality is not established";
   } else if (worst > o.feasibility_tol) {
     // The solver converged but the continuum constraints still fail by more than asked.
     s.termination = worst > 1e-6 ? Termination::infeasible : Termination::max_iterations;

@@ -1,6 +1,7 @@
 // NLopt backend (C API: return codes instead of exceptions).
 #include <nlopt.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -73,13 +74,13 @@ LocalResult solve_nlopt(const LocalProblem& p, NloptAlgorithm algorithm, std::ve
   // NLopt returns the best point it deems feasible; with a zero tolerance the rounding of an
   // active cut (~1e-16) disqualifies every improved point and the start comes back. The
   // exchange loop measures true feasibility on the continuum anyway.
-  std::vector<double> tol(m, 0.1 * o.feasibility_tol);
+  std::vector<double> tol(m, std::max(0.1 * o.feasibility_tol, 1e-13));
   if (m > 0) nlopt_add_inequality_mconstraint(opt, m, &cuts_cb, const_cast<LocalProblem*>(&p), tol.data());
   if (p.constraints->normalisation == Normalisation::unit_rms) {
     // MMA takes no equality constraints: ½Σb² ≤ 1 is equivalent when the objective improves with
     // scale (every moment objective); the result is renormalised exactly afterwards.
-    if (algorithm == NloptAlgorithm::mma) nlopt_add_inequality_constraint(opt, &rms_cb, nullptr, 0.1 * o.feasibility_tol);
-    else nlopt_add_equality_constraint(opt, &rms_cb, nullptr, 0.1 * o.feasibility_tol);
+    if (algorithm == NloptAlgorithm::mma) nlopt_add_inequality_constraint(opt, &rms_cb, nullptr, std::max(0.1 * o.feasibility_tol, 1e-13));
+    else nlopt_add_equality_constraint(opt, &rms_cb, nullptr, std::max(0.1 * o.feasibility_tol, 1e-13));
   }
   if (p.constraints->coefficient_bound) {
     const double c = *p.constraints->coefficient_bound;

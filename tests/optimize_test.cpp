@@ -188,3 +188,19 @@ TEST_CASE("NLopt and Ipopt agree to 1e-6 on (b), (c) and (d), and unit-rms optim
     if (n == Normalisation::unit_peak) CHECK(gmax <= 1.0 + 1e-9);
   }
 }
+
+TEST_CASE("an exchange loop cut short is never reported as optimal", "[optimize]") {
+  // One round cannot make the K = 16 unit-peak optimum feasible on the continuum; the final
+  // projection would, so the result must say the loop did not finish.
+  OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 16);
+  o.max_exchange_rounds = 1;
+  const auto r = optimize_waveform(o);
+  CHECK_FALSE(r.optimal());
+  CHECK(r.summary.termination == Termination::max_iterations);
+  CHECK_THAT(r.summary.message, Catch::Matchers::Contains("exchange loop"));
+  // a very tight feasibility target still optimises (NLopt's own tolerance has a floor)
+  o.max_exchange_rounds = 40;
+  o.feasibility_tol = 1e-15;
+  const auto t = optimize_waveform(o);
+  CHECK(t.objective > 1.5);
+}

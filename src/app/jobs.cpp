@@ -192,7 +192,24 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
   if (scene.intervals)
     r.intervals = in_section(scene, "intervals", [&] { return run_intervals(scene, *scene.intervals, built); });
   if (scene.points) r.points = in_section(scene, "points", [&] { return run_points(scene, *scene.points, built); });
-  if (scene.map) r.map = in_section(scene, "map", [&] { return run_map(scene, *scene.map, built, progress); });
+  if (scene.optimize) {
+    try {
+      r.optimize = run_optimize(scene, *scene.optimize, *built.law, progress);
+    } catch (const InputError& e) {
+      rethrow_in_optimize(scene, e);
+    }
+    // The map draws the optimum of the largest K against the named waveforms (laws with a map).
+    const bool mapped_law = dynamic_cast<const StribeckLaw*>(built.law.get()) != nullptr ||
+                            dynamic_cast<const DecreasingLaw*>(built.law.get()) != nullptr;
+    if (scene.map && mapped_law)
+      if (auto w = optimum_waveform(r.scene, *r.optimize)) {
+        r.optimize->map_waveform = w->label;
+        built.waveforms.push_back(in_section(scene, "optimize", [&] { return build_waveform(*w); }));
+        r.waveforms.push_back(describe(*w, built.waveforms.back()));
+        r.scene.waveforms.push_back(std::move(*w));
+      }
+  }
+  if (r.scene.map) r.map = in_section(scene, "map", [&] { return run_map(r.scene, *r.scene.map, built, progress); });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -106,6 +106,38 @@ struct MapOutput {
   std::vector<WaveformMap> waveforms;
 };
 
+/// One optimisation at one K by one backend, with what the app measures on its result.
+struct OptimizeRun {
+  SolverKind solver = SolverKind::nlopt;
+  OptimizationResult result;
+  double l2_to_square = 0.0;     ///< l2_distance_to_square(b)
+  double gap = 0.0;              ///< pi/2 - G_max
+  double worst_violation = 0.0;  ///< independent recheck: continuum and finite constraints
+  /// App cross-check: the result is worse than the exact sine, a feasible K-harmonic point (so it
+  /// is not optimal whatever the solver says).
+  bool worse_than_sine = false;
+  /// Converged by the solver and not caught by the cross-check.
+  bool optimal() const { return result.optimal() && !worse_than_sine; }
+};
+struct OptimizeRow {
+  int harmonics = 0;
+  OptimizeRun primary;
+  std::optional<OptimizeRun> other;  ///< compare_solver (absent above compare_max_harmonics)
+  std::string other_reason;          ///< why there is no comparison run
+  double solver_difference = 0.0;    ///< |primary.objective - other.objective| when other is present
+};
+/// The objective of an exact named shape of the same normalisation.
+struct ReferenceValue {
+  std::string waveform;  ///< "sine", "triangle", "square"
+  double objective = 0.0;
+  WaveformMoments moments;
+};
+struct OptimizeOutput {
+  std::vector<OptimizeRow> rows;            ///< one per K, scene order
+  std::vector<ReferenceValue> references;   ///< sine, triangle, square
+  std::string map_waveform;                 ///< label of the optimum added to the map ("" = none)
+};
+
 struct SceneResults {
   Scene scene;
   std::vector<WaveformInfo> waveforms;
@@ -115,6 +147,7 @@ struct SceneResults {
   std::optional<IntervalsOutput> intervals;
   std::optional<PointsOutput> points;
   std::optional<MapOutput> map;
+  std::optional<OptimizeOutput> optimize;
   double seconds = 0.0;  ///< wall time of run_scene
 };
 
@@ -125,6 +158,14 @@ using ProgressFactory = std::function<ProgressCallback(const std::string& label)
 /// Computes every output section of a validated scene. Library InputErrors are re-thrown as
 /// SceneErrors pointing at the section (and key) of the scene they came from.
 SceneResults run_scene(const Scene& scene, const ProgressFactory& progress = {});
+
+/// The [optimize] job (optimize_job.cpp): one optimisation per K, the comparison backend, the
+/// exact shapes' objectives.
+OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law,
+                            const ProgressFactory& progress = {});
+/// The optimum of the largest K that produced coefficients, as a fourier waveform (as_given) with
+/// a label unique in the scene ("optimum K=64"); none when no K produced coefficients.
+std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out);
 
 /// n equally spaced values from lo to hi inclusive (n ≥ 2).
 std::vector<double> linspace(double lo, double hi, int n);

@@ -48,6 +48,46 @@ std::size_t label_width(const SceneResults& r) {
   return w;
 }
 
+std::string run_status(const OptimizeRun& run) {
+  const OptimizerSummary& s = run.result.summary;
+  if (run.optimal()) return "converged";
+  if (run.worse_than_sine)
+    return "NOT converged: " + std::string(to_string(s.termination)) + " by the solver (" + s.message +
+           "), but worse than the exact sine, a feasible point";
+  return "NOT converged: " + std::string(to_string(s.termination)) + ": " + s.message;
+}
+
+void optimize_summary(std::ostream& os, const SceneResults& r) {
+  const OptimizeSpec& spec = *r.scene.optimize;
+  const OptimizerOptions& o = spec.options;
+  const OptimizeOutput& out = *r.optimize;
+  os << "\noptimal waveforms: objective " << to_string(o.objective) << ", " << to_string(o.constraints.normalisation)
+     << ", " << to_string(o.solver);
+  if (o.solver == SolverKind::nlopt) os << " " << to_string(o.algorithm);
+  if (spec.compare_solver) os << " (compared with " << (o.solver == SolverKind::nlopt ? "ipopt" : "nlopt") << ")";
+  os << "\n  " << pad("K", 6) << pad("objective", 15) << pad("gap pi/2-G_max", 16) << pad("violation", 11)
+     << pad("time", 9) << (spec.compare_solver ? pad("|diff|", 10) : "") << "status\n";
+  for (const auto& row : out.rows) {
+    const OptimizeRun& p = row.primary;
+    os << "  " << pad(std::to_string(row.harmonics), 6) << pad(general(10, p.result.objective), 15)
+       << pad(g(p.gap), 16) << pad(sci(1, p.worst_violation), 11) << pad(fixed(2, p.result.summary.seconds) + " s", 9);
+    if (spec.compare_solver) os << pad(row.other ? sci(1, row.solver_difference) : "-", 10);
+    os << run_status(p) << "\n";
+    if (row.other && !row.other->optimal())
+      os << "  " << pad("", 6) << to_string(row.other->solver) << " comparison " << run_status(*row.other) << "\n";
+  }
+  os << "\n  comparison: " << to_string(o.objective) << " of the exact shapes (" << to_string(o.constraints.normalisation)
+     << ") and the optimum\n  " << pad("K", 6) << pad("optimum", 14);
+  for (const auto& ref : out.references) os << pad(ref.waveform, 14);
+  os << "\n";
+  for (const auto& row : out.rows) {
+    os << "  " << pad(std::to_string(row.harmonics), 6) << pad(general(8, row.primary.result.objective), 14);
+    for (const auto& ref : out.references) os << pad(general(8, ref.objective), 14);
+    os << (row.primary.optimal() ? "" : "(optimum NOT converged)") << "\n";
+  }
+  if (!out.map_waveform.empty()) os << "  the map includes '" << out.map_waveform << "'\n";
+}
+
 }  // namespace
 
 std::string console_summary(const SceneResults& r) {
@@ -138,6 +178,7 @@ std::string console_summary(const SceneResults& r) {
       os << "\n";
     }
   }
+  if (r.optimize) optimize_summary(os, r);
   return os.str();
 }
 

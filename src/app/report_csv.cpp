@@ -9,6 +9,8 @@ std::string csv_number(double x) { return std::isfinite(x) ? format_number(x) : 
 
 namespace {
 
+constexpr int optimum_samples = 513;  ///< waveforms.csv: points over [0, 2 pi]
+
 class Csv {
  public:
   explicit Csv(const std::string& header) { text_ = header + "\n"; }
@@ -35,6 +37,47 @@ class Csv {
 };
 
 std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : std::string(); }
+
+void optimize_row(Csv& c, int K, const OptimizeRun& run) {
+  const OptimizationResult& r = run.result;
+  const OptimizerSummary& s = r.summary;
+  c.integer(K).field(std::string(to_string(run.solver))).num(r.objective).num(r.moments.G_max).num(r.moments.mean_G2);
+  c.num(r.moments.peak).num(r.moments.rms).num(run.l2_to_square).num(run.gap).num(run.worst_violation);
+  c.field(std::string(to_string(s.termination))).num(s.seconds).num(s.objective_seconds).integer(s.exchange_rounds);
+  c.integer(s.evaluations).end();
+}
+
+void optimize_files(const OptimizeOutput& o, std::vector<OutputFile>& files) {
+  Csv runs("K,solver,objective,G_max,mean_G2,peak,rms,l2_to_square,gap,worst_violation,termination,seconds,"
+           "objective_seconds,rounds,evaluations");
+  for (const auto& row : o.rows) {
+    optimize_row(runs, row.harmonics, row.primary);
+    if (row.other) optimize_row(runs, row.harmonics, *row.other);
+  }
+  files.push_back({"optimize.csv", runs.take()});
+  Csv coefficients("K,k,b_k");
+  for (const auto& row : o.rows)
+    for (std::size_t j = 0; j < row.primary.result.b.size(); ++j)
+      coefficients.integer(row.harmonics).integer(static_cast<long long>(2 * j + 1)).num(row.primary.result.b[j]).end();
+  files.push_back({"coefficients.csv", coefficients.take()});
+  Csv waves("K,t,g,G");
+  const std::vector<double> t = linspace(0.0, 2.0 * M_PI, optimum_samples);
+  for (const auto& row : o.rows) {
+    if (row.primary.result.b.empty()) continue;
+    const Waveform w = Waveform::fourier(row.primary.result.b);
+    for (double x : t) waves.integer(row.harmonics).num(x).num(w.g(x)).num(w.G(x)).end();
+  }
+  files.push_back({"waveforms.csv", waves.take()});
+  std::string header = "K,optimum";
+  for (const auto& ref : o.references) header += "," + ref.waveform;
+  Csv comparison(header);
+  for (const auto& row : o.rows) {
+    comparison.integer(row.harmonics).num(row.primary.result.objective);
+    for (const auto& ref : o.references) comparison.num(ref.objective);
+    comparison.end();
+  }
+  files.push_back({"comparison.csv", comparison.take()});
+}
 
 }  // namespace
 
@@ -99,6 +142,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
       files.push_back({"boundaries.csv", b.take()});
     }
   }
+  if (r.optimize) optimize_files(*r.optimize, files);
   return files;
 }
 

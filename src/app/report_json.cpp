@@ -158,6 +158,97 @@ json map_json(const MapOutput& m) {
   return {{"waveforms", list}, {"files", {"map.csv", "boundaries.csv"}}};
 }
 
+json summary_json(const OptimizerSummary& s) {
+  return {{"termination", std::string(to_string(s.termination))},
+          {"message", s.message},
+          {"solver", s.solver},
+          {"exchange_rounds", s.exchange_rounds},
+          {"evaluations", s.evaluations},
+          {"cuts", s.cuts},
+          {"worst_violation", json_number(s.worst_violation)},
+          {"peak_rescale", json_number(s.peak_rescale)},
+          {"seconds", json_number(s.seconds)},
+          {"objective_seconds", json_number(s.objective_seconds)},
+          {"gradient", s.gradient},
+          {"brief_report", s.brief_report()}};
+}
+
+json run_json(const OptimizeRun& run) {
+  const OptimizationResult& r = run.result;
+  return {{"solver", std::string(to_string(run.solver))},
+          {"optimal", run.optimal()},
+          {"worse_than_sine", run.worse_than_sine},
+          {"objective", json_number(r.objective)},
+          {"b", numbers(r.b)},
+          {"moments", moments(r.moments)},
+          {"l2_to_square", json_number(run.l2_to_square)},
+          {"gap_pi_over_2_minus_G_max", json_number(run.gap)},
+          {"worst_violation", json_number(run.worst_violation)},
+          {"summary", summary_json(r.summary)}};
+}
+
+json optimize_json(const OptimizeOutput& o) {
+  json rows = json::array();
+  for (const auto& row : o.rows) {
+    json entry{{"harmonics", row.harmonics}, {"result", run_json(row.primary)}};
+    if (row.other) {
+      entry["compare"] = run_json(*row.other);
+      entry["solver_difference"] = json_number(row.solver_difference);
+    } else {
+      entry["compare"] = nullptr;
+      entry["compare_reason"] = row.other_reason;
+    }
+    rows.push_back(entry);
+  }
+  json refs = json::array();
+  for (const auto& ref : o.references)
+    refs.push_back({{"waveform", ref.waveform}, {"objective", json_number(ref.objective)}, {"moments", moments(ref.moments)}});
+  json comparison = json::array();
+  for (const auto& row : o.rows) {
+    json c{{"harmonics", row.harmonics}, {"optimum", json_number(row.primary.result.objective)}};
+    for (const auto& ref : o.references) c[ref.waveform] = json_number(ref.objective);
+    comparison.push_back(c);
+  }
+  json j{{"runs", rows}, {"references", refs}, {"comparison", comparison},
+         {"files", {"optimize.csv", "coefficients.csv", "waveforms.csv", "comparison.csv"}}};
+  j["map_waveform"] = o.map_waveform.empty() ? json(nullptr) : json(o.map_waveform);
+  return j;
+}
+
+json optimize_inputs_json(const OptimizeSpec& spec) {
+  const OptimizerOptions& o = spec.options;
+  json h = json::array();
+  for (int K : spec.harmonics) h.push_back(K);
+  json j{{"objective", std::string(to_string(o.objective))},
+         {"harmonics", h},
+         {"normalisation", std::string(to_string(o.constraints.normalisation))},
+         {"solver", std::string(to_string(o.solver))},
+         {"algorithm", std::string(to_string(o.algorithm))},
+         {"compare_solver", spec.compare_solver},
+         {"compare_max_harmonics", spec.compare_max_harmonics},
+         {"start", std::string(to_string(o.start))},
+         {"seed", o.seed},
+         {"starts", o.starts},
+         {"x_tol_rel", json_number(o.x_tol_rel)},
+         {"f_tol_rel", json_number(o.f_tol_rel)},
+         {"max_evaluations", o.max_evaluations},
+         {"feasibility_tol", json_number(o.feasibility_tol)},
+         {"max_exchange_rounds", o.max_exchange_rounds},
+         {"initial_cuts", o.initial_cuts},
+         {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
+         {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)},
+         {"belt_speeds", numbers(spec.belt_speeds)},
+         {"a_T_max", json_number(spec.a_T_max)},
+         {"window_a_T", range(spec.window_a_T)},
+         {"window_v0", range(spec.window_v0)},
+         {"window_nodes", spec.window_nodes}};
+  if (spec.belt_speeds_from_range) {
+    j["belt_speed_range"] = range(spec.belt_speed_range);
+    j["belt_speed_points"] = spec.belt_speed_points;
+  }
+  return j;
+}
+
 }  // namespace
 
 json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
@@ -207,6 +298,7 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
     j["map"] = {{"a_T_range", range(m->a_T_range)}, {"v0_range", range(m->v0_range)},
                 {"cells", json::array({m->cells[0], m->cells[1]})}, {"boundary_points", m->boundary_points},
                 {"area", m->area}};
+  if (s.optimize) j["optimize"] = optimize_inputs_json(*s.optimize);
   return j;
 }
 
@@ -222,6 +314,7 @@ json results_json(const SceneResults& r) {
   if (r.intervals) out["intervals"] = intervals_json(*r.intervals);
   if (r.points) out["points"] = points_json(*r.points);
   if (r.map) out["map"] = map_json(*r.map);
+  if (r.optimize) out["optimize"] = optimize_json(*r.optimize);
   j["outputs"] = out;
   j["seconds"] = json_number(r.seconds);
   return j;

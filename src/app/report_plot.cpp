@@ -1,5 +1,6 @@
 // gnuplot scripts (saved next to the images so a researcher can restyle and rerun them) and their
 // invocation. Scripts read the CSV files; they never contain computed data themselves.
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -129,12 +130,77 @@ PlotScript map_script(const SceneResults& r) {
   return {"map.gp", "map.png", os.str()};
 }
 
+/// K values drawn in optimum_g.png: the largest few that produced coefficients.
+std::vector<int> plotted_harmonics(const OptimizeOutput& o) {
+  constexpr std::size_t most = 4;
+  std::vector<int> ks;
+  for (const auto& row : o.rows)
+    if (!row.primary.result.b.empty() && std::find(ks.begin(), ks.end(), row.harmonics) == ks.end())
+      ks.push_back(row.harmonics);
+  std::sort(ks.begin(), ks.end());
+  if (ks.size() > most) ks.erase(ks.begin(), ks.end() - static_cast<std::ptrdiff_t>(most));
+  return ks;
+}
+
+double reference_peak(const OptimizeOutput& o, const std::string& name) {
+  for (const auto& ref : o.references)
+    if (ref.waveform == name) return ref.moments.peak;
+  return 1.0;
+}
+
+PlotScript optimum_g_script(const SceneResults& r) {
+  const OptimizeOutput& o = *r.optimize;
+  const Normalisation n = r.scene.optimize->options.constraints.normalisation;
+  std::ostringstream os;
+  os << header(r, "Optimal waveforms g(t) over one period for the largest K, against the exact square and sine of the same normalisation.",
+               "waveforms.csv (K,t,g,G)", "optimum_g.png", 900, 600);
+  os << "set title " << quote(scene_title(r) + " (" + std::string(to_string(n)) + ")") << " noenhanced\n"
+     << "set xlabel 't'\nset ylabel 'g(t)'\nset xrange [0:2*pi]\nset samples 2001\n"
+     << "set key outside right noenhanced\n"
+     << "plot " << csv_number(reference_peak(o, "square")) << "*sgn(sin(x)) with lines lw 1 lc rgb 'gray40' dt 2 title 'square', \\\n"
+     << "     " << csv_number(reference_peak(o, "sine")) << "*sin(x) with lines lw 1 lc rgb 'gray60' dt 3 title 'sine'";
+  int lt = 1;
+  for (int K : plotted_harmonics(o))
+    os << ", \\\n     'waveforms.csv' using 2:($1 == " << K << " ? $3 : NaN) with lines lw 1.5 lt " << lt++
+       << " title " << quote("optimum K = " + std::to_string(K));
+  os << "\n";
+  return {"optimum_g.gp", "optimum_g.png", os.str()};
+}
+
+PlotScript convergence_script(const SceneResults& r) {
+  const OptimizeOutput& o = *r.optimize;
+  const OptimizerOptions& opt = r.scene.optimize->options;
+  const bool gmax = opt.objective == ObjectiveKind::gmax;
+  std::ostringstream os;
+  os << header(r, "Optimal objective against the bandwidth K (log x), with the exact shapes' values" +
+                      std::string(gmax ? " and the gap pi/2 - G_max (right axis)." : "."),
+               "comparison.csv (K,optimum,sine,triangle,square)", "optimize_convergence.png", 900, 600);
+  os << "set title " << quote(scene_title(r) + ": " + std::string(to_string(opt.objective))) << " noenhanced\n"
+     << "set xlabel 'harmonics K'\nset ylabel " << quote(std::string(to_string(opt.objective))) << " noenhanced\n"
+     << "set logscale x\nset key bottom right noenhanced\n";
+  if (gmax) os << "set logscale y2\nset y2label 'gap pi/2 - G_max' noenhanced\nset y2tics\nset ytics nomirror\n";
+  os << "plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum'";
+  const char* styles[] = {"dt 2", "dt 3", "dt 4"};
+  for (std::size_t i = 0; i < o.references.size() && i < 3; ++i)
+    os << ", \\\n     'comparison.csv' using 1:" << i + 3 << " with lines " << styles[i] << " lw 1 title "
+       << quote("exact " + o.references[i].waveform);
+  if (gmax)
+    os << ", \\\n     'comparison.csv' using 1:((pi/2 - $2) > 0 ? pi/2 - $2 : NaN) axes x1y2 with linespoints lw 1.5 pt 6 "
+          "title 'gap pi/2 - G_max'";
+  os << "\n";
+  return {"optimize_convergence.gp", "optimize_convergence.png", os.str()};
+}
+
 }  // namespace
 
 std::vector<PlotScript> plot_scripts(const SceneResults& r) {
   std::vector<PlotScript> out;
   if (r.friction_curves && !r.friction_curves->curves.empty()) out.push_back(friction_script(r));
   if (r.map && !r.map->waveforms.empty()) out.push_back(map_script(r));
+  if (r.optimize && !r.optimize->rows.empty()) {
+    if (!plotted_harmonics(*r.optimize).empty()) out.push_back(optimum_g_script(r));
+    out.push_back(convergence_script(r));
+  }
   return out;
 }
 

@@ -24,8 +24,8 @@ nlohmann::json inputs_json(const Scene& scene, const std::vector<WaveformInfo>& 
 nlohmann::json results_json(const SceneResults& results);
 
 // ---- CSV ----
-/// friction_curves.csv, map.csv, boundaries.csv, table.csv, series.csv, intervals.csv, points.csv
-/// (only those whose section was computed).
+/// friction_curves.csv, map.csv, boundaries.csv, table.csv, series.csv, intervals.csv, points.csv,
+/// optimize.csv, coefficients.csv, waveforms.csv, comparison.csv (only those whose section was computed).
 std::vector<OutputFile> csv_files(const SceneResults& results);
 
 // ---- gnuplot ----
@@ -34,7 +34,8 @@ struct PlotScript {
   std::string image_name;   ///< "map.png" (the script writes it, relative to its directory)
   std::string content;
 };
-/// friction_curves.gp and map.gp when those sections were computed; they read the CSVs above.
+/// friction_curves.gp, map.gp, optimum_g.gp and optimize_convergence.gp when those sections were
+/// computed; they read the CSVs above.
 std::vector<PlotScript> plot_scripts(const SceneResults& results);
 /// Full path of an executable named `name` on PATH, or "" when there is none.
 std::filesystem::path find_on_path(const std::string& name);

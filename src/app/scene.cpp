@@ -63,6 +63,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (intervals) out.emplace_back("intervals");
   if (points) out.emplace_back("points");
   if (map) out.emplace_back("map");
+  if (optimize) out.emplace_back("optimize");
   return out;
 }
 
@@ -161,7 +162,8 @@ void validate_friction(Scene& s) {
 }
 
 void validate_waveforms(Scene& s) {
-  if (s.waveforms.empty()) fail(s, "waveform", "the scene needs at least one [[waveform]]");
+  if (s.waveforms.empty() && !s.optimize)
+    fail(s, "waveform", "the scene needs at least one [[waveform]] (only an [optimize] scene may have none)");
   std::map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < s.waveforms.size(); ++i) {
     WaveformSpec& w = s.waveforms[i];
@@ -289,6 +291,7 @@ void validate_scene(Scene& scene) {
   validate_waveforms(scene);
   validate_options(scene);
   validate_outputs(scene);
+  validate_optimize(scene);
 }
 
 }  // namespace quench::app

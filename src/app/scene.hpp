@@ -12,6 +12,7 @@
 #include "app/scene_errors.hpp"
 #include "quench/averaging.hpp"
 #include "quench/friction.hpp"
+#include "quench/optimize.hpp"
 #include "quench/stability.hpp"
 #include "quench/vocabulary.hpp"
 #include "quench/waveform.hpp"
@@ -111,6 +112,23 @@ struct MapSpec {
   bool area = true;
 };
 
+/// [optimize]: one waveform optimisation per K. The library options are kept whole (harmonics is
+/// set per K); the objective context is built from these fields and the scene's law/system.
+struct OptimizeSpec {
+  std::vector<int> harmonics{8};     ///< one optimisation per K, in scene order
+  OptimizerOptions options;          ///< objective, constraints, solver, tolerances, ...
+  bool compare_solver = false;       ///< also solve with the other backend
+  int compare_max_harmonics = 0;     ///< skip the comparison above this K (0 = never skip)
+  bool belt_speeds_from_range = false;  ///< the scene gave belt_speed_range + belt_speed_points
+  std::vector<double> belt_speeds;   ///< required_strength (resolved)
+  Range belt_speed_range{0.0, 0.0};  ///< as given (when belt_speeds_from_range)
+  int belt_speed_points = 9;
+  double a_T_max = 4.0;              ///< required_strength search range
+  Range window_a_T{0.0, 0.0};        ///< window_area
+  Range window_v0{0.0, 0.0};
+  int window_nodes = 48;
+};
+
 struct Scene {
   std::string file;         ///< scene file ("" when built in code)
   std::string name;         ///< results go to <out>/<name>/
@@ -127,6 +145,7 @@ struct Scene {
   std::optional<IntervalsSpec> intervals;
   std::optional<PointsSpec> points;
   std::optional<MapSpec> map;
+  std::optional<OptimizeSpec> optimize;
   /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
   /// found later (while computing) point at the file position.
   std::map<std::string, int> lines;
@@ -147,6 +166,15 @@ Scene parse_scene_string(const std::string& toml_text, const std::filesystem::pa
 Scene default_scene(const std::string& name);
 /// Validates a scene built in code the same way a parsed one is (laws, waveforms, ranges, labels).
 void validate_scene(Scene& scene);
+
+/// Checks and resolves the [optimize] section (belt speeds from a range, library option checks,
+/// the objective built once for the scene's law). Part of validate_scene.
+void validate_optimize(Scene& scene);
+/// The objective context of an [optimize] section for `law` (which must outlive the context).
+ObjectiveContext objective_context(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law);
+/// Throws a SceneError for an InputError the library raised about [optimize]: library keys are
+/// mapped to the scene key that set them (friction.law -> optimize.objective, ...).
+[[noreturn]] void rethrow_in_optimize(const Scene& scene, const InputError& error);
 
 /// Throws a SceneError for an InputError raised by the library while working on `section`:
 /// maps the library key to "section.key" when that key exists, else to the section line.

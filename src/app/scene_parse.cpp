@@ -258,6 +258,54 @@ void read_waveform(const Section& sec, Scene& scene, const std::filesystem::path
   scene.waveforms.push_back(std::move(w));
 }
 
+void read_optimize(const Section& s, Scene& scene) {
+  s.allow({"objective", "harmonics", "normalisation", "solver", "algorithm", "compare_solver", "compare_max_harmonics",
+           "start", "seed", "starts", "x_tol_rel", "f_tol_rel", "max_evaluations", "feasibility_tol",
+           "max_exchange_rounds", "initial_cuts", "slew_rate", "coefficient_bound", "belt_speeds", "belt_speed_range",
+           "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes"});
+  OptimizeSpec spec;
+  OptimizerOptions& o = spec.options;
+  if (auto k = s.enumeration<ObjectiveKind>("objective")) o.objective = *k;
+  if (const toml::node* n = s.node("harmonics")) {
+    if (n->is_integer()) spec.harmonics = {*s.integer("harmonics")};
+    else spec.harmonics = *s.integers("harmonics");
+  }
+  if (auto n = s.enumeration<Normalisation>("normalisation")) o.constraints.normalisation = *n;
+  if (auto v = s.enumeration<SolverKind>("solver")) o.solver = *v;
+  if (auto v = s.enumeration<NloptAlgorithm>("algorithm")) o.algorithm = *v;
+  if (auto v = s.boolean("compare_solver")) spec.compare_solver = *v;
+  if (auto v = s.integer("compare_max_harmonics")) spec.compare_max_harmonics = *v;
+  if (auto v = s.enumeration<StartKind>("start")) o.start = *v;
+  if (auto v = s.integer("seed")) {
+    if (*v < 0) s.fail("seed", "must be >= 0, got " + std::to_string(*v));
+    o.seed = static_cast<unsigned>(*v);
+  }
+  if (auto v = s.integer("starts")) o.starts = *v;
+  if (auto v = s.number("x_tol_rel")) o.x_tol_rel = *v;
+  if (auto v = s.number("f_tol_rel")) o.f_tol_rel = *v;
+  if (auto v = s.integer("max_evaluations")) o.max_evaluations = *v;
+  if (auto v = s.number("feasibility_tol")) o.feasibility_tol = *v;
+  if (auto v = s.integer("max_exchange_rounds")) o.max_exchange_rounds = *v;
+  if (auto v = s.integer("initial_cuts")) o.initial_cuts = *v;
+  if (auto v = s.number("slew_rate")) o.constraints.slew_rate = *v;
+  if (auto v = s.number("coefficient_bound")) o.constraints.coefficient_bound = *v;
+  if (s.has("belt_speeds") && s.has("belt_speed_range"))
+    s.fail("belt_speed_range", "give exactly one of belt_speeds and belt_speed_range");
+  if (s.has("belt_speed_points") && !s.has("belt_speed_range"))
+    s.fail("belt_speed_points", "only applies with belt_speed_range = [lo, hi]");
+  if (auto v = s.numbers("belt_speeds")) spec.belt_speeds = *v;
+  if (auto r = s.range("belt_speed_range")) {
+    spec.belt_speeds_from_range = true;
+    spec.belt_speed_range = *r;
+  }
+  if (auto v = s.integer("belt_speed_points")) spec.belt_speed_points = *v;
+  if (auto v = s.number("a_T_max")) spec.a_T_max = *v;
+  if (auto r = s.range("window_a_T")) spec.window_a_T = *r;
+  if (auto r = s.range("window_v0")) spec.window_v0 = *r;
+  if (auto v = s.integer("window_nodes")) spec.window_nodes = *v;
+  scene.optimize = spec;
+}
+
 }  // namespace
 
 Scene parse_scene_string(const std::string& text, const std::filesystem::path& file) {
@@ -273,7 +321,8 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
   }
 
   const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
-                                          "table",  "friction_curves", "thresholds", "intervals", "points", "map"};
+                                          "table",  "friction_curves", "thresholds", "intervals", "points", "map",
+                                          "optimize"};
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     scene.lines[name] = line_of(k.source());
@@ -399,10 +448,11 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     if (auto ar = s.boolean("area")) spec.area = *ar;
     scene.map = spec;
   }
+  if (auto t = sub_table(root, "optimize", scene)) read_optimize(Section(*t, "optimize", scene), scene);
   if (scene.output_sections().empty())
     throw SceneError({scene.file, 0}, "",
                      "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
-                     "[intervals], [points], [map]");
+                     "[intervals], [points], [map], [optimize]");
 
   validate_scene(scene);
   return scene;

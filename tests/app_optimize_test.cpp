@@ -1,0 +1,140 @@
+#include <catch2/catch.hpp>
+
+#include "app/reports.hpp"
+#include "app/scene.hpp"
+#include "app_test_util.hpp"
+
+using namespace quench;
+using namespace quench::app;
+using quench::app::test::TempDir;
+using quench::app::test::write_file;
+
+namespace {
+
+std::string scene_error(const TempDir& dir, const std::string& text) {
+  const auto file = write_file(dir / "opt.toml", text);
+  try {
+    (void)parse_scene_file(file);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string decreasing = "[friction]\nlaw = \"decreasing\"\n\n";
+
+}  // namespace
+
+TEST_CASE("app: an [optimize] scene without waveforms parses with defaults filled in", "[app][optimize]") {
+  TempDir dir;
+  const Scene s = parse_scene_file(write_file(dir / "opt.toml", "[optimize]\n"));
+  REQUIRE(s.optimize);
+  CHECK(s.waveforms.empty());
+  CHECK(s.output_sections() == std::vector<std::string>{"optimize"});
+  const OptimizeSpec& o = *s.optimize;
+  const OptimizerOptions defaults;
+  CHECK(o.harmonics == std::vector<int>{defaults.harmonics});
+  CHECK(o.options.objective == ObjectiveKind::gmax);
+  CHECK(o.options.constraints.normalisation == Normalisation::unit_peak);
+  CHECK(o.options.solver == SolverKind::nlopt);
+  CHECK(o.options.algorithm == NloptAlgorithm::slsqp);
+  CHECK(o.options.x_tol_rel == defaults.x_tol_rel);
+  CHECK(o.options.max_exchange_rounds == defaults.max_exchange_rounds);
+  CHECK_FALSE(o.compare_solver);
+  CHECK(o.a_T_max == ObjectiveContext{}.a_T_max);
+
+  const Scene t = parse_scene_file(write_file(dir / "opt2.toml",
+      decreasing + "[optimize]\nobjective = \"required_strength\"\nharmonics = 4\nbelt_speed_range = [0.4, 1.2]\n"
+                   "belt_speed_points = 5\nslew_rate = 3.0\n"));
+  CHECK(t.optimize->harmonics == std::vector<int>{4});
+  CHECK(t.optimize->belt_speeds == std::vector<double>{0.4, 0.6, 0.8, 1.0, 1.2});
+  CHECK(t.optimize->options.constraints.slew_rate == 3.0);
+}
+
+TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
+  TempDir dir;
+  const std::string file = (dir / "opt.toml").string();
+  CHECK(scene_error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
+        file + ":3: key 'optimize.harmonic': unknown key 'harmonic', did you mean 'harmonics'? (valid: objective, "
+               "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
+               "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, slew_rate, "
+               "coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
+               "window_nodes)");
+  const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
+  CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
+  CHECK_THAT(area, Catch::Contains("Stribeck"));
+  CHECK_THAT(scene_error(dir, "[optimize]\nx_tol_rel = 0.0\n"), Catch::StartsWith(file + ":2: key 'optimize.x_tol_rel': "));
+  CHECK_THAT(scene_error(dir, "[optimize]\nharmonics = [1, 300]\n"), Catch::StartsWith(file + ":2: key 'optimize.harmonics': "));
+  CHECK_THAT(scene_error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
+  CHECK_THAT(scene_error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
+  CHECK_THAT(scene_error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
+}
+
+TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {
+  TempDir dir;
+  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
+      "[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2]\nnormalisation = \"unit_peak\"\ncompare_solver = true\n"));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.optimize);
+  REQUIRE(r.optimize->rows.size() == 2);
+  CHECK(r.optimize->rows[1].primary.result.objective == Approx(std::sqrt(1.5)).epsilon(1e-9));
+  CHECK(r.optimize->rows[1].solver_difference < 1e-6);
+
+  const nlohmann::json j = results_json(r);
+  const auto& runs = j["outputs"]["optimize"]["runs"];
+  REQUIRE(runs.size() == 2);
+  for (const auto& run : runs) {
+    CHECK(run["result"]["summary"]["termination"] == "converged");
+    CHECK(run["result"]["worst_violation"].get<double>() <= 1e-9);
+    CHECK(run["compare"]["summary"]["termination"] == "converged");
+  }
+  CHECK(runs[1]["result"]["b"].size() == 2);
+  CHECK(j["inputs"]["optimize"]["x_tol_rel"] == 1e-12);
+  const auto& comparison = j["outputs"]["optimize"]["comparison"];
+  REQUIRE(comparison.size() == 2);
+  CHECK(comparison[0]["sine"].get<double>() == Approx(1.0));
+  CHECK(comparison[0]["square"].get<double>() == Approx(M_PI / 2));
+
+  std::size_t checked = 0;
+  for (const auto& f : csv_files(r)) {
+    INFO(f.name);
+    CHECK(f.content.find("nan") == std::string::npos);
+    CHECK(f.content.find("inf") == std::string::npos);
+    ++checked;
+  }
+  CHECK(checked == 4);
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("converged"));
+  CHECK_THAT(console, !Catch::Contains("NOT converged"));
+}
+
+TEST_CASE("app: a run that did not converge is shown as NOT converged, never as optimal", "[app][optimize]") {
+  TempDir dir;
+  // feasibility_tol = 1e-15 is below what rounding allows: the run cannot be proven optimal.
+  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
+      "[optimize]\nharmonics = [4, 16]\nfeasibility_tol = 1e-15\n"));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.optimize);
+  std::size_t not_optimal = 0;
+  for (const auto& row : r.optimize->rows) not_optimal += row.primary.optimal() ? 0 : 1;
+  REQUIRE(not_optimal >= 1);
+  const std::string console = console_summary(r);
+  std::size_t shown = 0;
+  for (auto at = console.find("NOT converged: "); at != std::string::npos; at = console.find("NOT converged: ", at + 1)) ++shown;
+  CHECK(shown == not_optimal);
+  const nlohmann::json j = results_json(r);
+  for (std::size_t i = 0; i < r.optimize->rows.size(); ++i)
+    CHECK(j["outputs"]["optimize"]["runs"][i]["result"]["optimal"] == r.optimize->rows[i].primary.optimal());
+}
+
+TEST_CASE("app: the map of a Stribeck scene includes the optimum of the largest K", "[app][optimize]") {
+  TempDir dir;
+  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
+      "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 3]\n\n"
+      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n"));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.map);
+  REQUIRE(r.map->waveforms.size() == 2);
+  CHECK(r.map->waveforms[1].waveform == "optimum K=3");
+  CHECK(r.optimize->map_waveform == "optimum K=3");
+}

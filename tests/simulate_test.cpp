@@ -1,0 +1,111 @@
+#include <catch2/catch.hpp>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <numbers>
+
+#include "paper_params.hpp"
+#include "quench/simulate.hpp"
+
+using namespace quench;
+using std::numbers::pi;
+
+namespace {
+struct Events : SimObserver {
+  std::vector<SimEvent> events;
+  void on_event(const SimEvent& e) override { events.push_back(e); }
+};
+
+// μ₊(w) = μ0 + c w: slip phases are linear ODEs with a closed-form solution.
+class LinearLaw final : public FrictionLaw {
+ public:
+  LinearLaw(double mu0, double c) : mu0_(mu0), c_(c) {}
+  std::string name() const override { return "linear"; }
+  double mu_plus(double w) const override { return mu0_ + c_ * w; }
+  double dmu_plus(double) const override { return c_; }
+  double velocity_scale() const override { return 1.0; }
+  std::vector<LawParameter> parameters() const override { return {}; }
+
+ private:
+  double mu0_, c_;
+};
+}  // namespace
+
+TEST_CASE("a slip phase with a linear law matches the matrix-exponential solution", "[simulate]") {
+  // Positive slip throughout (v0 large): x'' = −2ζx' − x + F(μ0 + c(v0 − x')), i.e.
+  // z' = A z + b with z = (x, x'), A = [[0, 1], [−1, −2ζ − Fc]], b = (0, F(μ0 + c v0)).
+  const LinearLaw law(0.3, 0.05);
+  SimulationModel m;
+  m.law = &law;
+  m.zeta = 0.02;
+  m.v0 = 5.0;
+  const double t1 = 7.0;
+  const auto s = simulate(m, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
+  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.stick_events + s.reversal_events == 0);
+  Eigen::Matrix2d A;
+  A << 0, 1, -1, -2 * m.zeta - m.F * 0.05;
+  const Eigen::Vector2d b(0, m.F * (0.3 + 0.05 * m.v0));
+  const Eigen::Vector2d z_star = -A.inverse() * b;  // equilibrium
+  const Eigen::Vector2d z = z_star + (A * t1).exp() * (Eigen::Vector2d(0.1, -0.2) - z_star);
+  CHECK(s.final_state.x == Approx(z(0)).epsilon(1e-9));
+  CHECK(s.final_state.y == Approx(z(1)).epsilon(1e-9));
+}
+
+TEST_CASE("a stick phase ends exactly where the required force reaches the static level", "[simulate]") {
+  // Undithered, stuck at x0: f_req = 2ζv0 + x0 + v0 t reaches μ_s F at t* = (μ_s F − 2ζ v0 − x0)/v0.
+  SimulationModel m;
+  m.law = &test::stribeck;
+  m.v0 = 0.05;
+  Events ev;
+  const double x0 = 0.1;
+  simulate(m, {0.0, x0, m.v0, Phase::stick}, 20.0, {}, &ev);
+  REQUIRE(!ev.events.empty());
+  CHECK(ev.events.front().kind == SimEventKind::unstick);
+  const double t_star = (0.4 - 2 * 0.005 * 0.05 - x0) / 0.05;
+  CHECK(ev.events.front().t == Approx(t_star).epsilon(1e-12));
+  CHECK(ev.events.front().x == Approx(x0 + 0.05 * t_star).epsilon(1e-12));
+}
+
+TEST_CASE("undithered Stribeck stick-slip limit cycle near 0.666 omega0 (paper, section 5)", "[simulate][paper]") {
+  SimulationModel m;
+  m.law = &test::stribeck;
+  m.v0 = 0.05;
+  Events ev;
+  const auto s = simulate(m, {}, 400.0, {}, &ev);
+  REQUIRE(s.status == SimStatus::completed);
+  std::vector<double> unstick;
+  for (const auto& e : ev.events)
+    if (e.kind == SimEventKind::unstick) unstick.push_back(e.t);
+  REQUIRE(unstick.size() > 10);
+  const double period = (unstick.back() - unstick[unstick.size() - 6]) / 5;
+  CHECK(2 * pi / period == Approx(0.666).margin(0.001));
+  // Every stick ends at the static level: f_req = 2ζ v0 + x = μ_s F (no dither).
+  for (const auto& e : ev.events)
+    if (e.kind == SimEventKind::unstick && e.t > 0) CHECK(2 * 0.005 * 0.05 + e.x == Approx(0.4).epsilon(1e-12));
+}
+
+TEST_CASE("energy balance closes over a dithered stick-slip run", "[simulate]") {
+  for (const Waveform& w : {Waveform::sine(), Waveform::triangle(), Waveform::square()}) {
+    SimulationModel m;
+    m.law = &test::stribeck;
+    m.v0 = 0.05;
+    m.tangential = TangentialDither{w, 0.4, 10.0};
+    const auto s = simulate(m, {}, 300.0);
+    INFO(to_string(w.kind()) << " " << s.message);
+    REQUIRE(s.status == SimStatus::completed);
+    CHECK(std::abs(s.energy.residual()) <= 1e-8 * s.energy.scale());
+  }
+}
+
+TEST_CASE("bad simulation input throws", "[simulate]") {
+  SimulationModel m;
+  CHECK_THROWS_AS(simulate(m, {}, 1.0), InputError);  // no law
+  m.law = &test::stribeck;
+  m.zeta = -1;
+  CHECK_THROWS_AS(simulate(m, {}, 1.0), InputError);
+  m.zeta = 0.005;
+  CHECK_THROWS_AS(simulate(m, {}, -1.0), InputError);
+}
