@@ -275,11 +275,22 @@ class Integrator {
         h = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
         continue;
       }
-      // Reach the event by a real step, then project onto zero slip.
-      const double he = theta_event * hh;
+      // Reach the event by a real step, refined by Newton on real steps (w' = −sign·x''), so
+      // the slip velocity there is zero to rounding before it is projected.
+      double he = theta_event * hh;
       Vec at_event;
       Dense dense_e;
-      stepper_.step(t, s, he, sign, o_.rel_tol, o_.abs_tol, at_event, dense_e);
+      for (int it = 0; it < 4; ++it) {
+        stepper_.step(t, s, he, sign, o_.rel_tol, o_.abs_tol, at_event, dense_e);
+        const double w = sign * (m_.v0 - at_event[1]);
+        Vec d;
+        f_(t + he, at_event, sign, d);
+        const double dw = -sign * d[1];
+        if (!(std::abs(dw) > 0.0) || std::abs(w) <= 1e-15 * std::max(1.0, std::abs(m_.v0))) break;
+        const double next = std::clamp(he - w / dw, 0.0, hh);
+        if (next == he) break;
+        he = next;
+      }
       segment(t, t + he, phase, dense_e);
       ++sum.steps;
       s = at_event;

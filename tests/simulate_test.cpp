@@ -3,10 +3,13 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "paper_params.hpp"
+#include "quench/averaging.hpp"
+#include "quench/growth_rate.hpp"
 #include "quench/simulate.hpp"
 
 using namespace quench;
@@ -108,4 +111,68 @@ TEST_CASE("bad simulation input throws", "[simulate]") {
   CHECK_THROWS_AS(simulate(m, {}, 1.0), InputError);
   m.zeta = 0.005;
   CHECK_THROWS_AS(simulate(m, {}, -1.0), InputError);
+}
+
+TEST_CASE("simulated growth rate and slow equilibrium approach averaging's -D/2 and F mu_bar(v0) as R_T grows",
+          "[simulate][verify]") {
+  // Decreasing law, v0 = 1, triangle: a_T = 0.3 is stable and a_T = 0.8 unstable under averaging
+  // (Fig. 9a: the unstable a_T interval at v0 = 1 is 0.554 to 1.273). The slow motion obeys
+  // z'' + D z' + z = 0, so a small perturbation grows like exp(−D t/2).
+  for (double a : {0.3, 0.8}) {
+    const EffectiveFriction ef(test::decreasing, Waveform::triangle(), a);
+    const double D = 2 * 0.005 + ef.slope(1.0), Z = ef.value(1.0);
+    double previous_error = HUGE_VAL;
+    for (double R : {10.0, 20.0, 50.0}) {
+      SimulationModel m;
+      m.law = &test::decreasing;
+      m.v0 = 1.0;
+      m.tangential = TangentialDither{Waveform::triangle(), a * R, R};
+      GrowthRateOptions o;
+      o.duration = 150.0;
+      const GrowthRate g = estimate_growth_rate(m, Z, o);
+      INFO("a_T " << a << " R_T " << R << ": " << g.message);
+      REQUIRE(g.valid);
+      CHECK((g.rate > 0) == (D < 0));  // the verdicts agree
+      const double error = std::abs(g.rate + D / 2);
+      CHECK(error < previous_error);   // and converge
+      previous_error = error;
+      CHECK(g.fixed_point_x == Approx(Z).epsilon(2e-3));
+    }
+    CHECK(previous_error <= 0.01 * std::abs(D / 2));  // within 1% at R_T = 50
+  }
+}
+
+TEST_CASE("energy balance closes to 1e-9 over a long decreasing-law run at rel_tol 1e-12", "[simulate][hard]") {
+  // The residual grows like (steps × tolerance): 5e-8 of the work at 1e-10, 5e-10 at 1e-12.
+  SimulationModel m;
+  m.law = &test::decreasing;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  IntegratorOptions o;
+  o.rel_tol = 1e-12;
+  o.abs_tol = 1e-14;
+  const auto s = simulate(m, {}, 2000.0, o);
+  REQUIRE(s.status == SimStatus::completed);
+  CHECK(s.stick_events + s.reversal_events > 100);  // a stick-slip run, not pure slip
+  CHECK(std::abs(s.energy.residual()) <= 1e-9 * s.energy.scale());
+}
+
+TEST_CASE("square-wave jumps are step boundaries", "[simulate]") {
+  struct Ends : SimObserver {
+    std::vector<double> ends;
+    void on_segment(const SimSegment& s) override { ends.push_back(s.t1); }
+  } ends;
+  SimulationModel m;
+  m.law = &test::decreasing;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::square(), 3.0, 10.0};
+  simulate(m, {}, 20.0, {}, &ends);
+  // jumps at R t = nπ, i.e. t = nπ/10
+  for (int n = 1; n * pi / 10 < 20.0; ++n) {
+    const double tj = n * pi / 10;
+    const bool found = std::any_of(ends.ends.begin(), ends.ends.end(),
+                                   [&](double e) { return std::abs(e - tj) <= 1e-10 * tj; });
+    INFO("jump at " << tj);
+    CHECK(found);
+  }
 }

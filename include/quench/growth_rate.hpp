@@ -1,0 +1,33 @@
+#pragma once
+// Stability verdict from simulation: the growth rate of a small perturbation of steady sliding,
+// measured on the Poincaré map (one sample per dither period). The map is linear near its fixed
+// point p*: p_{n+1} = M p_n + c. M and c are fitted by least squares to the section points while
+// the perturbation stays small; σ = ln ρ(M) / T (T the dither period, ρ the spectral radius) is
+// the growth rate, to be compared with averaging's −D/2 (the slow motion z'' + D z' + z = 0).
+// The uncertainty is the spread of σ between the first and second halves of the fitted points.
+#include <string>
+
+#include "quench/simulate.hpp"
+
+namespace quench {
+
+struct GrowthRateOptions {
+  double perturbation = 1e-3;  ///< initial displacement offset from the slow equilibrium (units of x)
+  double duration = 200.0;     ///< simulated time, > 0
+  double skip = 10.0;          ///< initial transient left out of the fit
+  IntegratorOptions integrator{};
+};
+
+struct GrowthRate {
+  double rate = 0.0;         ///< σ (1/time): < 0 stable, > 0 unstable
+  double uncertainty = 0.0;  ///< |σ(first half) − σ(second half)|
+  double fixed_point_x = 0.0;
+  int points = 0;            ///< section points used
+  bool valid = false;        ///< false when the fit is impossible (too few points, stick-slip saturation)
+  std::string message;
+};
+
+/// `slow_equilibrium` is Z̄ = F μ̄(v0) from averaging (15), the centre the perturbation starts from.
+GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equilibrium, const GrowthRateOptions& options = {});
+
+}  // namespace quench
