@@ -203,7 +203,11 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
     local = solve_local(p, o, x, s.exchange_rounds == 1);
     x = local.b;
     check = check_continuum(x, o.constraints);
-    worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
+    // The rms residual is removed exactly by the renormalisation below (for objectives that
+    // improve with scale), so the exchange loop judges the continuum and the coefficient bounds.
+    WaveformConstraints loop_constraints = o.constraints;
+    if (objective->monotone_in_scale()) loop_constraints.normalisation = Normalisation::unit_peak;
+    worst = std::max(check.worst, finite_constraint_violation(x, loop_constraints));
     s.cuts = static_cast<int>(cuts.size());
     reached = worst <= o.feasibility_tol;
     if (reached || local.termination == Termination::failed) break;

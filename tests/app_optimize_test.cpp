@@ -138,3 +138,18 @@ TEST_CASE("app: the map of a Stribeck scene includes the optimum of the largest 
   CHECK(r.map->waveforms[1].waveform == "optimum K=3");
   CHECK(r.optimize->map_waveform == "optimum K=3");
 }
+
+TEST_CASE("app: an infeasible optimisation scene ends with a clear message and no optimum", "[app][optimize]") {
+  TempDir dir;
+  const Scene scene = parse_scene_file(write_file(dir / "infeasible.toml",
+      "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n"));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.optimize);
+  const auto& run = r.optimize->rows.front().primary;
+  CHECK(run.result.summary.termination == Termination::infeasible);
+  CHECK(run.result.b.empty());
+  CHECK_THAT(console_summary(r), Catch::Contains("NOT converged: infeasible") && Catch::Contains("coefficient_bound"));
+  const nlohmann::json j = results_json(r);
+  CHECK(j["outputs"]["optimize"]["comparison"][0]["optimum"].is_null());
+  for (const auto& f : csv_files(r)) CHECK_THAT(f.content, !Catch::Contains("nan"));
+}

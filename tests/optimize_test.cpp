@@ -204,3 +204,16 @@ TEST_CASE("an exchange loop cut short is never reported as optimal", "[optimize]
   const auto t = optimize_waveform(o);
   CHECK(t.objective > 1.5);
 }
+
+TEST_CASE("MMA and COBYLA reach the unit-rms optima too", "[optimize]") {
+  for (NloptAlgorithm alg : {NloptAlgorithm::mma, NloptAlgorithm::cobyla}) {
+    OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_rms, 3);
+    o.algorithm = alg;
+    const auto r = optimize_waveform(o);
+    double s = 0.0;
+    for (int j = 0; j < 3; ++j) s += 1.0 / ((2.0 * j + 1) * (2.0 * j + 1));
+    INFO(r.summary.brief_report());
+    REQUIRE(r.optimal());
+    CHECK(r.objective == Approx(std::sqrt(2 * s)).epsilon(1e-6));
+  }
+}

@@ -10,6 +10,7 @@
 #include "paper_params.hpp"
 #include "quench/averaging.hpp"
 #include "quench/growth_rate.hpp"
+#include "quench/sim_observers.hpp"
 #include "quench/simulate.hpp"
 
 using namespace quench;
@@ -175,4 +176,42 @@ TEST_CASE("square-wave jumps are step boundaries", "[simulate]") {
     INFO("jump at " << tj);
     CHECK(found);
   }
+}
+
+TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-slip oscillation near D_T = 4.5",
+          "[simulate][verify][paper]") {
+  // Decreasing law, v0 = 1, triangle, R_T = 10. Averaging: unstable for 5.4 < D_T < 12.7; the
+  // paper's runs from rest oscillate from D_T ≈ 4. At D_T = 4.5 the linearised Poincaré map of
+  // steady sliding is stable (negative growth rate), yet the run from zero initial conditions
+  // ends on a large oscillation: two attractors, and the paper's onset at 4 is the other one's.
+  auto model = [](double DT) {
+    SimulationModel m;
+    m.law = &test::decreasing;
+    m.v0 = 1.0;
+    m.tangential = TangentialDither{Waveform::triangle(), DT, 10.0};
+    return m;
+  };
+  auto spread_from_rest = [&](double DT) {
+    PoincareObserver p(10.0);
+    simulate(model(DT), {}, 2000.0, {}, &p);
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const auto& q : p.points())
+      if (q.t > 1600) {
+        lo = std::min(lo, q.x);
+        hi = std::max(hi, q.x);
+      }
+    return hi - lo;
+  };
+  auto rate = [&](double DT) {
+    const EffectiveFriction ef(test::decreasing, Waveform::triangle(), DT / 10.0);
+    GrowthRateOptions o;
+    o.duration = 300.0;
+    return estimate_growth_rate(model(DT), ef.value(1.0), o).rate;
+  };
+  CHECK(rate(4.5) < 0.0);
+  CHECK(spread_from_rest(4.5) > 0.5);  // oscillating on the Poincaré section
+  CHECK(rate(8.0) > 0.0);
+  CHECK(spread_from_rest(8.0) > 0.5);
+  CHECK(rate(14.0) < 0.0);
+  CHECK(spread_from_rest(14.0) < 1e-6);  // back to steady sliding (paper: restabilised at ≈ 13)
 }

@@ -19,6 +19,7 @@ std::string general(int precision, double x) {
   return buf;
 }
 std::string sci(int precision, double x) {
+  if (!std::isfinite(x)) return "-";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*e", precision, x);
   return buf;
@@ -69,7 +70,7 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
      << pad("time", 9) << (spec.compare_solver ? pad("|diff|", 10) : "") << "status\n";
   for (const auto& row : out.rows) {
     const OptimizeRun& p = row.primary;
-    os << "  " << pad(std::to_string(row.harmonics), 6) << pad(general(10, p.result.objective), 15)
+    os << "  " << pad(std::to_string(row.harmonics), 6) << pad(p.result.b.empty() ? "-" : general(10, p.result.objective), 15)
        << pad(g(p.gap), 16) << pad(sci(1, p.worst_violation), 11) << pad(fixed(2, p.result.summary.seconds) + " s", 9);
     if (spec.compare_solver) os << pad(row.other ? sci(1, row.solver_difference) : "-", 10);
     os << run_status(p) << "\n";
@@ -81,7 +82,8 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
   for (const auto& ref : out.references) os << pad(ref.waveform, 14);
   os << "\n";
   for (const auto& row : out.rows) {
-    os << "  " << pad(std::to_string(row.harmonics), 6) << pad(general(8, row.primary.result.objective), 14);
+    os << "  " << pad(std::to_string(row.harmonics), 6)
+       << pad(row.primary.result.b.empty() ? "-" : general(8, row.primary.result.objective), 14);
     for (const auto& ref : out.references) os << pad(general(8, ref.objective), 14);
     os << (row.primary.optimal() ? "" : "(optimum NOT converged)") << "\n";
   }

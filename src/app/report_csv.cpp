@@ -41,8 +41,12 @@ std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : 
 void optimize_row(Csv& c, int K, const OptimizeRun& run) {
   const OptimizationResult& r = run.result;
   const OptimizerSummary& s = r.summary;
-  c.integer(K).field(std::string(to_string(run.solver))).num(r.objective).num(r.moments.G_max).num(r.moments.mean_G2);
-  c.num(r.moments.peak).num(r.moments.rms).num(run.l2_to_square).num(run.gap).num(run.worst_violation);
+  // No point produced (e.g. infeasible): empty fields, not zeros.
+  const double none = std::nan("");
+  const bool has = !r.b.empty();
+  c.integer(K).field(std::string(to_string(run.solver))).num(has ? r.objective : none);
+  c.num(has ? r.moments.G_max : none).num(has ? r.moments.mean_G2 : none);
+  c.num(has ? r.moments.peak : none).num(has ? r.moments.rms : none).num(run.l2_to_square).num(run.gap).num(run.worst_violation);
   c.field(std::string(to_string(s.termination))).num(s.seconds).num(s.objective_seconds).integer(s.exchange_rounds);
   c.integer(s.evaluations).end();
 }
@@ -72,7 +76,7 @@ void optimize_files(const OptimizeOutput& o, std::vector<OutputFile>& files) {
   for (const auto& ref : o.references) header += "," + ref.waveform;
   Csv comparison(header);
   for (const auto& row : o.rows) {
-    comparison.integer(row.harmonics).num(row.primary.result.objective);
+    comparison.integer(row.harmonics).field(row.primary.result.b.empty() ? std::string() : csv_number(row.primary.result.objective));
     for (const auto& ref : o.references) comparison.num(ref.objective);
     comparison.end();
   }

@@ -205,7 +205,7 @@ json optimize_json(const OptimizeOutput& o) {
     refs.push_back({{"waveform", ref.waveform}, {"objective", json_number(ref.objective)}, {"moments", moments(ref.moments)}});
   json comparison = json::array();
   for (const auto& row : o.rows) {
-    json c{{"harmonics", row.harmonics}, {"optimum", json_number(row.primary.result.objective)}};
+    json c{{"harmonics", row.harmonics}, {"optimum", row.primary.result.b.empty() ? json(nullptr) : json_number(row.primary.result.objective)}};
     for (const auto& ref : o.references) c[ref.waveform] = json_number(ref.objective);
     comparison.push_back(c);
   }
