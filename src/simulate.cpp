@@ -88,12 +88,21 @@ struct Rhs {
       RN = model.normal->frequency;
     }
   }
+  // g(phase) by the half-period shape, with the phase reduced by a multiply instead of fmod
+  // (this is the inner loop: fmod alone cost a third of a step).
+  static double wave(const Waveform& w, double phase) {
+    constexpr double two_pi = 2 * pi, inv = 1.0 / (2 * pi);
+    double r = phase - two_pi * std::floor(phase * inv);
+    if (r >= two_pi) r -= two_pi;
+    if (r == 0.0 || r == pi) return 0.0;
+    return r < pi ? w.g_half(r) : -w.g_half(r - pi);
+  }
   double normal_force(double t) const {
-    if constexpr (Normal) return F * (1.0 + aN * m.normal->waveform.g(RN * t));
+    if constexpr (Normal) return F * (1.0 + aN * wave(m.normal->waveform, RN * t));
     else return F;
   }
   double dither(double t) const {
-    if constexpr (Tangential) return D * m.tangential->waveform.g(R * t);
+    if constexpr (Tangential) return D * wave(m.tangential->waveform, R * t);
     else return 0.0;
   }
   void operator()(double t, const Vec& s, double sign, Vec& ds) const {
@@ -133,6 +142,10 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
 
 struct Dense {
   Vec r1, r2, r3, r4, r5;
+  double component(int i, double theta) const {
+    const double t1 = 1.0 - theta;
+    return r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])));
+  }
   Vec at(double theta) const {
     Vec out;
     const double t1 = 1.0 - theta;
@@ -149,19 +162,21 @@ class Stepper {
   // 1e-13 h inside [t, t+h] so a step ending or starting on a waveform jump sees the right side.
   double step(double t, const Vec& s, double h, double sign, double rtol, double atol, Vec& out, Dense& dense) const {
     constexpr double nudge = 1e-13;
-    auto add = [&](std::initializer_list<std::pair<double, const Vec*>> terms) {
-      Vec r = s;
-      for (const auto& [c, k] : terms)
-        for (int i = 0; i < kN; ++i) r[i] += h * c * (*k)[i];
-      return r;
-    };
+    Vec z;
     f_(t + nudge * h, s, sign, k1_);
-    f_(t + c2 * h, add({{a21, &k1_}}), sign, k2_);
-    f_(t + c3 * h, add({{a31, &k1_}, {a32, &k2_}}), sign, k3_);
-    f_(t + c4 * h, add({{a41, &k1_}, {a42, &k2_}, {a43, &k3_}}), sign, k4_);
-    f_(t + c5 * h, add({{a51, &k1_}, {a52, &k2_}, {a53, &k3_}, {a54, &k4_}}), sign, k5_);
-    f_(t + (1.0 - nudge) * h, add({{a61, &k1_}, {a62, &k2_}, {a63, &k3_}, {a64, &k4_}, {a65, &k5_}}), sign, k6_);
-    out = add({{a71, &k1_}, {a73, &k3_}, {a74, &k4_}, {a75, &k5_}, {a76, &k6_}});
+    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * a21 * k1_[i];
+    f_(t + c2 * h, z, sign, k2_);
+    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a31 * k1_[i] + a32 * k2_[i]);
+    f_(t + c3 * h, z, sign, k3_);
+    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a41 * k1_[i] + a42 * k2_[i] + a43 * k3_[i]);
+    f_(t + c4 * h, z, sign, k4_);
+    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a51 * k1_[i] + a52 * k2_[i] + a53 * k3_[i] + a54 * k4_[i]);
+    f_(t + c5 * h, z, sign, k5_);
+    for (int i = 0; i < kN; ++i)
+      z[i] = s[i] + h * (a61 * k1_[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] + a65 * k5_[i]);
+    f_(t + (1.0 - nudge) * h, z, sign, k6_);
+    for (int i = 0; i < kN; ++i)
+      out[i] = s[i] + h * (a71 * k1_[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] + a76 * k6_[i]);
     f_(t + (1.0 - nudge) * h, out, sign, k7_);
     double err = 0.0;
     for (int i = 0; i < 2; ++i) {
@@ -244,7 +259,7 @@ class Integrator {
         continue;
       }
       // Event: the slip velocity w = sign·(v0 − y) reaching 0 inside the step.
-      auto w_at = [&](double theta) { return sign * (m_.v0 - dense.at(theta)[1]); };
+      auto w_at = [&](double theta) { return sign * (m_.v0 - dense.component(1, theta)); };
       double theta_event = -1.0;
       {
         double lo = 0.0;

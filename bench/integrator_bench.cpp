@@ -1,0 +1,154 @@
+// Issue 4 benchmark: one Fig. 11 run (decreasing law, v0 = 1, R_T = 10, triangle, D_T = 8,
+// t from 0 to 2000) by quench's event-driven integrator, against a reference built from GSL's
+// odeiv2 rk8pd with the paper's switching method (integrate, and when the slip velocity changes
+// sign, back up and re-integrate with bisected steps until the switching time converges), in
+// the same process. Accuracy of each is the final-state error against quench at rel_tol 1e-13.
+//   build/bench/integrator_bench
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "quench/roots.hpp"
+#include "quench/simulate.hpp"
+
+using namespace quench;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Params {
+  const DecreasingLaw* law;
+  double zeta, v0, D, R;
+  double sign;  // slip direction
+};
+
+int rhs(double t, const double y[], double dydt[], void* p) {
+  const auto* q = static_cast<const Params*>(p);
+  const double vr = q->sign * (q->v0 - y[1]);
+  const double f = q->sign * q->law->mu_plus(std::max(vr, 0.0));
+  dydt[0] = y[1];
+  dydt[1] = -2 * q->zeta * y[1] - y[0] + f + q->D * Waveform::triangle().g(q->R * t);
+  return GSL_SUCCESS;
+}
+
+// The reference: rk8pd with error control; switches located by backing up and bisecting the step.
+std::pair<double, double> reference_run(double tol, long& steps) {
+  const DecreasingLaw law(0.4, 0.29, 0.2);
+  Params p{&law, 0.005, 1.0, 8.0, 10.0, 1.0};
+  gsl_odeiv2_system sys{rhs, nullptr, 2, &p};
+  gsl_odeiv2_step* step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 2);
+  gsl_odeiv2_control* control = gsl_odeiv2_control_y_new(tol * 1e-2, tol);
+  gsl_odeiv2_evolve* evolve = gsl_odeiv2_evolve_alloc(2);
+  double t = 0.0, h = 1e-3, y[2] = {0.0, 0.0};
+  bool stick = false;  // from rest: x' = 0 < v0, positive slip (p.sign = +1)
+  const double mu_s = 0.4, t_end = 2000.0;
+  auto f_req = [&](double tt, double x) { return 2 * p.zeta * p.v0 + x - p.D * Waveform::triangle().g(p.R * tt); };
+  while (t < t_end) {
+    if (stick) {  // exact stick motion; its end by a scan and Brent, as quench does
+      const double t0 = t, x0 = y[0];
+      auto excess = [&](double tt) { return std::abs(f_req(tt, x0 + p.v0 * (tt - t0))) - mu_s; };
+      double a = t0, b = t0;
+      while (b < t_end) {
+        b = std::min(a + 0.01, t_end);
+        if (excess(b) > 0) break;
+        a = b;
+      }
+      const double t1 = b < t_end ? find_root(excess, a, b).root : t_end;
+      y[0] = x0 + p.v0 * (t1 - t0);
+      y[1] = p.v0;
+      t = t1;
+      p.sign = f_req(t + 1e-12, y[0]) > 0 ? 1.0 : -1.0;
+      stick = false;
+      gsl_odeiv2_evolve_reset(evolve);
+      continue;
+    }
+    const double t_prev = t, y_prev[2] = {y[0], y[1]};
+    gsl_odeiv2_evolve_apply(evolve, control, step, &sys, &t, t_end, &h, y);
+    ++steps;
+    const double w = p.sign * (p.v0 - y[1]);
+    if (w > 0.0 || t - t_prev < 1e-14) continue;
+    // back up and bisect the step until the switching time converges to 1e-12
+    double lo = 0.0, hi = t - t_prev, ys[2] = {y[0], y[1]};
+    for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      double yy[2] = {y_prev[0], y_prev[1]}, err[2];
+      gsl_odeiv2_step_reset(step);
+      gsl_odeiv2_step_apply(step, t_prev, mid, yy, err, nullptr, nullptr, &sys);
+      ++steps;
+      if (p.sign * (p.v0 - yy[1]) > 0.0) {
+        lo = mid;
+      } else {
+        hi = mid;
+        ys[0] = yy[0];  // the state at the bracket's crossing end
+        ys[1] = yy[1];
+      }
+    }
+    t = t_prev + hi;
+    y[0] = ys[0];
+    y[1] = p.v0;
+    if (std::abs(f_req(t, y[0])) <= mu_s) stick = true;
+    else p.sign = -p.sign;
+    gsl_odeiv2_evolve_reset(evolve);
+  }
+  gsl_odeiv2_evolve_free(evolve);
+  gsl_odeiv2_control_free(control);
+  gsl_odeiv2_step_free(step);
+  return {y[0], y[1]};
+}
+
+}  // namespace
+
+int main() {
+  gsl_set_error_handler_off();
+  const DecreasingLaw law(0.4, 0.29, 0.2);
+  SimulationModel m;
+  m.law = &law;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  IntegratorOptions exact;
+  exact.rel_tol = 1e-13;
+  exact.abs_tol = 1e-15;
+  const SimState truth = simulate(m, {}, 2000.0, exact).final_state;
+  auto error = [&](double x, double y) { return std::hypot(x - truth.x, y - truth.y); };
+
+  std::printf("Fig. 11 run, triangle, D_T = 8, t in [0, 2000]; errors of the final state vs quench at 1e-13\n");
+  std::printf("%-34s %10s %10s %12s\n", "method", "tolerance", "time [ms]", "error");
+  double quench_ms = 0.0, quench_err = 0.0;
+  for (double tol : {1e-8, 1e-10}) {
+    IntegratorOptions o;
+    o.rel_tol = tol;
+    o.abs_tol = tol * 1e-2;
+    const int repeats = 5;
+    SimulationSummary s;
+    const auto t0 = Clock::now();
+    for (int r = 0; r < repeats; ++r) s = simulate(m, {}, 2000.0, o);
+    const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count() / repeats;
+    const double e = error(s.final_state.x, s.final_state.y);
+    std::printf("%-34s %10.0e %10.2f %12.2e\n", "quench (DOPRI5, events on dense)", tol, ms, e);
+    if (tol == 1e-10) {
+      quench_ms = ms;
+      quench_err = e;
+    }
+  }
+  double ref_ms = 0.0, ref_err = 0.0;
+  for (double tol : {1e-10, 1e-12, 1e-13}) {
+    long steps = 0;
+    const auto t0 = Clock::now();
+    const auto [x, y] = reference_run(tol, steps);
+    const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+    const double e = error(x, y);
+    std::printf("%-34s %10.0e %10.2f %12.2e  (%ld steps)\n", "GSL rk8pd + back-up switching", tol, ms, e, steps);
+    if (ref_ms == 0.0 && e <= 2 * quench_err) {  // the first tolerance reaching equal accuracy
+      ref_ms = ms;
+      ref_err = e;
+    }
+  }
+  if (ref_ms > 0.0)
+    std::printf("at equal accuracy (quench %.1e, reference %.1e): %.1fx faster\n", quench_err, ref_err, ref_ms / quench_ms);
+  else
+    std::printf("the reference did not reach quench's accuracy %.1e at any tolerance tried\n", quench_err);
+  return 0;
+}
