@@ -21,6 +21,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Strict warnings for the project's own targets only.
 add_library(quench_warnings INTERFACE)
@@ -36,7 +37,7 @@ file(GLOB QUENCH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(quench_lib STATIC ${QUENCH_LIB_SOURCES})
 target_include_directories(quench_lib PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(quench_lib PUBLIC Eigen3::Eigen GSL::gsl NLopt::nlopt PkgConfig::IPOPT
+target_link_libraries(quench_lib PUBLIC Eigen3::Eigen GSL::gsl NLopt::nlopt PkgConfig::IPOPT Threads::Threads
   PRIVATE quench_warnings)
 
 # --- the app layer: scenes, reports, plots (does I/O) ---

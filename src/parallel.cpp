@@ -1,0 +1,62 @@
+#include "quench/parallel.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace quench {
+
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& task, const ParallelOptions& options,
+                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (n == 0) return;
+  unsigned threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex m;
+  std::condition_variable cv;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= n) break;
+      try {
+        task(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!failure) failure = std::current_exception();
+        next.store(n);  // stop handing out work
+      }
+      done.fetch_add(1);
+      cv.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  if (threads == 1 || !progress) {
+    worker();
+  } else {
+    // The caller reports progress while the pool works.
+    std::size_t reported = 0;
+    std::unique_lock<std::mutex> lock(m);
+    while (done.load() < n && !failure) {
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+      const std::size_t d = done.load();
+      if (d != reported) {
+        reported = d;
+        lock.unlock();
+        progress(d, n);
+        lock.lock();
+      }
+      if (next.load() >= n && done.load() >= std::min(next.load(), n)) break;
+    }
+  }
+  for (auto& th : pool) th.join();
+  if (progress) progress(done.load(), n);  // the final count, once every worker has stopped
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace quench

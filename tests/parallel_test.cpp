@@ -1,0 +1,39 @@
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+
+#include "paper_params.hpp"
+#include "quench/parallel.hpp"
+#include "quench/sim_observers.hpp"
+#include "quench/simulate.hpp"
+
+using namespace quench;
+
+TEST_CASE("a simulated D_T sweep is bit-identical for 1, 2 and 4 threads", "[parallel][simulate]") {
+  auto final_x = [](std::size_t i) {
+    SimulationModel m;
+    m.law = &test::decreasing;
+    m.v0 = 1.0;
+    m.tangential = TangentialDither{Waveform::triangle(), 1.0 + static_cast<double>(i), 10.0};
+    return simulate(m, {}, 50.0).final_state.x;
+  };
+  const auto one = parallel_map<double>(8, final_x, {1});
+  const auto two = parallel_map<double>(8, final_x, {2});
+  const auto four = parallel_map<double>(8, final_x, {4});
+  CHECK(one == two);
+  CHECK(one == four);
+}
+
+TEST_CASE("parallel_for reports progress and rethrows a task's exception", "[parallel]") {
+  std::size_t last = 0;
+  parallel_for(20, [](std::size_t) {}, {2}, [&](std::size_t done, std::size_t n) {
+    CHECK(n == 20u);
+    CHECK(done >= last);
+    last = done;
+  });
+  CHECK(last <= 20u);
+  CHECK_THROWS_AS(parallel_for(10, [](std::size_t i) {
+                    if (i == 3) throw std::runtime_error("task 3");
+                  }, {2}),
+                  std::runtime_error);
+}
