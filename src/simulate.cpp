@@ -1,5 +1,7 @@
 #include "quench/simulate.hpp"
 
+#include <gsl/gsl_poly.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -201,6 +203,29 @@ class Stepper {
   mutable Vec k1_{}, k2_{}, k3_{}, k4_{}, k5_{}, k6_{}, k7_{};
 };
 
+// Break points of [0, 1] between which the dense slip velocity sign·(v0 − y(θ)) is monotone:
+// 0, the real roots in (0, 1) of the derivative of the quartic y(θ), 1. With the dense form
+// y = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ) r5))), y = r1 + q1θ + q2θ² + q3θ³ + q4θ⁴ with
+// q1 = r2 + r3, q2 = r4 + r5 − r3, q3 = −r4 − 2 r5, q4 = r5.
+std::vector<double> monotone_pieces(const Dense& d) {
+  const double q1 = d.r2[1] + d.r3[1], q2 = d.r4[1] + d.r5[1] - d.r3[1], q3 = -d.r4[1] - 2.0 * d.r5[1], q4 = d.r5[1];
+  // y' = q1 + 2 q2 θ + 3 q3 θ² + 4 q4 θ³
+  double roots[3];
+  int n = 0;
+  const double scale = std::abs(q1) + std::abs(q2) + std::abs(q3) + std::abs(q4);
+  if (std::abs(4.0 * q4) > 1e-14 * scale) {
+    n = gsl_poly_solve_cubic(3.0 * q3 / (4.0 * q4), 2.0 * q2 / (4.0 * q4), q1 / (4.0 * q4), &roots[0], &roots[1], &roots[2]);
+  } else {
+    n = gsl_poly_solve_quadratic(3.0 * q3, 2.0 * q2, q1, &roots[0], &roots[1]);
+  }
+  std::vector<double> out{0.0};
+  for (int i = 0; i < n; ++i)
+    if (roots[i] > 0.0 && roots[i] < 1.0) out.push_back(roots[i]);
+  out.push_back(1.0);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 template <class F>
 class Integrator {
  public:
@@ -262,22 +287,20 @@ class Integrator {
       auto w_at = [&](double theta) { return sign * (m_.v0 - dense.component(1, theta)); };
       double theta_event = -1.0;
       {
-        double lo = 0.0;
-        double w_lo = fresh_slip ? 0.0 : sign * (m_.v0 - s[1]);
-        constexpr int samples = 8;
-        for (int i = 1; i <= samples; ++i) {
-          const double th = static_cast<double>(i) / samples;
-          const double w = w_at(th);
-          if (w_lo > 0.0 && w <= 0.0) {
+        // w(θ) is a quartic on the step (the dense output); between the real roots of its cubic
+        // derivative it is monotone, so every sign change is bracketed exactly: no event of the
+        // dense solution is missed, however short. A fresh slip starts at w = 0; it must first
+        // rise above rounding before a return to zero counts.
+        const double eps = fresh_slip ? 1e-14 * std::max(1.0, std::abs(m_.v0)) : 0.0;
+        const auto pieces = monotone_pieces(dense);
+        for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
+          const double a = pieces[k], b = pieces[k + 1];
+          if (w_at(a) > eps && w_at(b) <= 0.0) {
             RootOptions ro;
             ro.x_abs_tol = o_.event_tol * std::max(1.0, std::abs(t)) / std::max(hh, 1e-300);
             ro.x_rel_tol = 0.0;
-            theta_event = find_root(w_at, lo, th, ro).root;
+            theta_event = find_root(w_at, a, b, ro).root;
             break;
-          }
-          if (w > 0.0 || !fresh_slip) {
-            lo = th;
-            w_lo = w;
           }
         }
       }

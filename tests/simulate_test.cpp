@@ -215,3 +215,21 @@ TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-sl
   CHECK(rate(14.0) < 0.0);
   CHECK(spread_from_rest(14.0) < 1e-6);  // back to steady sliding (paper: restabilised at ≈ 13)
 }
+
+TEST_CASE("no event is missed at loose tolerances: the final state converges with the tolerance", "[simulate][hard]") {
+  // Events are bracketed on the monotone pieces of the dense quartic, not on samples: at rel_tol
+  // 1e-8 a Fig. 11 stick-slip run still follows the 1e-12 trajectory (sampled detection lost it).
+  SimulationModel m;
+  m.law = &test::decreasing;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  IntegratorOptions loose, tight;
+  loose.rel_tol = 1e-8;
+  loose.abs_tol = 1e-10;
+  tight.rel_tol = 1e-12;
+  tight.abs_tol = 1e-14;
+  const auto a = simulate(m, {}, 2000.0, loose), b = simulate(m, {}, 2000.0, tight);
+  CHECK(std::hypot(a.final_state.x - b.final_state.x, a.final_state.y - b.final_state.y) <= 1e-6);
+  CHECK(a.stick_events == b.stick_events);
+  CHECK(a.reversal_events == b.reversal_events);
+}
