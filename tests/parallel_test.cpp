@@ -5,6 +5,7 @@
 #include "paper_params.hpp"
 #include "quench/parallel.hpp"
 #include "quench/sim_observers.hpp"
+#include "quench/simulated_map.hpp"
 #include "quench/simulate.hpp"
 
 using namespace quench;
@@ -36,4 +37,18 @@ TEST_CASE("parallel_for reports progress and rethrows a task's exception", "[par
                     if (i == 3) throw std::runtime_error("task 3");
                   }, {2}),
                   std::runtime_error);
+}
+
+TEST_CASE("a simulated stability map agrees with averaging and does not depend on the thread count",
+          "[parallel][simulate][verify]") {
+  SimulatedMapOptions o;
+  o.R_T = 20.0;
+  o.growth.duration = 120.0;
+  const Window win{0.2, 1.2, 0.6, 1.4};  // decreasing law around v_2^D, triangle
+  o.parallel.threads = 1;
+  const SimulatedMap one = simulated_stability_map(test::decreasing, Waveform::triangle(), test::paper, win, 4, 4, o);
+  o.parallel.threads = 2;
+  const SimulatedMap two = simulated_stability_map(test::decreasing, Waveform::triangle(), test::paper, win, 4, 4, o);
+  CHECK(one.rate == two.rate);
+  CHECK(one.agreement >= 0.9);
 }

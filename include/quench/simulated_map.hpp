@@ -1,0 +1,31 @@
+#pragma once
+// A stability map by simulation: at every cell (a_T, v0) the growth rate of a perturbation of
+// steady sliding (growth_rate.hpp) with D_T = a_T R_T, next to averaging's −D/2. Cells run in
+// parallel (parallel.hpp), so the map is bit-identical for any thread count.
+#include <vector>
+
+#include "quench/growth_rate.hpp"
+#include "quench/parallel.hpp"
+#include "quench/stability.hpp"
+
+namespace quench {
+
+struct SimulatedMapOptions {
+  double R_T = 10.0;  ///< dither frequency ratio, > 0
+  GrowthRateOptions growth{};
+  ParallelOptions parallel{};
+};
+
+struct SimulatedMap {
+  std::vector<double> a_T, v0;        ///< cell centres
+  std::vector<double> rate;           ///< simulated growth rate per cell, [i * v0.size() + j]
+  std::vector<double> averaging_rate; ///< −D/2 from the averaging evaluator
+  std::vector<char> valid;            ///< 1 where the growth-rate fit was possible
+  double agreement = 0.0;             ///< fraction of valid cells where the two verdicts agree
+};
+
+SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
+                                     const Window& window, int n_a, int n_v, const SimulatedMapOptions& options = {},
+                                     const ProgressCallback& progress = {});
+
+}  // namespace quench
