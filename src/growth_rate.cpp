@@ -47,12 +47,22 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   require_nonnegative(o.skip, "skip");
   require_finite(o.perturbation, "perturbation");
   const double R = model.tangential->frequency, T = 2 * std::numbers::pi / R;
-  PoincareObserver section(R);
+  // The section, and the first stick: the linear fit must end where the motion leaves slip.
+  struct Observer final : SimObserver {
+    explicit Observer(double freq) : section(freq) {}
+    void on_segment(const SimSegment& seg) override { section.on_segment(seg); }
+    void on_event(const SimEvent& e) override {
+      if (e.kind == SimEventKind::stick && e.t < first_stick) first_stick = e.t;
+    }
+    PoincareObserver section;
+    double first_stick = HUGE_VAL;
+  } observer(R);
+  PoincareObserver& section = observer.section;
   // Start on the fast orbit of steady sliding: x' = (D_T/R_T) G(R_T·0) = a_T G(0); starting at
   // x' = 0 instead would be a slow-velocity kick of size a_T G_max, far from linear.
   const double a_T = model.tangential->amplitude / R;
   SimState start{0.0, slow_equilibrium + o.perturbation, a_T * model.tangential->waveform.G(0.0), Phase::slip_positive};
-  const SimulationSummary s = simulate(model, start, o.duration, o.integrator, &section);
+  const SimulationSummary s = simulate(model, start, o.duration, o.integrator, &observer);
   GrowthRate g;
   if (s.status != SimStatus::completed) {
     g.message = "simulation did not complete: " + s.message;
@@ -61,11 +71,14 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   const auto& p = section.points();
   std::size_t first = 0;
   while (first < p.size() && p[first].t < o.skip) ++first;
-  // Fit only while the motion stays in slip near steady sliding: stop at the first stick.
-  std::size_t last = p.size();
-  if (s.stick_events > 0) {
-    g.message = "the perturbed motion sticks: ";
-  }
+  // Fit only while the motion is a small perturbation in slip: stop at the first stick, or once
+  // the deviation from the slow equilibrium has grown twentyfold.
+  std::size_t last = first;
+  const double d0 = std::max(std::abs(o.perturbation), 1e-300);
+  while (last < p.size() && p[last].t < observer.first_stick &&
+         std::abs(p[last].x - slow_equilibrium) <= 20.0 * d0)
+    ++last;
+  if (last < p.size()) g.message = "fit ends at t = " + format_number(p[last].t, 6) + " (the perturbation left the linear regime); ";
   g.points = static_cast<int>(last - first);
   double l_all = 0.0, l1 = 0.0, l2 = 0.0, fx = 0.0, f1 = 0.0, f2 = 0.0;
   const std::size_t mid = first + (last - first) / 2;
@@ -77,8 +90,7 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   g.uncertainty = std::abs(l1 - l2) / T;
   g.fixed_point_x = fx;
   g.valid = true;
-  if (g.message.empty()) g.message = "fitted on " + std::to_string(g.points) + " section points";
-  else g.message += "rate fitted anyway on " + std::to_string(g.points) + " points (nonlinear: treat with care)";
+  g.message += "fitted on " + std::to_string(g.points) + " section points";
   return g;
 }
 

@@ -5,6 +5,8 @@
 // the perturbation stays small; σ = ln ρ(M) / T (T the dither period, ρ the spectral radius) is
 // the growth rate, to be compared with averaging's −D/2 (the slow motion z'' + D z' + z = 0).
 // The uncertainty is the spread of σ between the first and second halves of the fitted points.
+// The fit uses the points after `skip` and before the motion first sticks or the deviation from
+// the slow equilibrium exceeds twenty times the initial perturbation.
 #include <string>
 
 #include "quench/simulate.hpp"

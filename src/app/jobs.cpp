@@ -209,6 +209,8 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
         r.scene.waveforms.push_back(std::move(*w));
       }
   }
+  if (scene.simulate)
+    r.simulate = in_section(scene, "simulate", [&] { return run_simulate(scene, *scene.simulate, *built.law, progress); });
   if (r.scene.map) r.map = in_section(scene, "map", [&] { return run_map(r.scene, *r.scene.map, built, progress); });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -10,6 +10,24 @@
 #include "quench/thresholds.hpp"
 
 namespace quench::app {
+/// Long-run state of a simulation (the last late_fraction of t_end).
+/// decaying: still converging to steady sliding (the late spread shrinks by more than
+/// SimVerdictSpec::decay_ratio between the two halves of the late window, but is not yet small).
+enum class LongRunState { steady_sliding, decaying, pure_slip, stick_slip };
+}  // namespace quench::app
+
+namespace quench {
+template <>
+struct EnumNames<app::LongRunState> {
+  static constexpr std::array<std::pair<app::LongRunState, std::string_view>, 4> table{
+      {{app::LongRunState::steady_sliding, "steady_sliding"},
+       {app::LongRunState::decaying, "decaying_to_steady"},
+       {app::LongRunState::pure_slip, "pure_slip_oscillation"},
+       {app::LongRunState::stick_slip, "stick_slip"}}};
+};
+}  // namespace quench
+
+namespace quench::app {
 
 /// Moments and resolved description of one scene waveform.
 struct WaveformInfo {
@@ -138,6 +156,58 @@ struct OptimizeOutput {
   std::string map_waveform;                 ///< label of the optimum added to the map ("" = none)
 };
 
+// ---- [simulate] ----------------------------------------------------------------------------------
+
+struct SimPoint {
+  double t = 0.0, x = 0.0, y = 0.0;
+};
+/// Growth rate of steady sliding against averaging, and where the run itself ended up.
+struct SimVerdict {
+  GrowthRate growth;              ///< from steady sliding + perturbation (growth_rate.hpp)
+  double slow_equilibrium = 0.0;  ///< Z̄ = F μ̄(v0)
+  double averaging_D = 0.0;       ///< D = 2ζ + F μ̄'(v0) (ζ = 0 without damping)
+  double averaging_rate = 0.0;    ///< −D/2
+  LongRunState long_run = LongRunState::steady_sliding;
+  double spread = 0.0;            ///< Poincaré spread (max of the x and x' ranges) over the late window
+  double spread_first = 0.0, spread_second = 0.0;  ///< the same over its first and second halves
+  long late_stick_events = 0;     ///< stick events in the late window
+};
+/// One simulation: one belt speed, one waveform (none when undithered), one D_T.
+struct SimRun {
+  double v0 = 0.0;
+  std::string waveform;  ///< "" = undithered (no tangential dither term)
+  double D_T = 0.0;
+  double a_T = 0.0;      ///< D_T / R_T
+  SimState initial;
+  SimulationSummary summary;
+  double seconds = 0.0;
+  std::vector<SimPoint> series;    ///< outputs.series (t >= series_from)
+  std::vector<SimPoint> poincare;  ///< outputs.poincare
+  std::vector<SimPoint> envelope;  ///< outputs.envelope: (t_n, mean of x over the period ending at t_n, 0)
+  std::optional<double> stick_fraction;  ///< stick_time / t_end
+  std::optional<double> dither_power;    ///< energy.dither / t_end
+  std::optional<MaybeValue> frequency;          ///< slow motion, from Poincaré x zero crossings (units of ω0)
+  std::optional<MaybeValue> frequency_unstick;  ///< 2π / mean period between unstick events (late half)
+  std::optional<SimVerdict> verdict;
+};
+/// A D_T sweep at one (v0, waveform): transitions refined by bisection, against averaging.
+struct SimSweep {
+  double v0 = 0.0;
+  std::string waveform;
+  double R_T = 10.0;
+  std::vector<std::size_t> runs;      ///< indices into SimulateOutput::runs, ascending D_T
+  std::vector<double> rate_changes;   ///< D_T where the growth rate changes sign
+  std::vector<double> state_changes;  ///< D_T where the long run switches steady <-> oscillating
+  std::vector<Interval> unstable_D_T;     ///< growth rate > 0
+  std::vector<Interval> oscillating_D_T;  ///< long run from the initial condition oscillates
+  std::vector<Interval> averaging_unstable_D_T;  ///< R_T x unstable a_T at v0 (D < 0)
+  int bisection_runs = 0;
+};
+struct SimulateOutput {
+  std::vector<SimRun> runs;
+  std::vector<SimSweep> sweeps;
+};
+
 struct SceneResults {
   Scene scene;
   std::vector<WaveformInfo> waveforms;
@@ -148,6 +218,7 @@ struct SceneResults {
   std::optional<PointsOutput> points;
   std::optional<MapOutput> map;
   std::optional<OptimizeOutput> optimize;
+  std::optional<SimulateOutput> simulate;
   double seconds = 0.0;  ///< wall time of run_scene
 };
 
@@ -166,6 +237,10 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
 /// The optimum of the largest K that produced coefficients, as a fourier waveform (as_given) with
 /// a label unique in the scene ("optimum K=64"); none when no K produced coefficients.
 std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out);
+
+/// The [simulate] job (simulate_job.cpp): every run, its requested outputs, sweeps.
+SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
+                            const ProgressFactory& progress = {});
 
 /// n equally spaced values from lo to hi inclusive (n ≥ 2).
 std::vector<double> linspace(double lo, double hi, int n);

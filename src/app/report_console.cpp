@@ -181,6 +181,7 @@ std::string console_summary(const SceneResults& r) {
     }
   }
   if (r.optimize) optimize_summary(os, r);
+  if (r.simulate) os << simulate_console(r);
   return os.str();
 }
 

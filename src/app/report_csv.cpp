@@ -147,6 +147,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     }
   }
   if (r.optimize) optimize_files(*r.optimize, files);
+  if (r.simulate) simulate_csv_files(r, files);
   return files;
 }
 

@@ -299,6 +299,7 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
                 {"cells", json::array({m->cells[0], m->cells[1]})}, {"boundary_points", m->boundary_points},
                 {"area", m->area}};
   if (s.optimize) j["optimize"] = optimize_inputs_json(*s.optimize);
+  if (s.simulate) j["simulate"] = simulate_inputs_json(*s.simulate);
   return j;
 }
 
@@ -315,6 +316,7 @@ json results_json(const SceneResults& r) {
   if (r.points) out["points"] = points_json(*r.points);
   if (r.map) out["map"] = map_json(*r.map);
   if (r.optimize) out["optimize"] = optimize_json(*r.optimize);
+  if (r.simulate) out["simulate"] = simulate_json(r);
   j["outputs"] = out;
   j["seconds"] = json_number(r.seconds);
   return j;

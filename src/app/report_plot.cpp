@@ -201,6 +201,7 @@ std::vector<PlotScript> plot_scripts(const SceneResults& r) {
     if (!plotted_harmonics(*r.optimize).empty()) out.push_back(optimum_g_script(r));
     out.push_back(convergence_script(r));
   }
+  if (r.simulate) simulate_plot_scripts(r, out);
   return out;
 }
 

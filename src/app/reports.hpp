@@ -49,6 +49,18 @@ std::string console_summary(const SceneResults& results);
 /// The friction curves as plain columns v, mu_bar, slope (for `quench friction`).
 std::string friction_table(const SceneResults& results);
 
+// ---- [simulate] pieces (report_simulate_*.cpp), used by the writers above ----
+nlohmann::json simulate_inputs_json(const SimulateSpec& spec);
+nlohmann::json simulate_json(const SceneResults& results);
+void simulate_csv_files(const SceneResults& results, std::vector<OutputFile>& files);
+void simulate_plot_scripts(const SceneResults& results, std::vector<PlotScript>& scripts);
+std::string simulate_console(const SceneResults& results);
+/// Names of the library's simulation enums (the library has no EnumNames for them).
+std::string sim_status_name(SimStatus s);
+std::string sim_phase_name(Phase p);
+/// "sine", or "none" for an undithered run.
+std::string run_waveform(const SimRun& run);
+
 // ---- everything, atomically ----
 struct WriteOptions {
   bool plots = true;  ///< run gnuplot (the .gp scripts are written either way)

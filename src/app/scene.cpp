@@ -64,6 +64,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (points) out.emplace_back("points");
   if (map) out.emplace_back("map");
   if (optimize) out.emplace_back("optimize");
+  if (simulate) out.emplace_back("simulate");
   return out;
 }
 
@@ -162,8 +163,8 @@ void validate_friction(Scene& s) {
 }
 
 void validate_waveforms(Scene& s) {
-  if (s.waveforms.empty() && !s.optimize)
-    fail(s, "waveform", "the scene needs at least one [[waveform]] (only an [optimize] scene may have none)");
+  if (s.waveforms.empty() && !s.optimize && !s.simulate)
+    fail(s, "waveform", "the scene needs at least one [[waveform]] (only an [optimize] or [simulate] scene may have none)");
   std::map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < s.waveforms.size(); ++i) {
     WaveformSpec& w = s.waveforms[i];
@@ -292,6 +293,7 @@ void validate_scene(Scene& scene) {
   validate_options(scene);
   validate_outputs(scene);
   validate_optimize(scene);
+  validate_simulate(scene);
 }
 
 }  // namespace quench::app

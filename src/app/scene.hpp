@@ -13,6 +13,8 @@
 #include "quench/averaging.hpp"
 #include "quench/friction.hpp"
 #include "quench/optimize.hpp"
+#include "quench/simulate.hpp"
+#include "quench/growth_rate.hpp"
 #include "quench/stability.hpp"
 #include "quench/vocabulary.hpp"
 #include "quench/waveform.hpp"
@@ -23,6 +25,10 @@ namespace quench::app {
 enum class ShapeKeyword { sine, triangle, square, fourier, square_series, sampled };
 /// `span` of sampled data: half period [0, π] or a full period [0, 2π).
 enum class SampleSpan { half, period };
+/// [simulate] effects: the terms of (1) that are simulated.
+enum class SimEffect { damping, friction, tangential_dither, normal_dither };
+/// [simulate] initial condition: at rest, on the averaged steady-sliding orbit, or given.
+enum class SimInitial { rest, steady, given };
 
 }  // namespace quench::app
 
@@ -41,6 +47,19 @@ template <>
 struct EnumNames<app::SampleSpan> {
   static constexpr std::array<std::pair<app::SampleSpan, std::string_view>, 2> table{
       {{app::SampleSpan::half, "half"}, {app::SampleSpan::period, "period"}}};
+};
+template <>
+struct EnumNames<app::SimEffect> {
+  static constexpr std::array<std::pair<app::SimEffect, std::string_view>, 4> table{
+      {{app::SimEffect::damping, "damping"},
+       {app::SimEffect::friction, "friction"},
+       {app::SimEffect::tangential_dither, "tangential_dither"},
+       {app::SimEffect::normal_dither, "normal_dither"}}};
+};
+template <>
+struct EnumNames<app::SimInitial> {
+  static constexpr std::array<std::pair<app::SimInitial, std::string_view>, 3> table{
+      {{app::SimInitial::rest, "rest"}, {app::SimInitial::steady, "steady"}, {app::SimInitial::given, "given"}}};
 };
 }  // namespace quench
 
@@ -129,6 +148,60 @@ struct OptimizeSpec {
   int window_nodes = 48;
 };
 
+/// [simulate.tangential]: one run per waveform label and D_T (D_T = 0 is one undithered run).
+struct SimTangentialSpec {
+  std::vector<std::string> waveforms;  ///< labels of the scene's [[waveform]] list
+  std::vector<double> D_T{0.0};        ///< resolved amplitudes (from D_T or D_T_range + D_T_points)
+  bool D_T_from_range = false;
+  Range D_T_range{0.0, 0.0};
+  int D_T_points = 33;
+  double R_T = 10.0;
+};
+/// [simulate.normal]: F(t) = F (1 + a_N g_N(R_N t)).
+struct SimNormalSpec {
+  std::string waveform;
+  double a_N = 0.0;
+  double R_N = 10.0;
+};
+/// [simulate.outputs]: only what is asked for is observed and computed.
+struct SimOutputsSpec {
+  bool series = false;
+  double series_interval = 0.05;
+  double series_from = 0.0;  ///< series recorded for t >= series_from (long runs: only the end)
+  bool poincare = false;
+  bool envelope = false;
+  bool stick_fraction = false;
+  bool frequency = false;
+  bool dither_power = false;
+  bool energy = false;
+  bool verdict = false;
+  bool any() const {
+    return series || poincare || envelope || stick_fraction || frequency || dither_power || energy || verdict;
+  }
+};
+/// [simulate.verdict]: growth-rate fit, long-run classification and sweep refinement.
+struct SimVerdictSpec {
+  GrowthRateOptions growth{};       ///< perturbation, duration, skip (integrator from [simulate.integrator])
+  double late_fraction = 0.2;       ///< the "long run" is the last late_fraction of t_end
+  double steady_spread = 1e-6;      ///< Poincaré spread below this: steady sliding
+  double decay_ratio = 0.95;        ///< second-half / first-half late spread below this: decaying
+  double bisection_tol = 1e-3;      ///< sweeps: transitions refined to this in D_T (0 = no refinement)
+};
+/// [simulate]: direct integration of (1) with the requested effects, one run per v0 x waveform x D_T.
+struct SimulateSpec {
+  std::vector<SimEffect> effects{SimEffect::damping, SimEffect::friction, SimEffect::tangential_dither};
+  double t_end = 500.0;
+  SimInitial initial = SimInitial::rest;
+  double initial_x = 0.0, initial_v = 0.0;  ///< initial = "given"
+  std::vector<double> v0{0.05};
+  std::optional<SimTangentialSpec> tangential;
+  std::optional<SimNormalSpec> normal;
+  SimOutputsSpec outputs;
+  SimVerdictSpec verdict;
+  IntegratorOptions integrator{};
+  bool has(SimEffect e) const;
+};
+
 struct Scene {
   std::string file;         ///< scene file ("" when built in code)
   std::string name;         ///< results go to <out>/<name>/
@@ -146,6 +219,7 @@ struct Scene {
   std::optional<PointsSpec> points;
   std::optional<MapSpec> map;
   std::optional<OptimizeSpec> optimize;
+  std::optional<SimulateSpec> simulate;
   /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
   /// found later (while computing) point at the file position.
   std::map<std::string, int> lines;
@@ -170,6 +244,10 @@ void validate_scene(Scene& scene);
 /// Checks and resolves the [optimize] section (belt speeds from a range, library option checks,
 /// the objective built once for the scene's law). Part of validate_scene.
 void validate_optimize(Scene& scene);
+/// Checks and resolves the [simulate] section (effects, waveform labels, D_T range, library
+/// option checks). Part of validate_scene.
+void validate_simulate(Scene& scene);
+
 /// The objective context of an [optimize] section for `law` (which must outlive the context).
 ObjectiveContext objective_context(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law);
 /// Throws a SceneError for an InputError the library raised about [optimize]: library keys are

@@ -154,6 +154,37 @@ class Section {
     return out;
   }
 
+  /// A number or an array of numbers (one run per value).
+  std::optional<std::vector<double>> number_list(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    if (n->is_array()) return numbers(k);
+    return std::vector<double>{to_number(k, *n)};
+  }
+
+  /// A string or an array of strings.
+  std::optional<std::vector<std::string>> string_list(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    if (!n->is_array()) return std::vector<std::string>{*string(k)};
+    std::vector<std::string> out;
+    for (const auto& e : array(k, *n)) {
+      auto str = e.as_string();
+      if (!str) wrong_type(k, "a string or an array of strings", e);
+      out.push_back(str->get());
+    }
+    return out;
+  }
+
+  /// A sub-table [path.k], or nullptr when absent.
+  const toml::table* sub_table(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return nullptr;
+    auto t = n->as_table();
+    if (!t) fail(k, "expected a table [" + key(k) + "], got " + type_name(*n));
+    return t;
+  }
+
   template <class E>
   std::optional<E> enumeration(const std::string& k) const {
     auto s = string(k);
@@ -306,6 +337,112 @@ void read_optimize(const Section& s, Scene& scene) {
   scene.optimize = spec;
 }
 
+void read_simulate(const Section& s, Scene& scene) {
+  s.allow({"effects", "t_end", "initial", "initial_x", "initial_v", "v0", "tangential", "normal", "outputs",
+           "verdict", "integrator"});
+  SimulateSpec spec;
+  if (const toml::node* n = s.node("effects")) {
+    spec.effects.clear();
+    for (const auto& e : s.array("effects", *n)) {
+      auto str = e.as_string();
+      if (!str) s.wrong_type("effects", "an array of strings", e);
+      std::vector<std::string> names;
+      std::optional<SimEffect> found;
+      for (const auto& [v, name] : EnumNames<SimEffect>::table) {
+        names.emplace_back(name);
+        if (name == str->get()) found = v;
+      }
+      if (!found) s.fail("effects", unknown_name_message("effect", str->get(), names));
+      if (std::find(spec.effects.begin(), spec.effects.end(), *found) != spec.effects.end())
+        s.fail("effects", "effect '" + str->get() + "' listed twice");
+      spec.effects.push_back(*found);
+    }
+  }
+  if (auto v = s.number("t_end")) spec.t_end = *v;
+  if (auto v = s.enumeration<SimInitial>("initial")) spec.initial = *v;
+  if (s.has("initial_x") || s.has("initial_v")) {
+    if (s.has("initial") && spec.initial != SimInitial::given)
+      s.fail(s.has("initial_x") ? "initial_x" : "initial_v",
+             "initial_x / initial_v only apply with initial = \"given\" (or without initial)");
+    spec.initial = SimInitial::given;
+    spec.initial_x = s.number("initial_x").value_or(0.0);
+    spec.initial_v = s.number("initial_v").value_or(0.0);
+  }
+  if (auto v = s.number_list("v0")) spec.v0 = *v;
+  if (auto t = s.sub_table("tangential")) {
+    Section ts(*t, s.key("tangential"), scene);
+    ts.allow({"waveform", "D_T", "D_T_range", "D_T_points", "R_T"});
+    SimTangentialSpec tg;
+    auto w = ts.string_list("waveform");
+    if (!w) ts.fail("waveform", "missing: name a [[waveform]] label (or a list of labels)");
+    tg.waveforms = *w;
+    if (ts.has("D_T") && ts.has("D_T_range")) ts.fail("D_T_range", "give exactly one of D_T and D_T_range");
+    if (ts.has("D_T_points") && !ts.has("D_T_range")) ts.fail("D_T_points", "only applies with D_T_range = [lo, hi]");
+    if (auto d = ts.number_list("D_T")) tg.D_T = *d;
+    if (auto r = ts.range("D_T_range")) {
+      tg.D_T_from_range = true;
+      tg.D_T_range = *r;
+    }
+    if (auto p = ts.integer("D_T_points")) tg.D_T_points = *p;
+    if (auto r = ts.number("R_T")) tg.R_T = *r;
+    spec.tangential = tg;
+  }
+  if (auto t = s.sub_table("normal")) {
+    Section ns(*t, s.key("normal"), scene);
+    ns.allow({"waveform", "a_N", "R_N"});
+    SimNormalSpec nm;
+    auto w = ns.string("waveform");
+    if (!w) ns.fail("waveform", "missing: name a [[waveform]] label");
+    nm.waveform = *w;
+    if (auto a = ns.number("a_N")) nm.a_N = *a;
+    if (auto r = ns.number("R_N")) nm.R_N = *r;
+    spec.normal = nm;
+  }
+  if (auto t = s.sub_table("outputs")) {
+    Section os(*t, s.key("outputs"), scene);
+    os.allow({"series", "series_interval", "series_from", "poincare", "envelope", "stick_fraction", "frequency",
+              "dither_power", "energy", "verdict"});
+    SimOutputsSpec& o = spec.outputs;
+    if (auto b = os.boolean("series")) o.series = *b;
+    if (auto v = os.number("series_interval")) o.series_interval = *v;
+    if (auto v = os.number("series_from")) o.series_from = *v;
+    if (auto b = os.boolean("poincare")) o.poincare = *b;
+    if (auto b = os.boolean("envelope")) o.envelope = *b;
+    if (auto b = os.boolean("stick_fraction")) o.stick_fraction = *b;
+    if (auto b = os.boolean("frequency")) o.frequency = *b;
+    if (auto b = os.boolean("dither_power")) o.dither_power = *b;
+    if (auto b = os.boolean("energy")) o.energy = *b;
+    if (auto b = os.boolean("verdict")) o.verdict = *b;
+  }
+  if (auto t = s.sub_table("verdict")) {
+    Section vs(*t, s.key("verdict"), scene);
+    vs.allow({"perturbation", "duration", "skip", "late_fraction", "steady_spread", "decay_ratio", "bisection_tol"});
+    SimVerdictSpec& v = spec.verdict;
+    if (auto x = vs.number("perturbation")) v.growth.perturbation = *x;
+    if (auto x = vs.number("duration")) v.growth.duration = *x;
+    if (auto x = vs.number("skip")) v.growth.skip = *x;
+    if (auto x = vs.number("late_fraction")) v.late_fraction = *x;
+    if (auto x = vs.number("steady_spread")) v.steady_spread = *x;
+    if (auto x = vs.number("decay_ratio")) v.decay_ratio = *x;
+    if (auto x = vs.number("bisection_tol")) v.bisection_tol = *x;
+  }
+  if (auto t = s.sub_table("integrator")) {
+    Section is(*t, s.key("integrator"), scene);
+    is.allow({"rel_tol", "abs_tol", "event_tol", "h_max", "max_steps"});
+    IntegratorOptions& o = spec.integrator;
+    if (auto x = is.number("rel_tol")) o.rel_tol = *x;
+    if (auto x = is.number("abs_tol")) o.abs_tol = *x;
+    if (auto x = is.number("event_tol")) o.event_tol = *x;
+    if (auto x = is.number("h_max")) o.h_max = *x;
+    if (const toml::node* n = is.node("max_steps")) {
+      auto i = n->as_integer();
+      if (!i) is.wrong_type("max_steps", "an integer", *n);
+      o.max_steps = static_cast<long>(i->get());
+    }
+  }
+  scene.simulate = spec;
+}
+
 }  // namespace
 
 Scene parse_scene_string(const std::string& text, const std::filesystem::path& file) {
@@ -322,7 +459,7 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
 
   const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
                                           "table",  "friction_curves", "thresholds", "intervals", "points", "map",
-                                          "optimize"};
+                                          "optimize", "simulate"};
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     scene.lines[name] = line_of(k.source());
@@ -449,10 +586,11 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     scene.map = spec;
   }
   if (auto t = sub_table(root, "optimize", scene)) read_optimize(Section(*t, "optimize", scene), scene);
+  if (auto t = sub_table(root, "simulate", scene)) read_simulate(Section(*t, "simulate", scene), scene);
   if (scene.output_sections().empty())
     throw SceneError({scene.file, 0}, "",
                      "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
-                     "[intervals], [points], [map], [optimize]");
+                     "[intervals], [points], [map], [optimize], [simulate]");
 
   validate_scene(scene);
   return scene;

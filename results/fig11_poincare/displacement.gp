@@ -1,0 +1,21 @@
+# Displacement history x(t), one panel per run (as the paper's Fig. 10/11 top rows).
+# Scene: fig11_poincare - Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14
+# Data: time_series.csv (run,v0,waveform,D_T,t,x,v) (written by quench). Restyle freely, then rerun: gnuplot displacement.gp
+set terminal pngcairo size 1200,600 enhanced font 'Sans,10'
+set output 'displacement.png'
+set datafile separator ','
+set datafile missing ''
+set grid
+set xlabel 't (1/omega_0)'
+set ylabel 'x'
+unset key
+set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14' noenhanced
+set title 'undithered, v0 = 1' noenhanced
+plot 'time_series.csv' using 5:($1 == 0 ? $6 : NaN) with lines lw 1 lc 1
+set title 'triangle, D_T = 4.5, v0 = 1' noenhanced
+plot 'time_series.csv' using 5:($1 == 1 ? $6 : NaN) with lines lw 1 lc 1
+set title 'triangle, D_T = 8, v0 = 1' noenhanced
+plot 'time_series.csv' using 5:($1 == 2 ? $6 : NaN) with lines lw 1 lc 1
+set title 'triangle, D_T = 14, v0 = 1' noenhanced
+plot 'time_series.csv' using 5:($1 == 3 ? $6 : NaN) with lines lw 1 lc 1
+unset multiplot

@@ -1,0 +1,90 @@
+// Console summary of [simulate]: one line per run, then each sweep's ranges against averaging.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+namespace {
+
+std::string g(double x, int precision = 4) {
+  if (!std::isfinite(x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
+  return buf;
+}
+std::string pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+std::string maybe(const std::optional<MaybeValue>& m) {
+  if (!m) return "";
+  return m->value ? g(*m->value) : std::string("-");
+}
+std::string intervals_text(const std::vector<Interval>& v) {
+  if (v.empty()) return "none";
+  std::string out;
+  for (const auto& i : v) {
+    if (!out.empty()) out.append(" U ");
+    out.append("[").append(g(i.lo, 5)).append(", ").append(g(i.hi, 5)).append("]");
+  }
+  return out;
+}
+std::string list_text(const std::vector<double>& v) {
+  if (v.empty()) return "none";
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ", ") + g(x, 5);
+  return out;
+}
+
+}  // namespace
+
+std::string simulate_console(const SceneResults& r) {
+  std::ostringstream os;
+  const SimulateSpec& spec = *r.scene.simulate;
+  const SimOutputsSpec& o = spec.outputs;
+  const SimulateOutput& out = *r.simulate;
+  std::size_t lw = 10;
+  for (const auto& run : out.runs) lw = std::max(lw, run_waveform(run).size() + 2);
+  os << "\nsimulation: " << out.runs.size() << " runs, t_end = " << g(spec.t_end) << " from " << to_string(spec.initial)
+     << ", effects";
+  for (SimEffect e : spec.effects) os << " " << to_string(e);
+  os << "\n  " << pad("v0", 8) << pad("D_T", 8) << pad("waveform", lw) << pad("status", 11);
+  if (o.stick_fraction) os << pad("stick", 8);
+  if (o.frequency) os << pad("freq", 8);
+  if (o.dither_power) os << pad("P_dither", 10);
+  if (o.energy) os << pad("E resid", 10);
+  if (o.verdict) os << pad("rate", 11) << pad("-D/2", 11) << "long run";
+  os << "\n";
+  for (const auto& run : out.runs) {
+    os << "  " << pad(g(run.v0), 8) << pad(g(run.D_T), 8) << pad(run_waveform(run), lw) << pad(sim_status_name(run.summary.status), 11);
+    if (run.stick_fraction) os << pad(g(*run.stick_fraction, 3), 8);
+    if (o.frequency) os << pad(maybe(run.frequency), 8);
+    if (run.dither_power) os << pad(g(*run.dither_power, 3), 10);
+    if (o.energy) {
+      const double scale = run.summary.energy.scale();
+      os << pad(g(scale > 0.0 ? std::abs(run.summary.energy.residual()) / scale : 0.0, 2), 10);
+    }
+    if (run.verdict) {
+      const SimVerdict& v = *run.verdict;
+      os << pad(v.growth.valid ? g(v.growth.rate, 3) : "-", 11) << pad(g(v.averaging_rate, 3), 11) << to_string(v.long_run);
+    }
+    if (run.summary.status != SimStatus::completed) os << "  (" << run.summary.message << ")";
+    os << "\n";
+  }
+  for (const auto& sw : out.sweeps) {
+    os << "\n  D_T sweep, v0 = " << g(sw.v0) << ", " << sw.waveform << ", R_T = " << g(sw.R_T) << " ("
+       << sw.runs.size() << " points + " << sw.bisection_runs << " bisection runs, tol " << g(spec.verdict.bisection_tol)
+       << ")\n"
+       << "    growth rate of steady sliding changes sign at D_T = " << list_text(sw.rate_changes) << "\n"
+       << "    linearly unstable (rate > 0):          D_T in " << intervals_text(sw.unstable_D_T) << "\n"
+       << "    averaging unstable (D < 0), R_T a_T:   D_T in " << intervals_text(sw.averaging_unstable_D_T) << "\n"
+       << "    long run from " << to_string(spec.initial) << " changes at D_T = " << list_text(sw.state_changes) << "\n"
+       << "    oscillating from " << to_string(spec.initial) << ":              D_T in " << intervals_text(sw.oscillating_D_T)
+       << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace quench::app

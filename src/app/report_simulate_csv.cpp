@@ -1,0 +1,107 @@
+// CSV files of [simulate]: runs.csv (one row per run), time_series.csv, poincare.csv,
+// envelope.csv (requested outputs only) and sweep.csv (D_T sweeps).
+#include <cmath>
+
+#include "app/reports.hpp"
+#include "quench/error.hpp"
+
+namespace quench::app {
+
+namespace {
+
+class Csv {
+ public:
+  explicit Csv(const std::string& header) { text_ = header + "\n"; }
+  Csv& field(const std::string& s) {
+    if (!first_) text_ += ",";
+    first_ = false;
+    text_ += s;  // labels are validated free of commas and quotes
+    return *this;
+  }
+  Csv& num(double x) { return field(csv_number(x)); }
+  Csv& integer(long long x) { return field(std::to_string(x)); }
+  void end() {
+    text_ += "\n";
+    first_ = true;
+  }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+  bool first_ = true;
+};
+
+std::string maybe(const std::optional<MaybeValue>& m) {
+  return m && m->value ? csv_number(*m->value) : std::string();
+}
+std::string opt(const std::optional<double>& x) { return x ? csv_number(*x) : std::string(); }
+
+void run_prefix(Csv& c, std::size_t i, const SimRun& r) {
+  c.integer(static_cast<long long>(i)).num(r.v0).field(run_waveform(r)).num(r.D_T);
+}
+
+void points_file(const SimulateOutput& out, std::vector<SimPoint> SimRun::*member, const std::string& name,
+                 const std::string& columns, bool with_y, std::vector<OutputFile>& files) {
+  Csv c("run,v0,waveform,D_T," + columns);
+  for (std::size_t i = 0; i < out.runs.size(); ++i)
+    for (const auto& p : out.runs[i].*member) {
+      run_prefix(c, i, out.runs[i]);
+      c.num(p.t).num(p.x);
+      if (with_y) c.num(p.y);
+      c.end();
+    }
+  files.push_back({name, c.take()});
+}
+
+}  // namespace
+
+void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
+  const SimOutputsSpec& o = r.scene.simulate->outputs;
+  const SimulateOutput& out = *r.simulate;
+  Csv runs("run,v0,waveform,D_T,a_T,status,steps,rejected,stick_events,unstick_events,reversal_events,stick_time,"
+           "stick_fraction,frequency,frequency_unstick,dither_power,E0,E1,W_damping,W_friction,W_dither,energy_residual,"
+           "energy_scale,rate,rate_uncertainty,averaging_rate,averaging_D,long_run_state,long_run_spread,seconds");
+  for (std::size_t i = 0; i < out.runs.size(); ++i) {
+    const SimRun& run = out.runs[i];
+    const SimulationSummary& s = run.summary;
+    run_prefix(runs, i, run);
+    runs.num(run.a_T).field(sim_status_name(s.status)).integer(s.steps).integer(s.rejected);
+    runs.integer(s.stick_events).integer(s.unstick_events).integer(s.reversal_events).num(s.stick_time);
+    runs.field(opt(run.stick_fraction)).field(maybe(run.frequency)).field(maybe(run.frequency_unstick));
+    runs.field(opt(run.dither_power));
+    if (o.energy) {
+      const EnergyBalance& e = s.energy;
+      runs.num(e.E0).num(e.E1).num(e.damping).num(e.friction).num(e.dither).num(e.residual()).num(e.scale());
+    } else {
+      for (int k = 0; k < 7; ++k) runs.field("");
+    }
+    if (run.verdict) {
+      const SimVerdict& v = *run.verdict;
+      runs.field(v.growth.valid ? csv_number(v.growth.rate) : "").field(v.growth.valid ? csv_number(v.growth.uncertainty) : "");
+      runs.num(v.averaging_rate).num(v.averaging_D).field(std::string(to_string(v.long_run))).num(v.spread);
+    } else {
+      for (int k = 0; k < 6; ++k) runs.field("");
+    }
+    runs.num(run.seconds).end();
+  }
+  files.push_back({"runs.csv", runs.take()});
+  // time_series.csv, not series.csv: [table] already writes series.csv (band-limited square series).
+  if (o.series) points_file(out, &SimRun::series, "time_series.csv", "t,x,v", true, files);
+  if (o.poincare) points_file(out, &SimRun::poincare, "poincare.csv", "t,x,v", true, files);
+  if (o.envelope) points_file(out, &SimRun::envelope, "envelope.csv", "t,x_mean", false, files);
+  if (!out.sweeps.empty()) {
+    Csv c("v0,waveform,D_T,a_T,rate,rate_uncertainty,averaging_rate,long_run_state,oscillating,long_run_spread,run");
+    for (const auto& sw : out.sweeps)
+      for (std::size_t i : sw.runs) {
+        const SimRun& run = out.runs[i];
+        const SimVerdict& v = *run.verdict;
+        c.num(sw.v0).field(sw.waveform).num(run.D_T).num(run.a_T);
+        c.field(v.growth.valid ? csv_number(v.growth.rate) : "").field(v.growth.valid ? csv_number(v.growth.uncertainty) : "");
+        c.num(v.averaging_rate).field(std::string(to_string(v.long_run)));
+        c.integer(v.long_run == LongRunState::pure_slip || v.long_run == LongRunState::stick_slip ? 1 : 0).num(v.spread).integer(static_cast<long long>(i)).end();
+      }
+    files.push_back({"sweep.csv", c.take()});
+  }
+}
+
+}  // namespace quench::app

@@ -1,0 +1,177 @@
+// result.json pieces of [simulate]: the resolved section and every run's outputs.
+#include <cmath>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+using nlohmann::json;
+
+std::string sim_status_name(SimStatus s) {
+  switch (s) {
+    case SimStatus::completed: return "completed";
+    case SimStatus::max_steps: return "max_steps";
+    case SimStatus::zeno: return "zeno";
+    case SimStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string sim_phase_name(Phase p) {
+  switch (p) {
+    case Phase::slip_positive: return "slip_positive";
+    case Phase::slip_negative: return "slip_negative";
+    case Phase::stick: return "stick";
+  }
+  return "unknown";
+}
+
+std::string run_waveform(const SimRun& run) { return run.waveform.empty() ? std::string("none") : run.waveform; }
+
+namespace {
+
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(json_number(x));
+  return a;
+}
+json intervals(const std::vector<Interval>& v) {
+  json a = json::array();
+  for (const auto& i : v) a.push_back(json::array({json_number(i.lo), json_number(i.hi)}));
+  return a;
+}
+json maybe(const MaybeValue& m) {
+  if (m.value) return json_number(*m.value);
+  return nullptr;
+}
+
+json run_json(const SimRun& r, const SimOutputsSpec& o) {
+  const SimulationSummary& s = r.summary;
+  json j{{"v0", json_number(r.v0)},
+         {"waveform", run_waveform(r)},
+         {"D_T", json_number(r.D_T)},
+         {"a_T", json_number(r.a_T)},
+         {"initial", {{"x", json_number(r.initial.x)}, {"v", json_number(r.initial.y)}}},
+         {"status", sim_status_name(s.status)},
+         {"message", s.message},
+         {"final_state", {{"t", json_number(s.final_state.t)}, {"x", json_number(s.final_state.x)},
+                          {"v", json_number(s.final_state.y)}, {"phase", sim_phase_name(s.final_state.phase)}}},
+         {"steps", s.steps},
+         {"rejected", s.rejected},
+         {"stick_events", s.stick_events},
+         {"unstick_events", s.unstick_events},
+         {"reversal_events", s.reversal_events},
+         {"stick_time", json_number(s.stick_time)},
+         {"seconds", json_number(r.seconds)}};
+  if (o.energy) {
+    const EnergyBalance& e = s.energy;
+    j["energy"] = {{"E0", json_number(e.E0)},           {"E1", json_number(e.E1)},
+                   {"damping", json_number(e.damping)}, {"friction", json_number(e.friction)},
+                   {"dither", json_number(e.dither)},   {"residual", json_number(e.residual())},
+                   {"scale", json_number(e.scale())}};
+  }
+  if (r.stick_fraction) j["stick_fraction"] = json_number(*r.stick_fraction);
+  if (r.dither_power) j["dither_power"] = json_number(*r.dither_power);
+  if (r.frequency) {
+    j["frequency"] = maybe(*r.frequency);
+    if (!r.frequency->value) j["frequency_reason"] = r.frequency->reason;
+    j["frequency_unstick"] = maybe(*r.frequency_unstick);
+    if (!r.frequency_unstick->value) j["frequency_unstick_reason"] = r.frequency_unstick->reason;
+  }
+  if (o.series) j["series_points"] = r.series.size();
+  if (o.poincare) j["poincare_points"] = r.poincare.size();
+  if (o.envelope) j["envelope_points"] = r.envelope.size();
+  if (r.verdict) {
+    const SimVerdict& v = *r.verdict;
+    j["verdict"] = {{"rate", v.growth.valid ? json_number(v.growth.rate) : json(nullptr)},
+                    {"uncertainty", v.growth.valid ? json_number(v.growth.uncertainty) : json(nullptr)},
+                    {"rate_valid", v.growth.valid},
+                    {"rate_message", v.growth.message},
+                    {"fit_points", v.growth.points},
+                    {"fixed_point_x", json_number(v.growth.fixed_point_x)},
+                    {"slow_equilibrium", json_number(v.slow_equilibrium)},
+                    {"averaging_D", json_number(v.averaging_D)},
+                    {"averaging_rate", json_number(v.averaging_rate)},
+                    {"linearly_stable", v.growth.valid ? json(v.growth.rate < 0.0) : json(nullptr)},
+                    {"averaging_stable", v.averaging_D > 0.0},
+                    {"long_run_state", std::string(to_string(v.long_run))},
+                    {"long_run_spread", json_number(v.spread)},
+                    {"long_run_spread_halves", json::array({json_number(v.spread_first), json_number(v.spread_second)})},
+                    {"late_stick_events", v.late_stick_events}};
+  }
+  return j;
+}
+
+}  // namespace
+
+json simulate_inputs_json(const SimulateSpec& spec) {
+  json effects = json::array();
+  for (SimEffect e : spec.effects) effects.push_back(std::string(to_string(e)));
+  json j{{"effects", effects},
+         {"t_end", json_number(spec.t_end)},
+         {"initial", std::string(to_string(spec.initial))},
+         {"v0", numbers(spec.v0)}};
+  if (spec.initial == SimInitial::given) {
+    j["initial_x"] = json_number(spec.initial_x);
+    j["initial_v"] = json_number(spec.initial_v);
+  }
+  if (const auto& t = spec.tangential) {
+    json w = json::array();
+    for (const auto& l : t->waveforms) w.push_back(l);
+    j["tangential"] = {{"waveform", w}, {"D_T", numbers(t->D_T)}, {"R_T", json_number(t->R_T)}};
+    if (t->D_T_from_range) {
+      j["tangential"]["D_T_range"] = json::array({json_number(t->D_T_range[0]), json_number(t->D_T_range[1])});
+      j["tangential"]["D_T_points"] = t->D_T_points;
+    }
+  }
+  if (const auto& n = spec.normal)
+    j["normal"] = {{"waveform", n->waveform}, {"a_N", json_number(n->a_N)}, {"R_N", json_number(n->R_N)}};
+  const SimOutputsSpec& o = spec.outputs;
+  j["outputs"] = {{"series", o.series},       {"series_interval", json_number(o.series_interval)},
+                  {"series_from", json_number(o.series_from)},
+                  {"poincare", o.poincare},   {"envelope", o.envelope},
+                  {"stick_fraction", o.stick_fraction}, {"frequency", o.frequency},
+                  {"dither_power", o.dither_power},     {"energy", o.energy},
+                  {"verdict", o.verdict}};
+  const SimVerdictSpec& v = spec.verdict;
+  j["verdict"] = {{"perturbation", json_number(v.growth.perturbation)}, {"duration", json_number(v.growth.duration)},
+                  {"skip", json_number(v.growth.skip)},                 {"late_fraction", json_number(v.late_fraction)},
+                  {"steady_spread", json_number(v.steady_spread)},
+                  {"decay_ratio", json_number(v.decay_ratio)},      {"bisection_tol", json_number(v.bisection_tol)}};
+  const IntegratorOptions& i = spec.integrator;
+  j["integrator"] = {{"rel_tol", json_number(i.rel_tol)},     {"abs_tol", json_number(i.abs_tol)},
+                     {"event_tol", json_number(i.event_tol)}, {"h_max", json_number(i.h_max)},
+                     {"max_steps", i.max_steps},              {"max_events_at_instant", i.max_events_at_instant}};
+  return j;
+}
+
+json simulate_json(const SceneResults& r) {
+  const SimulateSpec& spec = *r.scene.simulate;
+  const SimulateOutput& out = *r.simulate;
+  json runs = json::array();
+  for (const auto& run : out.runs) runs.push_back(run_json(run, spec.outputs));
+  json sweeps = json::array();
+  for (const auto& sw : out.sweeps) {
+    json idx = json::array();
+    for (std::size_t i : sw.runs) idx.push_back(i);
+    sweeps.push_back({{"v0", json_number(sw.v0)},
+                      {"waveform", sw.waveform},
+                      {"R_T", json_number(sw.R_T)},
+                      {"runs", idx},
+                      {"rate_sign_changes_D_T", numbers(sw.rate_changes)},
+                      {"long_run_changes_D_T", numbers(sw.state_changes)},
+                      {"linearly_unstable_D_T", intervals(sw.unstable_D_T)},
+                      {"oscillating_from_initial_D_T", intervals(sw.oscillating_D_T)},
+                      {"averaging_unstable_D_T", intervals(sw.averaging_unstable_D_T)},
+                      {"bisection_tol", json_number(spec.verdict.bisection_tol)},
+                      {"bisection_runs", sw.bisection_runs}});
+  }
+  json files = json::array({"runs.csv"});
+  if (spec.outputs.series) files.push_back("time_series.csv");
+  if (spec.outputs.poincare) files.push_back("poincare.csv");
+  if (spec.outputs.envelope) files.push_back("envelope.csv");
+  if (!out.sweeps.empty()) files.push_back("sweep.csv");
+  return {{"runs", runs}, {"sweeps", sweeps}, {"files", files}};
+}
+
+}  // namespace quench::app

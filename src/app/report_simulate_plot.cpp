@@ -1,0 +1,144 @@
+// gnuplot scripts of [simulate]: displacement histories on a grid, the Poincaré section, and the
+// sweep (growth rate vs D_T against averaging's −D/2, long-run spread on the second axis).
+#include <sstream>
+
+#include "app/reports.hpp"
+#include "quench/error.hpp"
+
+namespace quench::app {
+
+namespace {
+
+constexpr std::size_t max_panels = 6;
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
+                   int width, int height) {
+  std::ostringstream os;
+  os << "# " << what << "\n"
+     << "# Scene: " << r.scene.name << (r.scene.title.empty() ? "" : " - " + r.scene.title) << "\n"
+     << "# Data: " << data << " (written by quench). Restyle freely, then rerun: gnuplot "
+     << image.substr(0, image.size() - 4) << ".gp\n"
+     << "set terminal pngcairo size " << width << "," << height << " enhanced font 'Sans,10'\n"
+     << "set output " << quote(image) << "\n"
+     << "set datafile separator ','\n"
+     << "set datafile missing ''\n"
+     << "set grid\n";
+  return os.str();
+}
+
+std::string run_title(const SimRun& run) {
+  return run.waveform.empty() ? "undithered, v0 = " + format_number(run.v0, 4)
+                              : run_waveform(run) + ", D_T = " + format_number(run.D_T, 4) + ", v0 = " + format_number(run.v0, 4);
+}
+
+/// A few runs, evenly spread over the list.
+std::vector<std::size_t> panel_runs(const SimulateOutput& out, bool need_series, bool need_poincare) {
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < out.runs.size(); ++i)
+    if ((!need_series || !out.runs[i].series.empty()) && (!need_poincare || !out.runs[i].poincare.empty()))
+      candidates.push_back(i);
+  if (candidates.size() <= max_panels) return candidates;
+  std::vector<std::size_t> pick;
+  for (std::size_t k = 0; k < max_panels; ++k) pick.push_back(candidates[k * (candidates.size() - 1) / (max_panels - 1)]);
+  return pick;
+}
+
+std::string grid(std::size_t n, int& width, int& height) {
+  const std::size_t cols = n <= 1 ? 1 : 2;
+  const std::size_t rows = (n + cols - 1) / cols;
+  width = cols == 1 ? 900 : 1200;
+  height = static_cast<int>(rows <= 1 ? 450 : 300 * rows);
+  return std::to_string(rows) + "," + std::to_string(cols);
+}
+
+PlotScript history_script(const SceneResults& r, const std::vector<std::size_t>& runs) {
+  int w = 0, h = 0;
+  const std::string layout = grid(runs.size(), w, h);
+  std::ostringstream os;
+  os << header(r, "Displacement history x(t), one panel per run (as the paper's Fig. 10/11 top rows).",
+               "time_series.csv (run,v0,waveform,D_T,t,x,v)", "displacement.png", w, h);
+  os << "set xlabel 't (1/omega_0)'\nset ylabel 'x'\nunset key\n"
+     << "set multiplot layout " << layout << " title " << quote(r.scene.title.empty() ? r.scene.name : r.scene.title)
+     << " noenhanced\n";
+  for (std::size_t i : runs) {
+    os << "set title " << quote(run_title(r.simulate->runs[i])) << " noenhanced\n"
+       << "plot 'time_series.csv' using 5:($1 == " << i << " ? $6 : NaN) with lines lw 1 lc 1\n";
+  }
+  os << "unset multiplot\n";
+  return {"displacement.gp", "displacement.png", os.str()};
+}
+
+PlotScript poincare_script(const SceneResults& r, const std::vector<std::size_t>& runs) {
+  int w = 0, h = 0;
+  const std::string layout = grid(runs.size(), w, h);
+  std::ostringstream os;
+  os << header(r, "Poincare section R_T t = 2 pi n: x_n vs x'_n, one panel per run (a point: steady; a closed orbit: oscillation).",
+               "poincare.csv (run,v0,waveform,D_T,t,x,v)", "poincare.png", w, h);
+  os << "set xlabel 'x_n'\nset ylabel 'x''_n'\nunset key\n"
+     << "set multiplot layout " << layout << " title " << quote(r.scene.title.empty() ? r.scene.name : r.scene.title)
+     << " noenhanced\n";
+  for (std::size_t i : runs)
+    os << "set title " << quote(run_title(r.simulate->runs[i])) << " noenhanced\n"
+       << "plot 'poincare.csv' using 6:($1 == " << i << " ? $7 : NaN) with points pt 7 ps 0.3 lc 2\n";
+  os << "unset multiplot\n";
+  return {"poincare.gp", "poincare.png", os.str()};
+}
+
+PlotScript sweep_script(const SceneResults& r) {
+  const SimulateOutput& out = *r.simulate;
+  std::ostringstream os;
+  os << header(r, "D_T sweep: growth rate of steady sliding (simulation) against averaging's -D/2; long-run Poincare "
+                  "spread from the initial condition on the right axis (log).",
+               "sweep.csv (v0,waveform,D_T,a_T,rate,rate_uncertainty,averaging_rate,long_run_state,oscillating,long_run_spread,run)",
+               "sweep.png", 1000, 600);
+  os << "set title " << quote(r.scene.title.empty() ? r.scene.name : r.scene.title) << " noenhanced\n"
+     << "set xlabel 'tangential dither amplitude D_T'\nset ylabel 'growth rate'\n"
+     << "set y2label 'long-run Poincare spread'\nset logscale y2\nset y2tics\nset ytics nomirror\n"
+     << "set key outside bottom center horizontal noenhanced\n"
+     << "set xzeroaxis lt -1\n"
+     << "plot ";
+  int lt = 1;
+  bool first = true;
+  for (const auto& sw : out.sweeps) {
+    const std::string sel = "(strcol(2) eq " + quote(sw.waveform) + " && abs($1 - " + csv_number(sw.v0) + ") < 1e-12)";
+    const std::string tag = sw.waveform + (out.sweeps.size() > 1 ? ", v0 = " + format_number(sw.v0, 4) : "");
+    if (!first) os << ", \\\n     ";
+    first = false;
+    os << "'sweep.csv' using 3:(" << sel << " ? $5 : NaN) with linespoints pt 7 ps 0.6 lw 1.5 lc " << lt
+       << " title " << quote("simulated rate, " + tag) << ", \\\n     "
+       << "'sweep.csv' using 3:(" << sel << " ? $7 : NaN) with lines dt 2 lw 1.5 lc " << lt
+       << " title " << quote("averaging -D/2, " + tag) << ", \\\n     "
+       << "'sweep.csv' using 3:(" << sel << " && $10 > 0 ? $10 : NaN) axes x1y2 with points pt 6 ps 0.8 lc " << lt + 1
+       << " title " << quote("Poincare spread, " + tag);
+    lt += 2;
+  }
+  os << "\n";
+  return {"sweep.gp", "sweep.png", os.str()};
+}
+
+}  // namespace
+
+void simulate_plot_scripts(const SceneResults& r, std::vector<PlotScript>& scripts) {
+  const SimOutputsSpec& o = r.scene.simulate->outputs;
+  if (o.series) {
+    const auto runs = panel_runs(*r.simulate, true, false);
+    if (!runs.empty()) scripts.push_back(history_script(r, runs));
+  }
+  if (o.poincare) {
+    const auto runs = panel_runs(*r.simulate, false, true);
+    if (!runs.empty()) scripts.push_back(poincare_script(r, runs));
+  }
+  if (!r.simulate->sweeps.empty()) scripts.push_back(sweep_script(r));
+}
+
+}  // namespace quench::app

@@ -1,0 +1,438 @@
+// The [simulate] job: one simulation per v0 x waveform x D_T with only the requested observers
+// attached; verdicts (growth rate of steady sliding vs averaging's −D/2, long-run state); D_T
+// sweeps with their transitions refined by bisection, next to averaging's unstable interval.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <atomic>
+#include <numbers>
+#include <thread>
+
+#include "app/jobs.hpp"
+#include "app/observers.hpp"
+#include "quench/averaging.hpp"
+#include "quench/growth_rate.hpp"
+#include "quench/sim_observers.hpp"
+#include "quench/stability.hpp"
+
+namespace quench::app {
+
+namespace {
+
+using std::numbers::pi;
+
+/// Runs f(0..n-1) on up to hardware_concurrency threads; rethrows the first exception.
+void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f) {
+  const std::size_t threads = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (std::size_t k = 0; k < threads; ++k)
+    pool.emplace_back([&] {
+      for (std::size_t i = next++; i < n; i = next++) {
+        try {
+          f(i);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+bool oscillating(LongRunState s) { return s == LongRunState::pure_slip || s == LongRunState::stick_slip; }
+
+/// What a run is: the model's inputs.
+struct RunKey {
+  double v0 = 0.0;
+  std::string waveform;  ///< "" = undithered
+  double D_T = 0.0;
+};
+
+class Simulator {
+ public:
+  Simulator(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law) : scene_(scene), spec_(spec), law_(law) {
+    for (const auto& w : scene.waveforms) waveforms_.emplace(w.label, build_waveform(w));
+  }
+
+  double R_T() const { return spec_.tangential ? spec_.tangential->R_T : 10.0; }
+  double zeta() const { return spec_.has(SimEffect::damping) ? scene_.system.zeta : 0.0; }
+  const Waveform& waveform(const std::string& label) const { return waveforms_.at(label); }
+
+  SimulationModel model(const RunKey& k) const {
+    SimulationModel m;
+    m.law = &law_;
+    m.zeta = zeta();
+    m.F = scene_.system.F;
+    m.v0 = k.v0;
+    if (!k.waveform.empty() && k.D_T > 0.0) m.tangential = TangentialDither{waveform(k.waveform), k.D_T, R_T()};
+    if (spec_.normal) m.normal = NormalDither{waveform(spec_.normal->waveform), spec_.normal->a_N, spec_.normal->R_N};
+    return m;
+  }
+
+  /// Averaging at (a_T, v0): μ̄(v0) and μ̄'(v0) of the run's waveform (the law itself when undithered).
+  EffectiveFrictionPoint averaged(const RunKey& k) const {
+    const bool dithered = !k.waveform.empty() && k.D_T > 0.0;
+    const EffectiveFriction ef(law_, dithered ? waveform(k.waveform) : Waveform::sine(), dithered ? k.D_T / R_T() : 0.0,
+                               scene_.averaging);
+    return ef.evaluate(k.v0);
+  }
+
+  SimState initial(const RunKey& k) const {
+    SimState s;
+    switch (spec_.initial) {
+      case SimInitial::rest: break;
+      case SimInitial::given:
+        s.x = spec_.initial_x;
+        s.y = spec_.initial_v;
+        break;
+      case SimInitial::steady: {
+        // Slow equilibrium Z̄ = F μ̄(v0) with the fast velocity a_T G(R_T t) at t = 0.
+        s.x = scene_.system.F * averaged(k).value;
+        if (!k.waveform.empty() && k.D_T > 0.0) s.y = k.D_T / R_T() * waveform(k.waveform).G(0.0);
+        break;
+      }
+    }
+    s.phase = s.y < k.v0 ? Phase::slip_positive : (s.y > k.v0 ? Phase::slip_negative : Phase::stick);
+    return s;
+  }
+
+  /// Poincaré spread over the late window (max of the x and x' ranges).
+  static double spread(const std::vector<PoincareObserver::Point>& p, double t_late, double t_stop = HUGE_VAL) {
+    double xl = HUGE_VAL, xh = -HUGE_VAL, yl = HUGE_VAL, yh = -HUGE_VAL;
+    for (const auto& q : p)
+      if (q.t >= t_late && q.t < t_stop) {
+        xl = std::min(xl, q.x);
+        xh = std::max(xh, q.x);
+        yl = std::min(yl, q.y);
+        yh = std::max(yh, q.y);
+      }
+    return xh >= xl ? std::max(xh - xl, yh - yl) : 0.0;
+  }
+
+  /// Steady, decaying towards steady, or a sustained oscillation, from the late Poincaré points.
+  LongRunState classify(const std::vector<PoincareObserver::Point>& p, double t_late, long late_sticks,
+                        SimVerdict* v = nullptr) const {
+    const double t_mid = 0.5 * (t_late + spec_.t_end);
+    const double all = spread(p, t_late), first = spread(p, t_late, t_mid), second = spread(p, t_mid);
+    if (v != nullptr) {
+      v->spread = all;
+      v->spread_first = first;
+      v->spread_second = second;
+    }
+    if (all < spec_.verdict.steady_spread) return LongRunState::steady_sliding;
+    if (second < spec_.verdict.decay_ratio * first) return LongRunState::decaying;
+    return late_sticks > 0 ? LongRunState::stick_slip : LongRunState::pure_slip;
+  }
+
+  GrowthRate growth(const RunKey& k, double slow_equilibrium) const {
+    SimulationModel m = model(k);
+    // The Poincaré map needs a dither period: an undithered run is sampled at R_T (zero amplitude).
+    if (!m.tangential) m.tangential = TangentialDither{Waveform::sine(), 0.0, R_T()};
+    try {
+      return estimate_growth_rate(m, slow_equilibrium, linear_window(m, slow_equilibrium));
+    } catch (const InputError& e) {
+      GrowthRate g;
+      g.valid = false;
+      g.message = e.what();
+      return g;
+    }
+  }
+
+  SimVerdict verdict_without_long_run(const RunKey& k) const {
+    SimVerdict v;
+    const EffectiveFrictionPoint p = averaged(k);
+    v.slow_equilibrium = scene_.system.F * p.value;
+    v.averaging_D = 2.0 * zeta() + scene_.system.F * p.slope;
+    v.averaging_rate = -0.5 * v.averaging_D;
+    v.growth = growth(k, v.slow_equilibrium);
+    return v;
+  }
+
+  /// The fit window of the growth rate, kept in the linear regime: the library fits every section
+  /// point up to `duration`, so for a fast-growing perturbation it would fit the saturated
+  /// (stick-slip) motion. A probe run from the same start finds where the deviation from Z̄ has
+  /// grown `growth_cap` times its initial size; the fit then ends there.
+  GrowthRateOptions linear_window(const SimulationModel& m, double slow_equilibrium) const {
+    constexpr double growth_cap = 20.0;
+    constexpr std::size_t reference_points = 5;
+    GrowthRateOptions o = spec_.verdict.growth;
+    const double R = m.tangential->frequency, T = 2.0 * pi / R;
+    PoincareObserver probe(R);
+    const SimState start{0.0, slow_equilibrium + o.perturbation, m.tangential->amplitude / R * m.tangential->waveform.G(0.0),
+                         Phase::slip_positive};
+    (void)simulate(m, start, o.duration, o.integrator, &probe);
+    const auto& p = probe.points();
+    double ref = std::abs(o.perturbation);
+    for (std::size_t i = 0; i < p.size() && i < reference_points; ++i) ref = std::max(ref, std::abs(p[i].x - slow_equilibrium));
+    for (std::size_t i = reference_points; i < p.size(); ++i)
+      if (std::abs(p[i].x - slow_equilibrium) > growth_cap * ref) {
+        o.duration = std::max(p[i].t, 12.0 * T);
+        o.skip = std::min(o.skip, 0.25 * o.duration);
+        break;
+      }
+    return o;
+  }
+
+  /// Only the long-run state (bisection): Poincaré section and late events, nothing else.
+  bool oscillates(const RunKey& k) const {
+    const double t_late = (1.0 - spec_.verdict.late_fraction) * spec_.t_end;
+    PoincareObserver poincare(R_T());
+    LateEventObserver late(t_late, spec_.t_end);
+    MultiObserver all;
+    all.add(&poincare);
+    all.add(&late);
+    (void)simulate(model(k), initial(k), spec_.t_end, spec_.integrator, &all);
+    return oscillating(classify(poincare.points(), t_late, late.stick_events()));
+  }
+
+  SimRun run(const RunKey& k) const {
+    const auto start = std::chrono::steady_clock::now();
+    const SimOutputsSpec& o = spec_.outputs;
+    SimRun r;
+    r.v0 = k.v0;
+    r.waveform = k.waveform;
+    r.D_T = k.D_T;
+    r.a_T = k.D_T / R_T();
+    r.initial = initial(k);
+    const double t_late = (1.0 - spec_.verdict.late_fraction) * spec_.t_end;
+    const double t_half = 0.5 * spec_.t_end;
+    // Only the requested outputs' observers are attached.
+    std::optional<PoincareObserver> poincare;
+    std::optional<TimeSeriesObserver> series;
+    std::optional<EnvelopeObserver> envelope;
+    std::optional<LateEventObserver> late;
+    MultiObserver all;
+    if (o.poincare || o.verdict || o.frequency) all.add(&poincare.emplace(R_T()));
+    if (o.series) all.add(&series.emplace(o.series_interval));
+    if (o.envelope) all.add(&envelope.emplace(R_T()));
+    if (o.verdict || o.frequency) all.add(&late.emplace(t_late, t_half));
+    r.summary = simulate(model(k), r.initial, spec_.t_end, spec_.integrator, all.empty() ? nullptr : &all);
+    if (series)
+      for (const auto& p : series->samples())
+        if (p.t >= o.series_from) r.series.push_back({p.t, p.x, p.y});
+    if (o.poincare)
+      for (const auto& p : poincare->points()) r.poincare.push_back({p.t, p.x, p.y});
+    if (envelope)
+      for (const auto& p : envelope->points()) r.envelope.push_back({p.t, p.x, 0.0});
+    if (o.stick_fraction) r.stick_fraction = r.summary.stick_time / spec_.t_end;
+    if (o.dither_power) r.dither_power = r.summary.energy.dither / spec_.t_end;
+    if (o.frequency) {
+      r.frequency = poincare_frequency(poincare->points(), t_half);
+      r.frequency_unstick = unstick_frequency(late->unstick_times(), t_half);
+    }
+    if (o.verdict) {
+      SimVerdict v = verdict_without_long_run(k);
+      v.late_stick_events = late->stick_events();
+      v.long_run = classify(poincare->points(), t_late, v.late_stick_events, &v);
+      r.verdict = v;
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
+
+ private:
+  MaybeValue poincare_frequency(const std::vector<PoincareObserver::Point>& p, double t_from) const {
+    std::vector<PoincareObserver::Point> w;
+    for (const auto& q : p)
+      if (q.t >= t_from) w.push_back(q);
+    if (w.size() < 8) return {std::nullopt, "too few Poincare points in the late half"};
+    double mean = 0.0, lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (const auto& q : w) {
+      mean += q.x;
+      lo = std::min(lo, q.x);
+      hi = std::max(hi, q.x);
+    }
+    mean /= static_cast<double>(w.size());
+    if (hi - lo < spec_.verdict.steady_spread) return {std::nullopt, "no slow motion (steady on the Poincare section)"};
+    std::vector<double> up;  // upward crossings of the mean, linearly interpolated
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const double a = w[i - 1].x - mean, b = w[i].x - mean;
+      if (a < 0.0 && b >= 0.0) up.push_back(w[i - 1].t + (w[i].t - w[i - 1].t) * (-a) / (b - a));
+    }
+    if (up.size() < 3) return {std::nullopt, "fewer than 3 mean crossings of x_n in the late half"};
+    const double period = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+    return {2.0 * pi / period, ""};
+  }
+
+  static MaybeValue unstick_frequency(const std::vector<double>& unsticks, double t_from) {
+    std::vector<double> t;
+    for (double u : unsticks)
+      if (u >= t_from) t.push_back(u);
+    if (t.size() < 3) return {std::nullopt, "fewer than 3 unstick events in the late half"};
+    const double period = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    return {2.0 * pi / period, ""};
+  }
+
+  const Scene& scene_;
+  const SimulateSpec& spec_;
+  const FrictionLaw& law_;
+  std::map<std::string, Waveform> waveforms_;
+};
+
+std::vector<RunKey> enumerate_runs(const SimulateSpec& spec) {
+  std::vector<RunKey> keys;
+  for (double v0 : spec.v0) {
+    if (!spec.tangential) {
+      keys.push_back({v0, "", 0.0});
+      continue;
+    }
+    bool undithered = false;
+    for (const auto& w : spec.tangential->waveforms)
+      for (double D : spec.tangential->D_T) {
+        if (D == 0.0) {
+          if (undithered) continue;
+          undithered = true;
+          keys.push_back({v0, "", 0.0});
+        } else {
+          keys.push_back({v0, w, D});
+        }
+      }
+  }
+  return keys;
+}
+
+/// Intervals of the sorted grid where flag holds, with the bisected boundaries in between.
+std::vector<Interval> flag_intervals(const std::vector<double>& D, const std::vector<int>& flag,
+                                     const std::map<std::size_t, double>& boundary) {
+  std::vector<Interval> out;
+  bool open = false;
+  double start = 0.0;
+  const auto edge = [&](std::size_t i) { return boundary.count(i - 1) ? boundary.at(i - 1) : D[i]; };
+  for (std::size_t i = 0; i < D.size(); ++i) {
+    if (flag[i] < 0) continue;  // unknown point
+    if (flag[i] == 1 && !open) {
+      open = true;
+      start = i == 0 ? D[0] : edge(i);
+    }
+    if (flag[i] == 0 && open) {
+      out.push_back({start, edge(i)});
+      open = false;
+    }
+  }
+  if (open) out.push_back({start, D.back()});
+  return out;
+}
+
+}  // namespace
+
+SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
+                            const ProgressFactory& progress) {
+  SimulateOutput out;
+  const Simulator sim(scene, spec, law);
+  const std::vector<RunKey> keys = enumerate_runs(spec);
+  out.runs.resize(keys.size());
+  ProgressCallback bar = progress ? progress("simulate") : ProgressCallback{};
+  std::atomic<std::size_t> done{0};
+  std::mutex bar_mutex;
+  parallel_for(keys.size(), [&](std::size_t i) {
+    out.runs[i] = sim.run(keys[i]);
+    const std::size_t d = ++done;
+    if (bar) {
+      std::lock_guard<std::mutex> lock(bar_mutex);
+      bar(d, keys.size());
+    }
+  });
+  if (!spec.outputs.verdict || !spec.tangential) return out;
+
+  // Sweeps: every (v0, waveform) with at least 3 distinct D_T (the undithered run belongs to each).
+  struct Job {
+    std::size_t sweep;
+    bool rate;  ///< growth-rate sign (else long-run state)
+    std::size_t gap;  ///< between grid points gap and gap + 1
+    double lo, hi;
+    int flag_lo;
+    double result = 0.0;
+    int evaluations = 0;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::vector<double>> grids;
+  std::vector<std::vector<int>> rate_flags, state_flags;
+  for (double v0 : spec.v0)
+    for (const auto& w : spec.tangential->waveforms) {
+      SimSweep sw;
+      sw.v0 = v0;
+      sw.waveform = w;
+      sw.R_T = sim.R_T();
+      for (std::size_t i = 0; i < out.runs.size(); ++i) {
+        const SimRun& r = out.runs[i];
+        if (r.v0 == v0 && (r.waveform == w || r.waveform.empty())) sw.runs.push_back(i);
+      }
+      if (sw.runs.size() < 3) continue;
+      std::sort(sw.runs.begin(), sw.runs.end(), [&](std::size_t a, std::size_t b) { return out.runs[a].D_T < out.runs[b].D_T; });
+      std::vector<double> D;
+      std::vector<int> rf, sf;
+      for (std::size_t i : sw.runs) {
+        const SimRun& r = out.runs[i];
+        D.push_back(r.D_T);
+        rf.push_back(r.verdict->growth.valid ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
+        sf.push_back(oscillating(r.verdict->long_run) ? 1 : 0);
+      }
+      const std::size_t index = out.sweeps.size();
+      for (std::size_t g = 0; g + 1 < D.size(); ++g) {
+        if (rf[g] >= 0 && rf[g + 1] >= 0 && rf[g] != rf[g + 1]) jobs.push_back({index, true, g, D[g], D[g + 1], rf[g]});
+        if (sf[g] != sf[g + 1]) jobs.push_back({index, false, g, D[g], D[g + 1], sf[g]});
+      }
+      // Averaging's unstable interval at v0, in D_T.
+      const StabilityProblem problem(law, sim.waveform(w), SystemParams{sim.zeta(), scene.system.F}, scene.stability);
+      for (const auto& iv : problem.unstable_a_T(v0, D.front() / sw.R_T, D.back() / sw.R_T))
+        sw.averaging_unstable_D_T.push_back({iv.lo * sw.R_T, iv.hi * sw.R_T});
+      grids.push_back(D);
+      rate_flags.push_back(rf);
+      state_flags.push_back(sf);
+      out.sweeps.push_back(std::move(sw));
+    }
+  const double tol = spec.verdict.bisection_tol;
+  ProgressCallback bbar = progress && !jobs.empty() ? progress("bisection") : ProgressCallback{};
+  done = 0;
+  parallel_for(jobs.size(), [&](std::size_t j) {
+    Job& job = jobs[j];
+    const SimSweep& sw = out.sweeps[job.sweep];
+    const auto flag = [&](double D) -> int {
+      ++job.evaluations;
+      const RunKey k{sw.v0, sw.waveform, D};
+      if (job.rate) {
+        const SimVerdict v = sim.verdict_without_long_run(k);
+        return v.growth.valid ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
+      }
+      return sim.oscillates(k) ? 1 : 0;
+    };
+    double lo = job.lo, hi = job.hi;
+    while (tol > 0.0 && hi - lo > tol) {
+      const double mid = 0.5 * (lo + hi);
+      const int f = flag(mid);
+      if (f < 0) break;  // fit impossible here: keep the bracket
+      (f == job.flag_lo ? lo : hi) = mid;
+    }
+    job.result = 0.5 * (lo + hi);
+    const std::size_t d = ++done;
+    if (bbar) {
+      std::lock_guard<std::mutex> lock(bar_mutex);
+      bbar(d, jobs.size());
+    }
+  });
+  for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
+    std::map<std::size_t, double> rate_b, state_b;
+    for (const Job& job : jobs) {
+      if (job.sweep != s) continue;
+      (job.rate ? out.sweeps[s].rate_changes : out.sweeps[s].state_changes).push_back(job.result);
+      (job.rate ? rate_b : state_b)[job.gap] = job.result;
+      out.sweeps[s].bisection_runs += job.evaluations;
+    }
+    out.sweeps[s].unstable_D_T = flag_intervals(grids[s], rate_flags[s], rate_b);
+    out.sweeps[s].oscillating_D_T = flag_intervals(grids[s], state_flags[s], state_b);
+  }
+  return out;
+}
+
+}  // namespace quench::app
