@@ -45,4 +45,44 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
   return m;
 }
 
+std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
+                                            double v0, double a_lo, double a_hi, const SimulatedMapOptions& o,
+                                            int scan_points, double a_tol) {
+  system.validate();
+  require(a_hi > a_lo && a_lo >= 0.0, "a_T_range", "needs 0 <= lo < hi");
+  require(scan_points >= 2 && scan_points <= 10000, "scan_points", "must be in 2..10000");
+  require_positive(a_tol, "a_tol");
+  auto unstable = [&](double a) {
+    const EffectiveFriction ef(law, waveform, a);
+    SimulationModel model;
+    model.law = &law;
+    model.zeta = system.zeta;
+    model.F = system.F;
+    model.v0 = v0;
+    model.tangential = TangentialDither{waveform, a * o.R_T, o.R_T};
+    const GrowthRate g = estimate_growth_rate(model, system.F * ef.value(v0), o.growth);
+    return g.valid && g.rate > 0.0;
+  };
+  std::vector<double> a(static_cast<std::size_t>(scan_points));
+  for (int i = 0; i < scan_points; ++i) a[static_cast<std::size_t>(i)] = a_lo + (a_hi - a_lo) * i / (scan_points - 1);
+  const auto flags = parallel_map<char>(a.size(), [&](std::size_t i) { return static_cast<char>(unstable(a[i])); }, o.parallel);
+  auto refine = [&](double lo, double hi, bool lo_state) {  // the switch point between two scan nodes
+    for (int it = 0; it < 60 && hi - lo > a_tol; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (unstable(mid) == lo_state ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  std::vector<Interval> out;
+  double start = flags[0] ? a_lo : 0.0;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    if (flags[i] == flags[i - 1]) continue;
+    const double x = refine(a[i - 1], a[i], flags[i - 1] != 0);
+    if (flags[i]) start = x;
+    else out.push_back({start, x});
+  }
+  if (flags.back()) out.push_back({start, a_hi});
+  return out;
+}
+
 }  // namespace quench

@@ -52,3 +52,23 @@ TEST_CASE("a simulated stability map agrees with averaging and does not depend o
   CHECK(one.rate == two.rate);
   CHECK(one.agreement >= 0.9);
 }
+
+TEST_CASE("the simulated unstable a_T interval converges to averaging's as R_T grows", "[simulate][verify]") {
+  // Decreasing law, v0 = 1, sine: averaging's lower end (upper boundary (41) reaching v0 = 1).
+  const StabilityProblem avg(test::decreasing, Waveform::sine(), test::paper);
+  const auto ref = avg.unstable_a_T(1.0, 0.2, 0.9);
+  REQUIRE(ref.size() == 1);
+  double previous = HUGE_VAL;
+  for (double R : {10.0, 40.0}) {
+    SimulatedMapOptions o;
+    o.R_T = R;
+    o.growth.duration = 150.0;
+    const auto sim = simulated_unstable_a_T(test::decreasing, Waveform::sine(), test::paper, 1.0, 0.2, 0.9, o, 8, 1e-4);
+    INFO("R_T " << R);
+    REQUIRE(!sim.empty());
+    const double error = std::abs(sim.front().lo - ref.front().lo);
+    CHECK(error < previous);
+    previous = error;
+  }
+  CHECK(previous <= 0.01);
+}

@@ -28,4 +28,11 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
                                      const Window& window, int n_a, int n_v, const SimulatedMapOptions& options = {},
                                      const ProgressCallback& progress = {});
 
+/// The simulated unstable a_T set at belt speed v0 (growth rate > 0): a scan of `scan_points`
+/// values of a_T on [a_lo, a_hi], each sign change refined by bisection to `a_tol`. Compare with
+/// StabilityProblem::unstable_a_T (averaging); the two converge as R_T grows.
+std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
+                                            double v0, double a_lo, double a_hi, const SimulatedMapOptions& options = {},
+                                            int scan_points = 16, double a_tol = 1e-3);
+
 }  // namespace quench
