@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "app/csv_builder.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -11,30 +12,6 @@ namespace {
 
 constexpr int optimum_samples = 513;  ///< waveforms.csv: points over [0, 2 pi]
 
-class Csv {
- public:
-  explicit Csv(const std::string& header) { text_ = header + "\n"; }
-  Csv& field(const std::string& s) {
-    sep();
-    text_ += s;  // labels are validated free of commas and quotes
-    return *this;
-  }
-  Csv& num(double x) { return field(csv_number(x)); }
-  Csv& integer(long long x) { return field(std::to_string(x)); }
-  void end() {
-    text_ += "\n";
-    first_ = true;
-  }
-  std::string take() { return std::move(text_); }
-
- private:
-  void sep() {
-    if (!first_) text_ += ",";
-    first_ = false;
-  }
-  std::string text_;
-  bool first_ = true;
-};
 
 std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : std::string(); }
 

@@ -15,12 +15,7 @@
 
 namespace quench::app {
 
-namespace fs = std::filesystem;
-
-namespace {
-
-/// A gnuplot single-quoted string literal ('' escapes a quote).
-std::string quote(const std::string& s) {
+std::string gnuplot_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
     if (c == '\'') out += "''";
@@ -29,6 +24,12 @@ std::string quote(const std::string& s) {
   }
   return out + "'";
 }
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quote(const std::string& s) { return gnuplot_quote(s); }
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";

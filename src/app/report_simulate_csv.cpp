@@ -2,6 +2,7 @@
 // envelope.csv (requested outputs only) and sweep.csv (D_T sweeps).
 #include <cmath>
 
+#include "app/csv_builder.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -9,27 +10,6 @@ namespace quench::app {
 
 namespace {
 
-class Csv {
- public:
-  explicit Csv(const std::string& header) { text_ = header + "\n"; }
-  Csv& field(const std::string& s) {
-    if (!first_) text_ += ",";
-    first_ = false;
-    text_ += s;  // labels are validated free of commas and quotes
-    return *this;
-  }
-  Csv& num(double x) { return field(csv_number(x)); }
-  Csv& integer(long long x) { return field(std::to_string(x)); }
-  void end() {
-    text_ += "\n";
-    first_ = true;
-  }
-  std::string take() { return std::move(text_); }
-
- private:
-  std::string text_;
-  bool first_ = true;
-};
 
 std::string maybe(const std::optional<MaybeValue>& m) {
   return m && m->value ? csv_number(*m->value) : std::string();

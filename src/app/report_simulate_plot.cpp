@@ -11,15 +11,7 @@ namespace {
 
 constexpr std::size_t max_panels = 6;
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "''";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out + "'";
-}
+std::string quote(const std::string& s) { return gnuplot_quote(s); }
 
 std::string header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
                    int width, int height) {

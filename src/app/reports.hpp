@@ -79,5 +79,7 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
 nlohmann::json json_number(double x);
 /// Shortest round-trip text of a double for CSV files ("" for a non-finite value).
 std::string csv_number(double x);
+/// A gnuplot single-quoted string literal ('' escapes a quote, newlines become spaces).
+std::string gnuplot_quote(const std::string& s);
 
 }  // namespace quench::app
