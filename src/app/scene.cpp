@@ -98,22 +98,26 @@ Scene default_scene(const std::string& name) {
 
 // ---- validation (shared by parsed scenes and scenes built in code) ---------------------------
 
+[[noreturn]] void scene_fail(const Scene& scene, const std::string& key, const std::string& problem) {
+  throw SceneError(scene.where(key), key, problem);
+}
+
+std::string scene_number(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
 namespace {
 
 constexpr int max_cells = 4000;
 constexpr int max_points = 100000;
 constexpr int max_harmonics = 100000;
 
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) {
-  throw SceneError(s.where(key), key, problem);
-}
+[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(12);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return scene_number(x); }
 
 void check_finite(const Scene& s, const std::string& key, double x) {
   if (!std::isfinite(x)) fail(s, key, "must be a finite number, got " + num(x));

@@ -258,4 +258,9 @@ ObjectiveContext objective_context(const Scene& scene, const OptimizeSpec& spec,
 /// maps the library key to "section.key" when that key exists, else to the section line.
 [[noreturn]] void rethrow_in_scene(const Scene& scene, const std::string& section, const InputError& error);
 
+/// Throws the SceneError for `key` (file:line:key from the scene's recorded positions).
+[[noreturn]] void scene_fail(const Scene& scene, const std::string& key, const std::string& problem);
+/// A number as scene messages show it (12 significant digits).
+std::string scene_number(double x);
+
 }  // namespace quench::app

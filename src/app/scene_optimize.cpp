@@ -11,16 +11,9 @@ namespace {
 
 constexpr int max_belt_speed_points = 10000;
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(12);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return scene_number(x); }
 
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) {
-  throw SceneError(s.where(key), key, problem);
-}
+[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
 
 /// The scene key that set what the library calls `lib_key`.
 std::string scene_key(const Scene& s, const std::string& lib_key) {

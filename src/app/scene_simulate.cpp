@@ -13,16 +13,9 @@ namespace {
 constexpr int max_D_T_points = 10000;
 constexpr double max_samples = 5e7;  ///< series / Poincaré points per run
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(12);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return scene_number(x); }
 
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) {
-  throw SceneError(s.where(key), key, problem);
-}
+[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
 
 void check_positive(const Scene& s, const std::string& key, double x) {
   if (!(std::isfinite(x) && x > 0.0)) fail(s, key, "must be > 0, got " + num(x));
