@@ -4,6 +4,21 @@
 
 namespace quench {
 
+namespace {
+// The growth rate of steady sliding at (a_T, v0) with D_T = a_T R_T, started from averaging's
+// slow equilibrium F μ̄(v0): one cell of a simulated map, one probe of a boundary search.
+GrowthRate cell_growth_rate(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
+                            const EffectiveFriction& ef, double a, double v, const SimulatedMapOptions& o) {
+  SimulationModel model;
+  model.law = &law;
+  model.zeta = system.zeta;
+  model.F = system.F;
+  model.v0 = v;
+  model.tangential = TangentialDither{waveform, a * o.R_T, o.R_T};
+  return estimate_growth_rate(model, system.F * ef.value(v), o.growth);
+}
+}  // namespace
+
 SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
                                      const Window& window, int n_a, int n_v, const SimulatedMapOptions& o,
                                      const ProgressCallback& progress) {
@@ -24,13 +39,7 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
         const double a = m.a_T[c / nv], v = m.v0[c % nv];
         const EffectiveFriction ef(law, waveform, a);
         m.averaging_rate[c] = -0.5 * (2.0 * system.zeta + system.F * ef.slope(v));
-        SimulationModel model;
-        model.law = &law;
-        model.zeta = system.zeta;
-        model.F = system.F;
-        model.v0 = v;
-        model.tangential = TangentialDither{waveform, a * o.R_T, o.R_T};
-        const GrowthRate g = estimate_growth_rate(model, system.F * ef.value(v), o.growth);
+        const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v, o);
         m.rate[c] = g.valid ? g.rate : 0.0;
         m.valid[c] = g.valid ? 1 : 0;
       },
@@ -54,13 +63,7 @@ std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Wavef
   require_positive(a_tol, "a_tol");
   auto unstable = [&](double a) {
     const EffectiveFriction ef(law, waveform, a);
-    SimulationModel model;
-    model.law = &law;
-    model.zeta = system.zeta;
-    model.F = system.F;
-    model.v0 = v0;
-    model.tangential = TangentialDither{waveform, a * o.R_T, o.R_T};
-    const GrowthRate g = estimate_growth_rate(model, system.F * ef.value(v0), o.growth);
+    const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v0, o);
     return g.valid && g.rate > 0.0;
   };
   std::vector<double> a(static_cast<std::size_t>(scan_points));

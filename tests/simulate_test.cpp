@@ -23,6 +23,15 @@ struct Events : SimObserver {
   void on_event(const SimEvent& e) override { events.push_back(e); }
 };
 
+// The paper's Fig. 11 system: decreasing law, v0 = 1, triangle dither at R_T = 10.
+SimulationModel fig11_model(double D_T) {
+  SimulationModel m;
+  m.law = &test::decreasing;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), D_T, 10.0};
+  return m;
+}
+
 // μ₊(w) = μ0 + c w: slip phases are linear ODEs with a closed-form solution.
 class LinearLaw final : public FrictionLaw {
  public:
@@ -185,13 +194,7 @@ TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-sl
   // paper's runs from rest oscillate from D_T ≈ 4. At D_T = 4.5 the linearised Poincaré map of
   // steady sliding is stable (negative growth rate), yet the run from zero initial conditions
   // ends on a large oscillation: two attractors, and the paper's onset at 4 is the other one's.
-  auto model = [](double DT) {
-    SimulationModel m;
-    m.law = &test::decreasing;
-    m.v0 = 1.0;
-    m.tangential = TangentialDither{Waveform::triangle(), DT, 10.0};
-    return m;
-  };
+  const auto model = fig11_model;
   auto spread_from_rest = [&](double DT) {
     PoincareObserver p(10.0);
     simulate(model(DT), {}, 2000.0, {}, &p);
@@ -237,13 +240,7 @@ TEST_CASE("no event is missed at loose tolerances: the final state converges wit
 
 TEST_CASE("long-run states (steady or stick-slip) and a partly steady basin where both coexist",
           "[simulate][verify]") {
-  auto model = [](double DT) {
-    SimulationModel m;
-    m.law = &test::decreasing;
-    m.v0 = 1.0;
-    m.tangential = TangentialDither{Waveform::triangle(), DT, 10.0};
-    return m;
-  };
+  const auto model = fig11_model;
   LongRunOptions o;
   o.t_end = 1500.0;
   CHECK(classify_long_run(model(14.0), {}, o).state == LongRunState::steady_sliding);
