@@ -13,6 +13,10 @@ double FrictionLaw::mu(double v) const {
 }
 double FrictionLaw::dmu(double v) const { return dmu_plus(std::abs(v)); }
 
+double FrictionLaw::mu_plus_continued(double w) const {
+  return w >= 0.0 ? mu_plus(w) : mu_plus(0.0) + dmu_plus(0.0) * w;
+}
+
 LevelsLaw::LevelsLaw(double mu_s, double mu_m, double v_m) : mu_s_(mu_s), mu_m_(mu_m), v_m_(v_m) {
   require_positive(mu_s, "mu_s");
   require_nonnegative(mu_m, "mu_m");

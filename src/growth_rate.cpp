@@ -69,20 +69,50 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
     return g;
   }
   const auto& p = section.points();
-  std::size_t first = 0;
-  while (first < p.size() && p[first].t < o.skip) ++first;
+  const double d0 = std::max(std::abs(o.perturbation), 1e-300);
   // Fit only while the motion is a small perturbation in slip: stop at the first stick, or once
   // the deviation from the slow equilibrium has grown twentyfold.
-  std::size_t last = first;
-  const double d0 = std::max(std::abs(o.perturbation), 1e-300);
-  while (last < p.size() && p[last].t < observer.first_stick &&
-         std::abs(p[last].x - slow_equilibrium) <= 20.0 * d0)
-    ++last;
-  if (last < p.size()) g.message = "fit ends at t = " + format_number(p[last].t, 6) + " (the perturbation left the linear regime); ";
-  g.points = static_cast<int>(last - first);
+  const auto linear = [&](std::size_t i) {
+    return p[i].t < observer.first_stick && std::abs(p[i].x - slow_equilibrium) <= 20.0 * d0;
+  };
+  const auto window = [&](double skip, std::size_t& first, std::size_t& last) {
+    first = 0;
+    while (first < p.size() && p[first].t < skip) ++first;
+    last = first;
+    while (last < p.size() && linear(last)) ++last;
+  };
+  std::size_t first = 0, last = 0;
+  window(o.skip, first, last);
   double l_all = 0.0, l1 = 0.0, l2 = 0.0, fx = 0.0, f1 = 0.0, f2 = 0.0;
-  const std::size_t mid = first + (last - first) / 2;
-  if (!fit_map(p, first, last, l_all, fx) || !fit_map(p, first, mid, l1, f1) || !fit_map(p, mid, last, l2, f2)) {
+  const auto fit = [&] {
+    const std::size_t mid = first + (last - first) / 2;
+    return fit_map(p, first, last, l_all, fx) && fit_map(p, first, mid, l1, f1) && fit_map(p, mid, last, l2, f2);
+  };
+  bool fitted = fit();
+  if (!fitted) {
+    // A fast-growing perturbation can leave the linear regime before `skip`. The transient left
+    // out is then shortened to a quarter of the linear window, whose length is where the
+    // deviation from Z̄ first exceeds twenty times its early size (the first five section points;
+    // Z̄ is averaging's, off the true fixed point by O(1/R_T²)), and at least 12 dither periods.
+    constexpr std::size_t early = 5;
+    double ref = d0;
+    for (std::size_t i = 0; i < p.size() && i < early; ++i) ref = std::max(ref, std::abs(p[i].x - slow_equilibrium));
+    double window_length = o.duration;
+    for (std::size_t i = early; i < p.size(); ++i)
+      if (std::abs(p[i].x - slow_equilibrium) > 20.0 * ref) {
+        window_length = std::max(p[i].t, 12.0 * T);
+        break;
+      }
+    const double skip = std::min(o.skip, 0.25 * window_length);
+    if (skip < o.skip) {
+      window(skip, first, last);
+      fitted = fit();
+      g.message = "skip shortened to " + format_number(skip, 6) + "; ";
+    }
+  }
+  if (last < p.size()) g.message += "fit ends at t = " + format_number(p[last].t, 6) + " (the perturbation left the linear regime); ";
+  g.points = static_cast<int>(last - first);
+  if (!fitted) {
     g.message += "too few section points for a fit";
     return g;
   }

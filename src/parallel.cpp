@@ -34,9 +34,12 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& task, c
       cv.notify_one();
     }
   };
+  // With progress to report, the caller only waits and reports (it sleeps on the condition
+  // variable), so all `threads` workers are pool threads; otherwise the caller is one of them.
+  const bool report = threads > 1 && progress;
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  if (threads == 1 || !progress) {
+  for (unsigned t = report ? 0 : 1; t < threads; ++t) pool.emplace_back(worker);
+  if (!report) {
     worker();
   } else {
     // The caller reports progress while the pool works.

@@ -1,14 +1,14 @@
 #include "quench/simulate.hpp"
 
-#include <gsl/gsl_poly.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 
 #include "quench/error.hpp"
+#include "quench/polynomial_roots.hpp"
 #include "quench/roots.hpp"
+#include "quench/runge_kutta.hpp"
 
 namespace quench {
 
@@ -72,12 +72,12 @@ double next_break(const std::vector<double>& breaks, double R, double t) {
   return (2 * pi * (cycles + 1) + breaks.front()) / R;
 }
 
-constexpr int kN = 5;  // x, y, W_damping, W_friction, W_dither
-using Vec = std::array<double, kN>;
-
-// The right-hand side, assembled at compile time from the requested effects.
-template <bool Damping, bool Tangential, bool Normal>
+// The right-hand side, assembled at compile time from the requested effects and outputs: the
+// state is (x, y) or, when the energy balance is asked for, (x, y, W_damping, W_friction, W_dither).
+template <bool Damping, bool Tangential, bool Normal, bool Work>
 struct Rhs {
+  static constexpr std::size_t N = Work ? 5 : 2;
+  using Vec = std::array<double, N>;
   const SimulationModel& m;
   double zeta, F, v0, D = 0.0, R = 1.0, aN = 0.0, RN = 1.0;
   explicit Rhs(const SimulationModel& model) : m(model), zeta(model.zeta), F(model.F), v0(model.v0) {
@@ -109,128 +109,80 @@ struct Rhs {
   }
   void operator()(double t, const Vec& s, double sign, Vec& ds) const {
     const double x = s[0], y = s[1];
-    const double f = sign * normal_force(t) * m.law->mu_plus(std::max(sign * (v0 - y), 0.0));
+    // continued past w = 0: a step that holds an event sees a smooth right-hand side; the
+    // event is then located on its dense output and only the part before it is kept
+    const double f = sign * normal_force(t) * m.law->mu_plus_continued(sign * (v0 - y));
     double acc = -x + f;
-    ds[2] = 0.0;
-    ds[4] = 0.0;
-    if constexpr (Damping) {
-      acc -= 2.0 * zeta * y;
-      ds[2] = -2.0 * zeta * y * y;
-    }
+    if constexpr (Damping) acc -= 2.0 * zeta * y;
+    double g = 0.0;
     if constexpr (Tangential) {
-      const double g = dither(t);
+      g = dither(t);
       acc += g;
-      ds[4] = g * y;
     }
     ds[0] = y;
     ds[1] = acc;
-    ds[3] = f * y;
-  }
-};
-
-// Dormand–Prince 5(4) tableau and Hairer's dense-output coefficients (dopri5, contd5).
-constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-constexpr double a21 = 1.0 / 5;
-constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784, a76 = 11.0 / 84;
-constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200, e6 = 22.0 / 525,
-                 e7 = -1.0 / 40;
-constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
-                 d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
-                 d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
-
-struct Dense {
-  Vec r1, r2, r3, r4, r5;
-  double component(int i, double theta) const {
-    const double t1 = 1.0 - theta;
-    return r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])));
-  }
-  Vec at(double theta) const {
-    Vec out;
-    const double t1 = 1.0 - theta;
-    for (int i = 0; i < kN; ++i) out[i] = r1[i] + theta * (r2[i] + t1 * (r3[i] + theta * (r4[i] + t1 * r5[i])));
-    return out;
-  }
-};
-
-template <class F>
-class Stepper {
- public:
-  explicit Stepper(const F& f) : f_(f) {}
-  // One step; returns the scaled error norm over x, y (≤ 1 accepted). Stage times are nudged
-  // 1e-13 h inside [t, t+h] so a step ending or starting on a waveform jump sees the right side.
-  double step(double t, const Vec& s, double h, double sign, double rtol, double atol, Vec& out, Dense& dense) const {
-    constexpr double nudge = 1e-13;
-    Vec z;
-    f_(t + nudge * h, s, sign, k1_);
-    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * a21 * k1_[i];
-    f_(t + c2 * h, z, sign, k2_);
-    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a31 * k1_[i] + a32 * k2_[i]);
-    f_(t + c3 * h, z, sign, k3_);
-    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a41 * k1_[i] + a42 * k2_[i] + a43 * k3_[i]);
-    f_(t + c4 * h, z, sign, k4_);
-    for (int i = 0; i < kN; ++i) z[i] = s[i] + h * (a51 * k1_[i] + a52 * k2_[i] + a53 * k3_[i] + a54 * k4_[i]);
-    f_(t + c5 * h, z, sign, k5_);
-    for (int i = 0; i < kN; ++i)
-      z[i] = s[i] + h * (a61 * k1_[i] + a62 * k2_[i] + a63 * k3_[i] + a64 * k4_[i] + a65 * k5_[i]);
-    f_(t + (1.0 - nudge) * h, z, sign, k6_);
-    for (int i = 0; i < kN; ++i)
-      out[i] = s[i] + h * (a71 * k1_[i] + a73 * k3_[i] + a74 * k4_[i] + a75 * k5_[i] + a76 * k6_[i]);
-    f_(t + (1.0 - nudge) * h, out, sign, k7_);
-    double err = 0.0;
-    for (int i = 0; i < 2; ++i) {
-      const double e = h * (e1 * k1_[i] + e3 * k3_[i] + e4 * k4_[i] + e5 * k5_[i] + e6 * k6_[i] + e7 * k7_[i]);
-      const double sc = atol + rtol * std::max(std::abs(s[i]), std::abs(out[i]));
-      err = std::max(err, std::abs(e) / sc);
+    if constexpr (Work) {
+      ds[2] = Damping ? -2.0 * zeta * y * y : 0.0;
+      ds[3] = f * y;
+      ds[4] = g * y;
     }
-    for (int i = 0; i < kN; ++i) {
-      const double diff = out[i] - s[i];
-      const double bspl = h * k1_[i] - diff;
-      dense.r1[i] = s[i];
-      dense.r2[i] = diff;
-      dense.r3[i] = bspl;
-      dense.r4[i] = diff - h * k7_[i] - bspl;
-      dense.r5[i] = h * (d1 * k1_[i] + d3 * k3_[i] + d4 * k4_[i] + d5 * k5_[i] + d6 * k6_[i] + d7 * k7_[i]);
-    }
-    return err;
   }
-
- private:
-  const F& f_;
-  mutable Vec k1_{}, k2_{}, k3_{}, k4_{}, k5_{}, k6_{}, k7_{};
 };
 
-// Break points of [0, 1] between which the dense slip velocity sign·(v0 − y(θ)) is monotone:
-// 0, the real roots in (0, 1) of the derivative of the quartic y(θ), 1. With the dense form
-// y = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ) r5))), y = r1 + q1θ + q2θ² + q3θ³ + q4θ⁴ with
-// q1 = r2 + r3, q2 = r4 + r5 − r3, q3 = −r4 − 2 r5, q4 = r5.
-std::vector<double> monotone_pieces(const Dense& d) {
-  const double q1 = d.r2[1] + d.r3[1], q2 = d.r4[1] + d.r5[1] - d.r3[1], q3 = -d.r4[1] - 2.0 * d.r5[1], q4 = d.r5[1];
-  // y' = q1 + 2 q2 θ + 3 q3 θ² + 4 q4 θ³
-  double roots[3];
-  int n = 0;
-  const double scale = std::abs(q1) + std::abs(q2) + std::abs(q3) + std::abs(q4);
-  if (std::abs(4.0 * q4) > 1e-14 * scale) {
-    n = gsl_poly_solve_cubic(3.0 * q3 / (4.0 * q4), 2.0 * q2 / (4.0 * q4), q1 / (4.0 * q4), &roots[0], &roots[1], &roots[2]);
-  } else {
-    n = gsl_poly_solve_quadratic(3.0 * q3, 2.0 * q2, q1, &roots[0], &roots[1]);
-  }
-  std::vector<double> out{0.0};
-  for (int i = 0; i < n; ++i)
-    if (roots[i] > 0.0 && roots[i] < 1.0) out.push_back(roots[i]);
-  out.push_back(1.0);
-  std::sort(out.begin(), out.end());
-  return out;
+// The event function on one step: w(θ) = sign·(v0 − y(θ)) in the power basis of θ.
+template <class Dense>
+std::array<double, Dense::degree + 1> slip_velocity_polynomial(const Dense& d, double sign, double v0) {
+  auto w = d.power_coefficients(1);
+  for (double& c : w) c *= -sign;
+  w[0] += sign * v0;
+  return w;
 }
 
-template <class F>
+// Skips the dense output of a step that cannot hold an event, where the dense output costs
+// evaluations (DOP853: 3 of 15). The dense polynomial is the step's cubic Hermite interpolant
+// plus θ²(1−θ)²·C(θ), and C ∝ h⁴ y⁽⁴⁾ varies slowly along the solution; the screen keeps the
+// largest recent |C|/h⁴ and excludes an event only when the cubic's slip velocity stays above
+// 16 times the correction that implies (Bernstein lower bound of the cubic). It is refreshed
+// by a full dense output at least every 8th step, and every step it cannot clear gets the
+// exact search.
+template <class Stepper>
+struct EventScreen {
+  static constexpr double kSafety = 16.0;
+  static constexpr int kRefresh = 8;
+  double scale = HUGE_VAL;  // max recent |C|/h⁴ for the slip velocity; ∞ until measured
+  int since = 0;            // steps since the last full dense output
+
+  bool excludes_event(const Stepper& st, double sign, double v0, double h) {
+    if constexpr (!Stepper::dense_needs_evaluations) {
+      return false;
+    } else {
+      if (++since >= kRefresh || !std::isfinite(scale)) return false;
+      const auto w = slip_velocity_polynomial(st.hermite(), sign, v0);
+      const double h2 = h * h;
+      return lower_bound_on_unit_interval(w) > kSafety * scale * h2 * h2 / 16.0;
+    }
+  }
+  template <class Dense>
+  void learn(const Dense& d, double h) {
+    if constexpr (Stepper::dense_needs_evaluations) {
+      double c = 0.0;
+      for (std::size_t k = 4; k <= Dense::degree; ++k) c += std::abs(d.r[k][1]);
+      const double h2 = h * h, measured = h2 > 0.0 ? c / (h2 * h2) : 0.0;
+      scale = std::isfinite(scale) ? std::max(measured, 0.5 * scale) : measured;
+      since = 0;
+    }
+  }
+};
+
+template <class F, class Stepper>
 class Integrator {
+  using Vec = typename F::Vec;
+  static constexpr bool kWork = F::N == 5;
+  static constexpr double kExponent = 1.0 / (Stepper::error_order + 1);
+
  public:
   Integrator(const SimulationModel& m, const IntegratorOptions& o, SimObserver* obs)
-      : m_(m), o_(o), obs_(obs), f_(m), stepper_(f_) {
+      : m_(m), o_(o), obs_(obs), f_(m) {
     if (m.tangential) {
       breaks_t_ = phase_breaks(m.tangential->waveform);
       R_t_ = m.tangential->frequency;
@@ -247,12 +199,13 @@ class Integrator {
 
   SimulationSummary run(SimState start, double t_end) {
     SimulationSummary sum;
-    Vec s{start.x, start.y, 0.0, 0.0, 0.0};
+    Vec s{};
+    s[0] = start.x;
+    s[1] = start.y;
     double t = start.t;
-    sum.energy.E0 = 0.5 * (start.x * start.x + start.y * start.y);
     Phase phase = initial_phase(t, s);
     double h = std::min(h_max_, 1e-3);
-    bool fresh_slip = true;  // w = 0 at the start of this slip phase
+    auto k1 = rk::FirstStage::evaluate;  // how the next step gets f at its start
     while (t < t_end) {
       if (sum.steps + sum.rejected >= o_.max_steps) {
         sum.status = SimStatus::max_steps;
@@ -268,68 +221,67 @@ class Integrator {
         phase = req > 0.0 ? Phase::slip_positive : Phase::slip_negative;
         ++sum.unstick_events;
         if (!event(t, SimEventKind::unstick, s, sum)) break;
-        fresh_slip = true;
+        k1 = rk::FirstStage::evaluate;
         continue;
       }
       const double sign = phase == Phase::slip_positive ? 1.0 : -1.0;
+      auto rhs = [this, sign](double tt, const Vec& z, Vec& dz) { f_(tt, z, sign, dz); };
       const double limit = std::min({t_end, next_break(breaks_t_, R_t_, t), next_break(breaks_n_, R_n_, t)});
       const double hh = std::min({h, h_max_, limit - t});
+      const bool to_limit = hh == limit - t;  // the step ends on a break (or t_end): land exactly
+      // At a break the forcing may jump: the end stages are sampled a little inside the step,
+      // far enough that the rounding of R·t cannot put them on the other side.
+      const double inside = std::min(0.25 * hh, side_offset(t));
+      const rk::StageTimes at{k1 == rk::FirstStage::evaluate ? inside : 0.0, to_limit ? inside : 0.0};
       Vec out;
-      Dense dense;
-      const double err = stepper_.step(t, s, hh, sign, o_.rel_tol, o_.abs_tol, out, dense);
+      const double err = stepper_.step(rhs, t, s, hh, o_.rel_tol, o_.abs_tol, k1, out, at);
       if (!(err <= 1.0)) {
         ++sum.rejected;
-        h = hh * std::max(0.2, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
+        h = hh * std::max(0.2, 0.9 * std::pow(std::max(err, 1e-300), -kExponent));
         if (!std::isfinite(err)) h = 0.1 * hh;
+        k1 = rk::FirstStage::keep;  // same start: f(t, s) is still valid
         continue;
       }
-      // Event: the slip velocity w = sign·(v0 − y) reaching 0 inside the step.
-      auto w_at = [&](double theta) { return sign * (m_.v0 - dense.component(1, theta)); };
-      double theta_event = -1.0;
-      {
-        // w(θ) is a quartic on the step (the dense output); between the real roots of its cubic
-        // derivative it is monotone, so every sign change is bracketed exactly: no event of the
-        // dense solution is missed, however short. A fresh slip starts at w = 0; it must first
-        // rise above rounding before a return to zero counts.
-        const double eps = fresh_slip ? 1e-14 * std::max(1.0, std::abs(m_.v0)) : 0.0;
-        const auto pieces = monotone_pieces(dense);
-        for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
-          const double a = pieces[k], b = pieces[k + 1];
-          if (w_at(a) > eps && w_at(b) <= 0.0) {
-            RootOptions ro;
-            ro.x_abs_tol = o_.event_tol * std::max(1.0, std::abs(t)) / std::max(hh, 1e-300);
-            ro.x_rel_tol = 0.0;
-            theta_event = find_root(w_at, a, b, ro).root;
-            break;
-          }
-        }
+      // Event: the slip velocity w = sign·(v0 − y) reaching 0 inside the step. On the dense
+      // output w is a polynomial in θ; its first down-crossing is isolated by Bernstein bounds
+      // (polynomial_roots.hpp), so no event of the dense solution is missed, however short. A
+      // slip that starts at w = 0 must first rise before a return to zero counts.
+      std::optional<double> theta_event;
+      if (obs_ || !screen_.excludes_event(stepper_, sign, m_.v0, hh)) {
+        const auto dense = stepper_.dense(rhs);
+        screen_.learn(dense, hh);
+        const auto w = slip_velocity_polynomial(dense, sign, m_.v0);
+        const double theta_tol = std::min(0.5, o_.event_tol * std::max(1.0, std::abs(t)) / std::max(hh, 1e-300));
+        theta_event = first_down_crossing(w, theta_tol);
+        if (!theta_event) segment(t, t + hh, phase, dense);
       }
-      if (theta_event < 0.0) {
-        segment(t, t + hh, phase, dense);
+      if (!theta_event) {
         s = out;
-        t += hh;
+        // the next step reuses f at this end unless the step ended on a waveform break, where
+        // the forcing may jump (t + hh can differ from limit by rounding: land on it exactly)
+        k1 = to_limit ? rk::FirstStage::evaluate : rk::FirstStage::from_last;
+        t = to_limit ? limit : t + hh;
         ++sum.steps;
-        fresh_slip = false;
-        h = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
+        h = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -kExponent));
         continue;
       }
       // Reach the event by a real step, refined by Newton on real steps (w' = −sign·x''), so
       // the slip velocity there is zero to rounding before it is projected.
-      double he = theta_event * hh;
+      double he = *theta_event * hh;
       Vec at_event;
-      Dense dense_e;
       for (int it = 0; it < 4; ++it) {
-        stepper_.step(t, s, he, sign, o_.rel_tol, o_.abs_tol, at_event, dense_e);
-        const double w = sign * (m_.v0 - at_event[1]);
+        stepper_.step(rhs, t, s, he, o_.rel_tol, o_.abs_tol, rk::FirstStage::keep, at_event, {at.start, 0.0});
+        const double w_e = sign * (m_.v0 - at_event[1]);
         Vec d;
         f_(t + he, at_event, sign, d);
         const double dw = -sign * d[1];
-        if (!(std::abs(dw) > 0.0) || std::abs(w) <= 1e-15 * std::max(1.0, std::abs(m_.v0))) break;
-        const double next = std::clamp(he - w / dw, 0.0, hh);
+        if (!(std::abs(dw) > 0.0) || std::abs(w_e) <= 1e-15 * std::max(1.0, std::abs(m_.v0))) break;
+        const double next = std::clamp(he - w_e / dw, 0.0, hh);
         if (next == he) break;
         he = next;
       }
-      segment(t, t + he, phase, dense_e);
+      k1 = rk::FirstStage::evaluate;
+      if (obs_) segment(t, t + he, phase, stepper_.dense(rhs));
       ++sum.steps;
       s = at_event;
       t += he;
@@ -343,19 +295,26 @@ class Integrator {
         phase = req > 0.0 ? Phase::slip_positive : Phase::slip_negative;
         ++sum.reversal_events;
         if (!event(t, SimEventKind::reversal, s, sum)) break;
-        fresh_slip = true;
       }
     }
     sum.final_state = {t, s[0], s[1], phase};
-    sum.energy.damping = s[2];
-    sum.energy.friction = s[3];
-    sum.energy.dither = s[4];
-    sum.energy.E1 = 0.5 * (s[0] * s[0] + s[1] * s[1]);
+    if constexpr (kWork) {
+      EnergyBalance e;
+      e.E0 = 0.5 * (start.x * start.x + start.y * start.y);
+      e.E1 = 0.5 * (s[0] * s[0] + s[1] * s[1]);
+      e.damping = s[2];
+      e.friction = s[3];
+      e.dither = s[4];
+      sum.energy = e;
+    }
     return sum;
   }
 
  private:
-  double t_plus(double t) const { return t + 1e-13 * std::max(1.0, std::abs(t)); }
+  // A time offset past which the side of a waveform break at t is unambiguous: the phase R·t
+  // carries a rounding error of about 1e-16·R|t|, the offset moves it by 1e-13·R·max(1, |t|).
+  static double side_offset(double t) { return 1e-13 * std::max(1.0, std::abs(t)); }
+  double t_plus(double t) const { return t + side_offset(t); }
   double required_force(double t, double x) const { return 2.0 * m_.zeta * m_.v0 + x - f_.dither(t); }
 
   Phase initial_phase(double t, const Vec& s) const {
@@ -402,9 +361,11 @@ class Integrator {
       dither_work = d.amplitude * v0 / d.frequency * (d.waveform.G(d.frequency * t1) - d.waveform.G(d.frequency * t0));
     }
     const double x_integral = x0 * dt + 0.5 * v0 * dt * dt;
-    s[2] += -2.0 * m_.zeta * v0 * v0 * dt;
-    s[4] += dither_work;
-    s[3] += v0 * (2.0 * m_.zeta * v0 * dt + x_integral) - dither_work;
+    if constexpr (kWork) {
+      s[2] += -2.0 * m_.zeta * v0 * v0 * dt;
+      s[4] += dither_work;
+      s[3] += v0 * (2.0 * m_.zeta * v0 * dt + x_integral) - dither_work;
+    }
     s[0] = x0 + v0 * dt;
     s[1] = v0;
     sum.stick_time += dt;
@@ -417,11 +378,12 @@ class Integrator {
     }
   }
 
+  template <class Dense>
   void segment(double t0, double t1, Phase phase, const Dense& d) {
     if (!obs_) return;
     const double h = t1 - t0;
     SimSegment seg{t0, t1, phase, [d, t0, h](double t, double& x, double& y) {
-                     const Vec v = d.at(h > 0 ? (t - t0) / h : 0.0);
+                     const auto v = d.at(h > 0 ? (t - t0) / h : 0.0);
                      x = v[0];
                      y = v[1];
                    }};
@@ -447,18 +409,32 @@ class Integrator {
   const IntegratorOptions& o_;
   SimObserver* obs_;
   F f_;
-  Stepper<F> stepper_;
+  Stepper stepper_;
+  EventScreen<Stepper> screen_;
   std::vector<double> breaks_t_, breaks_n_;
   double R_t_ = 1.0, R_n_ = 1.0, h_max_ = 0.5;
   double last_event_t_ = -HUGE_VAL;
   int events_here_ = 0;
 };
 
+template <bool D, bool T, bool N, bool W>
+SimulationSummary run_method(const SimulationModel& m, const SimState& s, double t_end, const IntegratorOptions& o,
+                             SimObserver* obs) {
+  // error control on x and x' only: the work integrals (components 2–4) follow from them
+  using F = Rhs<D, T, N, W>;
+  if (o.method == RkMethod::dopri5) {
+    Integrator<F, rk::Dopri5<F::N, 2>> integrator(m, o, obs);
+    return integrator.run(s, t_end);
+  }
+  Integrator<F, rk::Dop853<F::N, 2>> integrator(m, o, obs);
+  return integrator.run(s, t_end);
+}
+
 template <bool D, bool T, bool N>
 SimulationSummary run_with(const SimulationModel& m, const SimState& s, double t_end, const IntegratorOptions& o,
                            SimObserver* obs) {
-  Integrator<Rhs<D, T, N>> integrator(m, o, obs);
-  return integrator.run(s, t_end);
+  if (o.energy_balance) return run_method<D, T, N, true>(m, s, t_end, o, obs);
+  return run_method<D, T, N, false>(m, s, t_end, o, obs);
 }
 
 }  // namespace

@@ -19,6 +19,13 @@ GrowthRate cell_growth_rate(const FrictionLaw& law, const Waveform& waveform, co
 }
 }  // namespace
 
+GrowthRate simulated_growth_rate(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system, double a_T,
+                                 double v0, const SimulatedMapOptions& o) {
+  system.validate();
+  require_positive(o.R_T, "R_T");
+  return cell_growth_rate(law, waveform, system, EffectiveFriction(law, waveform, a_T), a_T, v0, o);
+}
+
 SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
                                      const Window& window, int n_a, int n_v, const SimulatedMapOptions& o,
                                      const ProgressCallback& progress) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "app/reports.hpp"
 #include "app/scene.hpp"
 #include "app_test_util.hpp"
@@ -59,7 +61,7 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
                "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, slew_rate, "
                "coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
-               "window_nodes)");
+               "window_nodes, verify)");
   const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
   CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
   CHECK_THAT(area, Catch::Contains("Stribeck"));
@@ -152,4 +154,44 @@ TEST_CASE("app: an infeasible optimisation scene ends with a clear message and n
   const nlohmann::json j = results_json(r);
   CHECK(j["outputs"]["optimize"]["comparison"][0]["optimum"].is_null());
   for (const auto& f : csv_files(r)) CHECK_THAT(f.content, !Catch::Contains("nan"));
+}
+
+TEST_CASE("app: [optimize.verify] checks the optimum and the exact shapes by simulation, as [verify] does",
+          "[app][optimize][verify]") {
+  TempDir dir;
+  // Unit-peak gmax with K = 1 is the sine itself: its simulated boundary is the sine's.
+  const std::string verify = "[optimize.verify]\nv0 = 1.0\nR_T = 10\na_T_range = [0.3, 0.6]\nscan_points = 4\n"
+                             "a_T_tol = 1e-3\nduration = 60.0\n";
+  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
+      decreasing + "[optimize]\nobjective = \"gmax\"\nharmonics = [1]\n" + verify));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.optimize);
+  REQUIRE(r.optimize->verify);
+  const ConvergenceOutput& out = *r.optimize->verify;
+  REQUIRE(out.points.size() == 4);  // the optimum, then sine, triangle, square
+  CHECK(out.points[0].waveform == "optimum K=1");
+  CHECK(out.points[1].waveform == "sine");
+  CHECK(out.points[3].waveform == "square");
+  REQUIRE(out.points[0].simulated.size() == 1);
+  REQUIRE(out.points[1].simulated.size() == 1);
+  CHECK(out.points[0].simulated[0].lo == Approx(out.points[1].simulated[0].lo).margin(1e-3));
+  CHECK(out.points[1].simulated[0].lo == Approx(0.44263).margin(1e-3));  // tests/parallel_test.cpp, README
+  CHECK(out.points[1].averaging[0].lo == Approx(0.447121).margin(1e-6));
+
+  const auto files = csv_files(r);
+  CHECK(std::any_of(files.begin(), files.end(), [](const OutputFile& f) { return f.name == "optimize_verify.csv"; }));
+  const auto scripts = plot_scripts(r);
+  CHECK(std::any_of(scripts.begin(), scripts.end(), [](const PlotScript& p) { return p.script_name == "optimize_verify.gp"; }));
+  const nlohmann::json j = results_json(r);
+  CHECK(j["inputs"]["optimize"]["verify"]["references"] == true);
+  CHECK(j["outputs"]["optimize"]["verify"]["points"].size() == 4);
+  CHECK_THAT(console_summary(r), Catch::Contains("optimum verified by simulation"));
+
+  // No optimum (infeasible): nothing to verify, and the result says why.
+  const Scene none = parse_scene_file(write_file(dir / "none.toml",
+      decreasing + "[optimize]\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n" + verify));
+  const SceneResults n = run_scene(none);
+  CHECK(!n.optimize->verify);
+  CHECK_THAT(n.optimize->verify_reason, Catch::Contains("no optimum"));
+  CHECK_THAT(console_summary(n), Catch::Contains("optimum not verified"));
 }

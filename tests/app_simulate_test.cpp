@@ -5,6 +5,7 @@
 
 #include "app/reports.hpp"
 #include "app/scene.hpp"
+#include "app/sim_setup.hpp"
 #include "app_test_util.hpp"
 
 using namespace quench;
@@ -103,6 +104,10 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     CHECK(run.series.empty());
     CHECK(run.poincare.empty());
     CHECK(run.envelope.empty());
+    // and hold no memory
+    CHECK(run.series.capacity() == 0);
+    CHECK(run.poincare.capacity() == 0);
+    CHECK(run.envelope.capacity() == 0);
     CHECK(!run.stick_fraction);
     CHECK(!run.frequency);
     CHECK(!run.verdict);
@@ -117,6 +122,85 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     CHECK(run.series.empty());
     CHECK(!run.verdict);
   }
+}
+
+TEST_CASE("app: an output not asked for constructs and attaches no observer", "[app][simulate]") {
+  // Each output's observers and no others; stick_fraction, dither_power and energy are read off
+  // the run summary and need none. With nothing asked, simulate() is given no observer at all, so
+  // no segment is ever built for one (simulate.hpp) and no observer is ever called.
+  struct Case {
+    bool SimOutputsSpec::*flag;  ///< nullptr: no output
+    bool poincare, series, envelope, late;
+  };
+  const std::vector<Case> cases{{nullptr, false, false, false, false},
+                                {&SimOutputsSpec::poincare, true, false, false, false},
+                                {&SimOutputsSpec::series, false, true, false, false},
+                                {&SimOutputsSpec::envelope, false, false, true, false},
+                                {&SimOutputsSpec::verdict, true, false, false, true},
+                                {&SimOutputsSpec::frequency, true, false, false, true},
+                                {&SimOutputsSpec::stick_fraction, false, false, false, false},
+                                {&SimOutputsSpec::dither_power, false, false, false, false},
+                                {&SimOutputsSpec::energy, false, false, false, false}};
+  for (const Case& c : cases) {
+    SimOutputsSpec o;
+    if (c.flag != nullptr) o.*c.flag = true;
+    RunObservers observers(o, 10.0, 40.0, 25.0);
+    const std::size_t expected = std::size_t{c.poincare} + c.series + c.envelope + c.late;
+    CHECK(observers.poincare.has_value() == c.poincare);
+    CHECK(observers.series.has_value() == c.series);
+    CHECK(observers.envelope.has_value() == c.envelope);
+    CHECK(observers.late.has_value() == c.late);
+    CHECK(observers.attached() == expected);
+    CHECK((observers.observer() == nullptr) == (expected == 0));
+  }
+}
+
+TEST_CASE("app: an effect not asked for does not enter the model, and a_N = 0 is the run without normal dither",
+          "[app][simulate]") {
+  TempDir dir;
+  const std::string waveforms = header + "[[waveform]]\nshape = \"sine\"\n\n";
+  const std::string tangential = "[simulate.tangential]\nwaveform = \"triangle\"\nD_T = 8.0\n";
+  const std::string outputs = "[simulate.outputs]\npoincare = true\n";
+  const auto scene = [&](const std::string& effects, const std::string& extra) {
+    return parse(dir, waveforms + "[simulate]\nt_end = 40.0\nv0 = 1.0\neffects = [" + effects + "]\n" + tangential + extra +
+                          outputs);
+  };
+  const Scene plain = scene("\"damping\", \"friction\", \"tangential_dither\"", "");
+  const auto law = make_friction_law(plain.friction.law, plain.friction.parameter_map());
+  {
+    const SimModels models(plain, *plain.simulate, *law);
+    const SimulationModel m = models.model(1.0, "triangle", 8.0);
+    CHECK(!m.normal);  // no normal_dither asked: no normal-force term
+    REQUIRE(m.tangential);
+    CHECK(m.tangential->amplitude == 8.0);
+    CHECK(m.zeta == plain.system.zeta);
+    CHECK(!models.model(1.0, "", 0.0).tangential);          // undithered: no tangential term
+    CHECK(!models.model(1.0, "triangle", 0.0).tangential);  // D_T = 0 likewise
+  }
+  const Scene undamped = scene("\"friction\", \"tangential_dither\"", "");
+  CHECK(SimModels(undamped, *undamped.simulate, *law).model(1.0, "triangle", 8.0).zeta == 0.0);  // no damping term at all
+
+  const std::string normal = "[simulate.normal]\nwaveform = \"sine\"\nR_N = 10.0\n";
+  const std::string all = "\"damping\", \"friction\", \"tangential_dither\", \"normal_dither\"";
+  const Scene zero = scene(all, normal + "a_N = 0.0\n");
+  const Scene some = scene(all, normal + "a_N = 0.2\n");
+  CHECK(SimModels(some, *some.simulate, *law).model(1.0, "triangle", 8.0).normal);
+  const SimRun a = run_scene(plain).simulate->runs.at(0);
+  const SimRun b = run_scene(zero).simulate->runs.at(0);
+  const SimRun c = run_scene(some).simulate->runs.at(0);
+  // bit for bit: the same steps, events and section points
+  CHECK(a.summary.final_state.t == b.summary.final_state.t);
+  CHECK(a.summary.final_state.x == b.summary.final_state.x);
+  CHECK(a.summary.final_state.y == b.summary.final_state.y);
+  CHECK(a.summary.steps == b.summary.steps);
+  CHECK(a.summary.rejected == b.summary.rejected);
+  CHECK(a.summary.stick_events == b.summary.stick_events);
+  REQUIRE(a.poincare.size() == b.poincare.size());
+  bool same = true;
+  for (std::size_t i = 0; i < a.poincare.size(); ++i)
+    same = same && a.poincare[i].x == b.poincare[i].x && a.poincare[i].y == b.poincare[i].y;
+  CHECK(same);
+  CHECK(c.summary.final_state.x != a.summary.final_state.x);  // a_N > 0 does enter
 }
 
 TEST_CASE("app: a small [simulate] D_T sweep produces sweep rows and finite JSON", "[app][simulate]") {

@@ -107,10 +107,13 @@ TEST_CASE("energy balance closes over a dithered stick-slip run", "[simulate]") 
     m.law = &test::stribeck;
     m.v0 = 0.05;
     m.tangential = TangentialDither{w, 0.4, 10.0};
-    const auto s = simulate(m, {}, 300.0);
+    IntegratorOptions o;
+    o.energy_balance = true;
+    const auto s = simulate(m, {}, 300.0, o);
     INFO(to_string(w.kind()) << " " << s.message);
     REQUIRE(s.status == SimStatus::completed);
-    CHECK(std::abs(s.energy.residual()) <= 1e-8 * s.energy.scale());
+    REQUIRE(s.energy);
+    CHECK(std::abs(s.energy->residual()) <= 1e-8 * s.energy->scale());
   }
 }
 
@@ -162,10 +165,12 @@ TEST_CASE("energy balance closes to 1e-9 over a long decreasing-law run at rel_t
   IntegratorOptions o;
   o.rel_tol = 1e-12;
   o.abs_tol = 1e-14;
+  o.energy_balance = true;
   const auto s = simulate(m, {}, 2000.0, o);
   REQUIRE(s.status == SimStatus::completed);
   CHECK(s.stick_events + s.reversal_events > 100);  // a stick-slip run, not pure slip
-  CHECK(std::abs(s.energy.residual()) <= 1e-9 * s.energy.scale());
+  REQUIRE(s.energy);
+  CHECK(std::abs(s.energy->residual()) <= 1e-9 * s.energy->scale());
 }
 
 TEST_CASE("square-wave jumps are step boundaries", "[simulate]") {
@@ -252,4 +257,36 @@ TEST_CASE("long-run states (steady or stick-slip) and a partly steady basin wher
   const BasinStability b = basin_stability(model(4.5), Z - 0.01, Z + 0.01, y_fast - 0.01, y_fast + 0.01, 2, 2, o);
   CHECK(b.fraction_steady > 0.0);
   CHECK(classify_long_run(model(4.5), {}, o).state == LongRunState::stick_slip);
+}
+
+TEST_CASE("DOPRI5 and DOP853 agree on square-wave stick-slip at late times (jump sides under rounding)",
+          "[simulate][hard]") {
+  // At t ~ 10³ the phase R·t carries ~1e-13 of rounding: a stage placed 1e-13·h past a jump
+  // could sample its other side. Both pairs agreeing to their tolerance shows every jump is taken
+  // on the integrated side (they disagreed by 3e-8 when the offset was relative to h).
+  SimulationModel m = fig11_model(8.0);
+  m.tangential->waveform = Waveform::square();
+  IntegratorOptions a, b;
+  a.method = RkMethod::dopri5;
+  b.method = RkMethod::dop853;
+  const auto sa = simulate(m, {}, 2000.0, a), sb = simulate(m, {}, 2000.0, b);
+  REQUIRE(sa.status == SimStatus::completed);
+  REQUIRE(sb.status == SimStatus::completed);
+  CHECK(sa.stick_events == sb.stick_events);
+  CHECK(sa.reversal_events == sb.reversal_events);
+  CHECK(std::abs(sa.final_state.x - sb.final_state.x) < 1e-9);
+  CHECK(sb.rejected < sb.steps);  // no cascade of rejections at the jumps
+}
+
+TEST_CASE("an energy balance is computed only when asked for", "[simulate]") {
+  const SimulationModel m = fig11_model(8.0);
+  IntegratorOptions o;
+  const auto without = simulate(m, {}, 50.0, o);
+  o.energy_balance = true;
+  const auto with = simulate(m, {}, 50.0, o);
+  CHECK_FALSE(without.energy.has_value());
+  REQUIRE(with.energy.has_value());
+  // the work integrals ride along but do not steer the steps: the motion is the same
+  CHECK(without.steps == with.steps);
+  CHECK(without.final_state.x == with.final_state.x);
 }

@@ -28,6 +28,12 @@ class FrictionLaw {
   virtual double mu_plus(double w) const = 0;
   /// dμ₊/dw for w ≥ 0.
   virtual double dmu_plus(double w) const = 0;
+  /// μ₊ continued smoothly to small w < 0 (μ₊(w) itself for w ≥ 0). The integrator evaluates
+  /// it a fraction of a step past a zero of the slip velocity, before the event is located: a
+  /// smooth continuation keeps that step's error estimate honest (clamping at w = 0 puts a kink
+  /// in the right-hand side and forces steps of order tol^(1/2) at every event). Default: the
+  /// tangent line μ₊(0) + μ₊'(0) w (C¹); a law with an analytic formula should override.
+  virtual double mu_plus_continued(double w) const;
   /// A velocity scale of the law (v_m for the built-in laws): used to size scans and tolerances.
   virtual double velocity_scale() const = 0;
   virtual std::vector<LawParameter> parameters() const = 0;
@@ -61,6 +67,7 @@ class StribeckLaw final : public LevelsLaw {
   std::string name() const override { return "stribeck"; }
   double mu_plus(double w) const override;
   double dmu_plus(double w) const override;
+  double mu_plus_continued(double w) const override { return mu_plus(w); }  ///< the cubic, for any w
   double a1() const { return -1.5 * (mu_s_ - mu_m_) / v_m_; }                  ///< (22)
   double a3() const { return 0.5 * (mu_s_ - mu_m_) / (v_m_ * v_m_ * v_m_); }  ///< (22)
 };
@@ -72,6 +79,7 @@ class DecreasingLaw final : public LevelsLaw {
   std::string name() const override { return "decreasing"; }
   double mu_plus(double w) const override;
   double dmu_plus(double w) const override;
+  double mu_plus_continued(double w) const override { return mu_plus(w); }  ///< the exponential, for any w
 };
 
 /// Registry entry: a law's name, its scene keys with defaults, and its factory.

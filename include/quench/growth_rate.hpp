@@ -6,7 +6,9 @@
 // the growth rate, to be compared with averaging's −D/2 (the slow motion z'' + D z' + z = 0).
 // The uncertainty is the spread of σ between the first and second halves of the fitted points.
 // The fit uses the points after `skip` and before the motion first sticks or the deviation from
-// the slow equilibrium exceeds twenty times the initial perturbation.
+// the slow equilibrium exceeds twenty times the initial perturbation. A perturbation that grows so
+// fast that this happens before `skip` (too few points left) is fitted from a shortened skip: a
+// quarter of the linear window, measured on the same run (no second simulation is needed).
 #include <string>
 
 #include "quench/simulate.hpp"
@@ -16,7 +18,7 @@ namespace quench {
 struct GrowthRateOptions {
   double perturbation = 1e-3;  ///< initial displacement offset from the slow equilibrium (units of x)
   double duration = 200.0;     ///< simulated time, > 0
-  double skip = 10.0;          ///< initial transient left out of the fit
+  double skip = 10.0;          ///< initial transient left out of the fit (shortened for fast growth, see above)
   IntegratorOptions integrator{};
 };
 

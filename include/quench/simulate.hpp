@@ -1,15 +1,16 @@
 #pragma once
 // Event-driven simulation of equation (1) with exact stick-slip:
 //   x'' + 2ζ x' + x = F(t) μ(v0 − x') + D_T g(R_T t),   F(t) = F (1 + a_N g_N(R_N t)),
-// time in units of 1/ω0. Slip phases are integrated by an embedded Dormand–Prince 5(4) pair with
-// Hairer's 4th-order dense output; events are located on the dense output, bracketed and refined
-// by Brent, then reached by a real step, so the state at an event is an integrator state:
+// time in units of 1/ω0. Slip phases are integrated by an embedded Dormand–Prince pair with dense
+// output (DOP853 by default, DOPRI5 on request; runge_kutta.hpp); events are located on the dense
+// polynomial (first down-crossing by Bernstein bounds, polynomial_roots.hpp), refined by Brent,
+// then reached by a real step, so the state at an event is an integrator state:
 //   slip → zero slip velocity: stick if |f_req| ≤ μ_s F(t), else reversal of the slip direction;
 //   stick → slip when |f_req(t)| = μ_s F(t), f_req = 2ζ v0 + x − D_T g(R_T t) (stick phases are
 //   solved exactly: x = x_s + v0 (t − t_s), the end found by Brent on the explicit f_req(t));
 //   kinks and jumps of the waveforms are exact step boundaries.
-// A 2-state system makes a library stepper's per-step overhead dominate, so the stepper is
-// written here (bench/integrator_bench.cpp measures it against GSL's rk8pd).
+// A 2-state system makes a library stepper's per-step overhead dominate, so the steppers are
+// written here (bench/integrator_bench.cpp measures them against GSL's rk8pd).
 //
 // Only the requested effects are in the right-hand side: the model is compiled into one of a
 // fixed set of RHS functors (with/without damping, tangential dither, normal dither) once, and
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "quench/friction.hpp"
+#include "quench/runge_kutta.hpp"
 #include "quench/waveform.hpp"
 
 namespace quench {
@@ -46,6 +48,10 @@ struct SimulationModel {
 };
 
 struct IntegratorOptions {
+  RkMethod method = RkMethod::dop853;  ///< embedded pair for slip phases
+  /// Integrate the work of damping, friction and dither alongside the motion (3 more states);
+  /// SimulationSummary::energy is set only then.
+  bool energy_balance = false;
   double rel_tol = 1e-10;  ///< local error control, relative, (0, 1e-2]
   double abs_tol = 1e-12;  ///< local error control, absolute, > 0
   double event_tol = 1e-14;  ///< event times located to event_tol·max(1, |t|)
@@ -102,7 +108,7 @@ struct SimulationSummary {
   long steps = 0, rejected = 0;
   long stick_events = 0, unstick_events = 0, reversal_events = 0;
   double stick_time = 0.0;  ///< total time in stick
-  EnergyBalance energy;
+  std::optional<EnergyBalance> energy;  ///< only when IntegratorOptions::energy_balance
 };
 
 /// Integrates from `initial` to t_end. The initial phase is taken from x'(0): stick when

@@ -28,6 +28,11 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
                                      const Window& window, int n_a, int n_v, const SimulatedMapOptions& options = {},
                                      const ProgressCallback& progress = {});
 
+/// The growth rate of perturbed steady sliding at (a_T, v0) with D_T = a_T R_T, started from
+/// averaging's slow equilibrium F μ̄(v0): what one map cell and one boundary probe compute.
+GrowthRate simulated_growth_rate(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system, double a_T,
+                                 double v0, const SimulatedMapOptions& options = {});
+
 /// The simulated unstable a_T set at belt speed v0 (growth rate > 0): a scan of `scan_points`
 /// values of a_T on [a_lo, a_hi], each sign change refined by bisection to `a_tol`. Compare with
 /// StabilityProblem::unstable_a_T (averaging); the two converge as R_T grows.

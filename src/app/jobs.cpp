@@ -211,6 +211,14 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
   }
   if (scene.simulate)
     r.simulate = in_section(scene, "simulate", [&] { return run_simulate(scene, *scene.simulate, *built.law, progress); });
+  if (scene.verify)
+    r.verify = in_section(scene, "verify", [&] {
+      std::vector<LabelledWaveform> waveforms;
+      for (const auto& label : scene.verify->waveforms)
+        for (std::size_t i = 0; i < scene.waveforms.size(); ++i)
+          if (scene.waveforms[i].label == label) waveforms.push_back({label, built.waveforms[i]});
+      return run_convergence(scene, *scene.verify, *built.law, waveforms, progress ? progress("verify") : ProgressCallback{});
+    });
   if (r.scene.map) r.map = in_section(scene, "map", [&] { return run_map(r.scene, *r.scene.map, built, progress); });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -124,6 +124,52 @@ struct MapOutput {
   std::vector<WaveformMap> waveforms;
 };
 
+// ---- [verify], [optimize.verify] ---------------------------------------------------------------
+
+/// One simulated boundary search: a waveform at one belt speed and one dither frequency ratio.
+struct ConvergencePoint {
+  std::string waveform;
+  double v0 = 0.0;
+  double R_T = 0.0;
+  std::vector<Interval> simulated;  ///< unstable a_T by simulation (growth rate > 0)
+  /// Per simulated interval, the a_T uncertainty of its ends: the growth-rate uncertainty there
+  /// (growth_rate.hpp) over the slope of averaging's −D/2 in a_T. NaN where the fit is invalid
+  /// (the motion sticks), where D is not smooth (a_T G_max = v0) and at the a_T_range edges.
+  std::vector<Interval> uncertainty;
+  std::vector<Interval> averaging;  ///< unstable a_T by averaging (D < 0); the same for every R_T
+  /// Index into `simulated` of the interval matched to each averaging interval (most overlap),
+  /// -1 when none overlaps it.
+  std::vector<int> match;
+  double seconds = 0.0;  ///< CPU time of the search (one thread)
+};
+/// One end of one averaging interval, followed over R_T: the convergence of the simulated end.
+struct ConvergenceEnd {
+  std::string waveform;
+  double v0 = 0.0;
+  std::size_t interval = 0;  ///< index into the averaging intervals
+  bool upper = false;        ///< the interval's hi end (else lo)
+  double averaging = 0.0;
+  std::vector<double> R_T;        ///< the R_T at which a simulated interval matched, ascending
+  std::vector<double> simulated;  ///< the simulated end there
+  std::vector<double> error;      ///< simulated − averaging
+  std::vector<double> uncertainty;  ///< of the simulated end (ConvergencePoint::uncertainty), NaN = unknown
+  /// Slope of log|error| against log R_T by least squares (about −2 when the error falls like
+  /// 1/R_T²) over the errors larger than their uncertainty; absent with fewer than two.
+  MaybeValue order;
+};
+struct ConvergenceOutput {
+  std::vector<ConvergencePoint> points;  ///< waveform-major, then v0, then R_T, in spec order
+  /// Every averaging interval end strictly inside a_T_range (ends on the range edges are no
+  /// boundaries), in the order of `points`.
+  std::vector<ConvergenceEnd> ends;
+  double resolution = 0.0;  ///< the bisection tolerance a_T_tol of the simulated ends
+};
+/// A waveform to verify, with the label its rows carry.
+struct LabelledWaveform {
+  std::string label;
+  Waveform waveform;
+};
+
 /// One optimisation at one K by one backend, with what the app measures on its result.
 struct OptimizeRun {
   SolverKind solver = SolverKind::nlopt;
@@ -154,6 +200,8 @@ struct OptimizeOutput {
   std::vector<OptimizeRow> rows;            ///< one per K, scene order
   std::vector<ReferenceValue> references;   ///< sine, triangle, square
   std::string map_waveform;                 ///< label of the optimum added to the map ("" = none)
+  std::optional<ConvergenceOutput> verify;  ///< [optimize.verify]: the optimum (and references) by simulation
+  std::string verify_reason;                ///< why there is no verification when asked ("" otherwise)
 };
 
 // ---- [simulate] ----------------------------------------------------------------------------------
@@ -219,6 +267,7 @@ struct SceneResults {
   std::optional<MapOutput> map;
   std::optional<OptimizeOutput> optimize;
   std::optional<SimulateOutput> simulate;
+  std::optional<ConvergenceOutput> verify;
   double seconds = 0.0;  ///< wall time of run_scene
 };
 
@@ -241,6 +290,12 @@ std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeO
 /// The [simulate] job (simulate_job.cpp): every run, its requested outputs, sweeps.
 SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
                             const ProgressFactory& progress = {});
+
+/// The convergence study of [verify] and [optimize.verify] (verify_job.cpp), the one function for
+/// both: for every waveform x v0 x R_T the simulated unstable a_T set against averaging's, the
+/// searches in parallel (bit-identical for any thread count), progress(done, total) on the caller.
+ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spec, const FrictionLaw& law,
+                                  const std::vector<LabelledWaveform>& waveforms, const ProgressCallback& progress = {});
 
 /// n equally spaced values from lo to hi inclusive (n ≥ 2).
 std::vector<double> linspace(double lo, double hi, int n);

@@ -39,6 +39,32 @@ void cross_check(OptimizeRun& run, const Objective& objective, const OptimizerOp
 
 SolverKind other_solver(SolverKind s) { return s == SolverKind::nlopt ? SolverKind::ipopt : SolverKind::nlopt; }
 
+/// The exact named shapes under the optimisation's normalisation: the references.
+std::vector<LabelledWaveform> reference_shapes(Normalisation n) {
+  return {{"sine", Waveform::sine().normalised(n)},
+          {"triangle", Waveform::triangle().normalised(n)},
+          {"square", Waveform::square().normalised(n)}};
+}
+
+/// [optimize.verify]: the optimum of the largest K (and the references) by simulation.
+void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const ProgressFactory& progress,
+                    OptimizeOutput& out) {
+  const auto optimum = optimum_waveform(scene, out);
+  if (!optimum) {
+    out.verify_reason = "no K produced coefficients: there is no optimum to verify";
+    return;
+  }
+  try {
+    std::vector<LabelledWaveform> waveforms{{optimum->label, build_waveform(*optimum)}};
+    if (spec.verify->references)
+      for (auto& r : reference_shapes(spec.options.constraints.normalisation)) waveforms.push_back(std::move(r));
+    out.verify = run_convergence(scene, *spec.verify, law, waveforms,
+                                 progress ? progress("optimize verify") : ProgressCallback{});
+  } catch (const InputError& e) {
+    rethrow_in_scene(scene, "optimize.verify", e);
+  }
+}
+
 }  // namespace
 
 OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law,
@@ -47,11 +73,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
   const ObjectiveContext context = objective_context(scene, spec, law);
   const Normalisation n = spec.options.constraints.normalisation;
   const auto objective = make_objective(spec.options.objective, context);
-  for (const auto& [name, shape] : {std::pair{"sine", Waveform::sine()}, std::pair{"triangle", Waveform::triangle()},
-                                    std::pair{"square", Waveform::square()}}) {
-    const Waveform w = shape.normalised(n);
-    out.references.push_back({name, objective->reported_for(w), w.moments()});
-  }
+  for (const auto& [name, w] : reference_shapes(n)) out.references.push_back({name, objective->reported_for(w), w.moments()});
   ProgressCallback bar = progress ? progress("optimize " + std::string(to_string(spec.options.objective))) : ProgressCallback{};
   for (std::size_t i = 0; i < spec.harmonics.size(); ++i) {
     OptimizeRow row;
@@ -73,6 +95,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     out.rows.push_back(std::move(row));
     if (bar) bar(i + 1, spec.harmonics.size());
   }
+  if (spec.verify) verify_optimum(scene, spec, law, progress, out);
   return out;
 }
 

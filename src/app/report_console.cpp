@@ -88,6 +88,8 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
     os << (row.primary.optimal() ? "" : "(optimum NOT converged)") << "\n";
   }
   if (!out.map_waveform.empty()) os << "  the map includes '" << out.map_waveform << "'\n";
+  if (out.verify) os << convergence_console(*out.verify, "optimum verified by simulation");
+  else if (!out.verify_reason.empty()) os << "\n  optimum not verified: " << out.verify_reason << "\n";
 }
 
 }  // namespace
@@ -182,6 +184,7 @@ std::string console_summary(const SceneResults& r) {
   }
   if (r.optimize) optimize_summary(os, r);
   if (r.simulate) os << simulate_console(r);
+  if (r.verify) os << convergence_console(*r.verify, "stability boundary in a_T by simulation against averaging");
   return os.str();
 }
 

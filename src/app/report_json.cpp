@@ -212,6 +212,13 @@ json optimize_json(const OptimizeOutput& o) {
   json j{{"runs", rows}, {"references", refs}, {"comparison", comparison},
          {"files", {"optimize.csv", "coefficients.csv", "waveforms.csv", "comparison.csv"}}};
   j["map_waveform"] = o.map_waveform.empty() ? json(nullptr) : json(o.map_waveform);
+  if (o.verify) {
+    j["verify"] = convergence_json(*o.verify, "optimize_verify.csv");
+    j["files"].push_back("optimize_verify.csv");
+  } else if (!o.verify_reason.empty()) {
+    j["verify"] = nullptr;
+    j["verify_reason"] = o.verify_reason;
+  }
   return j;
 }
 
@@ -246,6 +253,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
     j["belt_speed_range"] = range(spec.belt_speed_range);
     j["belt_speed_points"] = spec.belt_speed_points;
   }
+  if (spec.verify) j["verify"] = convergence_inputs_json(*spec.verify, false);
   return j;
 }
 
@@ -300,6 +308,7 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
                 {"area", m->area}};
   if (s.optimize) j["optimize"] = optimize_inputs_json(*s.optimize);
   if (s.simulate) j["simulate"] = simulate_inputs_json(*s.simulate);
+  if (s.verify) j["verify"] = convergence_inputs_json(*s.verify, true);
   return j;
 }
 
@@ -317,6 +326,7 @@ json results_json(const SceneResults& r) {
   if (r.map) out["map"] = map_json(*r.map);
   if (r.optimize) out["optimize"] = optimize_json(*r.optimize);
   if (r.simulate) out["simulate"] = simulate_json(r);
+  if (r.verify) out["verify"] = convergence_json(*r.verify, "verify.csv");
   j["outputs"] = out;
   j["seconds"] = json_number(r.seconds);
   return j;

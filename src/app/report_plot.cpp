@@ -40,8 +40,17 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-std::string header(const SceneResults& r, const std::string& what, const std::string& data,
-                   const std::string& image, int width, int height) {
+std::string header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
+                   int width, int height) {
+  return gnuplot_header(r, what, data, image, width, height);
+}
+
+std::string scene_title(const SceneResults& r) { return r.scene.title.empty() ? r.scene.name : r.scene.title; }
+
+}  // namespace
+
+std::string gnuplot_header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
+                           int width, int height) {
   std::ostringstream os;
   os << "# " << what << "\n"
      << "# Scene: " << r.scene.name << (r.scene.title.empty() ? "" : " - " + r.scene.title) << "\n"
@@ -55,7 +64,7 @@ std::string header(const SceneResults& r, const std::string& what, const std::st
   return os.str();
 }
 
-std::string scene_title(const SceneResults& r) { return r.scene.title.empty() ? r.scene.name : r.scene.title; }
+namespace {
 
 PlotScript friction_script(const SceneResults& r) {
   const auto& curves = r.friction_curves->curves;
@@ -203,6 +212,9 @@ std::vector<PlotScript> plot_scripts(const SceneResults& r) {
     out.push_back(convergence_script(r));
   }
   if (r.simulate) simulate_plot_scripts(r, out);
+  if (r.optimize && r.optimize->verify)
+    convergence_plot(r, *r.optimize->verify, "optimize_verify", "simulated boundary vs averaging", out);
+  if (r.verify) convergence_plot(r, *r.verify, "verify", "", out);
   return out;
 }
 

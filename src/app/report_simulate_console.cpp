@@ -63,8 +63,9 @@ std::string simulate_console(const SceneResults& r) {
     if (o.frequency) os << pad(maybe(run.frequency), 8);
     if (run.dither_power) os << pad(g(*run.dither_power, 3), 10);
     if (o.energy) {
-      const double scale = run.summary.energy.scale();
-      os << pad(g(scale > 0.0 ? std::abs(run.summary.energy.residual()) / scale : 0.0, 2), 10);
+      const EnergyBalance& e = run.summary.energy.value();
+      const double scale = e.scale();
+      os << pad(g(scale > 0.0 ? std::abs(e.residual()) / scale : 0.0, 2), 10);
     }
     if (run.verdict) {
       const SimVerdict& v = *run.verdict;

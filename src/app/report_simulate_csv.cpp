@@ -50,7 +50,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     runs.field(opt(run.stick_fraction)).field(maybe(run.frequency)).field(maybe(run.frequency_unstick));
     runs.field(opt(run.dither_power));
     if (o.energy) {
-      const EnergyBalance& e = s.energy;
+      const EnergyBalance& e = s.energy.value();
       runs.num(e.E0).num(e.E1).num(e.damping).num(e.friction).num(e.dither).num(e.residual()).num(e.scale());
     } else {
       for (int k = 0; k < 7; ++k) runs.field("");

@@ -64,7 +64,7 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
          {"stick_time", json_number(s.stick_time)},
          {"seconds", json_number(r.seconds)}};
   if (o.energy) {
-    const EnergyBalance& e = s.energy;
+    const EnergyBalance& e = s.energy.value();
     j["energy"] = {{"E0", json_number(e.E0)},           {"E1", json_number(e.E1)},
                    {"damping", json_number(e.damping)}, {"friction", json_number(e.friction)},
                    {"dither", json_number(e.dither)},   {"residual", json_number(e.residual())},
@@ -138,11 +138,15 @@ json simulate_inputs_json(const SimulateSpec& spec) {
                   {"skip", json_number(v.growth.skip)},                 {"late_fraction", json_number(v.late_fraction)},
                   {"steady_spread", json_number(v.steady_spread)},
                   {"decay_ratio", json_number(v.decay_ratio)},      {"bisection_tol", json_number(v.bisection_tol)}};
-  const IntegratorOptions& i = spec.integrator;
-  j["integrator"] = {{"rel_tol", json_number(i.rel_tol)},     {"abs_tol", json_number(i.abs_tol)},
-                     {"event_tol", json_number(i.event_tol)}, {"h_max", json_number(i.h_max)},
-                     {"max_steps", i.max_steps},              {"max_events_at_instant", i.max_events_at_instant}};
+  j["integrator"] = integrator_json(spec.integrator);
   return j;
+}
+
+json integrator_json(const IntegratorOptions& i) {
+  return {{"method", std::string(to_string(i.method))},
+          {"rel_tol", json_number(i.rel_tol)},     {"abs_tol", json_number(i.abs_tol)},
+          {"event_tol", json_number(i.event_tol)}, {"h_max", json_number(i.h_max)},
+          {"max_steps", i.max_steps},              {"max_events_at_instant", i.max_events_at_instant}};
 }
 
 json simulate_json(const SceneResults& r) {

@@ -15,17 +15,7 @@ std::string quote(const std::string& s) { return gnuplot_quote(s); }
 
 std::string header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
                    int width, int height) {
-  std::ostringstream os;
-  os << "# " << what << "\n"
-     << "# Scene: " << r.scene.name << (r.scene.title.empty() ? "" : " - " + r.scene.title) << "\n"
-     << "# Data: " << data << " (written by quench). Restyle freely, then rerun: gnuplot "
-     << image.substr(0, image.size() - 4) << ".gp\n"
-     << "set terminal pngcairo size " << width << "," << height << " enhanced font 'Sans,10'\n"
-     << "set output " << quote(image) << "\n"
-     << "set datafile separator ','\n"
-     << "set datafile missing ''\n"
-     << "set grid\n";
-  return os.str();
+  return gnuplot_header(r, what, data, image, width, height);
 }
 
 std::string run_title(const SimRun& run) {

@@ -25,7 +25,8 @@ nlohmann::json results_json(const SceneResults& results);
 
 // ---- CSV ----
 /// friction_curves.csv, map.csv, boundaries.csv, table.csv, series.csv, intervals.csv, points.csv,
-/// optimize.csv, coefficients.csv, waveforms.csv, comparison.csv (only those whose section was computed).
+/// optimize.csv, coefficients.csv, waveforms.csv, comparison.csv, optimize_verify.csv, the
+/// [simulate] files and verify.csv (only those whose section was computed).
 std::vector<OutputFile> csv_files(const SceneResults& results);
 
 // ---- gnuplot ----
@@ -34,8 +35,8 @@ struct PlotScript {
   std::string image_name;   ///< "map.png" (the script writes it, relative to its directory)
   std::string content;
 };
-/// friction_curves.gp, map.gp, optimum_g.gp and optimize_convergence.gp when those sections were
-/// computed; they read the CSVs above.
+/// friction_curves.gp, map.gp, optimum_g.gp, optimize_convergence.gp, optimize_verify.gp, the
+/// [simulate] scripts and verify.gp when those sections were computed; they read the CSVs above.
 std::vector<PlotScript> plot_scripts(const SceneResults& results);
 /// Full path of an executable named `name` on PATH, or "" when there is none.
 std::filesystem::path find_on_path(const std::string& name);
@@ -60,6 +61,28 @@ std::string sim_status_name(SimStatus s);
 std::string sim_phase_name(Phase p);
 /// "sine", or "none" for an undithered run.
 std::string run_waveform(const SimRun& run);
+
+// ---- [verify] and [optimize.verify] pieces (report_verify.cpp): one convergence study, two places ----
+/// The resolved section; `top_level` = [verify] (waveform labels) else [optimize.verify] (references).
+nlohmann::json convergence_inputs_json(const ConvergenceSpec& spec, bool top_level);
+/// Points, ends with their errors and observed orders, and the name of the CSV file.
+nlohmann::json convergence_json(const ConvergenceOutput& out, const std::string& csv_name);
+/// waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,
+/// sim_hi_uncertainty,seconds: a row per averaging interval (with its matched simulated one), a
+/// row per unmatched simulated interval, one empty row for a point with neither.
+OutputFile convergence_csv(const ConvergenceOutput& out, const std::string& csv_name);
+/// `stem`.gp drawing |simulated − averaging| against R_T (log-log) from `stem`.csv, with a
+/// reference slope −2; nothing when no end has a nonzero error.
+void convergence_plot(const SceneResults& r, const ConvergenceOutput& out, const std::string& stem,
+                      const std::string& title, std::vector<PlotScript>& scripts);
+/// Console lines: each point's intervals, then each end's errors and order.
+std::string convergence_console(const ConvergenceOutput& out, const std::string& heading);
+/// The integrator options as result.json shows them (also [simulate]'s).
+nlohmann::json integrator_json(const IntegratorOptions& options);
+
+/// The first lines of every gnuplot script: what it draws, the scene, the data it reads, PNG output.
+std::string gnuplot_header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
+                           int width, int height);
 
 // ---- everything, atomically ----
 struct WriteOptions {

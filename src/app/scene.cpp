@@ -65,6 +65,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (map) out.emplace_back("map");
   if (optimize) out.emplace_back("optimize");
   if (simulate) out.emplace_back("simulate");
+  if (verify) out.emplace_back("verify");
   return out;
 }
 
@@ -298,6 +299,7 @@ void validate_scene(Scene& scene) {
   validate_outputs(scene);
   validate_optimize(scene);
   validate_simulate(scene);
+  if (scene.verify) validate_convergence(scene, *scene.verify, "verify");
 }
 
 }  // namespace quench::app

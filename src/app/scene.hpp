@@ -131,6 +131,21 @@ struct MapSpec {
   bool area = true;
 };
 
+/// The simulated stability boundary in a_T against averaging's as R_T grows ([verify] and
+/// [optimize.verify]): at each belt speed v0 and dither frequency ratio R_T, the unstable a_T set
+/// by simulation (growth rate of perturbed steady sliding > 0, scan + bisection:
+/// simulated_unstable_a_T) next to averaging's (D < 0, StabilityProblem::unstable_a_T).
+struct ConvergenceSpec {
+  std::vector<std::string> waveforms;  ///< [verify] labels (default: every [[waveform]]); unused in [optimize.verify]
+  std::vector<double> v0;              ///< belt speeds (required, > 0)
+  std::vector<double> R_T{10.0, 20.0, 50.0, 100.0};
+  Range a_T_range{0.0, 2.0};           ///< a_T searched (both methods)
+  int scan_points = 16;                ///< simulated scan nodes on a_T_range, each sign change bisected
+  double a_T_tol = 1e-5;               ///< bisection tolerance of the simulated ends
+  GrowthRateOptions growth{1e-3, 150.0, 10.0, IntegratorOptions{}};  ///< perturbation, duration, skip, integrator
+  bool references = true;              ///< [optimize.verify]: also the exact sine, triangle and square
+};
+
 /// [optimize]: one waveform optimisation per K. The library options are kept whole (harmonics is
 /// set per K); the objective context is built from these fields and the scene's law/system.
 struct OptimizeSpec {
@@ -146,6 +161,7 @@ struct OptimizeSpec {
   Range window_a_T{0.0, 0.0};        ///< window_area
   Range window_v0{0.0, 0.0};
   int window_nodes = 48;
+  std::optional<ConvergenceSpec> verify;  ///< [optimize.verify]: the optimum checked by simulation
 };
 
 /// [simulate.tangential]: one run per waveform label and D_T (D_T = 0 is one undithered run).
@@ -220,6 +236,7 @@ struct Scene {
   std::optional<MapSpec> map;
   std::optional<OptimizeSpec> optimize;
   std::optional<SimulateSpec> simulate;
+  std::optional<ConvergenceSpec> verify;  ///< [verify]
   /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
   /// found later (while computing) point at the file position.
   std::map<std::string, int> lines;
@@ -247,6 +264,12 @@ void validate_optimize(Scene& scene);
 /// Checks and resolves the [simulate] section (effects, waveform labels, D_T range, library
 /// option checks). Part of validate_scene.
 void validate_simulate(Scene& scene);
+
+/// Checks a [verify] or [optimize.verify] section (`section` is its dotted name); resolves the
+/// default waveform list of [verify]. Part of validate_scene.
+void validate_convergence(Scene& scene, ConvergenceSpec& spec, const std::string& section);
+/// Throws a SceneError at `key` unless `label` is one of the scene's [[waveform]] labels.
+void check_waveform_label(const Scene& scene, const std::string& key, const std::string& label);
 
 /// The objective context of an [optimize] section for `law` (which must outlive the context).
 ObjectiveContext objective_context(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law);

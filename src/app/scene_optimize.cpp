@@ -74,6 +74,7 @@ void validate_optimize(Scene& s) {
   } catch (const InputError& e) {
     rethrow_in_optimize(s, e);
   }
+  if (spec.verify) validate_convergence(s, *spec.verify, "optimize.verify");
 }
 
 }  // namespace quench::app

@@ -289,11 +289,52 @@ void read_waveform(const Section& sec, Scene& scene, const std::filesystem::path
   scene.waveforms.push_back(std::move(w));
 }
 
+/// An integrator table ([simulate.integrator], [verify.integrator], [optimize.verify.integrator]).
+void read_integrator(const Section& is, IntegratorOptions& o) {
+  is.allow({"method", "rel_tol", "abs_tol", "event_tol", "h_max", "max_steps"});
+  if (auto m = is.enumeration<RkMethod>("method")) o.method = *m;
+  if (auto x = is.number("rel_tol")) o.rel_tol = *x;
+  if (auto x = is.number("abs_tol")) o.abs_tol = *x;
+  if (auto x = is.number("event_tol")) o.event_tol = *x;
+  if (auto x = is.number("h_max")) o.h_max = *x;
+  if (const toml::node* n = is.node("max_steps")) {
+    auto i = n->as_integer();
+    if (!i) is.wrong_type("max_steps", "an integer", *n);
+    o.max_steps = static_cast<long>(i->get());
+  }
+}
+
+/// [verify] (top_level: with waveform labels) or [optimize.verify] (with references): the
+/// simulated stability boundary in a_T against averaging's as R_T grows.
+ConvergenceSpec read_convergence(const Section& s, Scene& scene, bool top_level) {
+  std::vector<std::string> valid{"v0", "R_T", "a_T_range", "scan_points", "a_T_tol", "perturbation", "duration", "skip",
+                                 "integrator"};
+  valid.insert(valid.begin(), top_level ? "waveform" : "references");
+  s.allow(valid);
+  ConvergenceSpec spec;
+  if (top_level)
+    if (auto w = s.string_list("waveform")) spec.waveforms = *w;
+  if (!top_level)
+    if (auto b = s.boolean("references")) spec.references = *b;
+  auto v0 = s.number_list("v0");
+  if (!v0) s.fail("v0", "missing: name the belt speeds, v0 = [...] (the boundary in a_T is found at each)");
+  spec.v0 = *v0;
+  if (auto r = s.number_list("R_T")) spec.R_T = *r;
+  if (auto r = s.range("a_T_range")) spec.a_T_range = *r;
+  if (auto n = s.integer("scan_points")) spec.scan_points = *n;
+  if (auto x = s.number("a_T_tol")) spec.a_T_tol = *x;
+  if (auto x = s.number("perturbation")) spec.growth.perturbation = *x;
+  if (auto x = s.number("duration")) spec.growth.duration = *x;
+  if (auto x = s.number("skip")) spec.growth.skip = *x;
+  if (auto t = s.sub_table("integrator")) read_integrator(Section(*t, s.key("integrator"), scene), spec.growth.integrator);
+  return spec;
+}
+
 void read_optimize(const Section& s, Scene& scene) {
   s.allow({"objective", "harmonics", "normalisation", "solver", "algorithm", "compare_solver", "compare_max_harmonics",
            "start", "seed", "starts", "x_tol_rel", "f_tol_rel", "max_evaluations", "feasibility_tol",
            "max_exchange_rounds", "initial_cuts", "slew_rate", "coefficient_bound", "belt_speeds", "belt_speed_range",
-           "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes"});
+           "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes", "verify"});
   OptimizeSpec spec;
   OptimizerOptions& o = spec.options;
   if (auto k = s.enumeration<ObjectiveKind>("objective")) o.objective = *k;
@@ -334,6 +375,7 @@ void read_optimize(const Section& s, Scene& scene) {
   if (auto r = s.range("window_a_T")) spec.window_a_T = *r;
   if (auto r = s.range("window_v0")) spec.window_v0 = *r;
   if (auto v = s.integer("window_nodes")) spec.window_nodes = *v;
+  if (auto t = s.sub_table("verify")) spec.verify = read_convergence(Section(*t, s.key("verify"), scene), scene, false);
   scene.optimize = spec;
 }
 
@@ -426,20 +468,7 @@ void read_simulate(const Section& s, Scene& scene) {
     if (auto x = vs.number("decay_ratio")) v.decay_ratio = *x;
     if (auto x = vs.number("bisection_tol")) v.bisection_tol = *x;
   }
-  if (auto t = s.sub_table("integrator")) {
-    Section is(*t, s.key("integrator"), scene);
-    is.allow({"rel_tol", "abs_tol", "event_tol", "h_max", "max_steps"});
-    IntegratorOptions& o = spec.integrator;
-    if (auto x = is.number("rel_tol")) o.rel_tol = *x;
-    if (auto x = is.number("abs_tol")) o.abs_tol = *x;
-    if (auto x = is.number("event_tol")) o.event_tol = *x;
-    if (auto x = is.number("h_max")) o.h_max = *x;
-    if (const toml::node* n = is.node("max_steps")) {
-      auto i = n->as_integer();
-      if (!i) is.wrong_type("max_steps", "an integer", *n);
-      o.max_steps = static_cast<long>(i->get());
-    }
-  }
+  if (auto t = s.sub_table("integrator")) read_integrator(Section(*t, s.key("integrator"), scene), spec.integrator);
   scene.simulate = spec;
 }
 
@@ -459,7 +488,7 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
 
   const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
                                           "table",  "friction_curves", "thresholds", "intervals", "points", "map",
-                                          "optimize", "simulate"};
+                                          "optimize", "simulate", "verify"};
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     scene.lines[name] = line_of(k.source());
@@ -587,10 +616,11 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
   }
   if (auto t = sub_table(root, "optimize", scene)) read_optimize(Section(*t, "optimize", scene), scene);
   if (auto t = sub_table(root, "simulate", scene)) read_simulate(Section(*t, "simulate", scene), scene);
+  if (auto t = sub_table(root, "verify", scene)) scene.verify = read_convergence(Section(*t, "verify", scene), scene, true);
   if (scene.output_sections().empty())
     throw SceneError({scene.file, 0}, "",
                      "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
-                     "[intervals], [points], [map], [optimize], [simulate]");
+                     "[intervals], [points], [map], [optimize], [simulate], [verify]");
 
   validate_scene(scene);
   return scene;

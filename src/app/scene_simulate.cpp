@@ -21,7 +21,11 @@ void check_positive(const Scene& s, const std::string& key, double x) {
   if (!(std::isfinite(x) && x > 0.0)) fail(s, key, "must be > 0, got " + num(x));
 }
 
-void check_label(const Scene& s, const std::string& key, const std::string& label) {
+void check_label(const Scene& s, const std::string& key, const std::string& label) { check_waveform_label(s, key, label); }
+
+}  // namespace
+
+void check_waveform_label(const Scene& s, const std::string& key, const std::string& label) {
   std::vector<std::string> labels;
   for (const auto& w : s.waveforms) labels.push_back(w.label);
   if (std::find(labels.begin(), labels.end(), label) == labels.end()) {
@@ -29,8 +33,6 @@ void check_label(const Scene& s, const std::string& key, const std::string& labe
     fail(s, key, unknown_name_message("waveform label", label, labels));
   }
 }
-
-}  // namespace
 
 bool SimulateSpec::has(SimEffect e) const { return std::find(effects.begin(), effects.end(), e) != effects.end(); }
 

@@ -4,18 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <functional>
 #include <map>
-#include <mutex>
-#include <atomic>
 #include <numbers>
-#include <thread>
 
 #include "app/jobs.hpp"
-#include "app/observers.hpp"
+#include "app/sim_setup.hpp"
 #include "quench/averaging.hpp"
 #include "quench/growth_rate.hpp"
+#include "quench/parallel.hpp"
 #include "quench/sim_observers.hpp"
 #include "quench/stability.hpp"
 
@@ -24,31 +20,6 @@ namespace quench::app {
 namespace {
 
 using std::numbers::pi;
-
-/// Runs f(0..n-1) on up to hardware_concurrency threads; rethrows the first exception.
-void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f) {
-  const std::size_t threads = std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (std::size_t k = 0; k < threads; ++k)
-    pool.emplace_back([&] {
-      for (std::size_t i = next++; i < n; i = next++) {
-        try {
-          f(i);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      }
-    });
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
-}
 
 bool oscillating(LongRunState s) { return s == LongRunState::pure_slip || s == LongRunState::stick_slip; }
 
@@ -61,24 +32,13 @@ struct RunKey {
 
 class Simulator {
  public:
-  Simulator(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law) : scene_(scene), spec_(spec), law_(law) {
-    for (const auto& w : scene.waveforms) waveforms_.emplace(w.label, build_waveform(w));
-  }
+  Simulator(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law)
+      : scene_(scene), spec_(spec), law_(law), models_(scene, spec, law) {}
 
-  double R_T() const { return spec_.tangential ? spec_.tangential->R_T : 10.0; }
-  double zeta() const { return spec_.has(SimEffect::damping) ? scene_.system.zeta : 0.0; }
-  const Waveform& waveform(const std::string& label) const { return waveforms_.at(label); }
-
-  SimulationModel model(const RunKey& k) const {
-    SimulationModel m;
-    m.law = &law_;
-    m.zeta = zeta();
-    m.F = scene_.system.F;
-    m.v0 = k.v0;
-    if (!k.waveform.empty() && k.D_T > 0.0) m.tangential = TangentialDither{waveform(k.waveform), k.D_T, R_T()};
-    if (spec_.normal) m.normal = NormalDither{waveform(spec_.normal->waveform), spec_.normal->a_N, spec_.normal->R_N};
-    return m;
-  }
+  double R_T() const { return models_.R_T(); }
+  double zeta() const { return models_.zeta(); }
+  const Waveform& waveform(const std::string& label) const { return models_.waveform(label); }
+  SimulationModel model(const RunKey& k) const { return models_.model(k.v0, k.waveform, k.D_T); }
 
   /// Averaging at (a_T, v0): μ̄(v0) and μ̄'(v0) of the run's waveform (the law itself when undithered).
   EffectiveFrictionPoint averaged(const RunKey& k) const {
@@ -140,7 +100,7 @@ class Simulator {
     // The Poincaré map needs a dither period: an undithered run is sampled at R_T (zero amplitude).
     if (!m.tangential) m.tangential = TangentialDither{Waveform::sine(), 0.0, R_T()};
     try {
-      return estimate_growth_rate(m, slow_equilibrium, linear_window(m, slow_equilibrium));
+      return estimate_growth_rate(m, slow_equilibrium, spec_.verdict.growth);
     } catch (const InputError& e) {
       GrowthRate g;
       g.valid = false;
@@ -157,31 +117,6 @@ class Simulator {
     v.averaging_rate = -0.5 * v.averaging_D;
     v.growth = growth(k, v.slow_equilibrium);
     return v;
-  }
-
-  /// The fit window of the growth rate, kept in the linear regime: the library fits every section
-  /// point up to `duration`, so for a fast-growing perturbation it would fit the saturated
-  /// (stick-slip) motion. A probe run from the same start finds where the deviation from Z̄ has
-  /// grown `growth_cap` times its initial size; the fit then ends there.
-  GrowthRateOptions linear_window(const SimulationModel& m, double slow_equilibrium) const {
-    constexpr double growth_cap = 20.0;
-    constexpr std::size_t reference_points = 5;
-    GrowthRateOptions o = spec_.verdict.growth;
-    const double R = m.tangential->frequency, T = 2.0 * pi / R;
-    PoincareObserver probe(R);
-    const SimState start{0.0, slow_equilibrium + o.perturbation, m.tangential->amplitude / R * m.tangential->waveform.G(0.0),
-                         Phase::slip_positive};
-    (void)simulate(m, start, o.duration, o.integrator, &probe);
-    const auto& p = probe.points();
-    double ref = std::abs(o.perturbation);
-    for (std::size_t i = 0; i < p.size() && i < reference_points; ++i) ref = std::max(ref, std::abs(p[i].x - slow_equilibrium));
-    for (std::size_t i = reference_points; i < p.size(); ++i)
-      if (std::abs(p[i].x - slow_equilibrium) > growth_cap * ref) {
-        o.duration = std::max(p[i].t, 12.0 * T);
-        o.skip = std::min(o.skip, 0.25 * o.duration);
-        break;
-      }
-    return o;
   }
 
   /// Only the long-run state (bisection): Poincaré section and late events, nothing else.
@@ -207,17 +142,15 @@ class Simulator {
     r.initial = initial(k);
     const double t_late = (1.0 - spec_.verdict.late_fraction) * spec_.t_end;
     const double t_half = 0.5 * spec_.t_end;
-    // Only the requested outputs' observers are attached.
-    std::optional<PoincareObserver> poincare;
-    std::optional<TimeSeriesObserver> series;
-    std::optional<EnvelopeObserver> envelope;
-    std::optional<LateEventObserver> late;
-    MultiObserver all;
-    if (o.poincare || o.verdict || o.frequency) all.add(&poincare.emplace(R_T()));
-    if (o.series) all.add(&series.emplace(o.series_interval));
-    if (o.envelope) all.add(&envelope.emplace(R_T()));
-    if (o.verdict || o.frequency) all.add(&late.emplace(t_late, t_half));
-    r.summary = simulate(model(k), r.initial, spec_.t_end, spec_.integrator, all.empty() ? nullptr : &all);
+    // Only the requested outputs' observers are constructed and attached.
+    RunObservers observers(o, R_T(), t_late, t_half);
+    const auto& poincare = observers.poincare;
+    const auto& series = observers.series;
+    const auto& envelope = observers.envelope;
+    const auto& late = observers.late;
+    IntegratorOptions integrator = spec_.integrator;
+    integrator.energy_balance = o.energy || o.dither_power;  // the work integrals only when asked for
+    r.summary = simulate(model(k), r.initial, spec_.t_end, integrator, observers.observer());
     if (series)
       for (const auto& p : series->samples())
         if (p.t >= o.series_from) r.series.push_back({p.t, p.x, p.y});
@@ -226,7 +159,7 @@ class Simulator {
     if (envelope)
       for (const auto& p : envelope->points()) r.envelope.push_back({p.t, p.x, 0.0});
     if (o.stick_fraction) r.stick_fraction = r.summary.stick_time / spec_.t_end;
-    if (o.dither_power) r.dither_power = r.summary.energy.dither / spec_.t_end;
+    if (o.dither_power) r.dither_power = r.summary.energy.value().dither / spec_.t_end;
     if (o.frequency) {
       r.frequency = poincare_frequency(poincare->points(), t_half);
       r.frequency_unstick = unstick_frequency(late->unstick_times(), t_half);
@@ -277,7 +210,7 @@ class Simulator {
   const Scene& scene_;
   const SimulateSpec& spec_;
   const FrictionLaw& law_;
-  std::map<std::string, Waveform> waveforms_;
+  SimModels models_;
 };
 
 std::vector<RunKey> enumerate_runs(const SimulateSpec& spec) {
@@ -332,17 +265,8 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
   const Simulator sim(scene, spec, law);
   const std::vector<RunKey> keys = enumerate_runs(spec);
   out.runs.resize(keys.size());
-  ProgressCallback bar = progress ? progress("simulate") : ProgressCallback{};
-  std::atomic<std::size_t> done{0};
-  std::mutex bar_mutex;
-  parallel_for(keys.size(), [&](std::size_t i) {
-    out.runs[i] = sim.run(keys[i]);
-    const std::size_t d = ++done;
-    if (bar) {
-      std::lock_guard<std::mutex> lock(bar_mutex);
-      bar(d, keys.size());
-    }
-  });
+  parallel_for(keys.size(), [&](std::size_t i) { out.runs[i] = sim.run(keys[i]); }, {},
+               progress ? progress("simulate") : ProgressCallback{});
   if (!spec.outputs.verdict || !spec.tangential) return out;
 
   // Sweeps: every (v0, waveform) with at least 3 distinct D_T (the undithered run belongs to each).
@@ -393,8 +317,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
       out.sweeps.push_back(std::move(sw));
     }
   const double tol = spec.verdict.bisection_tol;
-  ProgressCallback bbar = progress && !jobs.empty() ? progress("bisection") : ProgressCallback{};
-  done = 0;
+  const ProgressCallback bbar = progress && !jobs.empty() ? progress("bisection") : ProgressCallback{};
   parallel_for(jobs.size(), [&](std::size_t j) {
     Job& job = jobs[j];
     const SimSweep& sw = out.sweeps[job.sweep];
@@ -415,12 +338,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
       (f == job.flag_lo ? lo : hi) = mid;
     }
     job.result = 0.5 * (lo + hi);
-    const std::size_t d = ++done;
-    if (bbar) {
-      std::lock_guard<std::mutex> lock(bar_mutex);
-      bbar(d, jobs.size());
-    }
-  });
+  }, {}, bbar);
   for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
     std::map<std::size_t, double> rate_b, state_b;
     for (const Job& job : jobs) {

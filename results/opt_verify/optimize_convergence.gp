@@ -1,0 +1,17 @@
+# Optimal objective against the bandwidth K (log x), with the exact shapes' values.
+# Scene: opt_verify - Least dither strength over belt speeds 0.4-1.2, verified by simulation at v0 = 1.2
+# Data: comparison.csv (K,optimum,sine,triangle,square) (written by quench). Restyle freely, then rerun: gnuplot optimize_convergence.gp
+set terminal pngcairo size 900,600 enhanced font 'Sans,10'
+set output 'optimize_convergence.png'
+set datafile separator ','
+set datafile missing ''
+set grid
+set title 'Least dither strength over belt speeds 0.4-1.2, verified by simulation at v0 = 1.2: required_strength' noenhanced
+set xlabel 'harmonics K'
+set ylabel 'required_strength' noenhanced
+set logscale x
+set key bottom right noenhanced
+plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum', \
+     'comparison.csv' using 1:3 with lines dt 2 lw 1 title 'exact sine', \
+     'comparison.csv' using 1:4 with lines dt 3 lw 1 title 'exact triangle', \
+     'comparison.csv' using 1:5 with lines dt 4 lw 1 title 'exact square'

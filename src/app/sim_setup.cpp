@@ -1,0 +1,29 @@
+#include "app/sim_setup.hpp"
+
+namespace quench::app {
+
+SimModels::SimModels(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law)
+    : scene_(scene), spec_(spec), law_(law) {
+  for (const auto& w : scene.waveforms) waveforms_.emplace(w.label, build_waveform(w));
+}
+
+SimulationModel SimModels::model(double v0, const std::string& waveform_label, double D_T) const {
+  SimulationModel m;
+  m.law = &law_;
+  m.zeta = zeta();
+  m.F = scene_.system.F;
+  m.v0 = v0;
+  if (!waveform_label.empty() && D_T > 0.0) m.tangential = TangentialDither{waveform(waveform_label), D_T, R_T()};
+  if (spec_.has(SimEffect::normal_dither) && spec_.normal)
+    m.normal = NormalDither{waveform(spec_.normal->waveform), spec_.normal->a_N, spec_.normal->R_N};
+  return m;
+}
+
+RunObservers::RunObservers(const SimOutputsSpec& o, double R_T, double t_late, double t_half) {
+  if (o.poincare || o.verdict || o.frequency) all_.add(&poincare.emplace(R_T));
+  if (o.series) all_.add(&series.emplace(o.series_interval));
+  if (o.envelope) all_.add(&envelope.emplace(R_T));
+  if (o.verdict || o.frequency) all_.add(&late.emplace(t_late, t_half));
+}
+
+}  // namespace quench::app

@@ -1,0 +1,56 @@
+#pragma once
+// What one [simulate] run is made of, and nothing more: the library model holds only the requested
+// effects (no tangential term for an undithered run or D_T = 0, no normal term unless
+// "normal_dither" is asked for, ζ = 0 — no damping term at all — without "damping"), and only the
+// observers of the requested outputs are constructed and attached (none at all: simulate() gets
+// no observer and builds no segment for anyone). tests/app_simulate_test.cpp checks both.
+#include <map>
+#include <optional>
+#include <string>
+
+#include "app/observers.hpp"
+#include "app/scene.hpp"
+
+namespace quench::app {
+
+/// The waveforms of a scene, built once, and the library model of each run of its [simulate].
+class SimModels {
+ public:
+  SimModels(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law);
+  /// The run at belt speed v0 with tangential dither `waveform` at amplitude D_T ("" or D_T = 0:
+  /// undithered).
+  SimulationModel model(double v0, const std::string& waveform, double D_T) const;
+  const Waveform& waveform(const std::string& label) const { return waveforms_.at(label); }
+  double R_T() const { return spec_.tangential ? spec_.tangential->R_T : 10.0; }
+  double zeta() const { return spec_.has(SimEffect::damping) ? scene_.system.zeta : 0.0; }
+
+ private:
+  const Scene& scene_;
+  const SimulateSpec& spec_;
+  const FrictionLaw& law_;
+  std::map<std::string, Waveform> waveforms_;
+};
+
+/// The observers one run needs for the requested outputs: Poincaré section (poincare, verdict,
+/// frequency), time series (series), envelope (envelope), late events (verdict, frequency).
+/// stick_fraction, dither_power and energy come from the run summary and need none.
+class RunObservers {
+ public:
+  /// t_late: start of the long-run window; t_half: start of the late half (unstick period).
+  RunObservers(const SimOutputsSpec& outputs, double R_T, double t_late, double t_half);
+  RunObservers(const RunObservers&) = delete;
+  RunObservers& operator=(const RunObservers&) = delete;
+
+  std::optional<PoincareObserver> poincare;
+  std::optional<TimeSeriesObserver> series;
+  std::optional<EnvelopeObserver> envelope;
+  std::optional<LateEventObserver> late;
+  /// What simulate() is given: nullptr when no output needs an observer.
+  SimObserver* observer() { return all_.empty() ? nullptr : &all_; }
+  std::size_t attached() const { return all_.size(); }
+
+ private:
+  MultiObserver all_;
+};
+
+}  // namespace quench::app
