@@ -13,15 +13,7 @@ using quench::app::test::write_file;
 
 namespace {
 
-std::string scene_error(const TempDir& dir, const std::string& text) {
-  const auto file = write_file(dir / "opt.toml", text);
-  try {
-    (void)parse_scene_file(file);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string scene_error(const TempDir& dir, const std::string& text) { return test::scene_parse_error(dir, text, "opt.toml"); }
 
 const std::string decreasing = "[friction]\nlaw = \"decreasing\"\n\n";
 

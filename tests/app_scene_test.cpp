@@ -7,19 +7,9 @@ using namespace quench;
 using namespace quench::app;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;
+using quench::app::test::scene_parse_error;
 
 namespace {
-
-/// Parses `text` as scene file NAME in `dir`; returns the SceneError message ("" if it parsed).
-std::string scene_error(const TempDir& dir, const std::string& text, const std::string& name = "scene.toml") {
-  const auto file = write_file(dir / name, text);
-  try {
-    (void)parse_scene_file(file);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const std::string sine_and_table = "[[waveform]]\nshape = \"sine\"\n\n[table]\n";
 
@@ -108,42 +98,42 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
   const std::string f = (dir / "scene.toml").string();
 
   SECTION("unknown key with suggestion") {
-    const auto msg = scene_error(dir, "[system]\nzetta = 0.01\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[system]\nzetta = 0.01\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":2: key 'system.zetta': unknown key"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'zeta'?"));
   }
   SECTION("unknown section with suggestion") {
-    const auto msg = scene_error(dir, sine_and_table + "\n[mapp]\n");
+    const auto msg = scene_parse_error(dir, sine_and_table + "\n[mapp]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":6: key 'mapp'"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'map'?"));
   }
   SECTION("unknown law parameter") {
-    const auto msg = scene_error(dir, "[friction]\nlaw = \"decreasing\"\nvm = 0.2\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[friction]\nlaw = \"decreasing\"\nvm = 0.2\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'friction.vm'"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'v_m'?"));
   }
   SECTION("wrong type: expected vs got") {
-    const auto msg = scene_error(dir, "[system]\nzeta = \"small\"\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[system]\nzeta = \"small\"\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":2: key 'system.zeta'"));
     CHECK_THAT(msg, Catch::Contains("expected a number, got string"));
   }
   SECTION("v_m <= 0 (library check, re-thrown with the line of the key)") {
-    const auto msg = scene_error(dir, "[friction]\nlaw = \"stribeck\"\nv_m = 0\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[friction]\nlaw = \"stribeck\"\nv_m = 0\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'friction.v_m'"));
   }
   SECTION("zeta < 0") {
-    const auto msg = scene_error(dir, "[system]\nF = 1\nzeta = -0.1\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[system]\nF = 1\nzeta = -0.1\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'system.zeta'"));
   }
   SECTION("F <= 0") {
-    const auto msg = scene_error(dir, "[system]\nF = 0\n" + sine_and_table);
+    const auto msg = scene_parse_error(dir, "[system]\nF = 0\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":2: key 'system.F'"));
   }
   SECTION("nan and inf are rejected") {
-    auto msg = scene_error(dir, "[system]\nzeta = nan\n" + sine_and_table);
+    auto msg = scene_parse_error(dir, "[system]\nzeta = nan\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":2: key 'system.zeta'"));
     CHECK_THAT(msg, Catch::Contains("finite"));
-    msg = scene_error(dir, sine_and_table + "[friction_curves]\na_T = [0.1, inf]\n");
+    msg = scene_parse_error(dir, sine_and_table + "[friction_curves]\na_T = [0.1, inf]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":6: key 'friction_curves.a_T'"));
   }
   SECTION("a fourier waveform that breaks assumption 5") {
@@ -152,35 +142,35 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
     const auto violations = w.check_assumptions();
     REQUIRE_FALSE(violations.empty());
     CHECK(violations.front().assumption == 5);
-    const auto msg = scene_error(dir, "[[waveform]]\nshape = \"fourier\"\nb = [1, 0, -1]\n[table]\n");
+    const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"fourier\"\nb = [1, 0, -1]\n[table]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'waveform[1].b'"));
     CHECK_THAT(msg, Catch::Contains("assumption 5"));
   }
   SECTION("duplicate labels") {
-    const auto msg = scene_error(dir, "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nlabel = \"sine\"\nshape = \"triangle\"\n[table]\n");
+    const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nlabel = \"sine\"\nshape = \"triangle\"\n[table]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":4: key 'waveform[2].label'"));
     CHECK_THAT(msg, Catch::Contains("duplicate label 'sine'"));
   }
   SECTION("ranges need lo < hi, counts are bounded, a_T >= 0") {
-    CHECK_THAT(scene_error(dir, sine_and_table + "[map]\na_T_range = [0, 1]\nv0_range = [1, 1]\n"),
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + "[map]\na_T_range = [0, 1]\nv0_range = [1, 1]\n"),
                Catch::StartsWith(f + ":7: key 'map.v0_range'"));
-    CHECK_THAT(scene_error(dir, sine_and_table + "[map]\na_T_range = [0, 1]\nv0_range = [0, 1]\ncells = [5000, 10]\n"),
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + "[map]\na_T_range = [0, 1]\nv0_range = [0, 1]\ncells = [5000, 10]\n"),
                Catch::StartsWith(f + ":8: key 'map.cells'"));
-    CHECK_THAT(scene_error(dir, sine_and_table + "[points]\nat = [[-0.1, 0.05]]\n"),
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + "[points]\nat = [[-0.1, 0.05]]\n"),
                Catch::StartsWith(f + ":6: key 'points.at'"));
-    CHECK_THAT(scene_error(dir, sine_and_table + "[friction_curves]\npoints = 1\n"),
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + "[friction_curves]\npoints = 1\n"),
                Catch::StartsWith(f + ":6: key 'friction_curves.points'"));
   }
   SECTION("enum values use the library vocabulary") {
-    const auto msg = scene_error(dir, "[[waveform]]\nshape = \"sine\"\nnormalisation = \"unit_pk\"\n[table]\n");
+    const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\nnormalisation = \"unit_pk\"\n[table]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'waveform[1].normalisation'"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'unit_peak'?"));
   }
   SECTION("TOML syntax errors carry the line") {
-    CHECK_THAT(scene_error(dir, "[[waveform]]\nshape = \"sine\"\n[table\n"), Catch::StartsWith(f + ":3: TOML syntax error"));
+    CHECK_THAT(scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\n[table\n"), Catch::StartsWith(f + ":3: TOML syntax error"));
   }
   SECTION("a scene that asks for nothing") {
-    CHECK_THAT(scene_error(dir, "[[waveform]]\nshape = \"sine\"\n"), Catch::Contains("asks for nothing"));
+    CHECK_THAT(scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\n"), Catch::Contains("asks for nothing"));
   }
 }
 

@@ -1,12 +1,18 @@
 #pragma once
 // Helpers for the app-layer tests: a fresh temporary directory per test, file writing, and
 // running the quench binary.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/scene.hpp"
+#include "app/scene_errors.hpp"
 
 namespace quench::app::test {
 
@@ -67,6 +73,26 @@ inline RunResult run_quench(const std::string& args, const std::filesystem::path
   r.output = read_file(log);
   std::filesystem::remove(log);
   return r;
+}
+
+/// Parses `text` as scene file NAME in `dir`; returns the SceneError message ("" if it parsed).
+inline std::string scene_parse_error(const TempDir& dir, const std::string& text, const std::string& name = "scene.toml") {
+  const auto file = write_file(dir / name, text);
+  try {
+    (void)parse_scene_file(file);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// True if no number anywhere in `j` is NaN or infinite.
+inline bool finite_everywhere(const nlohmann::json& j) {
+  if (j.is_number_float()) return std::isfinite(j.get<double>());
+  if (j.is_array() || j.is_object())
+    for (const auto& e : j)
+      if (!finite_everywhere(e)) return false;
+  return true;
 }
 
 }  // namespace quench::app::test

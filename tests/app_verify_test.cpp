@@ -8,6 +8,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using quench::app::test::finite_everywhere;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;
 
@@ -15,25 +16,9 @@ namespace {
 
 const std::string decreasing_sine = "[friction]\nlaw = \"decreasing\"\n\n[[waveform]]\nshape = \"sine\"\n\n";
 
-std::string scene_error(const TempDir& dir, const std::string& text) {
-  const auto file = write_file(dir / "verify.toml", text);
-  try {
-    (void)parse_scene_file(file);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string scene_error(const TempDir& dir, const std::string& text) { return test::scene_parse_error(dir, text, "verify.toml"); }
 
 Scene parse(const TempDir& dir, const std::string& text) { return parse_scene_file(write_file(dir / "verify.toml", text)); }
-
-bool finite_everywhere(const nlohmann::json& j) {
-  if (j.is_number_float()) return std::isfinite(j.get<double>());
-  if (j.is_array() || j.is_object())
-    for (const auto& e : j)
-      if (!finite_everywhere(e)) return false;
-  return true;
-}
 
 }  // namespace
 

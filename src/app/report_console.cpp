@@ -24,24 +24,12 @@ std::string sci(int precision, double x) {
   std::snprintf(buf, sizeof buf, "%.*e", precision, x);
   return buf;
 }
-std::string g(double x) { return std::isfinite(x) ? general(6, x) : std::string("-"); }
+std::string g(double x) { return text_number(x, 6); }
 std::string f4(double x) { return std::isfinite(x) ? fixed(4, x) : std::string("-"); }
 
-std::string pad(const std::string& s, std::size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
 
 std::string maybe(const MaybeValue& m) { return m.value ? g(*m.value) : std::string("none"); }
 
-std::string intervals_text(const std::vector<Interval>& v) {
-  if (v.empty()) return "none";
-  std::string out;
-  for (const auto& i : v) {
-    if (!out.empty()) out.append(" U ");
-    out.append("[").append(g(i.lo)).append(", ").append(g(i.hi)).append("]");
-  }
-  return out;
-}
 
 std::size_t label_width(const SceneResults& r) {
   std::size_t w = 8;
@@ -160,9 +148,9 @@ std::string console_summary(const SceneResults& r) {
   if (r.intervals) {
     os << "\nunstable intervals\n";
     for (const auto& x : r.intervals->v0_at_a_T)
-      os << "  " << pad(x.waveform, lw) << "a_T = " << pad(g(x.at), 10) << "v0 in " << intervals_text(x.intervals) << "\n";
+      os << "  " << pad(x.waveform, lw) << "a_T = " << pad(g(x.at), 10) << "v0 in " << intervals_text(x.intervals, 6) << "\n";
     for (const auto& x : r.intervals->a_T_at_v0)
-      os << "  " << pad(x.waveform, lw) << "v0 = " << pad(g(x.at), 11) << "a_T in " << intervals_text(x.intervals) << "\n";
+      os << "  " << pad(x.waveform, lw) << "v0 = " << pad(g(x.at), 11) << "a_T in " << intervals_text(x.intervals, 6) << "\n";
   }
   if (r.points) {
     os << "\nstability verdicts (D = 2 zeta + F mu_bar'(v0); unstable where D < 0)\n";

@@ -7,15 +7,9 @@ namespace quench::app {
 
 using nlohmann::json;
 
-json json_number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 namespace {
 
-json numbers(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(json_number(x));
-  return a;
-}
 json range(const Range& r) { return json::array({json_number(r[0]), json_number(r[1])}); }
 
 json moments(const WaveformMoments& m) {
@@ -23,11 +17,6 @@ json moments(const WaveformMoments& m) {
           {"peak", json_number(m.peak)}, {"rms", json_number(m.rms)}};
 }
 
-json intervals(const std::vector<Interval>& v) {
-  json a = json::array();
-  for (const auto& i : v) a.push_back(json::array({json_number(i.lo), json_number(i.hi)}));
-  return a;
-}
 
 void put_maybe(json& j, const std::string& key, const MaybeValue& m) {
   if (m.value) {
@@ -42,7 +31,7 @@ json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
   json j{{"label", w.label}, {"shape", std::string(to_string(w.shape))},
          {"normalisation", std::string(to_string(w.normalisation))}};
   switch (w.shape) {
-    case ShapeKeyword::fourier: j["b"] = numbers(w.b); break;
+    case ShapeKeyword::fourier: j["b"] = json_numbers(w.b); break;
     case ShapeKeyword::square_series: j["harmonics"] = w.harmonics; break;
     case ShapeKeyword::sampled:
       j["span"] = std::string(to_string(w.span));
@@ -52,7 +41,7 @@ json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
         j["file"] = w.file;
         j["column"] = w.column;
       } else {
-        j["samples"] = numbers(w.samples);
+        j["samples"] = json_numbers(w.samples);
       }
       break;
     default: break;
@@ -60,7 +49,7 @@ json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
   if (info != nullptr) {
     j["moments"] = moments(info->moments);
     j["scale"] = json_number(info->scale);
-    if (!info->coefficients.empty()) j["sine_coefficients"] = numbers(info->coefficients);
+    if (!info->coefficients.empty()) j["sine_coefficients"] = json_numbers(info->coefficients);
     if (info->sample_count != 0) j["half_period_samples"] = info->sample_count;
   }
   return j;
@@ -123,9 +112,9 @@ json thresholds_json(const ThresholdsOutput& t) {
 json intervals_json(const IntervalsOutput& iv) {
   json a = json::array(), v = json::array();
   for (const auto& x : iv.v0_at_a_T)
-    a.push_back({{"waveform", x.waveform}, {"a_T", json_number(x.at)}, {"unstable_v0", intervals(x.intervals)}});
+    a.push_back({{"waveform", x.waveform}, {"a_T", json_number(x.at)}, {"unstable_v0", json_intervals(x.intervals)}});
   for (const auto& x : iv.a_T_at_v0)
-    v.push_back({{"waveform", x.waveform}, {"v0", json_number(x.at)}, {"unstable_a_T", intervals(x.intervals)}});
+    v.push_back({{"waveform", x.waveform}, {"v0", json_number(x.at)}, {"unstable_a_T", json_intervals(x.intervals)}});
   return {{"at_a_T", a}, {"at_v0", v}, {"file", "intervals.csv"}};
 }
 
@@ -179,7 +168,7 @@ json run_json(const OptimizeRun& run) {
           {"optimal", run.optimal()},
           {"worse_than_sine", run.worse_than_sine},
           {"objective", json_number(r.objective)},
-          {"b", numbers(r.b)},
+          {"b", json_numbers(r.b)},
           {"moments", moments(r.moments)},
           {"l2_to_square", json_number(run.l2_to_square)},
           {"gap_pi_over_2_minus_G_max", json_number(run.gap)},
@@ -244,7 +233,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
          {"initial_cuts", o.initial_cuts},
          {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
          {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)},
-         {"belt_speeds", numbers(spec.belt_speeds)},
+         {"belt_speeds", json_numbers(spec.belt_speeds)},
          {"a_T_max", json_number(spec.a_T_max)},
          {"window_a_T", range(spec.window_a_T)},
          {"window_v0", range(spec.window_v0)},
@@ -289,13 +278,13 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
     j["table"] = {{"series_harmonics", h}};
   }
   if (const auto& fc = s.friction_curves) {
-    j["friction_curves"] = {{"a_T", numbers(fc->a_T)}, {"v_range", range(fc->v_range)}, {"points", fc->points}};
-    if (fc->a_T_given_over_v_m) j["friction_curves"]["a_T_over_v_m"] = numbers(fc->a_T_over_v_m);
+    j["friction_curves"] = {{"a_T", json_numbers(fc->a_T)}, {"v_range", range(fc->v_range)}, {"points", fc->points}};
+    if (fc->a_T_given_over_v_m) j["friction_curves"]["a_T_over_v_m"] = json_numbers(fc->a_T_over_v_m);
   }
   if (const auto& t = s.thresholds)
     j["thresholds"] = {{"v0_range", range(t->v0_range)}, {"a_T_max", json_number(t->a_T_max)}};
   if (const auto& iv = s.intervals)
-    j["intervals"] = {{"a_T", numbers(iv->a_T)}, {"v0", numbers(iv->v0)},
+    j["intervals"] = {{"a_T", json_numbers(iv->a_T)}, {"v0", json_numbers(iv->v0)},
                       {"v0_range", range(iv->v0_range)}, {"a_T_range", range(iv->a_T_range)}};
   if (const auto& p = s.points) {
     json at = json::array();

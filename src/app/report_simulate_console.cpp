@@ -9,27 +9,11 @@ namespace quench::app {
 
 namespace {
 
-std::string g(double x, int precision = 4) {
-  if (!std::isfinite(x)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
-  return buf;
-}
-std::string pad(const std::string& s, std::size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
+std::string g(double x, int precision = 4) { return text_number(x, precision); }
+
 std::string maybe(const std::optional<MaybeValue>& m) {
   if (!m) return "";
   return m->value ? g(*m->value) : std::string("-");
-}
-std::string intervals_text(const std::vector<Interval>& v) {
-  if (v.empty()) return "none";
-  std::string out;
-  for (const auto& i : v) {
-    if (!out.empty()) out.append(" U ");
-    out.append("[").append(g(i.lo, 5)).append(", ").append(g(i.hi, 5)).append("]");
-  }
-  return out;
 }
 std::string list_text(const std::vector<double>& v) {
   if (v.empty()) return "none";
@@ -79,10 +63,10 @@ std::string simulate_console(const SceneResults& r) {
        << sw.runs.size() << " points + " << sw.bisection_runs << " bisection runs, tol " << g(spec.verdict.bisection_tol)
        << ")\n"
        << "    growth rate of steady sliding changes sign at D_T = " << list_text(sw.rate_changes) << "\n"
-       << "    linearly unstable (rate > 0):          D_T in " << intervals_text(sw.unstable_D_T) << "\n"
-       << "    averaging unstable (D < 0), R_T a_T:   D_T in " << intervals_text(sw.averaging_unstable_D_T) << "\n"
+       << "    linearly unstable (rate > 0):          D_T in " << intervals_text(sw.unstable_D_T, 5) << "\n"
+       << "    averaging unstable (D < 0), R_T a_T:   D_T in " << intervals_text(sw.averaging_unstable_D_T, 5) << "\n"
        << "    long run from " << to_string(spec.initial) << " changes at D_T = " << list_text(sw.state_changes) << "\n"
-       << "    oscillating from " << to_string(spec.initial) << ":              D_T in " << intervals_text(sw.oscillating_D_T)
+       << "    oscillating from " << to_string(spec.initial) << ":              D_T in " << intervals_text(sw.oscillating_D_T, 5)
        << "\n";
   }
   return os.str();

@@ -30,16 +30,6 @@ std::string run_waveform(const SimRun& run) { return run.waveform.empty() ? std:
 
 namespace {
 
-json numbers(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(json_number(x));
-  return a;
-}
-json intervals(const std::vector<Interval>& v) {
-  json a = json::array();
-  for (const auto& i : v) a.push_back(json::array({json_number(i.lo), json_number(i.hi)}));
-  return a;
-}
 json maybe(const MaybeValue& m) {
   if (m.value) return json_number(*m.value);
   return nullptr;
@@ -110,7 +100,7 @@ json simulate_inputs_json(const SimulateSpec& spec) {
   json j{{"effects", effects},
          {"t_end", json_number(spec.t_end)},
          {"initial", std::string(to_string(spec.initial))},
-         {"v0", numbers(spec.v0)}};
+         {"v0", json_numbers(spec.v0)}};
   if (spec.initial == SimInitial::given) {
     j["initial_x"] = json_number(spec.initial_x);
     j["initial_v"] = json_number(spec.initial_v);
@@ -118,7 +108,7 @@ json simulate_inputs_json(const SimulateSpec& spec) {
   if (const auto& t = spec.tangential) {
     json w = json::array();
     for (const auto& l : t->waveforms) w.push_back(l);
-    j["tangential"] = {{"waveform", w}, {"D_T", numbers(t->D_T)}, {"R_T", json_number(t->R_T)}};
+    j["tangential"] = {{"waveform", w}, {"D_T", json_numbers(t->D_T)}, {"R_T", json_number(t->R_T)}};
     if (t->D_T_from_range) {
       j["tangential"]["D_T_range"] = json::array({json_number(t->D_T_range[0]), json_number(t->D_T_range[1])});
       j["tangential"]["D_T_points"] = t->D_T_points;
@@ -162,11 +152,11 @@ json simulate_json(const SceneResults& r) {
                       {"waveform", sw.waveform},
                       {"R_T", json_number(sw.R_T)},
                       {"runs", idx},
-                      {"rate_sign_changes_D_T", numbers(sw.rate_changes)},
-                      {"long_run_changes_D_T", numbers(sw.state_changes)},
-                      {"linearly_unstable_D_T", intervals(sw.unstable_D_T)},
-                      {"oscillating_from_initial_D_T", intervals(sw.oscillating_D_T)},
-                      {"averaging_unstable_D_T", intervals(sw.averaging_unstable_D_T)},
+                      {"rate_sign_changes_D_T", json_numbers(sw.rate_changes)},
+                      {"long_run_changes_D_T", json_numbers(sw.state_changes)},
+                      {"linearly_unstable_D_T", json_intervals(sw.unstable_D_T)},
+                      {"oscillating_from_initial_D_T", json_intervals(sw.oscillating_D_T)},
+                      {"averaging_unstable_D_T", json_intervals(sw.averaging_unstable_D_T)},
                       {"bisection_tol", json_number(spec.verdict.bisection_tol)},
                       {"bisection_runs", sw.bisection_runs}});
   }

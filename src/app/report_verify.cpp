@@ -17,35 +17,7 @@ using nlohmann::json;
 
 namespace {
 
-json numbers(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(json_number(x));
-  return a;
-}
-json intervals(const std::vector<Interval>& v) {
-  json a = json::array();
-  for (const auto& i : v) a.push_back(json::array({json_number(i.lo), json_number(i.hi)}));
-  return a;
-}
 
-std::string g(double x, int precision) {
-  if (!std::isfinite(x)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
-  return buf;
-}
-std::string pad(const std::string& s, std::size_t width) {
-  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
-}
-std::string intervals_text(const std::vector<Interval>& v) {
-  if (v.empty()) return "none";
-  std::string out;
-  for (const auto& i : v) {
-    if (!out.empty()) out.append(" U ");
-    out.append("[").append(g(i.lo, 6)).append(", ").append(g(i.hi, 6)).append("]");
-  }
-  return out;
-}
 std::string end_name(const ConvergenceEnd& e) {
   return std::string(e.upper ? "upper" : "lower") + " end of interval " + std::to_string(e.interval + 1);
 }
@@ -53,8 +25,8 @@ std::string end_name(const ConvergenceEnd& e) {
 }  // namespace
 
 json convergence_inputs_json(const ConvergenceSpec& spec, bool top_level) {
-  json j{{"v0", numbers(spec.v0)},
-         {"R_T", numbers(spec.R_T)},
+  json j{{"v0", json_numbers(spec.v0)},
+         {"R_T", json_numbers(spec.R_T)},
          {"a_T_range", json::array({json_number(spec.a_T_range[0]), json_number(spec.a_T_range[1])})},
          {"scan_points", spec.scan_points},
          {"a_T_tol", json_number(spec.a_T_tol)},
@@ -80,9 +52,9 @@ json convergence_json(const ConvergenceOutput& out, const std::string& csv_name)
     points.push_back({{"waveform", p.waveform},
                       {"v0", json_number(p.v0)},
                       {"R_T", json_number(p.R_T)},
-                      {"simulated_unstable_a_T", intervals(p.simulated)},
-                      {"simulated_end_uncertainty", intervals(p.uncertainty)},
-                      {"averaging_unstable_a_T", intervals(p.averaging)},
+                      {"simulated_unstable_a_T", json_intervals(p.simulated)},
+                      {"simulated_end_uncertainty", json_intervals(p.uncertainty)},
+                      {"averaging_unstable_a_T", json_intervals(p.averaging)},
                       {"simulated_interval_of_each_averaging_interval", match},
                       {"seconds", json_number(p.seconds)}});
   }
@@ -93,10 +65,10 @@ json convergence_json(const ConvergenceOutput& out, const std::string& csv_name)
              {"interval", e.interval + 1},
              {"end", e.upper ? "upper" : "lower"},
              {"averaging", json_number(e.averaging)},
-             {"R_T", numbers(e.R_T)},
-             {"simulated", numbers(e.simulated)},
-             {"error", numbers(e.error)},
-             {"uncertainty", numbers(e.uncertainty)},
+             {"R_T", json_numbers(e.R_T)},
+             {"simulated", json_numbers(e.simulated)},
+             {"error", json_numbers(e.error)},
+             {"uncertainty", json_numbers(e.uncertainty)},
              {"order", e.order.value ? json_number(*e.order.value) : json(nullptr)}};
     if (!e.order.value) end["order_reason"] = e.order.reason;
     ends.push_back(end);
@@ -193,34 +165,34 @@ void convergence_plot(const SceneResults& r, const ConvergenceOutput& out, const
 std::string convergence_console(const ConvergenceOutput& out, const std::string& heading) {
   std::ostringstream os;
   os << "\n" << heading << " (simulated: growth rate of perturbed steady sliding > 0, bisected to "
-     << g(out.resolution, 3) << " in a_T; averaging: D < 0)\n";
+     << text_number(out.resolution, 3) << " in a_T; averaging: D < 0)\n";
   std::size_t lw = 10;
   for (const auto& p : out.points) lw = std::max(lw, p.waveform.size() + 2);
   os << "  " << pad("waveform", lw) << pad("v0", 7) << pad("R_T", 7) << pad("simulated unstable a_T", 34)
      << pad("averaging unstable a_T", 34) << "time\n";
   for (const auto& p : out.points)
-    os << "  " << pad(p.waveform, lw) << pad(g(p.v0, 4), 7) << pad(g(p.R_T, 4), 7) << pad(intervals_text(p.simulated), 34)
-       << pad(intervals_text(p.averaging), 34) << g(p.seconds, 2) << " s\n";
+    os << "  " << pad(p.waveform, lw) << pad(text_number(p.v0, 4), 7) << pad(text_number(p.R_T, 4), 7) << pad(intervals_text(p.simulated, 6), 34)
+       << pad(intervals_text(p.averaging, 6), 34) << text_number(p.seconds, 2) << " s\n";
   if (out.ends.empty()) return os.str();
   std::set<double> all_R;
   for (const auto& e : out.ends) all_R.insert(e.R_T.begin(), e.R_T.end());
   os << "\n  simulated - averaging per interval end (+- the growth-rate fit's resolution), against R_T; order = slope of "
         "log|error| vs log R_T\n  "
      << pad("waveform", lw) << pad("v0", 7) << pad("end", 28) << pad("averaging", 11);
-  for (double R : all_R) os << pad("R_T = " + g(R, 4), 20);
+  for (double R : all_R) os << pad("R_T = " + text_number(R, 4), 20);
   os << "order\n";
   for (const auto& e : out.ends) {
-    os << "  " << pad(e.waveform, lw) << pad(g(e.v0, 4), 7) << pad(end_name(e), 28) << pad(g(e.averaging, 6), 11);
+    os << "  " << pad(e.waveform, lw) << pad(text_number(e.v0, 4), 7) << pad(end_name(e), 28) << pad(text_number(e.averaging, 6), 11);
     for (double R : all_R) {
       const auto it = std::find(e.R_T.begin(), e.R_T.end(), R);
       std::string cell = "-";
       if (it != e.R_T.end()) {
         const auto k = static_cast<std::size_t>(it - e.R_T.begin());
-        cell = g(e.error[k], 3) + (std::isfinite(e.uncertainty[k]) ? " +- " + g(e.uncertainty[k], 1) : "");
+        cell = text_number(e.error[k], 3) + (std::isfinite(e.uncertainty[k]) ? " +- " + text_number(e.uncertainty[k], 1) : "");
       }
       os << pad(cell, 20);
     }
-    os << (e.order.value ? g(*e.order.value, 3) : "-") << "\n";
+    os << (e.order.value ? text_number(*e.order.value, 3) : "-") << "\n";
   }
   return os.str();
 }

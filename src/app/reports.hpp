@@ -100,6 +100,15 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
 
 /// Finite numbers as JSON numbers, anything else as null (result.json never holds NaN/Inf).
 nlohmann::json json_number(double x);
+/// A list of numbers, and a list of intervals as [lo, hi] pairs, through json_number.
+nlohmann::json json_numbers(const std::vector<double>& v);
+nlohmann::json json_intervals(const std::vector<Interval>& v);
+/// Console text: %.{precision}g, "-" for a non-finite value.
+std::string text_number(double x, int precision);
+/// `s` left-aligned in `width` columns (at least one space after it).
+std::string pad(const std::string& s, std::size_t width);
+/// "[lo, hi] U [lo, hi]" with text_number(·, precision), or "none".
+std::string intervals_text(const std::vector<Interval>& v, int precision);
 /// Shortest round-trip text of a double for CSV files ("" for a non-finite value).
 std::string csv_number(double x);
 /// A gnuplot single-quoted string literal ('' escapes a quote, newlines become spaces).
