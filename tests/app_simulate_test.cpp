@@ -40,6 +40,14 @@ TEST_CASE("app: a [simulate] scene parses with defaults filled in", "[app][simul
   CHECK(sim.tangential->R_T == 10.0);
   CHECK(!sim.outputs.any());
   CHECK(sim.integrator.rel_tol == IntegratorOptions{}.rel_tol);
+  CHECK(sim.integrator.method == IntegratorOptions{}.method);
+  // the embedded pair is chosen by name, from the one vocabulary
+  const Scene d = parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+                                      "[simulate.integrator]\nmethod = \"dopri5\"\n");
+  CHECK(d.simulate->integrator.method == RkMethod::dopri5);
+  CHECK_THAT(scene_error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+                                       "[simulate.integrator]\nmethod = \"rk4\"\n"),
+             Catch::Contains(":11: key 'simulate.integrator.method'") && Catch::Contains("dopri5, dop853"));
   // a D_T range resolves to its points
   const Scene r = parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T_range = [0, 16]\nD_T_points = 33\n");
   REQUIRE(r.simulate->tangential->D_T.size() == 33);
