@@ -10,7 +10,14 @@ namespace quench {
 
 namespace detail {
 double jump_term(double static_level, double a_T, double g_at_tau1) {
-  return 2.0 * static_level / (std::numbers::pi * a_T * g_at_tau1);
+  const double j = 2.0 * static_level / (std::numbers::pi * a_T * g_at_tau1);
+  // Finite for every a_T ≥ ~1e-300; below (subnormal a_T) it exceeds the largest double: a
+  // clear error instead of an infinite slope.
+  if (!std::isfinite(j))
+    throw InputError("a_T", "the jump term 2 mu(0+)/(pi a_T g(tau1)) of the slope overflows double at a_T = " +
+                                format_number(a_T) + ", g(tau1) = " + format_number(g_at_tau1) +
+                                " (a_T is too small to represent the effective slope)");
+  return j;
 }
 }  // namespace detail
 
@@ -51,6 +58,14 @@ EffectiveFriction::EffectiveFriction(const FrictionLaw& law, const Waveform& wav
     kernel_ = std::make_unique<LawKernel>(law);
     return;
   }
+  // Below a_T G_max the law's layers around the sign changes are v_m/(a_T g) wide in fast time;
+  // near 1e-16·τ1 they are below the resolution of τ in double precision (μ̄' loses ~3e-17·a_T/v_m
+  // relative, tests/hard_cases_test.cpp), so beyond 1e12 the answer would be noise.
+  if (!(a_T <= kMaxDitherToVelocityScale * law.velocity_scale()))
+    throw InputError("a_T", "a_T/v_m = " + format_number(a_T / law.velocity_scale(), 6) +
+                                " exceeds 1e12: the friction law's boundary layers (width v_m/a_T) are below double-precision "
+                                "resolution of the fast time, so the effective slope cannot be computed (the law is "
+                                "effectively discontinuous: use its Coulomb limit)");
   if (options.method == AveragingMethod::automatic) {
     kernel_ = detail::make_stribeck_kernel(law, waveform, a_T);
     if (!kernel_) kernel_ = detail::make_decreasing_kernel(law, waveform, a_T, options);

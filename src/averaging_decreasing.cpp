@@ -53,6 +53,58 @@ double log_add_exp(double a, double b) {
   return m + std::log1p(std::exp(-std::abs(a - b)));
 }
 
+// The panel length bound h ≤ panel_resolution / (rate + 1), rate = κ·peak + 2K − 1 (K harmonics).
+double panel_length(const Waveform& w, double kappa, const AveragingOptions& o) {
+  const double K = static_cast<double>(std::max<std::size_t>(w.sine_coefficients().size(), 1));
+  const double rate = kappa * w.peak() + 2.0 * K - 1.0;
+  return o.panel_resolution / (rate + 1.0);
+}
+
+// The waveform's kinks and jumps in (0, π), with 0 and π: panels never straddle them.
+std::vector<double> panel_cuts(const Waveform& w) {
+  std::vector<double> cuts{0.0};
+  for (double b : w.shape().breakpoints()) cuts.push_back(b);
+  cuts.push_back(pi);
+  return cuts;
+}
+
+// Panels the rule needs: the set-up costs O(nodes²) per panel and stores 2·nodes numbers each,
+// so it grows like a_T/v_m.
+double panel_count(const Waveform& w, double kappa, const AveragingOptions& o) {
+  const double h_max = panel_length(w, kappa, o);
+  const std::vector<double> cuts = panel_cuts(w);
+  double n = 0.0;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) n += std::max(1.0, std::ceil((cuts[i + 1] - cuts[i]) / h_max));
+  return n;
+}
+
+// Beyond this many panels (a_T/v_m ≳ 10⁴: nearly discontinuous laws) the one-off set-up costs
+// more than per-point adaptive quadrature of a whole stability scan, and at v_m → 0 it would
+// exhaust memory: the dispatcher then uses the general quadrature kernel, and ln I its own
+// adaptive rule (adaptive_log_I). Far above any map's need (a_T/v_m = 10, 32 harmonics: ~120).
+constexpr double kMaxPanels = 16384.0;
+
+// ln ∫_0^π e^{−κG} = κ G_max + ln ∫_0^π e^{−κH} by adaptive quadrature, split where κH = 4^m
+// (m = 0…8) so that the layer at τ = 0, of width ~ 1/(κ g) or 1/√(κ g'), is seen however thin.
+double adaptive_log_I(const Waveform& w, double kappa) {
+  std::vector<double> pts = panel_cuts(w);
+  const std::size_t K = w.sine_coefficients().size();
+  for (std::size_t i = 1; K > 1 && i < K; ++i) pts.push_back(pi * static_cast<double>(i) / static_cast<double>(K));
+  const double top = 0.5 * w.shape().H(pi);  // unit-shape G_max = H(π/2)
+  for (double m = 1.0; m <= 65536.0; m *= 4.0) {
+    const double h = m / (kappa * w.scale());
+    if (!(h < top)) break;
+    pts.push_back(w.shape().solve_H(h));
+  }
+  std::sort(pts.begin(), pts.end());
+  QuadratureOptions q;
+  q.abs_tol = 0.0;  // the integral is ~1/κ: only a relative tolerance means anything
+  q.rel_tol = 1e-13;
+  q.max_subintervals = 1000;
+  const QuadratureResult r = integrate_pieces([&](double t) { return std::exp(-kappa * w.H(t)); }, pts, q);
+  return kappa * w.G_max() + std::log(r.value);
+}
+
 // Composite Gauss–Legendre panels over [0, π] with log-domain prefix sums of ∫ e^{+κH} and
 // suffix sums of ∫ e^{−κH}. On each panel the integrands are also kept as Legendre series (the
 // interpolants through the Gauss nodes), so the partial panel cut by τ1 is integrated exactly
@@ -71,12 +123,8 @@ class PanelSums {
       for (std::size_t n = 0; n < p; ++n)
         T[n * p + q] = 0.5 * (2.0 * static_cast<double>(n) + 1.0) * rule.weights[q] * P[n];
     }
-    const double K = static_cast<double>(std::max<std::size_t>(w.sine_coefficients().size(), 1));
-    const double rate = kappa * w.peak() + 2.0 * K - 1.0;
-    const double h_max = o.panel_resolution / (rate + 1.0);
-    std::vector<double> cuts{0.0};
-    for (double b : w.shape().breakpoints()) cuts.push_back(b);
-    cuts.push_back(pi);
+    const double h_max = panel_length(w, kappa, o);
+    const std::vector<double> cuts = panel_cuts(w);
     edges_.push_back(0.0);
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
       const double len = cuts[i + 1] - cuts[i];
@@ -173,7 +221,8 @@ class ClosedForm {
       case WaveformKind::square: return 0.5 * pi * beta_ + std::log(-std::expm1(-pi * beta_) / beta_);
       case WaveformKind::triangle: {
         const double x = std::sqrt(beta_ * pi) / 2.0;
-        return 0.5 * std::log(pi / beta_) + x * x +
+        // ln π − ln β, not ln(π/β): π/β overflows for β below ~2e-308 (a_T → 0)
+        return 0.5 * (std::log(pi) - std::log(beta_)) + x * x +
                std::log(std::exp(-x * x) * gsl_sf_dawson(x) + 0.5 * std::sqrt(pi) * gsl_sf_erf(x));
       }
       default: return 0.0;
@@ -186,7 +235,7 @@ class ClosedForm {
       return {-std::expm1(-(v + a_T * w_.G_max()) / v_m) / beta_, -std::expm1(-d / v_m) / beta_};
     }
     const double x = std::sqrt(beta_ * pi) / 2.0, x1 = std::sqrt(d / v_m);
-    const double root = std::sqrt(pi / beta_);
+    const double root = std::sqrt(pi) / std::sqrt(beta_);  // √(π/β) without forming π/β (overflow)
     const double s_minus = root * gsl_sf_dawson(x1);
     const double s_plus = root * (0.5 * std::sqrt(pi) * scaled_erf_difference(x1, x) + std::exp(-v / v_m) * gsl_sf_dawson(x));
     return {s_plus, s_minus};
@@ -250,6 +299,7 @@ double decreasing_log_integral(const Waveform& waveform, double kappa, const Ave
   if (kappa == 0.0) return std::log(pi);
   if (options.method == AveragingMethod::automatic && ClosedForm::available(waveform))
     return ClosedForm(waveform, kappa).log_I();
+  if (panel_count(waveform, kappa, options) > kMaxPanels) return adaptive_log_I(waveform, kappa);
   return PanelSums(waveform, kappa, options).log_I();
 }
 
@@ -258,6 +308,8 @@ std::unique_ptr<AveragingKernel> make_decreasing_kernel(const FrictionLaw& law, 
                                                         const AveragingOptions& options) {
   const auto* d = dynamic_cast<const DecreasingLaw*>(&law);
   if (d == nullptr) return nullptr;
+  const bool needs_panels = !ClosedForm::available(w) || w.kind() == WaveformKind::sine;  // sine: lower branch
+  if (needs_panels && panel_count(w, a_T / d->v_m(), options) > kMaxPanels) return nullptr;  // → quadrature
   return std::make_unique<DecreasingKernel>(*d, w, a_T, options);
 }
 }  // namespace detail

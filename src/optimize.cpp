@@ -255,7 +255,13 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   result.objective = objective->reported(objective->evaluate(x, {}));
   result.moments = Waveform::fourier(x).moments();
   s.message = local.message;
-  if (local.termination != Termination::converged) {
+  if (local.termination == Termination::roundoff_limited && worst > 1e-6) {
+    // roundoff_limited promises a feasible point; a solver stuck far from feasibility (e.g.
+    // started at −10⁶ sin t under unit rms) must not be reported as one.
+    s.termination = Termination::infeasible;
+    s.message += "; the point is not feasible: continuum violation " + format_number(worst, 3) +
+                 " (the solver could not reach the constraints from this start)";
+  } else if (local.termination != Termination::converged) {
     s.termination = local.termination;
   } else if (!exchange_done) {
     s.termination = Termination::max_iterations;

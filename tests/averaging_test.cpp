@@ -149,7 +149,8 @@ TEST_CASE("effective friction tends to the law as a_T -> 0 away from zero slip (
       }
 }
 
-TEST_CASE("jump term: exact sine reference and growth as v -> a_T G_max from below", "[averaging][hard]") {
+TEST_CASE("hard case: v -> a_T G_max from both sides (sine): exact jump term below, finite one-sign branch at and above",
+          "[averaging][hard]") {
   // Sine: τ1 = arccos(v/a_T), g(τ1) = √(1 − (v/a_T)²), so jump = 2μ_s/(π a_T √(1 − (v/a_T)²)).
   const double a = 0.1;
   for (const FrictionLaw* law : laws) {
@@ -170,7 +171,7 @@ TEST_CASE("jump term: exact sine reference and growth as v -> a_T G_max from bel
   }
 }
 
-TEST_CASE("a_T = 0 returns the law, and zero slip without dither is an error", "[averaging][hard]") {
+TEST_CASE("hard case: a_T = 0 returns the law, and zero slip without dither is an error", "[averaging][hard]") {
   const EffectiveFriction ef(stribeck, Waveform::sine(), 0.0);
   CHECK(ef.value(0.1) == stribeck.mu(0.1));
   CHECK(ef.slope(-0.1) == stribeck.dmu(0.1));
@@ -179,7 +180,8 @@ TEST_CASE("a_T = 0 returns the law, and zero slip without dither is an error", "
   CHECK_THROWS_AS(EffectiveFriction(stribeck, Waveform::sine(), std::nan("")), InputError);
 }
 
-TEST_CASE("decreasing law with a_T much larger than v_m stays finite and accurate", "[averaging][hard]") {
+TEST_CASE("hard case: a_T/v_m up to 5000 (scaled e^-x I0(x), Dawson) is finite and matches the general quadrature",
+          "[averaging][hard]") {
   // κ = a_T/v_m up to 5000: I = ∫ e^{−κG} overflows double for κ G_max > 709; scaled forms must not.
   AveragingOptions general;
   general.method = AveragingMethod::quadrature;

@@ -119,7 +119,7 @@ TEST_CASE("contradictory constraints end as infeasible with no optimum", "[optim
   CHECK_THAT(r.summary.message, Catch::Matchers::Contains("coefficient_bound"));
 }
 
-TEST_CASE("a start that breaks the constraints still reaches the optimum", "[optimize]") {
+TEST_CASE("hard case: an optimizer start that breaks the constraints still reaches the optimum", "[optimize][hard]") {
   OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 4);
   const double reference = optimize_waveform(o).objective;
   o.start_coefficients = {2.0, -1.5, 1.0, 3.0};  // negative lobes and a peak far above 1

@@ -68,7 +68,9 @@ TEST_CASE("a slip phase with a linear law matches the matrix-exponential solutio
   CHECK(s.final_state.y == Approx(z(1)).epsilon(1e-9));
 }
 
-TEST_CASE("a stick phase ends exactly where the required force reaches the static level", "[simulate]") {
+TEST_CASE("hard case: a start exactly at zero slip inside the static band sticks, and the stick ends where the "
+          "required force reaches the static level",
+          "[simulate][hard]") {
   // Undithered, stuck at x0: f_req = 2ζv0 + x0 + v0 t reaches μ_s F at t* = (μ_s F − 2ζ v0 − x0)/v0.
   SimulationModel m;
   m.law = &test::stribeck;

@@ -134,7 +134,7 @@ TEST_CASE("bad stability input throws InputError", "[stability]") {
   CHECK_THROWS_AS(p.map({0.0, 0.0, 0.0, 1.0}, 10, 10), InputError);
 }
 
-TEST_CASE("zero damping and v0 at and below zero are handled", "[stability][hard]") {
+TEST_CASE("hard case: zeta = 0, v0 = 0 and negative v0 in the stability problem", "[stability][hard]") {
   const StabilityProblem p(stribeck, Waveform::sine(), SystemParams{0.0, 1.0});
   // ζ = 0: undithered Stribeck sliding is unstable exactly for 0 < |v0| < v_m (μ' < 0 there).
   const auto iv = p.unstable_v0(0.0, -0.5, 0.5);

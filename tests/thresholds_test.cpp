@@ -55,7 +55,7 @@ TEST_CASE("decreasing upper boundary at a_T = 0 is v_2^D and rises with dither",
   }
 }
 
-TEST_CASE("decreasing log-integral: closed forms vs panels, and no overflow at huge a_T/v_m", "[thresholds][hard]") {
+TEST_CASE("hard case: ln I at a_T/v_m up to 5000 without overflow, closed forms vs panels", "[thresholds][hard]") {
   AveragingOptions panels;
   panels.method = AveragingMethod::quadrature;  // forces the panel rule for ln I
   for (const Waveform& w : {Waveform::sine(), Waveform::triangle(), Waveform::square()})

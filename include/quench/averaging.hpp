@@ -8,14 +8,22 @@
 // Branches. For |v| ≥ a_T G_max, u keeps one sign; at |v| = a_T G_max exactly the evaluator
 // returns this branch (the right-hand slope for v > 0), which is finite. For |v| < a_T G_max the
 // jump term is finite but grows like 1/g(τ1) as |v| → a_T G_max⁻ (→ +∞ for sine and triangle).
-// At a_T = 0 the law itself is returned; v = 0 with a_T = 0 is set-valued and throws.
+// At a_T = 0 the law itself is returned; v = 0 with a_T = 0 is set-valued and throws. A jump
+// term too large for a double (subnormal a_T, below ~1e-300) throws InputError too.
+//
+// Nearly discontinuous laws (a_T ≫ v_m): below a_T G_max the integrands have layers of width
+// ~v_m/(a_T g(τ1)) around τ1, which approach the double-precision resolution of τ. μ̄ stays exact
+// to rounding, μ̄' loses roughly 3e-17·a_T/v_m relative (1e-9 at a_T/v_m = 1e8, 1e-5 at 1e12;
+// μ̄' then tends to the Coulomb limit 2μ_m/(π a_T g(τ1))); a_T/v_m above 1e12 throws InputError.
 //
 // Kernels (chosen by `AveragingMethod::automatic`):
 //   stribeck    — exact for any waveform: μ̄ = μ_s⟨sign u⟩ + (a1 + 3a3 a_T²⟨G²⟩)v + a3 v³;
 //   decreasing  — closed forms for exact sine/triangle/square shapes (modified Bessel I0, Dawson,
 //                 erf, exponentials, all in overflow-free scaled forms), and for any other shape a
 //                 composite Gauss–Legendre rule with per-a_T log-domain prefix sums (one fast-time
-//                 quadrature serves every v of an a_T column);
+//                 quadrature serves every v of an a_T column); where that rule would need more
+//                 than 16384 panels (a_T/v_m ≳ 10⁴, nearly discontinuous laws) the column uses
+//                 `quadrature` instead;
 //   quadrature  — any law, any waveform: GSL adaptive Gauss–Kronrod split at τ1 and at the
 //                 waveform's breakpoints. The oracle the others are tested against.
 // Accuracy: every kernel agrees with `quadrature` to 1e-10 relative (tests/averaging_test.cpp);
@@ -27,6 +35,9 @@
 #include "quench/waveform.hpp"
 
 namespace quench {
+
+/// Largest a_T / v_m (law's velocity scale) EffectiveFriction accepts.
+inline constexpr double kMaxDitherToVelocityScale = 1e12;
 
 enum class AveragingMethod {
   automatic,   ///< closed form or structured kernel where one exists, else quadrature

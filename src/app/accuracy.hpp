@@ -24,6 +24,7 @@ struct AccuracyPoint {
   double value = 0.0;    ///< the computed quantity itself
   std::string series;    ///< a curve within the study (e.g. "nlopt_slsqp", "ipopt", "exact")
   std::string note;      ///< anything a reader needs for this point (status, counts)
+  std::string label;     ///< how the setting is shown in plot and table ("" = the number itself)
 };
 
 /// One knob and one quantity: a curve (or a few, one per `series`) of error against time.
@@ -36,6 +37,9 @@ struct AccuracyStudy {
   double default_setting = 0.0;  ///< quench's default for this knob (marked in plot and table)
   std::string verdict;      ///< why the default sits where it does (where the curve bends)
   std::vector<AccuracyPoint> points;
+  /// Which way the knob tightens: +1 when larger settings are more accurate (nodes, K), −1 when
+  /// smaller ones are (tolerances), 0 when the settings are not ordered (e.g. a choice of method).
+  int tighter = 0;
 };
 
 /// Reports progress of a long study run on stderr: (study name, done, total).

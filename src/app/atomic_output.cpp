@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace quench::app {
 
@@ -81,6 +82,22 @@ void AtomicOutput::commit() {
   }
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
+}
+
+void AtomicOutput::commit_files() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::create_directories(destination_, ec);
+  if (ec) throw std::runtime_error("cannot create " + destination_.string() + ": " + ec.message());
+  std::vector<fs::path> staged;
+  for (const auto& entry : fs::directory_iterator(staging_))
+    if (entry.is_regular_file()) staged.push_back(entry.path());
+  for (const auto& file : staged) {
+    fs::rename(file, destination_ / file.filename(), ec);
+    if (ec) throw std::runtime_error("cannot move " + file.filename().string() + " into " + destination_.string() + ": " + ec.message());
+  }
+  committed_ = true;
+  fs::remove_all(staging_, ec);
 }
 
 void write_atomically(const fs::path& destination, const std::function<void(AtomicOutput&)>& writer) {

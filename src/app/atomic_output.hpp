@@ -26,6 +26,10 @@ class AtomicOutput {
   /// Replaces the destination by the staging directory (an existing destination is moved aside
   /// first and removed after the swap).
   void commit();
+  /// Merges instead of replacing: moves each file of the staging directory into the destination
+  /// directory (created if needed) by one rename per file, so each file appears complete or not
+  /// at all, a same-named file is replaced, and files that were not staged are kept.
+  void commit_files();
   bool committed() const { return committed_; }
 
  private:

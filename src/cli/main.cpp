@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<quench::cli::Command> commands{
       quench::cli::add_run_command(app), quench::cli::add_check_command(app), quench::cli::add_table_command(app),
-      quench::cli::add_friction_command(app), quench::cli::add_map_command(app)};
+      quench::cli::add_friction_command(app), quench::cli::add_map_command(app),
+      quench::cli::add_accuracy_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,71 @@
+// `quench accuracy`: the accuracy-vs-time studies of issue 5 (src/app/accuracy*.cpp), written to
+// results/accuracy/ by report_accuracy.cpp. With --only, the other layers' files stay as they are.
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "app/accuracy.hpp"
+#include "app/progress.hpp"
+#include "app/report_accuracy.hpp"
+#include "commands.hpp"
+
+namespace quench::cli {
+
+namespace {
+struct AccuracyArgs {
+  std::string out;
+  std::string only;
+  bool quick = false;
+  bool no_plots = false;
+};
+}  // namespace
+
+Command add_accuracy_command(CLI::App& parent) {
+  auto args = std::make_shared<AccuracyArgs>();
+  CLI::App* sub = parent.add_subcommand(
+      "accuracy",
+      "Accuracy against cost of every numerical knob (evaluator, optimizer, integrator): error against a much more "
+      "accurate reference and wall time per setting. Writes <study>.csv, <study>.gp, <study>.png and summary.md.");
+  sub->add_option("--out", args->out, "output directory (default: results/accuracy/ of the repository)");
+  sub->add_option("--only", args->only, "run one layer only; the other layers' files in the directory are kept")
+      ->check(CLI::IsMember({"evaluator", "optimizer", "integrator"}));
+  sub->add_flag("--quick", args->quick, "a reduced set of settings (seconds instead of minutes)");
+  sub->add_flag("--no-plots", args->no_plots, "write the data and .gp scripts but do not run gnuplot");
+  return {sub, [args] {
+            const std::filesystem::path dir =
+                args->out.empty() ? default_root() / "results" / "accuracy" : std::filesystem::path(args->out);
+            // One progress bar per study on stderr.
+            const bool tty = app::stderr_is_tty();
+            auto bars = std::make_shared<std::map<std::string, std::unique_ptr<app::ProgressBar>>>();
+            const app::AccuracyProgress progress = [bars, tty](const std::string& study, std::size_t done, std::size_t total) {
+              auto& bar = (*bars)[study];
+              if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
+              bar->update(done, total);
+            };
+            using Layer = std::vector<app::AccuracyStudy> (*)(bool, const app::AccuracyProgress&);
+            const std::vector<std::pair<std::string, Layer>> layers{{"evaluator", &app::evaluator_accuracy_studies},
+                                                                    {"optimizer", &app::optimizer_accuracy_studies},
+                                                                    {"integrator", &app::integrator_accuracy_studies}};
+            std::vector<app::AccuracyStudy> studies;
+            for (const auto& [name, run] : layers) {
+              if (!args->only.empty() && args->only != name) continue;
+              const auto t0 = std::chrono::steady_clock::now();
+              std::vector<app::AccuracyStudy> part = run(args->quick, progress);
+              const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+              std::cerr << name << ": " << part.size() << " stud" << (part.size() == 1 ? "y" : "ies") << " in "
+                        << format_number(s, 3) << " s\n";
+              for (auto& st : part) studies.push_back(std::move(st));
+            }
+            for (const auto& s : studies) std::cout << s.name << ": " << s.verdict << "\n\n";
+            const app::AccuracyWriteReport report = app::write_accuracy_report(studies, dir, {!args->no_plots});
+            std::cout << "results: " << report.directory.string() << "/ (";
+            for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
+            std::cout << ")\n";
+            for (const auto& note : report.notes) std::cout << "note: " << note << "\n";
+            std::cout.flush();
+            return 0;
+          }};
+}
+
+}  // namespace quench::cli
