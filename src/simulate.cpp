@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "quench/error.hpp"
+#include "quench/waveform_breaks.hpp"
 #include "quench/polynomial_roots.hpp"
 #include "quench/roots.hpp"
 #include "quench/runge_kutta.hpp"
@@ -44,33 +45,6 @@ double EnergyBalance::scale() const {
 }
 
 namespace {
-
-// Waveform breakpoints in phase [0, 2π): where g jumps or has a kink.
-std::vector<double> phase_breaks(const Waveform& w) {
-  std::vector<double> out;
-  const bool jumps = w.g_half(0.0) != 0.0;
-  const auto inner = w.shape().breakpoints();
-  if (!jumps && inner.empty()) return out;
-  out.push_back(0.0);
-  for (double b : inner) out.push_back(b);
-  out.push_back(pi);
-  for (double b : inner) out.push_back(pi + b);
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-// Next time at which R t hits a phase break, at least a rounding gap after t (a step that has
-// just landed on a break must not see it again). HUGE_VAL when there is none.
-double next_break(const std::vector<double>& breaks, double R, double t) {
-  if (breaks.empty()) return HUGE_VAL;
-  const double gap = 1e-11 * std::max(1.0, std::abs(t));
-  const double phase = R * (t + gap);
-  const double cycles = std::floor(phase / (2 * pi));
-  const double local = phase - 2 * pi * cycles;
-  for (double b : breaks)
-    if (b > local) return (2 * pi * cycles + b) / R;
-  return (2 * pi * (cycles + 1) + breaks.front()) / R;
-}
 
 // The right-hand side, assembled at compile time from the requested effects and outputs: the
 // state is (x, y) or, when the energy balance is asked for, (x, y, W_damping, W_friction, W_dither).

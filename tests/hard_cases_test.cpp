@@ -28,6 +28,7 @@
 
 #include "brute_force.hpp"
 #include "paper_params.hpp"
+#include "test_laws.hpp"
 #include "quench/averaging.hpp"
 #include "quench/error.hpp"
 #include "quench/growth_rate.hpp"
@@ -37,6 +38,7 @@
 #include "tolerances.hpp"
 
 using namespace quench;
+using quench::test::LinearLaw;
 using std::numbers::pi;
 
 namespace {
@@ -55,20 +57,6 @@ double slope_scale(const FrictionLaw& law, const EffectiveFrictionPoint& p) {
 double value_scale(const FrictionLaw& law, const EffectiveFrictionPoint& p) {
   return std::abs(p.value) + law.static_level();
 }
-
-// μ₊(w) = μ0 + c w: slip phases are linear ODEs with closed-form solutions.
-class LinearLaw final : public FrictionLaw {
- public:
-  LinearLaw(double mu0, double c) : mu0_(mu0), c_(c) {}
-  std::string name() const override { return "linear"; }
-  double mu_plus(double w) const override { return mu0_ + c_ * w; }
-  double dmu_plus(double) const override { return c_; }
-  double velocity_scale() const override { return 1.0; }
-  std::vector<LawParameter> parameters() const override { return {}; }
-
- private:
-  double mu0_, c_;
-};
 
 struct Events : SimObserver {
   std::vector<SimEvent> events;

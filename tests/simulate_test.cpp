@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "paper_params.hpp"
+#include "test_laws.hpp"
 #include "quench/averaging.hpp"
 #include "quench/growth_rate.hpp"
 #include "quench/long_run.hpp"
@@ -15,6 +16,7 @@
 #include "quench/simulate.hpp"
 
 using namespace quench;
+using quench::test::LinearLaw;
 using std::numbers::pi;
 
 namespace {
@@ -32,19 +34,6 @@ SimulationModel fig11_model(double D_T) {
   return m;
 }
 
-// μ₊(w) = μ0 + c w: slip phases are linear ODEs with a closed-form solution.
-class LinearLaw final : public FrictionLaw {
- public:
-  LinearLaw(double mu0, double c) : mu0_(mu0), c_(c) {}
-  std::string name() const override { return "linear"; }
-  double mu_plus(double w) const override { return mu0_ + c_ * w; }
-  double dmu_plus(double) const override { return c_; }
-  double velocity_scale() const override { return 1.0; }
-  std::vector<LawParameter> parameters() const override { return {}; }
-
- private:
-  double mu0_, c_;
-};
 }  // namespace
 
 TEST_CASE("a slip phase with a linear law matches the matrix-exponential solution", "[simulate]") {

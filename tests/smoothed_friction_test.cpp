@@ -9,27 +9,15 @@
 #include <numbers>
 
 #include "paper_params.hpp"
+#include "test_laws.hpp"
 #include "quench/error.hpp"
 #include "quench/sim_observers.hpp"
 #include "quench/smoothed_friction.hpp"
 
 using namespace quench;
+using quench::test::LinearLaw;
 
 namespace {
-// μ₊(w) = μ0 + c w: in pure slip the ODE is linear, with a matrix-exponential solution.
-class LinearLaw final : public FrictionLaw {
- public:
-  LinearLaw(double mu0, double c) : mu0_(mu0), c_(c) {}
-  std::string name() const override { return "linear"; }
-  double mu_plus(double w) const override { return mu0_ + c_ * w; }
-  double dmu_plus(double) const override { return c_; }
-  double velocity_scale() const override { return 1.0; }
-  std::vector<LawParameter> parameters() const override { return {}; }
-
- private:
-  double mu0_, c_;
-};
-
 // max x − min x from t_from on, from the segments' ends and a few interior samples (a coarse
 // amplitude: enough to compare two models to ~1e-4 when the steps are short).
 struct Span final : SimObserver {
