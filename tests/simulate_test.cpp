@@ -48,11 +48,7 @@ TEST_CASE("a slip phase with a linear law matches the matrix-exponential solutio
   const auto s = simulate(m, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
   REQUIRE(s.status == SimStatus::completed);
   REQUIRE(s.stick_events + s.reversal_events == 0);
-  Eigen::Matrix2d A;
-  A << 0, 1, -1, -2 * m.zeta - m.F * 0.05;
-  const Eigen::Vector2d b(0, m.F * (0.3 + 0.05 * m.v0));
-  const Eigen::Vector2d z_star = -A.inverse() * b;  // equilibrium
-  const Eigen::Vector2d z = z_star + (A * t1).exp() * (Eigen::Vector2d(0.1, -0.2) - z_star);
+  const Eigen::Vector2d z = test::linear_slip_solution(m.zeta, m.F, 0.3, 0.05, m.v0, {0.1, -0.2}, t1);
   CHECK(s.final_state.x == Approx(z(0)).epsilon(1e-9));
   CHECK(s.final_state.y == Approx(z(1)).epsilon(1e-9));
 }

@@ -45,11 +45,7 @@ TEST_CASE("smoothed friction in pure slip converges to the exact solution as eps
   m.zeta = 0.02;
   m.v0 = 5.0;
   const double t1 = 7.0;
-  Eigen::Matrix2d A;
-  A << 0, 1, -1, -2 * m.zeta - m.F * 0.05;
-  const Eigen::Vector2d b(0, m.F * (0.3 + 0.05 * m.v0));
-  const Eigen::Vector2d z_star = -A.inverse() * b;
-  const Eigen::Vector2d z = z_star + (A * t1).exp() * (Eigen::Vector2d(0.1, -0.2) - z_star);
+  const Eigen::Vector2d z = test::linear_slip_solution(m.zeta, m.F, 0.3, 0.05, m.v0, {0.1, -0.2}, t1);
   auto error = [&](double eps) {
     FrictionSmoothing sm;
     sm.epsilon = eps;
