@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/notices.hpp"
 #include "app/scene.hpp"
 #include "quench/basin.hpp"
 #include "quench/long_run.hpp"
@@ -296,6 +297,7 @@ struct SceneResults {
   std::optional<SimulateOutput> simulate;
   std::optional<ConvergenceOutput> verify;
   std::optional<BasinOutput> basin;
+  Notices notices;       ///< warnings and incomplete parts, collected by run_scene from the outputs
   double seconds = 0.0;  ///< wall time of run_scene
 };
 

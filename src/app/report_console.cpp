@@ -174,6 +174,20 @@ std::string console_summary(const SceneResults& r) {
   if (r.simulate) os << simulate_console(r);
   if (r.verify) os << convergence_console(*r.verify, "stability boundary in a_T by simulation against averaging");
   if (r.basin) os << basin_console(r);
+  os << notices_console(r.notices);
+  return os.str();
+}
+
+std::string notices_console(const Notices& n) {
+  std::ostringstream os;
+  if (!n.warnings.empty()) {
+    os << "\nwarnings (" << n.warnings.size() << ")\n";
+    for (const auto& w : n.warnings) os << "  " << w.key << ": " << w.message << "\n";
+  }
+  if (!n.incomplete.empty()) {
+    os << "\nINCOMPLETE (" << n.incomplete.size() << "): these parts are not a complete answer\n";
+    for (const auto& w : n.incomplete) os << "  " << w.key << ": " << w.message << "\n";
+  }
   return os.str();
 }
 

@@ -302,6 +302,14 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
   return j;
 }
 
+namespace {
+json notices_json(const std::vector<Notice>& notices) {
+  json a = json::array();
+  for (const auto& n : notices) a.push_back({{"key", n.key}, {"message", n.message}});
+  return a;
+}
+}  // namespace
+
 json results_json(const SceneResults& r) {
   json j;
   j["quench_version"] = quench::version;
@@ -319,6 +327,8 @@ json results_json(const SceneResults& r) {
   if (r.verify) out["verify"] = convergence_json(*r.verify, "verify.csv");
   if (r.basin) out["basin"] = basin_json(r);
   j["outputs"] = out;
+  j["warnings"] = notices_json(r.notices.warnings);
+  j["incomplete"] = notices_json(r.notices.incomplete);
   j["seconds"] = json_number(r.seconds);
   return j;
 }

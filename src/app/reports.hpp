@@ -47,6 +47,8 @@ std::string run_gnuplot(const std::filesystem::path& gnuplot, const std::filesys
 // ---- console ----
 /// A short human-readable summary of what was computed and the key numbers.
 std::string console_summary(const SceneResults& results);
+/// The warnings and incomplete parts, one line each (empty when there are none).
+std::string notices_console(const Notices& notices);
 /// The friction curves as plain columns v, mu_bar, slope (for `quench friction`).
 std::string friction_table(const SceneResults& results);
 

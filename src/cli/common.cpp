@@ -22,7 +22,7 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
     for (const auto& note : report.notes) std::cout << "note: " << note << "\n";
   }
   std::cout.flush();
-  return 0;
+  return results.notices.complete() ? app::exit_code::ok : app::exit_code::incomplete;
 }
 
 fs::path default_root() {

@@ -1,6 +1,7 @@
 // quench: averaging analysis of dithered friction oscillators (Michaux, Ferri & Cunefare 2008).
 #include <iostream>
 
+#include "app/notices.hpp"
 #include "app/scene_errors.hpp"
 #include "commands.hpp"
 #include "quench/error.hpp"
@@ -19,20 +20,20 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? quench::app::exit_code::ok : quench::app::exit_code::bad_input;
   }
   try {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();
   } catch (const quench::app::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return quench::app::exit_code::bad_input;
   } catch (const quench::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return quench::app::exit_code::bad_input;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return quench::app::exit_code::bad_input;
   }
-  return 2;
+  return quench::app::exit_code::bad_input;
 }
