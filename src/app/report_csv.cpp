@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "app/boundary_branches.hpp"
 #include "app/csv_builder.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
@@ -116,10 +117,19 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     bool any_boundaries = false;
     for (const auto& w : r.map->waveforms) any_boundaries = any_boundaries || !w.boundaries.empty();
     if (any_boundaries) {
-      Csv b("waveform,a_T,v_lo,v_hi");
-      for (const auto& w : r.map->waveforms)
-        for (const auto& col : w.boundaries)
-          for (const auto& i : col.unstable_v0) b.field(w.waveform).num(col.a_T).num(i.lo).num(i.hi).end();
+      // One block of rows per branch (boundary_branches.hpp), a_T ascending in each: a plot draws
+      // each band as its own curve, never a zigzag between two bands at one a_T.
+      Csv b("waveform,a_T,v_lo,v_hi,branch");
+      for (const auto& w : r.map->waveforms) {
+        const auto branches = boundary_branches(w.boundaries);
+        for (int n = branch_count(branches), branch = 0; branch < n; ++branch)
+          for (std::size_t c = 0; c < w.boundaries.size(); ++c)
+            for (std::size_t k = 0; k < w.boundaries[c].unstable_v0.size(); ++k) {
+              if (branches[c][k] != branch) continue;
+              const Interval& i = w.boundaries[c].unstable_v0[k];
+              b.field(w.waveform).num(w.boundaries[c].a_T).num(i.lo).num(i.hi).integer(branch).end();
+            }
+      }
       files.push_back({"boundaries.csv", b.take()});
     }
   }

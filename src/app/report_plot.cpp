@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/boundary_branches.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -106,33 +107,44 @@ PlotScript map_script(const SceneResults& r) {
   for (const auto& w : r.map->waveforms) boundaries = boundaries || !w.boundaries.empty();
   std::ostringstream os;
   os << header(r,
-               boundaries ? "Unstable region {D < 0} of steady sliding: traced boundaries v0_lo, v0_hi vs a_T, one colour per waveform."
-                          : "Unstable region {D < 0} of steady sliding: unstable map cells, one colour per waveform.",
-               boundaries ? "boundaries.csv (waveform,a_T,v_lo,v_hi)" : "map.csv (waveform,a_T,v0,D,unstable)",
-               "map.png", 900, 600);
+               boundaries ? "Unstable region {D < 0} of steady sliding: each band between its traced boundaries v_lo, v_hi "
+                            "(one curve per branch), shaded and keyed per waveform."
+                          : "Unstable region {D < 0} of steady sliding: unstable map cells, keyed per waveform.",
+               boundaries ? "boundaries.csv (waveform,a_T,v_lo,v_hi,branch)" : "map.csv (waveform,a_T,v0,D,unstable)",
+               "map.png", 1000, 600);
   os << "set title " << quote(scene_title(r)) << " noenhanced\n"
-     << "set xlabel 'dither strength a_T'\nset ylabel 'belt speed v_0'\n"
+     << "set xlabel 'dither strength {/:Italic a_T}'\nset ylabel 'belt speed {/:Italic v}_0'\n"
      << "set xrange [" << csv_number(spec.a_T_range[0]) << ":" << csv_number(spec.a_T_range[1]) << "]\n"
      << "set yrange [" << csv_number(spec.v0_range[0]) << ":" << csv_number(spec.v0_range[1]) << "]\n"
-     << "set key top right noenhanced\n"
+     << "set key outside right top noenhanced\n"
      << "plot ";
   int lt = 1;
   bool first = true;
-  for (const auto& w : r.map->waveforms) {
+  const auto next = [&] {
     if (!first) os << ", \\\n     ";
     first = false;
-    const std::string label = quote(w.waveform);
+  };
+  for (const auto& w : r.map->waveforms) {
+    const std::string is_w = "strcol(1) eq " + quote(w.waveform);
+    const std::string key = quote("unstable, " + w.waveform);
     if (boundaries) {
-      // The unstable band shaded between its traced boundaries, edged by lines.
-      os << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $3 : NaN):4 with filledcurves fs transparent solid 0.12 lc "
-         << lt << " notitle, \\\n     "
-         << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $3 : NaN) with lines lw 2 lc " << lt
-         << " title " << label << ", \\\n     "
-         << "'boundaries.csv' using 2:(strcol(1) eq " << label << " ? $4 : NaN) with lines lw 2 lc " << lt
-         << " notitle";
+      // Each branch its own band (boundaries.csv holds a block of rows per branch, so the filter
+      // leaves each band contiguous), shaded in the waveform's colour and edged by its dash type;
+      // the first band carries the key.
+      const int n = branch_count(boundary_branches(w.boundaries));
+      for (int b = 0; b < n; ++b) {
+        const std::string sel = "(" + is_w + " && $5 == " + std::to_string(b) + ")";
+        next();
+        os << "'boundaries.csv' using 2:(" << sel << " ? $3 : NaN):4 with filledcurves fs transparent solid 0.15 lc " << lt
+           << (b == 0 ? " title " + key : std::string(" notitle")) << ", \\\n     "
+           << "'boundaries.csv' using 2:(" << sel << " ? $3 : NaN) with lines lw 2 dt " << lt << " lc " << lt << " notitle, \\\n     "
+           << "'boundaries.csv' using 2:(" << sel << " ? $4 : NaN) with lines lw 2 dt " << lt << " lc " << lt << " notitle";
+      }
     } else {
-      os << "'map.csv' using 2:((strcol(1) eq " << label << " && $5 == 1) ? $3 : NaN) with points pt 5 ps 0.25 lc "
-         << lt << " title " << label;
+      // Later waveforms drawn smaller, so overlapping cells of earlier ones stay visible.
+      next();
+      os << "'map.csv' using 2:((" << is_w << " && $5 == 1) ? $3 : NaN) with points pt 5 ps "
+         << csv_number(std::max(0.15, 0.6 - 0.15 * (lt - 1))) << " lc " << lt << " title " << key;
     }
     ++lt;
   }
@@ -140,15 +152,13 @@ PlotScript map_script(const SceneResults& r) {
   return {"map.gp", "map.png", os.str()};
 }
 
-/// K values drawn in optimum_g.png: the largest few that produced coefficients.
+/// K values drawn in optimum_g.png: every K that produced coefficients, ascending.
 std::vector<int> plotted_harmonics(const OptimizeOutput& o) {
-  constexpr std::size_t most = 4;
   std::vector<int> ks;
   for (const auto& row : o.rows)
     if (!row.primary.result.b.empty() && std::find(ks.begin(), ks.end(), row.harmonics) == ks.end())
       ks.push_back(row.harmonics);
   std::sort(ks.begin(), ks.end());
-  if (ks.size() > most) ks.erase(ks.begin(), ks.end() - static_cast<std::ptrdiff_t>(most));
   return ks;
 }
 
@@ -158,21 +168,38 @@ double reference_peak(const OptimizeOutput& o, const std::string& name) {
   return 1.0;
 }
 
+/// The objective in the paper's symbols (gnuplot enhanced text), for axis labels.
+std::string objective_label(ObjectiveKind k) {
+  switch (k) {
+    case ObjectiveKind::gmax: return "{/:Italic G}_{max}";
+    case ObjectiveKind::g2: return "⟨{/:Italic G}^2⟩";
+    case ObjectiveKind::stribeck_area: return "Stribeck unstable area {/:Italic A}";
+    case ObjectiveKind::full_quench: return "full-quench strength {/:Italic a}_T^L";
+    case ObjectiveKind::required_strength: return "required strength max_{v_0} {/:Italic a}*(v_0)";
+    case ObjectiveKind::window_area: return "unstable area in the window";
+  }
+  return std::string(to_string(k));
+}
+
 PlotScript optimum_g_script(const SceneResults& r) {
   const OptimizeOutput& o = *r.optimize;
   const Normalisation n = r.scene.optimize->options.constraints.normalisation;
   std::ostringstream os;
-  os << header(r, "Optimal waveforms g(t) over one period for the largest K, against the exact square and sine of the same normalisation.",
+  os << header(r, "Optimal waveforms g(t) over one period, one curve per K, against the exact square and sine of the same normalisation.",
                "waveforms.csv (K,t,g,G)", "optimum_g.png", 900, 600);
   os << "set title " << quote(scene_title(r) + " (" + std::string(to_string(n)) + ")") << " noenhanced\n"
-     << "set xlabel 't'\nset ylabel 'g(t)'\nset xrange [0:2*pi]\nset samples 2001\n"
+     << "set xlabel '{/:Italic t}'\nset ylabel '{/:Italic g}({/:Italic t})'\nset xrange [0:2*pi]\nset samples 2001\n"
      << "set key outside right noenhanced\n"
+     << "set palette defined (0 '#1f3b99', 0.5 '#2ca02c', 1 '#d62728')\nunset colorbox\n"
      << "plot " << csv_number(reference_peak(o, "square")) << "*sgn(sin(x)) with lines lw 1 lc rgb 'gray40' dt 2 title 'square', \\\n"
      << "     " << csv_number(reference_peak(o, "sine")) << "*sin(x) with lines lw 1 lc rgb 'gray60' dt 3 title 'sine'";
-  int lt = 1;
-  for (int K : plotted_harmonics(o))
-    os << ", \\\n     'waveforms.csv' using 2:($1 == " << K << " ? $3 : NaN) with lines lw 1.5 lt " << lt++
-       << " title " << quote("optimum K = " + std::to_string(K));
+  // Every K, coloured along one palette from the smallest K to the largest (a colour cycle would
+  // repeat after eight curves).
+  const std::vector<int> ks = plotted_harmonics(o);
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    os << ", \\\n     'waveforms.csv' using 2:($1 == " << ks[i] << " ? $3 : NaN) with lines lw 1.5 lc palette frac "
+       << csv_number(ks.size() == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(ks.size() - 1))
+       << " title " << quote("optimum K = " + std::to_string(ks[i]));
   os << "\n";
   return {"optimum_g.gp", "optimum_g.png", os.str()};
 }
@@ -181,20 +208,35 @@ PlotScript convergence_script(const SceneResults& r) {
   const OptimizeOutput& o = *r.optimize;
   const OptimizerOptions& opt = r.scene.optimize->options;
   const bool gmax = opt.objective == ObjectiveKind::gmax;
+  // Draw only curves with points: gnuplot refuses a log axis whose every value is undefined (an
+  // infeasible bound leaves no optimum, so no gap either).
+  bool any_optimum = false, any_gap = false;
+  for (const auto& row : o.rows)
+    if (!row.primary.result.b.empty()) {
+      any_optimum = true;
+      any_gap = any_gap || (gmax && row.primary.gap > 0.0);
+    }
   std::ostringstream os;
   os << header(r, "Optimal objective against the bandwidth K (log x), with the exact shapes' values" +
-                      std::string(gmax ? " and the gap pi/2 - G_max (right axis)." : "."),
+                      std::string(any_gap ? " and the gap pi/2 - G_max (right axis)." : "."),
                "comparison.csv (K,optimum,sine,triangle,square)", "optimize_convergence.png", 900, 600);
-  os << "set title " << quote(scene_title(r) + ": " + std::string(to_string(opt.objective))) << " noenhanced\n"
-     << "set xlabel 'harmonics K'\nset ylabel " << quote(std::string(to_string(opt.objective))) << " noenhanced\n"
-     << "set logscale x\nset key bottom right noenhanced\n";
-  if (gmax) os << "set logscale y2\nset y2label 'gap pi/2 - G_max' noenhanced\nset y2tics\nset ytics nomirror\n";
-  os << "plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum'";
+  os << "set title " << quote(scene_title(r) + (any_optimum ? "" : " (no K produced an optimum)")) << " noenhanced\n"
+     << "set xlabel 'harmonics {/:Italic K}'\nset ylabel " << quote(objective_label(opt.objective)) << "\n"
+     << "set logscale x\nset key outside right top noenhanced\n";
+  if (any_gap) os << "set logscale y2\nset y2label 'gap {/Symbol p}/2 - {/:Italic G}_{max}'\nset y2tics\nset ytics nomirror\n";
+  os << "plot ";
+  bool first = true;
+  if (any_optimum) {
+    os << "'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum'";
+    first = false;
+  }
   const char* styles[] = {"dt 2", "dt 3", "dt 4"};
-  for (std::size_t i = 0; i < o.references.size() && i < 3; ++i)
-    os << ", \\\n     'comparison.csv' using 1:" << i + 3 << " with lines " << styles[i] << " lw 1 title "
-       << quote("exact " + o.references[i].waveform);
-  if (gmax)
+  for (std::size_t i = 0; i < o.references.size() && i < 3; ++i) {
+    os << (first ? "" : ", \\\n     ") << "'comparison.csv' using 1:" << i + 3 << " with lines " << styles[i]
+       << " lw 1 title " << quote("exact " + o.references[i].waveform);
+    first = false;
+  }
+  if (any_gap)
     os << ", \\\n     'comparison.csv' using 1:((pi/2 - $2) > 0 ? pi/2 - $2 : NaN) axes x1y2 with linespoints lw 1.5 pt 6 "
           "title 'gap pi/2 - G_max'";
   os << "\n";

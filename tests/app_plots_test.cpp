@@ -1,0 +1,160 @@
+// The gnuplot scripts and the data they read: readable plots (keys, branches, scales, sections)
+// that gnuplot draws without error.
+#include <algorithm>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "app/boundary_branches.hpp"
+#include "app/reports.hpp"
+#include "app_test_util.hpp"
+
+using namespace quench;
+using namespace quench::app;
+using quench::app::test::read_file;
+using quench::app::test::TempDir;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string stribeck = R"(
+[friction]
+law = "stribeck"
+mu_s = 0.4
+mu_m = 0.29
+v_m = 0.2
+)";
+
+SceneResults run(const std::string& toml) { return run_scene(parse_scene_string(toml, "plots.toml")); }
+
+const PlotScript& script(const std::vector<PlotScript>& scripts, const std::string& name) {
+  const auto it = std::find_if(scripts.begin(), scripts.end(), [&](const PlotScript& s) { return s.script_name == name; });
+  REQUIRE(it != scripts.end());
+  return *it;
+}
+
+const OutputFile& csv(const std::vector<OutputFile>& files, const std::string& name) {
+  const auto it = std::find_if(files.begin(), files.end(), [&](const OutputFile& f) { return f.name == name; });
+  REQUIRE(it != files.end());
+  return *it;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+/// The rows of a CSV text (header dropped), split at commas.
+std::vector<std::vector<std::string>> rows(const std::string& text) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::string f;
+    std::istringstream l(line);
+    while (std::getline(l, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    out.push_back(fields);
+  }
+  return out;
+}
+
+/// Writes the results with plots and returns the notes (gnuplot's complaints); "skip" without gnuplot.
+std::vector<std::string> plot_notes(const SceneResults& r, const TempDir& dir) {
+  if (find_on_path("gnuplot").empty()) return {"skip"};
+  return write_results(r, dir / "out").notes;
+}
+
+}  // namespace
+
+TEST_CASE("app plots: boundary branches follow overlapping intervals one to one", "[app][plots]") {
+  // Two bands at each a_T, then one band splitting into two: the split starts two new branches.
+  const std::vector<BoundaryColumn> columns{{0.0, {{-0.2, -0.1}, {0.1, 0.2}}},
+                                            {0.1, {{-0.19, -0.11}, {0.11, 0.19}}},
+                                            {0.2, {{-0.15, 0.3}}},
+                                            {0.3, {{0.0, 0.1}, {0.2, 0.3}}},
+                                            {0.4, {}}};
+  const auto b = boundary_branches(columns);
+  REQUIRE(b.size() == 5);
+  CHECK(b[0] == std::vector<int>{0, 1});
+  CHECK(b[1] == std::vector<int>{0, 1});
+  CHECK(b[2] == std::vector<int>{2});  // overlaps both bands before it: joins neither
+  CHECK(b[3] == std::vector<int>{3, 4});
+  CHECK(b[4].empty());
+  CHECK(branch_count(b) == 5);
+}
+
+TEST_CASE("app plots: a map with two unstable bands per a_T draws each boundary branch as its own curve",
+          "[app][plots]") {
+  // v0 in [-0.25, 0.25]: sliding is unstable for v0 in (a_T, v_upper) and, mirrored, in
+  // (-v_upper, -a_T) (the law is odd in v), so each a_T below the nose has two bands.
+  const SceneResults r = run(stribeck + R"(
+[[waveform]]
+shape = "sine"
+[map]
+a_T_range = [0.0, 0.25]
+v0_range = [-0.25, 0.25]
+cells = [4, 4]
+boundary_points = 21
+area = false
+)");
+  const auto table = rows(csv(csv_files(r), "boundaries.csv").content);
+  REQUIRE(!table.empty());
+  // Two branches: the one below v0 = 0 first (all its rows), then the one above, each a_T ascending.
+  std::vector<std::string> branch_of_row;
+  for (const auto& row : table) {
+    REQUIRE(row.size() == 5);
+    branch_of_row.push_back(row[4]);
+    const double lo = std::stod(row[2]), hi = std::stod(row[3]);
+    if (row[4] == "0") CHECK(hi <= 0.0);
+    else CHECK(lo >= 0.0);
+  }
+  CHECK(std::is_sorted(branch_of_row.begin(), branch_of_row.end()));
+  CHECK(branch_of_row.front() == "0");
+  CHECK(branch_of_row.back() == "1");
+  const std::string gp = script(plot_scripts(r), "map.gp").content;
+  CHECK(count(gp, "with filledcurves") == 2);  // one band per branch
+  CHECK(count(gp, "title 'unstable, sine'") == 1);  // keyed once
+  CHECK_THAT(gp, Catch::Contains("$5 == 0") && Catch::Contains("$5 == 1"));
+}
+
+TEST_CASE("app plots: an infeasible coefficient bound leaves a convergence plot gnuplot draws without error",
+          "[app][plots]") {
+  // unit rms needs (1/2) sum b_k^2 = 1, but |b_k| <= 0.1 allows at most K/200: no K has an
+  // optimum, so no gap pi/2 - G_max either (gnuplot refused the all-undefined log axis).
+  for (const char* objective : {"gmax", "g2"}) {
+    INFO(objective);
+    const SceneResults r = run(std::string("[optimize]\nobjective = \"") + objective +
+                               "\"\nharmonics = [1, 2, 4]\nnormalisation = \"unit_rms\"\ncoefficient_bound = 0.1\n");
+    for (const auto& row : r.optimize->rows) REQUIRE(row.primary.result.b.empty());
+    const auto scripts = plot_scripts(r);
+    const std::string gp = script(scripts, "optimize_convergence.gp").content;
+    CHECK_THAT(gp, Catch::Contains("no K produced an optimum"));
+    CHECK_THAT(gp, !Catch::Contains("logscale y2") && !Catch::Contains("using 1:2 "));
+    CHECK(count(gp, "title 'exact ") == 3);  // the exact shapes still drawn
+    TempDir dir;
+    const auto notes = plot_notes(r, dir);
+    if (notes == std::vector<std::string>{"skip"}) {
+      WARN("gnuplot not on PATH: script not run");
+      continue;
+    }
+    CHECK(notes.empty());
+    CHECK(fs::file_size(dir / "out" / "optimize_convergence.png") > 0);
+  }
+}
+
+TEST_CASE("app plots: the optimum plot draws every K that produced coefficients, labelled in symbols",
+          "[app][plots]") {
+  const SceneResults r = run("[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2, 3, 4, 6, 8]\nnormalisation = \"unit_peak\"\n");
+  const auto scripts = plot_scripts(r);
+  const std::string g = script(scripts, "optimum_g.gp").content;
+  for (int K : {1, 2, 3, 4, 6, 8}) CHECK_THAT(g, Catch::Contains("($1 == " + std::to_string(K) + " ? $3 : NaN)"));
+  CHECK(count(g, "title 'optimum K = ") == 6);
+  const std::string c = script(scripts, "optimize_convergence.gp").content;
+  CHECK_THAT(c, Catch::Contains("set ylabel '{/:Italic G}_{max}'"));  // not the scene key 'gmax'
+  CHECK_THAT(c, Catch::Contains("logscale y2"));                      // unit peak G_max < pi/2: a gap to draw
+}
