@@ -1,11 +1,13 @@
 // The gnuplot scripts and the data they read: readable plots (keys, branches, scales, sections)
 // that gnuplot draws without error.
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <catch2/catch.hpp>
 
 #include "app/boundary_branches.hpp"
+#include "app/plot_data.hpp"
 #include "app/reports.hpp"
 #include "app_test_util.hpp"
 
@@ -18,13 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string stribeck = R"(
-[friction]
-law = "stribeck"
-mu_s = 0.4
-mu_m = 0.29
-v_m = 0.2
-)";
+/// The paper's friction parameters under `law` ("stribeck" or "decreasing").
+std::string friction(const std::string& law) {
+  return "\n[friction]\nlaw = \"" + law + "\"\nmu_s = 0.4\nmu_m = 0.29\nv_m = 0.2\n";
+}
+const std::string stribeck = friction("stribeck");
 
 SceneResults run(const std::string& toml) { return run_scene(parse_scene_string(toml, "plots.toml")); }
 
@@ -157,4 +157,76 @@ TEST_CASE("app plots: the optimum plot draws every K that produced coefficients,
   const std::string c = script(scripts, "optimize_convergence.gp").content;
   CHECK_THAT(c, Catch::Contains("set ylabel '{/:Italic G}_{max}'"));  // not the scene key 'gmax'
   CHECK_THAT(c, Catch::Contains("logscale y2"));                      // unit peak G_max < pi/2: a gap to draw
+}
+
+namespace {
+const std::string long_simulation = friction("decreasing") + R"(
+[[waveform]]
+shape = "triangle"
+[simulate]
+t_end = 600.0
+v0 = 1.0
+[simulate.tangential]
+waveform = "triangle"
+D_T = [0.0, 8.0]
+[simulate.outputs]
+series = true
+series_interval = 0.02
+poincare = true
+verdict = true
+)";
+}  // namespace
+
+TEST_CASE("app plots: min/max decimation is bounded and keeps the extremes, ends and time order", "[app][plots]") {
+  std::vector<SimPoint> p;
+  for (int i = 0; i < 100001; ++i) p.push_back({0.01 * i, std::sin(0.37 * i) * (1.0 + 1e-5 * i), 0.0});
+  p[54321].x = 7.0;  // a spike between samples: a stride would miss it
+  const auto d = decimate_min_max(p, 4000);
+  CHECK(d.size() <= 4000);
+  CHECK(d.size() >= 3000);
+  CHECK(d.front().t == p.front().t);
+  CHECK(d.back().t == p.back().t);
+  CHECK(std::is_sorted(d.begin(), d.end(), [](const SimPoint& a, const SimPoint& b) { return a.t < b.t; }));
+  CHECK(std::any_of(d.begin(), d.end(), [](const SimPoint& q) { return q.x == 7.0; }));
+  const auto lowest = std::min_element(p.begin(), p.end(), [](const SimPoint& a, const SimPoint& b) { return a.x < b.x; });
+  CHECK(std::any_of(d.begin(), d.end(), [&](const SimPoint& q) { return q.t == lowest->t; }));
+  CHECK(decimate_min_max(std::vector<SimPoint>(p.begin(), p.begin() + 10), 4000).size() == 10);  // short: untouched
+}
+
+TEST_CASE("app plots: a long simulation's plots read bounded data; Poincare skips the transient; one x scale",
+          "[app][plots]") {
+  const SceneResults r = run(long_simulation);
+  REQUIRE(r.simulate->runs.size() == 2);
+  REQUIRE(r.simulate->runs[0].series.size() > 20000);  // 600 / 0.02
+  const auto files = csv_files(r);
+  const auto scripts = plot_scripts(r);
+  // The plot reads the reduced copy: at most plot_points_per_run rows per run; the full file stays.
+  const auto full = rows(csv(files, "time_series.csv").content);
+  const auto reduced = rows(csv(files, "time_series_plot.csv").content);
+  CHECK(full.size() == r.simulate->runs[0].series.size() + r.simulate->runs[1].series.size());
+  CHECK(reduced.size() <= 2 * plot_points_per_run);
+  const std::string d = script(scripts, "displacement.gp").content;
+  CHECK_THAT(d, Catch::Contains("plot 'time_series_plot.csv'") && !Catch::Contains("plot 'time_series.csv'"));
+  // One y range for both panels, set once before the multiplot, holding every x of both runs.
+  CHECK(count(d, "set yrange") == 1);
+  CHECK_THAT(d, Catch::Contains("one x scale for all panels"));
+  // Poincare: the tail the long-run verdict judges, t >= (1 - 0.2) 600 = 480, said in the title.
+  const std::string p = script(scripts, "poincare.gp").content;
+  CHECK_THAT(p, Catch::Contains("$5 >= 480)"));
+  CHECK_THAT(p, Catch::Contains("section t = 2 pi n / R_T (R_T = 10), t >= 480 (transient skipped)"));
+  // 600 R_T / 2 pi = 954 section points per run: under the bound, so the plot reads poincare.csv itself.
+  CHECK_THAT(p, Catch::Contains("'poincare.csv'"));
+  TempDir dir;
+  const auto notes = plot_notes(r, dir);
+  if (notes != std::vector<std::string>{"skip"}) CHECK(notes.empty());
+}
+
+TEST_CASE("app plots: the Poincare plot data of a long run holds only the tail, bounded", "[app][plots]") {
+  std::vector<SimPoint> p;
+  for (int n = 0; n < 20000; ++n) p.push_back({2.0 * M_PI * n / 10.0, 0.0, 0.0});
+  const auto tail = tail_points(p, 10000.0, 4000);
+  REQUIRE(!tail.empty());
+  CHECK(tail.size() <= 4000);
+  CHECK(tail.front().t >= 10000.0);
+  CHECK(tail.back().t == p.back().t);  // the state the run ended in
 }

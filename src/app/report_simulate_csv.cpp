@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/csv_builder.hpp"
+#include "app/plot_data.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -86,6 +87,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
       }
     files.push_back({"sweep.csv", c.take()});
   }
+  simulate_plot_data_files(r, files);
   floquet_csv_files(r, files);
 }
 
