@@ -1,6 +1,7 @@
 // The gnuplot scripts and the data they read: readable plots (keys, branches, scales, sections)
 // that gnuplot draws without error.
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -229,4 +230,26 @@ TEST_CASE("app plots: the Poincare plot data of a long run holds only the tail, 
   CHECK(tail.size() <= 4000);
   CHECK(tail.front().t >= 10000.0);
   CHECK(tail.back().t == p.back().t);  // the state the run ended in
+}
+
+TEST_CASE("app plots: write_results reports progress while writing files and running each plot", "[app][plots]") {
+  const SceneResults r = run(stribeck + "[[waveform]]\nshape = \"sine\"\n[map]\na_T_range = [0.0, 0.25]\n"
+                                        "v0_range = [0.0, 0.25]\ncells = [4, 4]\nboundary_points = 5\n");
+  std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> calls;
+  const ProgressFactory record = [&](const std::string& label) -> ProgressCallback {
+    return [&calls, label](std::size_t done, std::size_t total) { calls[label].push_back({done, total}); };
+  };
+  TempDir dir;
+  (void)write_results(r, dir / "out", {false}, record);
+  REQUIRE(calls.count("writing results") == 1);
+  const auto& w = calls["writing results"];
+  CHECK(w.back().first == w.back().second);  // ends at 100 %
+  CHECK(w.size() == csv_files(r).size());    // one step per file
+  CHECK(calls.count("plots") == 0);          // --no-plots: no gnuplot, no bar
+  if (find_on_path("gnuplot").empty()) return;
+  calls.clear();
+  (void)write_results(r, dir / "out2", {true}, record);
+  const auto& p = calls["plots"];
+  REQUIRE(p.size() == plot_scripts(r).size());  // a step per plot
+  CHECK(p.back() == std::make_pair(p.size(), p.size()));
 }

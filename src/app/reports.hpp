@@ -112,9 +112,10 @@ struct WriteReport {
   std::vector<std::string> notes;  ///< e.g. "gnuplot not found: wrote data and .gp scripts, no images"
 };
 /// Writes result.json, the CSVs, the .gp scripts and (if gnuplot is available) the PNGs into
-/// `directory`, all or nothing.
+/// `directory`, all or nothing; `progress` draws bars for writing the files (by bytes) and for
+/// running gnuplot (by plot).
 WriteReport write_results(const SceneResults& results, const std::filesystem::path& directory,
-                          const WriteOptions& options = {});
+                          const WriteOptions& options = {}, const ProgressFactory& progress = {});
 
 /// Finite numbers as JSON numbers, anything else as null (result.json never holds NaN/Inf).
 nlohmann::json json_number(double x);

@@ -205,6 +205,10 @@ void validate_waveforms(Scene& s) {
         break;
       default: break;
     }
+    // A square series meets the assumptions for every K (its partial sums are odd, antiperiodic
+    // and positive on (0, pi)) and building it costs minutes at K = 10^5: left to the run, after
+    // its cost estimate (cost_estimate.hpp).
+    if (w.shape == ShapeKeyword::square_series) continue;
     try {
       const Waveform wf = build_waveform(w);
       wf.require_assumptions(value_key);

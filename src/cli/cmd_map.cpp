@@ -17,6 +17,7 @@ struct MapArgs {
   std::string name;
   std::string out;
   bool no_plots = false;
+  bool yes = false;
 };
 }  // namespace
 
@@ -35,6 +36,7 @@ Command add_map_command(CLI::App& parent) {
   sub->add_option("--name", args->name, "scene name, i.e. results sub-directory (default map-<law>)");
   sub->add_option("--out", args->out, "write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/");
   sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
+  add_yes_flag(*sub, args->yes);
   return {sub, [args] {
             app::Scene scene = app::default_scene(args->name.empty() ? "map-" + args->law.law : args->name);
             scene.title = "Stability map, law " + args->law.law;
@@ -50,6 +52,7 @@ Command add_map_command(CLI::App& parent) {
             app::validate_scene(scene);
             ExecuteOptions options;
             options.plots = !args->no_plots;
+            options.yes = args->yes;
             if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
             const int status = execute_scene(scene, options);
             if (args->out.empty()) std::cout << "(no files written: use --out DIR for map.csv, boundaries.csv, map.png)\n";

@@ -9,6 +9,7 @@ struct RunArgs {
   std::string scene;
   std::string out;
   bool no_plots = false;
+  bool yes = false;
 };
 }  // namespace
 
@@ -20,6 +21,7 @@ Command add_run_command(CLI::App& parent) {
                   "parent directory of the results (default: results/ beside the scene's problems/ directory); "
                   "results go to OUT/<scene name>/");
   sub->add_flag("--no-plots", args->no_plots, "write data and .gp scripts but do not run gnuplot");
+  add_yes_flag(*sub, args->yes);
   return {sub, [args] {
             const std::filesystem::path file =
                 args->scene.empty() ? default_root() / "problems" / "default.toml" : std::filesystem::path(args->scene);
@@ -27,6 +29,7 @@ Command add_run_command(CLI::App& parent) {
             ExecuteOptions options;
             options.out_parent = args->out.empty() ? default_results_parent(file) : std::filesystem::path(args->out);
             options.plots = !args->no_plots;
+            options.yes = args->yes;
             return execute_scene(scene, options);
           }};
 }

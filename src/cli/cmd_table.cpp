@@ -8,6 +8,7 @@ namespace {
 struct TableArgs {
   int harmonics = 64;
   std::string out;
+  bool yes = false;
 };
 }  // namespace
 
@@ -21,6 +22,7 @@ Command add_table_command(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
   sub->add_option("--out", args->out, "also write results to OUT/table/");
+  add_yes_flag(*sub, args->yes);
   return {sub, [args] {
             app::Scene scene = app::default_scene("table");
             scene.title = "Waveform moments (paper Table 2) and square-wave series convergence";
@@ -38,6 +40,7 @@ Command add_table_command(CLI::App& parent) {
             scene.table = table;
             app::validate_scene(scene);
             ExecuteOptions options;
+            options.yes = args->yes;
             if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
             return execute_scene(scene, options);
           }};

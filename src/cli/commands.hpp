@@ -30,11 +30,16 @@ struct ExecuteOptions {
   std::optional<std::filesystem::path> out_parent;  ///< write to <out_parent>/<scene name>/ (none: print only)
   bool plots = true;
   bool summary = true;  ///< print the console summary
+  bool yes = false;     ///< run even when the cost estimate is above its thresholds (--yes)
   /// Extra text printed after the summary (e.g. the v, mu_bar, slope table of `quench friction`).
   std::function<std::string(const app::SceneResults&)> extra;
 };
-/// Runs the scene with progress on stderr, prints, writes; returns the exit status (0).
+/// Runs the scene with progress on stderr, prints, writes; returns the exit status. A scene whose
+/// cost estimate (cost_estimate.hpp) is above a threshold is refused (exit 2, nothing run or
+/// written) unless options.yes.
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options);
+/// The --yes flag of the commands that run a scene.
+void add_yes_flag(CLI::App& app, bool& yes);
 
 /// The repository root for defaults: the current directory if it has problems/, else QUENCH_SOURCE_DIR.
 std::filesystem::path default_root();

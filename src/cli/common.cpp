@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/cost_estimate.hpp"
 #include "app/progress.hpp"
 #include "app/reports.hpp"
 #include "commands.hpp"
@@ -9,13 +10,30 @@ namespace quench::cli {
 
 namespace fs = std::filesystem;
 
+void add_yes_flag(CLI::App& app, bool& yes) {
+  app.add_flag("--yes", yes,
+               "run even when the scene is estimated to take over " + std::to_string(static_cast<int>(app::cost_seconds_threshold)) +
+                   " s or write over " + std::to_string(static_cast<int>(app::cost_bytes_threshold / 1e6)) + " MB");
+}
+
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
+  const app::CostEstimate cost = app::estimate_cost(scene);
+  const app::CostThresholds limits = app::cost_thresholds();
+  if (cost.above(limits)) {
+    const std::string where = scene.file.empty() ? "this run" : scene.file + ": this scene";
+    const std::string text = where + " is estimated at " + app::cost_text(cost, limits);
+    if (!options.yes) {
+      std::cerr << "error: " << text << "; rerun with --yes to proceed\n";
+      return app::exit_code::bad_input;
+    }
+    std::cerr << "note: " << text << " (--yes given)\n";
+  }
   const app::SceneResults results = app::run_scene(scene, app::stderr_progress());
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);
   if (options.out_parent) {
     const fs::path dir = *options.out_parent / scene.name;
-    const app::WriteReport report = app::write_results(results, dir, {options.plots});
+    const app::WriteReport report = app::write_results(results, dir, {options.plots}, app::stderr_progress());
     std::cout << "\nresults: " << report.directory.string() << "/ (";
     for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
     std::cout << ")\n";

@@ -1,4 +1,5 @@
 // quench: averaging analysis of dithered friction oscillators (Michaux, Ferri & Cunefare 2008).
+#include <cstdio>
 #include <iostream>
 
 #include "app/notices.hpp"
@@ -8,6 +9,8 @@
 #include "quench/version.hpp"
 
 int main(int argc, char** argv) {
+  // Line by line even into a pipe or file, so a long run's output appears as it happens.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"quench: stability of steady sliding under tangential dither, by the method of averaging.\n"
                "Scenes (TOML) say what to compute; results go to results/<scene name>/."};
   app.set_version_flag("--version", std::string(quench::version));
