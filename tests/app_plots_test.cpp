@@ -253,3 +253,15 @@ TEST_CASE("app plots: write_results reports progress while writing files and run
   REQUIRE(p.size() == plot_scripts(r).size());  // a step per plot
   CHECK(p.back() == std::make_pair(p.size(), p.size()));
 }
+
+TEST_CASE("app plots: a map without traced boundaries keys its unstable cells per waveform, distinguishably",
+          "[app][plots]") {
+  const SceneResults r = run(stribeck + "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nshape = \"square\"\n[map]\n"
+                                        "a_T_range = [0.0, 0.25]\nv0_range = [0.0, 0.25]\ncells = [6, 6]\nboundary_points = 0\n");
+  const std::string gp = script(plot_scripts(r), "map.gp").content;
+  CHECK_THAT(gp, Catch::Contains("title 'unstable, sine'") && Catch::Contains("title 'unstable, square'"));
+  // Each waveform its own colour, the later one drawn smaller so the earlier one shows around it.
+  CHECK_THAT(gp, Catch::Contains("ps 0.6 lc 1 title 'unstable, sine'"));
+  CHECK_THAT(gp, Catch::Contains("ps 0.45 lc 2 title 'unstable, square'"));
+  CHECK_THAT(gp, Catch::Contains("set xlabel 'dither strength {/:Italic a_T}'"));
+}

@@ -142,9 +142,10 @@ PlotScript map_script(const SceneResults& r) {
       }
     } else {
       // Later waveforms drawn smaller, so overlapping cells of earlier ones stay visible.
+      const char* sizes[] = {"0.6", "0.45", "0.3", "0.2"};
       next();
-      os << "'map.csv' using 2:((" << is_w << " && $5 == 1) ? $3 : NaN) with points pt 5 ps "
-         << csv_number(std::max(0.15, 0.6 - 0.15 * (lt - 1))) << " lc " << lt << " title " << key;
+      os << "'map.csv' using 2:((" << is_w << " && $5 == 1) ? $3 : NaN) with points pt 5 ps " << sizes[std::min(lt - 1, 3)]
+         << " lc " << lt << " title " << key;
     }
     ++lt;
   }
