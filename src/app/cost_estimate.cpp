@@ -17,6 +17,7 @@ constexpr double seconds_per_map_cell = 1.2e-6;      // D at one (a_T, v0), clos
 constexpr double seconds_per_boundary = 1.0e-4;      // unstable_v0 at one a_T
 constexpr double seconds_per_harmonic2 = 1.4e-7;     // a K-harmonic waveform's moments (time ∝ K²)
 constexpr double seconds_per_step = 3.5e-6;          // one integrator step with its observers
+constexpr double seconds_per_basin_step = 0.8e-6;    // basin runs carry only the long-run observer
 constexpr double steps_per_time_dithered = 3.0;      // per unit time and unit R_T (steps follow the dither)
 constexpr double steps_per_time_undithered = 3.0;    // per unit time
 constexpr double bytes_per_number = 13.0;            // shortest round-trip text and its comma
@@ -93,14 +94,14 @@ void add_basin(const Scene& scene, unsigned threads, CostEstimate& out) {
   const double points = o.sampling == BasinSampling::grid ? 1.0 * o.nx * o.ny : static_cast<double>(o.points);
   const double values = b.sweep ? 1.0 + static_cast<double>(b.sweep->values.size()) : 1.0;
   const double steps = values * points * run_steps(o.t_end, b.waveform ? b.R_T : 0.0, o.integrator);
-  out.parts.push_back({"basin: " + count_text(values * points) + " runs to t = " + count_text(o.t_end), steps * seconds_per_step / threads,
+  out.parts.push_back({"basin: " + count_text(values * points) + " runs to t = " + count_text(o.t_end), steps * seconds_per_basin_step / threads,
                        points * (bytes_per_label + 3 * bytes_per_number), "basin.csv"});
 }
 
 void add_convergence(const std::string& name, const ConvergenceSpec& c, double waveforms, unsigned threads, CostEstimate& out) {
-  // Per (waveform, v0, R_T): the scan nodes, then about 2 log2(range / tol) bisection runs per end.
+  // Per (waveform, v0, R_T): the scan nodes, then about log2(range / tol) bisection runs per end.
   const double searches = waveforms * static_cast<double>(c.v0.size());
-  const double bisection = 4.0 * std::log2(std::max(2.0, (c.a_T_range[1] - c.a_T_range[0]) / c.a_T_tol));
+  const double bisection = 2.0 * std::log2(std::max(2.0, (c.a_T_range[1] - c.a_T_range[0]) / c.a_T_tol));
   double steps = 0.0;
   for (double R_T : c.R_T) steps += searches * (c.scan_points + bisection) * run_steps(c.growth.duration, R_T, c.growth.integrator);
   out.parts.push_back({name + ": " + count_text(searches * static_cast<double>(c.R_T.size())) + " boundary searches",
