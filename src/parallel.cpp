@@ -19,28 +19,40 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& task, c
   std::exception_ptr failure;
   std::mutex m;
   std::condition_variable cv;
-  auto worker = [&] {
+  auto fail = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    if (!failure) failure = std::current_exception();
+    next.store(n);  // stop handing out work
+  };
+  // With progress to report and one thread, the caller is the only worker and reports after
+  // each task itself (so a progress callback that throws, e.g. to cancel, stops it promptly).
+  auto worker = [&](bool reports) {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= n) break;
       try {
         task(i);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(m);
-        if (!failure) failure = std::current_exception();
-        next.store(n);  // stop handing out work
+        fail();
       }
-      done.fetch_add(1);
+      const std::size_t d = done.fetch_add(1) + 1;
       cv.notify_one();
+      if (reports && d < n) {
+        try {
+          progress(d, n);
+        } catch (...) {
+          fail();
+        }
+      }
     }
   };
   // With progress to report, the caller only waits and reports (it sleeps on the condition
   // variable), so all `threads` workers are pool threads; otherwise the caller is one of them.
   const bool report = threads > 1 && progress;
   std::vector<std::thread> pool;
-  for (unsigned t = report ? 0 : 1; t < threads; ++t) pool.emplace_back(worker);
+  for (unsigned t = report ? 0 : 1; t < threads; ++t) pool.emplace_back(worker, false);
   if (!report) {
-    worker();
+    worker(threads == 1 && static_cast<bool>(progress));
   } else {
     // The caller reports progress while the pool works.
     std::size_t reported = 0;
@@ -51,15 +63,19 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& task, c
       if (d != reported) {
         reported = d;
         lock.unlock();
-        progress(d, n);
+        try {
+          progress(d, n);
+        } catch (...) {
+          fail();  // a throwing progress callback cancels: workers stop, it is rethrown below
+        }
         lock.lock();
       }
       if (next.load() >= n && done.load() >= std::min(next.load(), n)) break;
     }
   }
   for (auto& th : pool) th.join();
-  if (progress) progress(done.load(), n);  // the final count, once every worker has stopped
   if (failure) std::rethrow_exception(failure);
+  if (progress) progress(done.load(), n);  // the final count, once every worker has stopped
 }
 
 }  // namespace quench

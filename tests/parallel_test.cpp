@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "paper_params.hpp"
 #include "quench/parallel.hpp"
@@ -37,6 +40,22 @@ TEST_CASE("parallel_for reports progress and rethrows a task's exception", "[par
                     if (i == 3) throw std::runtime_error("task 3");
                   }, {2}),
                   std::runtime_error);
+}
+
+TEST_CASE("parallel_for: a progress callback that throws cancels the remaining tasks", "[parallel]") {
+  struct Cancel {};
+  for (unsigned threads : {1u, 2u}) {
+    INFO("threads = " << threads);
+    std::atomic<std::size_t> started{0};
+    // Each task takes 2 ms, so 1000 tasks take >= 1 s on two threads; cancelling at the first
+    // report must leave most of them unstarted.
+    CHECK_THROWS_AS(parallel_for(1000, [&](std::size_t) {
+                      ++started;
+                      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                    }, {threads}, [](std::size_t, std::size_t) { throw Cancel{}; }),
+                    Cancel);
+    CHECK(started.load() < 500u);
+  }
 }
 
 TEST_CASE("a simulated stability map agrees with averaging and does not depend on the thread count",

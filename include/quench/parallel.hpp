@@ -13,8 +13,9 @@ struct ParallelOptions {
 };
 
 /// Calls task(i) for i in [0, n) on worker threads; progress(done, n) is called on the caller's
-/// thread as tasks finish (may be empty). The first exception thrown by a task is rethrown after
-/// all workers have stopped.
+/// thread as tasks finish (may be empty). The first exception thrown by a task or by progress is
+/// rethrown after all workers have stopped; no new task starts after it, so a progress callback
+/// that throws is how a caller cancels a sweep.
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& task, const ParallelOptions& options = {},
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
