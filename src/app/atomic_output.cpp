@@ -1,10 +1,17 @@
 #include "app/atomic_output.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <fstream>
 #include <random>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
+
+#include <unistd.h>
+
+#include "app/interrupt.hpp"
 
 namespace quench::app {
 
@@ -20,18 +27,61 @@ std::string random_suffix() {
   return s;
 }
 
+std::string sibling_prefix(const fs::path& destination, const std::string& tag) {
+  std::string prefix(".");
+  prefix.append(destination.filename().string()).append(".").append(tag).append("-");
+  return prefix;
+}
+
 fs::path unique_sibling(const fs::path& destination, const std::string& tag) {
   const fs::path parent = destination.parent_path();
   for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string name(".");
-    name.append(destination.filename().string()).append(".").append(tag).append("-").append(random_suffix()).append(".tmp");
+    std::string name = sibling_prefix(destination, tag);
+    name.append(std::to_string(getpid())).append("-").append(random_suffix()).append(".tmp");
     const fs::path candidate = parent / name;
     std::error_code ec;
     if (!fs::exists(candidate, ec)) return candidate;
   }
   throw std::runtime_error("cannot find a free temporary name next to " + destination.string());
 }
+/// Whether the sibling named `name` (after its prefix) belongs to a process still running.
+/// Names without a pid (written before pids were part of them) count as not running.
+bool owner_running(const std::string& rest) {
+  const auto dash = rest.find('-');
+  if (dash == std::string::npos || dash == 0) return false;
+  long pid = 0;
+  for (std::size_t i = 0; i < dash; ++i) {
+    if (rest[i] < '0' || rest[i] > '9' || pid > 100000000) return false;
+    pid = pid * 10 + (rest[i] - '0');
+  }
+  if (pid <= 0) return false;
+  if (pid == getpid()) return true;
+  return kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+constexpr std::size_t write_chunk = std::size_t{1} << 22;  // 4 MiB between interrupt checks
 }  // namespace
+
+std::vector<std::string> AtomicOutput::remove_stale_siblings(const fs::path& destination) {
+  const fs::path dest = fs::absolute(destination).lexically_normal();
+  std::vector<std::string> removed;
+  std::error_code ec;
+  const fs::path parent = dest.parent_path();
+  if (!fs::is_directory(parent, ec)) return removed;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 4 || name.compare(name.size() - 4, 4, ".tmp") != 0) continue;
+    for (const char* tag : {"staging", "old"}) {
+      const std::string prefix = sibling_prefix(dest, tag);
+      if (name.rfind(prefix, 0) != 0 || owner_running(name.substr(prefix.size()))) continue;
+      std::error_code rm;
+      fs::remove_all(entry.path(), rm);
+      if (!rm) removed.push_back(name);
+    }
+  }
+  std::sort(removed.begin(), removed.end());
+  return removed;
+}
 
 AtomicOutput::AtomicOutput(fs::path destination) : destination_(fs::absolute(std::move(destination)).lexically_normal()) {
   if (destination_.filename().empty()) destination_ = destination_.parent_path();
@@ -60,7 +110,11 @@ void AtomicOutput::write(std::string_view name, std::string_view content) {
   const fs::path p = path(name);
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error("cannot open " + p.string() + " for writing");
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  for (std::size_t at = 0; at < content.size() && out; at += write_chunk) {
+    throw_if_interrupted("writing " + std::string(name));
+    const std::size_t size = std::min(write_chunk, content.size() - at);
+    out.write(content.data() + at, static_cast<std::streamsize>(size));
+  }
   out.close();
   if (!out) throw std::runtime_error("write failed: " + p.string());
 }

@@ -222,12 +222,12 @@ AccuracyWriteReport write_accuracy_report(const std::vector<AccuracyStudy>& stud
       report.notes.emplace_back("gnuplot not found: wrote data and .gp scripts, no images");
     } else {
       for (const auto& stem : scripts) {
-        const std::string problem = run_gnuplot(gnuplot, out.staging(), stem + ".gp");
-        if (problem.empty() && fs::exists(out.path(stem + ".png"))) {
+        const std::string problem = make_plot(gnuplot, out.staging(), stem + ".gp", stem + ".png");
+        if (problem.empty()) {
           images.push_back(stem + ".png");
           report.files.push_back(stem + ".png");
         } else {
-          report.notes.push_back(problem.empty() ? "gnuplot wrote no " + stem + ".png" : problem);
+          report.notes.push_back("plot " + stem + ".png failed: " + problem);
         }
       }
     }

@@ -1,15 +1,21 @@
 // gnuplot scripts (saved next to the images so a researcher can restyle and rerun them) and their
 // invocation. Scripts read the CSV files; they never contain computed data themselves.
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <thread>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/interrupt.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -30,15 +36,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string quote(const std::string& s) { return gnuplot_quote(s); }
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
-  }
-  return out + "'";
-}
 
 std::string header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
                    int width, int height) {
@@ -233,26 +230,96 @@ fs::path find_on_path(const std::string& name) {
   return {};
 }
 
-std::string run_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name) {
-  const fs::path log = directory / ".gnuplot.log";
-  const std::string command = "cd " + shell_quote(directory.string()) + " && " + shell_quote(gnuplot.string()) + " " +
-                              shell_quote(script_name) + " >" + shell_quote(log.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
+namespace {
+
+/// gnuplot's own error line ("NAME.gp" line 12: ...), preferring an error to a warning; else
+/// the first non-blank line of its output.
+std::string first_error_line(const std::string& output, const std::string& script_name) {
+  const std::string prefix = "\"" + script_name + "\" line ";
+  std::string warning, first;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    const auto begin = line.find_first_not_of(" \t");
+    if (begin == std::string::npos) continue;
+    line = line.substr(begin);
+    if (line.rfind(prefix, 0) == 0) {
+      if (line.find("warning:") == std::string::npos) return line;
+      if (warning.empty()) warning = line;
+    }
+    if (first.empty() && line.find_first_not_of("^ ") != std::string::npos) first = line;
+  }
+  return !warning.empty() ? warning : first;
+}
+
+/// Runs `gnuplot script_name` in `directory`, output into `log`; returns its wait status, or -1
+/// if it could not start. On an interrupt, stops gnuplot and throws Interrupted.
+int spawn_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name, const fs::path& log) {
+  // Everything the child needs is prepared before fork(): after it, only async-signal-safe calls.
+  const std::string program = gnuplot.string(), dir = directory.string(), log_path = log.string();
+  std::vector<char*> argv{const_cast<char*>("gnuplot"), const_cast<char*>(script_name.c_str()), nullptr};
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int out = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = open("/dev/null", O_RDONLY);
+    if (out < 0 || in < 0 || chdir(dir.c_str()) != 0) _exit(127);
+    dup2(in, STDIN_FILENO);
+    dup2(out, STDOUT_FILENO);
+    dup2(out, STDERR_FILENO);
+    execv(program.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0 && errno != EINTR) return -1;
+    if (interrupt_requested()) {
+      // SIGKILL: a child not yet past exec still runs quench's handler, which would swallow a
+      // SIGTERM; what gnuplot leaves is in the staging directory, removed on the way out.
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      throw Interrupted{"plotting " + script_name};
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace
+
+std::string run_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name, std::string* log) {
+  const fs::path log_file = directory / ".gnuplot.log";
+  const int status = spawn_gnuplot(gnuplot, directory, script_name, log_file);
   std::string output;
   {
-    std::ifstream in(log);
+    std::ifstream in(log_file);
     std::ostringstream buffer;
     buffer << in.rdbuf();
     output = buffer.str();
   }
   std::error_code ec;
-  fs::remove(log, ec);
+  fs::remove(log_file, ec);
+  if (log) *log = output;
   if (status == -1) return "could not start gnuplot";
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    if (output.size() > 600) output = output.substr(0, 600) + "...";
-    return "gnuplot failed on " + script_name + (output.empty() ? std::string() : ": " + output);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127 && output.empty()) return "could not start gnuplot";
+  if (!WIFEXITED(status)) return "gnuplot was killed by signal " + std::to_string(WTERMSIG(status));
+  if (WEXITSTATUS(status) != 0) {
+    const std::string line = first_error_line(output, script_name);
+    return line.empty() ? "gnuplot exited with status " + std::to_string(WEXITSTATUS(status)) + " on " + script_name : line;
   }
   return {};
+}
+
+std::string make_plot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name,
+                      const std::string& image_name, std::string* log) {
+  std::string problem = run_gnuplot(gnuplot, directory, script_name, log);
+  std::error_code ec;
+  const fs::path image = directory / image_name;
+  if (problem.empty() && !fs::exists(image, ec)) problem = "gnuplot wrote no " + image_name;
+  if (problem.empty() && fs::file_size(image, ec) == 0) problem = "gnuplot wrote an empty " + image_name;
+  if (!problem.empty()) fs::remove(image, ec);  // a broken image is not kept
+  return problem;
 }
 
 }  // namespace quench::app

@@ -40,9 +40,15 @@ struct PlotScript {
 std::vector<PlotScript> plot_scripts(const SceneResults& results);
 /// Full path of an executable named `name` on PATH, or "" when there is none.
 std::filesystem::path find_on_path(const std::string& name);
-/// Runs `gnuplot SCRIPT` in `directory`; returns "" on success, else what went wrong.
+/// Runs `gnuplot SCRIPT` in `directory`; returns "" on success, else what went wrong in one line
+/// (gnuplot's first error line); `log`, when given, receives all gnuplot printed. On an interrupt
+/// it stops gnuplot and throws Interrupted.
 std::string run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& directory,
-                        const std::string& script_name);
+                        const std::string& script_name, std::string* log = nullptr);
+/// run_gnuplot, then checks that IMAGE exists and is not empty; on any failure removes whatever
+/// image was written (a broken plot is never kept) and returns the one-line reason.
+std::string make_plot(const std::filesystem::path& gnuplot, const std::filesystem::path& directory,
+                      const std::string& script_name, const std::string& image_name, std::string* log = nullptr);
 
 // ---- console ----
 /// A short human-readable summary of what was computed and the key numbers.
@@ -110,9 +116,12 @@ struct WriteReport {
   std::filesystem::path directory;
   std::vector<std::string> files;  ///< names written
   std::vector<std::string> notes;  ///< e.g. "gnuplot not found: wrote data and .gp scripts, no images"
+  Notices notices;                 ///< plots that failed (incomplete, keyed by image name); also in result.json
 };
 /// Writes result.json, the CSVs, the .gp scripts and (if gnuplot is available) the PNGs into
-/// `directory`, all or nothing.
+/// `directory`, all or nothing; replaces only the files quench wrote there before
+/// (results_folder.hpp), removes stale staging folders of killed runs of this scene, and refuses
+/// (std::runtime_error) when `directory` exists and is not a folder.
 WriteReport write_results(const SceneResults& results, const std::filesystem::path& directory,
                           const WriteOptions& options = {});
 

@@ -2,42 +2,75 @@
 
 #include "app/atomic_output.hpp"
 #include "app/reports.hpp"
+#include "app/results_folder.hpp"
 
 namespace quench::app {
+
+namespace {
+
+std::string stem(const std::string& name) { return name.substr(0, name.rfind('.')); }
+
+/// Runs every script; a failed plot is a notice (incomplete) with gnuplot's full output kept
+/// beside its script as STEM.gnuplot.log, and no image.
+void make_plots(AtomicOutput& out, const std::vector<PlotScript>& scripts, const WriteOptions& options, WriteReport& report) {
+  if (scripts.empty()) return;
+  if (!options.plots) {
+    report.notes.emplace_back("--no-plots: wrote data and .gp scripts, no images");
+    return;
+  }
+  const auto gnuplot = find_on_path("gnuplot");
+  if (gnuplot.empty()) {
+    report.notes.emplace_back("gnuplot not found: wrote data and .gp scripts, no images");
+    return;
+  }
+  for (const auto& s : scripts) {
+    std::string log;
+    const std::string problem = make_plot(gnuplot, out.staging(), s.script_name, s.image_name, &log);
+    if (problem.empty()) {
+      report.files.push_back(s.image_name);
+      continue;
+    }
+    std::string message = "plot failed: " + problem;
+    if (!log.empty()) {
+      const std::string log_name = stem(s.script_name) + ".gnuplot.log";
+      out.write(log_name, log);
+      report.files.push_back(log_name);
+      message += " (all of gnuplot's output: " + log_name + ")";
+    }
+    report.notices.mark_incomplete(s.image_name, message);
+  }
+}
+
+}  // namespace
 
 WriteReport write_results(const SceneResults& results, const std::filesystem::path& directory, const WriteOptions& options) {
   WriteReport report;
   report.directory = std::filesystem::absolute(directory).lexically_normal();
-  write_atomically(report.directory, [&](AtomicOutput& out) {
-    out.write("result.json", results_json(results).dump(2) + "\n");
-    report.files.emplace_back("result.json");
-    for (const auto& f : csv_files(results)) {
-      out.write(f.name, f.content);
-      report.files.push_back(f.name);
-    }
-    const auto scripts = plot_scripts(results);
-    for (const auto& s : scripts) {
-      out.write(s.script_name, s.content);
-      report.files.push_back(s.script_name);
-    }
-    if (scripts.empty()) return;
-    if (!options.plots) {
-      report.notes.emplace_back("--no-plots: wrote data and .gp scripts, no images");
-      return;
-    }
-    const auto gnuplot = find_on_path("gnuplot");
-    if (gnuplot.empty()) {
-      report.notes.emplace_back("gnuplot not found: wrote data and .gp scripts, no images");
-      return;
-    }
-    for (const auto& s : scripts) {
-      const std::string problem = run_gnuplot(gnuplot, out.staging(), s.script_name);
-      if (problem.empty() && std::filesystem::exists(out.path(s.image_name)))
-        report.files.push_back(s.image_name);
-      else
-        report.notes.push_back(problem.empty() ? "gnuplot wrote no " + s.image_name : problem);
-    }
-  });
+  check_results_destination(report.directory);
+  const auto stale = AtomicOutput::remove_stale_siblings(report.directory);
+  if (!stale.empty()) {
+    std::string names;
+    for (const auto& n : stale) names += (names.empty() ? "" : ", ") + n;
+    report.notes.push_back("removed " + std::to_string(stale.size()) + " staging folder" + (stale.size() == 1 ? "" : "s") +
+                           " left by an interrupted run: " + names);
+  }
+  AtomicOutput out(report.directory);
+  for (const auto& f : csv_files(results)) {
+    out.write(f.name, f.content);
+    report.files.push_back(f.name);
+  }
+  const auto scripts = plot_scripts(results);
+  for (const auto& s : scripts) {
+    out.write(s.script_name, s.content);
+    report.files.push_back(s.script_name);
+  }
+  make_plots(out, scripts, options, report);
+  // Written last, so that it records the plots that failed.
+  nlohmann::json j = results_json(results);
+  for (const auto& n : report.notices.incomplete) j["incomplete"].push_back({{"key", n.key}, {"message", n.message}});
+  out.write("result.json", j.dump(2) + "\n");
+  report.files.insert(report.files.begin(), "result.json");
+  for (auto& note : folder_commit_notes(commit_results(out, report.files))) report.notes.push_back(std::move(note));
   return report;
 }
 

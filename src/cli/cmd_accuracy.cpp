@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/accuracy.hpp"
+#include "app/interrupt.hpp"
 #include "app/progress.hpp"
 #include "app/report_accuracy.hpp"
 #include "commands.hpp"
@@ -39,6 +40,7 @@ Command add_accuracy_command(CLI::App& parent) {
             const bool tty = app::stderr_is_tty();
             auto bars = std::make_shared<std::map<std::string, std::unique_ptr<app::ProgressBar>>>();
             const app::AccuracyProgress progress = [bars, tty](const std::string& study, std::size_t done, std::size_t total) {
+              app::throw_if_interrupted(study);
               auto& bar = (*bars)[study];
               if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
               bar->update(done, total);

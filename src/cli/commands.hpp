@@ -33,7 +33,7 @@ struct ExecuteOptions {
   /// Extra text printed after the summary (e.g. the v, mu_bar, slope table of `quench friction`).
   std::function<std::string(const app::SceneResults&)> extra;
 };
-/// Runs the scene with progress on stderr, prints, writes; returns the exit status (0).
+/// Runs the scene with progress on stderr, prints, writes; returns the exit status (app::exit_code).
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options);
 
 /// The repository root for defaults: the current directory if it has problems/, else QUENCH_SOURCE_DIR.

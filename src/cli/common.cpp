@@ -1,8 +1,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/interrupt.hpp"
 #include "app/progress.hpp"
 #include "app/reports.hpp"
+#include "app/results_folder.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {
@@ -10,9 +12,13 @@ namespace quench::cli {
 namespace fs = std::filesystem;
 
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
-  const app::SceneResults results = app::run_scene(scene, app::stderr_progress());
+  // Refused before minutes of computing, not after.
+  if (options.out_parent) app::check_results_destination(*options.out_parent / scene.name);
+  const app::SceneResults results = app::run_scene(scene, app::interruptible(app::stderr_progress()));
+  app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);
+  bool complete = results.notices.complete();
   if (options.out_parent) {
     const fs::path dir = *options.out_parent / scene.name;
     const app::WriteReport report = app::write_results(results, dir, {options.plots});
@@ -20,9 +26,11 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
     for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
     std::cout << ")\n";
     for (const auto& note : report.notes) std::cout << "note: " << note << "\n";
+    std::cout << app::notices_console(report.notices);
+    if (!report.notices.complete()) complete = false;
   }
   std::cout.flush();
-  return results.notices.complete() ? app::exit_code::ok : app::exit_code::incomplete;
+  return complete ? app::exit_code::ok : app::exit_code::incomplete;
 }
 
 fs::path default_root() {

@@ -1,13 +1,20 @@
 // quench: averaging analysis of dithered friction oscillators (Michaux, Ferri & Cunefare 2008).
+#include <cstdio>
 #include <iostream>
 
+#include "app/interrupt.hpp"
 #include "app/notices.hpp"
 #include "app/scene_errors.hpp"
 #include "commands.hpp"
 #include "quench/error.hpp"
 #include "quench/version.hpp"
+#include "signals.hpp"
 
 int main(int argc, char** argv) {
+  // Line by line even into a pipe or file, so progress and summaries appear as they happen
+  // (std::cout writes through stdout while synchronised with stdio, the default).
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
+  quench::cli::install_interrupt_handlers();
   CLI::App app{"quench: stability of steady sliding under tangential dither, by the method of averaging.\n"
                "Scenes (TOML) say what to compute; results go to results/<scene name>/."};
   app.set_version_flag("--version", std::string(quench::version));
@@ -25,6 +32,10 @@ int main(int argc, char** argv) {
   try {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();
+  } catch (const quench::app::Interrupted& e) {
+    std::cout.flush();
+    std::cerr << "interrupted" << (e.where.empty() ? "" : " during " + e.where) << ": stopped; nothing written, earlier results left as they were\n";
+    return quench::app::exit_code::interrupted;
   } catch (const quench::app::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return quench::app::exit_code::bad_input;

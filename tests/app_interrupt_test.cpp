@@ -1,0 +1,151 @@
+// Interrupts (SIGINT/SIGTERM) and what they leave behind: nothing half-written, exit 130; and
+// the staging folders of runs that were killed outright are removed at the next run.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/atomic_output.hpp"
+#include "app/interrupt.hpp"
+#include "app/reports.hpp"
+#include "app_process_util.hpp"
+#include "app_test_util.hpp"
+
+using namespace quench::app;
+using namespace quench::app::test;
+namespace fs = std::filesystem;
+
+namespace {
+const char* const tiny_scene = quick_map_scene;
+
+/// True once the staging folder of scene `name` in `out` holds `file`.
+bool staged(const fs::path& out, const std::string& name, const std::string& file) {
+  for (const auto& p : entries_starting(out, "." + name + ".staging-"))
+    if (fs::exists(p / file)) return true;
+  return false;
+}
+
+/// "that gnuplot is running": a stand-in that never finishes on its own.
+std::string sleeping_gnuplot(const TempDir& dir) { return fake_gnuplot_path(dir, "sleep", "exec sleep 60"); }
+}  // namespace
+
+TEST_CASE("app: SIGINT while `quench run` plots stops gnuplot, leaves no staging folder, keeps the old results, exits 130",
+          "[app][cli][interrupt]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto out = dir / "out";
+  REQUIRE(run_quench("run " + shell_quote(scene.string()) + " --no-plots --out " + shell_quote(out.string()), dir.path())
+              .status == 0);
+  const std::string before = read_file(out / "tiny" / "result.json");
+  for (int sig : {SIGINT, SIGTERM}) {
+    INFO("signal " << sig);
+    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+    // map.gp is written just before gnuplot starts on it.
+    REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
+    const auto t0 = std::chrono::steady_clock::now();
+    child.signal(sig);
+    const int status = child.wait_exit(std::chrono::seconds(10));
+    INFO(child.out() << child.err());
+    REQUIRE(status != -1);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));  // not the stand-in's 60 s
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK_THAT(child.err(), Catch::Contains("interrupted during plotting"));
+    CHECK(entries_starting(out, ".tiny.").empty());
+    CHECK(read_file(out / "tiny" / "result.json") == before);
+  }
+}
+
+TEST_CASE("app: SIGINT while `quench map --out` writes leaves neither a staging nor a results folder, exits 130",
+          "[app][cli][interrupt]") {
+  TempDir dir;
+  const auto out = dir / "out";
+  Child child({"map", "--cells", "50", "50", "--name", "m", "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+  REQUIRE(eventually([&] { return !entries_starting(out, ".m.staging-").empty(); }));
+  child.signal(SIGINT);
+  const int status = child.wait_exit(std::chrono::seconds(10));
+  INFO(child.out() << child.err());
+  REQUIRE(status != -1);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(entries_starting(out, ".m.").empty());
+  CHECK_FALSE(fs::exists(out / "m"));
+}
+
+TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit", "[app][cli][interrupt]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto out = dir / "out";
+  // stdout is a file here, which C would buffer fully; killed outright while plotting, the
+  // process flushes nothing at exit, so what the file holds was written line by line.
+  Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+  REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
+  child.signal(SIGKILL);
+  REQUIRE(child.wait_exit(std::chrono::seconds(10)) != -1);
+  CHECK_THAT(child.out(), Catch::Contains("scene tiny"));
+  CHECK_THAT(child.out(), Catch::Contains("stability map"));
+}
+
+TEST_CASE("app: staging folders of killed runs are removed at the next run of that scene, and said so",
+          "[app][cli][interrupt]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto out = dir / "out";
+  std::string killed;
+  {
+    // A run killed outright (no chance to clean up) leaves its staging folder.
+    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+    REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
+    child.signal(SIGKILL);
+    REQUIRE(child.wait_exit(std::chrono::seconds(10)) != -1);
+    const auto left = entries_starting(out, ".tiny.staging-");
+    REQUIRE(left.size() == 1);
+    killed = left[0].filename().string();
+  }
+  // One from before staging names carried a pid, one of a live process (this test), one of another scene.
+  fs::create_directories(out / ".tiny.old-k3j4h5g6.tmp" / "x");
+  const std::string live = ".tiny.staging-" + std::to_string(getpid()) + "-abcdefgh.tmp";
+  fs::create_directories(out / live);
+  fs::create_directories(out / ".other.staging-1a2b3c4d.tmp");
+  const auto r = run_quench("run " + shell_quote(scene.string()) + " --no-plots --out " + shell_quote(out.string()), dir.path());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string expected = "removed 2 staging folders left by an interrupted run: " +
+                               std::min(killed, std::string(".tiny.old-k3j4h5g6.tmp")) + ", " +
+                               std::max(killed, std::string(".tiny.old-k3j4h5g6.tmp"));
+  CHECK_THAT(r.output, Catch::Contains(expected));
+  CHECK_FALSE(fs::exists(out / killed));
+  CHECK_FALSE(fs::exists(out / ".tiny.old-k3j4h5g6.tmp"));
+  CHECK(fs::exists(out / live));
+  CHECK(fs::exists(out / ".other.staging-1a2b3c4d.tmp"));
+  CHECK(fs::exists(out / "tiny" / "result.json"));
+}
+
+TEST_CASE("app: an interrupt requested while results are written throws Interrupted and leaves the old results",
+          "[app][interrupt]") {
+  TempDir dir;
+  Scene s = default_scene("tiny");
+  s.waveforms.push_back({});
+  s.table = TableSpec{};
+  const SceneResults r = run_scene(s);
+  write_results(r, dir / "tiny", {false});
+  const std::string before = read_file(dir / "tiny" / "result.json");
+  request_interrupt();
+  CHECK_THROWS_AS(write_results(r, dir / "tiny", {false}), Interrupted);
+  clear_interrupt();
+  CHECK(read_file(dir / "tiny" / "result.json") == before);
+  CHECK(entries_starting(dir.path(), ".tiny.").empty());
+}
+
+TEST_CASE("app: interruptible progress callbacks stop a loop even without progress bars", "[app][interrupt]") {
+  const ProgressFactory factory = interruptible({});
+  const quench::ProgressCallback cb = factory("map sine");
+  REQUIRE(cb);
+  CHECK_NOTHROW(cb(1, 10));
+  request_interrupt();
+  try {
+    cb(2, 10);
+    FAIL("no Interrupted thrown");
+  } catch (const Interrupted& e) {
+    CHECK(e.where == "map sine");
+  }
+  clear_interrupt();
+}

@@ -1,0 +1,165 @@
+// A results folder is shared with its user: a re-run replaces only what quench wrote there,
+// removes its own files that the run no longer writes, keeps (and names) the rest, and refuses a
+// regular file in its place. A plot that failed is reported and not kept.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/atomic_output.hpp"
+#include "app/results_folder.hpp"
+#include "app_process_util.hpp"
+#include "app_test_util.hpp"
+
+using namespace quench::app;
+using namespace quench::app::test;
+namespace fs = std::filesystem;
+
+namespace {
+const char* const with_map = quick_map_scene;
+const char* without_map = R"([scene]
+name = "tiny"
+[[waveform]]
+shape = "sine"
+[table]
+)";
+
+std::string run_args(const fs::path& scene, const fs::path& out, const std::string& extra = "--no-plots") {
+  return "run " + shell_quote(scene.string()) + " " + extra + " --out " + shell_quote(out.string());
+}
+}  // namespace
+
+TEST_CASE("app: a re-run keeps the user's files and folders in the results folder, and names them", "[app][cli][output]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", with_map);
+  const auto out = dir / "out";
+  REQUIRE(run_quench(run_args(scene, out), dir.path()).status == 0);
+  write_file(out / "tiny" / "notes.txt", "my notes");
+  fs::create_directories(out / "tiny" / "sub");
+  write_file(out / "tiny" / "sub" / "mine.csv", "1,2");
+  write_file(out / "tiny" / "map.csv", "edited by hand");  // quench's file: replaced
+  const auto r = run_quench(run_args(scene, out), dir.path());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(read_file(out / "tiny" / "notes.txt") == "my notes");
+  CHECK(read_file(out / "tiny" / "sub" / "mine.csv") == "1,2");
+  CHECK(read_file(out / "tiny" / "map.csv").rfind("waveform,", 0) == 0);
+  CHECK_THAT(r.output, Catch::Contains("note: kept 2 files quench did not write: notes.txt, sub/"));
+  CHECK(entries_starting(out, ".tiny.").empty());
+}
+
+TEST_CASE("app: a re-run removes quench's files of the previous run that it no longer writes", "[app][cli][output]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", with_map);
+  const auto out = dir / "out";
+  REQUIRE(run_quench(run_args(scene, out), dir.path()).status == 0);
+  REQUIRE(fs::exists(out / "tiny" / "map.csv"));
+  write_file(scene, without_map);
+  const auto r = run_quench(run_args(scene, out), dir.path());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // [map] is gone: its data and script (boundary_points > 0: boundaries.csv too) go with it.
+  for (const char* name : {"map.csv", "boundaries.csv", "map.gp"}) CHECK_FALSE(fs::exists(out / "tiny" / name));
+  CHECK(fs::exists(out / "tiny" / "table.csv"));
+  CHECK_THAT(r.output, Catch::Contains("note: removed 3 files of the previous run that this run did not write: "
+                                       "boundaries.csv, map.csv, map.gp"));
+  CHECK_THAT(r.output, !Catch::Contains("kept"));
+}
+
+TEST_CASE("app: a results folder from before the manifest: quench-named files are quench's, others are kept",
+          "[app][cli][output]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", without_map);
+  const auto out = dir / "out";
+  fs::create_directories(out / "tiny");
+  write_file(out / "tiny" / "result.json", "{}");
+  write_file(out / "tiny" / "map.csv", "old");
+  write_file(out / "tiny" / "map.png", "old");
+  write_file(out / "tiny" / "README.md", "about these results");
+  const auto r = run_quench(run_args(scene, out), dir.path());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.csv"));
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
+  CHECK(read_file(out / "tiny" / "README.md") == "about these results");
+  CHECK_THAT(r.output, Catch::Contains("removed 2 files of the previous run that this run did not write: map.csv, map.png"));
+  CHECK_THAT(r.output, Catch::Contains("kept 1 file quench did not write: README.md"));
+  // From now on the manifest says what is quench's.
+  const std::string manifest = read_file(out / "tiny" / manifest_name);
+  CHECK(manifest.rfind("result.json\n", 0) == 0);
+  CHECK_THAT(manifest, Catch::Contains("table.csv\n"));
+  CHECK_THAT(manifest, !Catch::Contains("README.md"));
+}
+
+TEST_CASE("app: a regular file where the results folder would go is refused, exit 2, nothing written", "[app][cli][output]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", without_map);
+  const auto out = dir / "out";
+  fs::create_directories(out);
+  write_file(out / "tiny", "a file of mine");
+  const auto r = run_quench(run_args(scene, out), dir.path());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("error: results path " + (out / "tiny").string() + " exists and is not a folder"));
+  CHECK(read_file(out / "tiny") == "a file of mine");
+  CHECK(entries_starting(out, ".tiny.").empty());
+  CHECK_THAT(r.output, !Catch::Contains("scene tiny"));  // refused before computing
+}
+
+TEST_CASE("app: commit_results is all or nothing: a writer that throws leaves the old folder as it was", "[app][output]") {
+  TempDir dir;
+  const auto dest = dir / "tiny";
+  {
+    AtomicOutput out(dest);
+    out.write("result.json", "old");
+    out.write("map.csv", "old map");
+    commit_results(out, {"result.json", "map.csv"});
+  }
+  write_file(dest / "notes.txt", "mine");
+  CHECK_THROWS_AS(([&] {
+                    AtomicOutput out(dest);
+                    out.write("result.json", "new");
+                    throw std::runtime_error("writer failed");
+                  }()),
+                  std::runtime_error);
+  CHECK(read_file(dest / "result.json") == "old");
+  CHECK(read_file(dest / "map.csv") == "old map");
+  CHECK(read_file(dest / "notes.txt") == "mine");
+  CHECK(quench_files_in(dest) == std::vector<std::string>{"map.csv", "result.json"});
+  CHECK(entries_starting(dir.path(), ".tiny.").empty());
+}
+
+TEST_CASE("app: a plot that fails is reported incomplete (exit 3), its image not kept, gnuplot's output in a log",
+          "[app][cli][output][plots]") {
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", with_map);
+  const auto out = dir / "out";
+  // First a good run with an image from a stand-in gnuplot, so a stale map.png exists.
+  const std::string good = fake_gnuplot_path(dir, "good", "echo PNG > \"${1%.gp}.png\"");
+  REQUIRE(run_quench(run_args(scene, out, ""), dir.path(), "env PATH=" + shell_quote(good)).status == 0);
+  REQUIRE(fs::exists(out / "tiny" / "map.png"));
+  // A gnuplot that fails midway, as a real one does: an empty image, a few lines of output, status 1.
+  const std::string bad = fake_gnuplot_path(dir, "bad",
+                                            ": > \"${1%.gp}.png\"\n"
+                                            "echo 'plot x' >&2\n"
+                                            "echo '     ^' >&2\n"
+                                            "echo \"\\\"$1\\\" line 7: warning: just a warning\" >&2\n"
+                                            "echo \"\\\"$1\\\" line 9: all points y value undefined!\" >&2\n"
+                                            "echo 'second error line' >&2\n"
+                                            "exit 1");
+  const auto r = run_quench(run_args(scene, out, ""), dir.path(), "env PATH=" + shell_quote(bad));
+  INFO(r.output);
+  CHECK(r.status == 3);
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
+  CHECK_THAT(r.output, Catch::Contains("map.png: plot failed: \"map.gp\" line 9: all points y value undefined! "
+                                       "(all of gnuplot's output: map.gnuplot.log)"));
+  CHECK_THAT(r.output, !Catch::Contains("second error line"));  // the full text is in the log only
+  CHECK_THAT(read_file(out / "tiny" / "map.gnuplot.log"), Catch::Contains("second error line"));
+  const auto j = nlohmann::json::parse(read_file(out / "tiny" / "result.json"));
+  REQUIRE(j["incomplete"].size() == 1);
+  CHECK(j["incomplete"][0]["key"] == "map.png");
+  // gnuplot exiting 0 without an image, or with an empty one, is a failure too.
+  const std::string empty = fake_gnuplot_path(dir, "empty", ": > \"${1%.gp}.png\"");
+  const auto e = run_quench(run_args(scene, out, ""), dir.path(), "env PATH=" + shell_quote(empty));
+  CHECK(e.status == 3);
+  CHECK_THAT(e.output, Catch::Contains("map.png: plot failed: gnuplot wrote an empty map.png"));
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.gnuplot.log"));  // no output this time: the old log goes
+}
