@@ -70,6 +70,42 @@ TEST_CASE("app: SIGINT while `quench map --out` writes leaves neither a staging 
   CHECK_FALSE(fs::exists(out / "m"));
 }
 
+TEST_CASE("app: SIGINT during a [simulate] sweep stops its workers within seconds and writes nothing, exit 130",
+          "[app][cli][interrupt]") {
+  TempDir dir;
+  // 200 runs to t = 20000: tens of seconds of work on two cores.
+  const auto scene = write_file(dir / "slow.toml", R"([scene]
+name = "slow"
+[friction]
+law = "decreasing"
+[[waveform]]
+shape = "triangle"
+[simulate]
+effects = ["damping", "friction", "tangential_dither"]
+t_end = 20000.0
+initial = "rest"
+v0 = 1.0
+[simulate.tangential]
+waveform = "triangle"
+D_T_range = [0.0, 16.0]
+D_T_points = 200
+R_T = 10.0
+)");
+  const auto out = dir / "out";
+  Child child({"run", scene.string(), "--out", out.string()}, dir.path());
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // well into the sweep
+  const auto t0 = std::chrono::steady_clock::now();
+  child.signal(SIGINT);
+  const int status = child.wait_exit(std::chrono::seconds(20));
+  INFO(child.out() << child.err());
+  REQUIRE(status != -1);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_THAT(child.err(), Catch::Contains("interrupted during simulate"));
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit", "[app][cli][interrupt]") {
   TempDir dir;
   const auto scene = write_file(dir / "tiny.toml", tiny_scene);

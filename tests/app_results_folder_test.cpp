@@ -43,7 +43,16 @@ TEST_CASE("app: a re-run keeps the user's files and folders in the results folde
   CHECK(read_file(out / "tiny" / "sub" / "mine.csv") == "1,2");
   CHECK(read_file(out / "tiny" / "map.csv").rfind("waveform,", 0) == 0);
   CHECK_THAT(r.output, Catch::Contains("note: kept 2 files quench did not write: notes.txt, sub/"));
+  CHECK_THAT(r.output, !Catch::Contains("replaced"));
   CHECK(entries_starting(out, ".tiny.").empty());
+  // A user's file that happens to bear the name of an output this run now writes is replaced: said so.
+  write_file(scene, std::string(with_map) + "[friction_curves]\na_T_over_v_m = [0.5]\n");
+  write_file(out / "tiny" / "friction_curves.csv", "mine too");
+  const auto again = run_quench(run_args(scene, out), dir.path());
+  INFO(again.output);
+  REQUIRE(again.status == 0);
+  CHECK_THAT(again.output,
+             Catch::Contains("note: replaced 1 file of the same name that quench had not written: friction_curves.csv"));
 }
 
 TEST_CASE("app: a re-run removes quench's files of the previous run that it no longer writes", "[app][cli][output]") {

@@ -203,6 +203,8 @@ AccuracyWriteReport write_accuracy_report(const std::vector<AccuracyStudy>& stud
                                           const AccuracyWriteOptions& options) {
   AccuracyWriteReport report;
   report.directory = fs::absolute(directory).lexically_normal();
+  for (const auto& stale : AtomicOutput::remove_stale_siblings(report.directory))
+    report.notes.push_back("removed " + stale + ", left by an interrupted run");
   AtomicOutput out(report.directory);
   std::vector<std::string> scripts;
   for (const auto& s : studies) {

@@ -76,6 +76,9 @@ FolderCommit commit_results(AtomicOutput& out, const std::vector<std::string>& w
     return report;
   }
   const std::vector<std::string> previous = quench_files_in(dest);
+  for (const auto& name : written)
+    if (std::find(previous.begin(), previous.end(), name) == previous.end() && fs::exists(dest / name, ec))
+      report.replaced_foreign.push_back(name);
   out.commit_files();
   for (const auto& name : previous) {
     if (std::find(written.begin(), written.end(), name) != written.end()) continue;
@@ -95,6 +98,9 @@ std::vector<std::string> folder_commit_notes(const FolderCommit& c) {
   std::vector<std::string> notes;
   if (!c.removed.empty())
     notes.push_back("removed " + files(c.removed.size()) + " of the previous run that this run did not write: " + list(c.removed));
+  if (!c.replaced_foreign.empty())
+    notes.push_back("replaced " + files(c.replaced_foreign.size()) + " of the same name that quench had not written: " +
+                    list(c.replaced_foreign));
   if (!c.kept.empty()) notes.push_back("kept " + files(c.kept.size()) + " quench did not write: " + list(c.kept));
   return notes;
 }

@@ -24,6 +24,7 @@ std::vector<std::string> quench_files_in(const std::filesystem::path& folder);
 struct FolderCommit {
   std::vector<std::string> removed;  ///< quench's files of the previous run that this run did not write
   std::vector<std::string> kept;     ///< entries quench did not write, left untouched ("sub/" for folders)
+  std::vector<std::string> replaced_foreign;  ///< files quench had not written that this run replaced (same name)
 };
 
 /// Commits the staged files `written` of `out` into its destination: a new folder appears whole;
