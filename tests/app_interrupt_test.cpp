@@ -23,8 +23,11 @@ bool staged(const fs::path& out, const std::string& name, const std::string& fil
   return false;
 }
 
-/// "that gnuplot is running": a stand-in that never finishes on its own.
-std::string sleeping_gnuplot(const TempDir& dir) { return fake_gnuplot_path(dir, "sleep", "exec sleep 60"); }
+/// "That gnuplot is running": a stand-in that takes `seconds` (quench kills it on an interrupt;
+/// when quench itself is killed outright it lingers, so those tests use a short one).
+std::string sleeping_gnuplot(const TempDir& dir, int seconds = 60) {
+  return fake_gnuplot_path(dir, "sleep" + std::to_string(seconds), "exec sleep " + std::to_string(seconds));
+}
 }  // namespace
 
 TEST_CASE("app: SIGINT while `quench run` plots stops gnuplot, leaves no staging folder, keeps the old results, exits 130",
@@ -112,7 +115,7 @@ TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit
   const auto out = dir / "out";
   // stdout is a file here, which C would buffer fully; killed outright while plotting, the
   // process flushes nothing at exit, so what the file holds was written line by line.
-  Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+  Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir, 10));
   REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
   child.signal(SIGKILL);
   REQUIRE(child.wait_exit(std::chrono::seconds(10)) != -1);
@@ -128,7 +131,7 @@ TEST_CASE("app: staging folders of killed runs are removed at the next run of th
   std::string killed;
   {
     // A run killed outright (no chance to clean up) leaves its staging folder.
-    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
+    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir, 10));
     REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
     child.signal(SIGKILL);
     REQUIRE(child.wait_exit(std::chrono::seconds(10)) != -1);

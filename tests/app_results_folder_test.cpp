@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_output.hpp"
+#include "app/reports.hpp"
 #include "app/results_folder.hpp"
 #include "app_process_util.hpp"
 #include "app_test_util.hpp"
@@ -53,6 +54,15 @@ TEST_CASE("app: a re-run keeps the user's files and folders in the results folde
   REQUIRE(again.status == 0);
   CHECK_THAT(again.output,
              Catch::Contains("note: replaced 1 file of the same name that quench had not written: friction_curves.csv"));
+}
+
+TEST_CASE("app: folder notes name at most 10 entries", "[app][output]") {
+  FolderCommit c;
+  for (char ch = 'a'; ch <= 'l'; ++ch) c.kept.push_back(std::string(1, ch) + ".txt");
+  const auto notes = folder_commit_notes(c);
+  REQUIRE(notes.size() == 1);
+  CHECK(notes[0] == "kept 12 files quench did not write: a.txt, b.txt, c.txt, d.txt, e.txt, f.txt, g.txt, h.txt, i.txt, "
+                    "j.txt and 2 more");
 }
 
 TEST_CASE("app: a re-run removes quench's files of the previous run that it no longer writes", "[app][cli][output]") {
@@ -171,4 +181,25 @@ TEST_CASE("app: a plot that fails is reported incomplete (exit 3), its image not
   CHECK_THAT(e.output, Catch::Contains("map.png: plot failed: gnuplot wrote an empty map.png"));
   CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
   CHECK_FALSE(fs::exists(out / "tiny" / "map.gnuplot.log"));  // no output this time: the old log goes
+}
+
+TEST_CASE("app: make_plot with the real gnuplot: a script that fails leaves no image and gives gnuplot's error line",
+          "[app][output][plots]") {
+  const auto gnuplot = find_on_path("gnuplot");
+  if (gnuplot.empty()) {
+    WARN("gnuplot not on PATH: skipped");
+    return;
+  }
+  TempDir dir;
+  // gnuplot opens the image at `set output`, then finds no data: a 0-byte x.png and status 1.
+  write_file(dir / "x.gp", "set terminal pngcairo size 100,100\nset output 'x.png'\nplot 'missing.csv' using 1:2\n");
+  std::string log;
+  CHECK(make_plot(gnuplot, dir.path(), "x.gp", "x.png", &log) == "\"x.gp\" line 3: No data in plot");
+  CHECK_FALSE(fs::exists(dir / "x.png"));
+  CHECK_THAT(log, Catch::Contains("warning: Cannot find or open file \"missing.csv\""));
+  CHECK_FALSE(fs::exists(dir / ".gnuplot.log"));
+  // The same script with its data present succeeds and keeps its image.
+  write_file(dir / "missing.csv", "0 0\n1 1\n");
+  CHECK(make_plot(gnuplot, dir.path(), "x.gp", "x.png") == "");
+  CHECK(fs::file_size(dir / "x.png") > 0);
 }

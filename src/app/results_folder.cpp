@@ -25,9 +25,12 @@ bool legacy_quench_name(const std::string& name) {
   return name == "result.json" || ends_with(name, ".csv") || ends_with(name, ".gp") || ends_with(name, ".png");
 }
 
+/// The names, at most 10 of them (a folder of a thousand files makes one line, not a page).
 std::string list(const std::vector<std::string>& names) {
+  constexpr std::size_t most = 10;
   std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  for (std::size_t i = 0; i < names.size() && i < most; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > most) out += " and " + std::to_string(names.size() - most) + " more";
   return out;
 }
 
