@@ -44,8 +44,9 @@ fs::path unique_sibling(const fs::path& destination, const std::string& tag) {
   }
   throw std::runtime_error("cannot find a free temporary name next to " + destination.string());
 }
-/// Whether the sibling named `name` (after its prefix) belongs to a process still running.
-/// Names without a pid (written before pids were part of them) count as not running.
+
+/// Whether a sibling whose name continues with `rest` ("<pid>-<random>.tmp") belongs to a process
+/// still running. Names without a pid (from before pids were part of them) count as not running.
 bool owner_running(const std::string& rest) {
   const auto dash = rest.find('-');
   if (dash == std::string::npos || dash == 0) return false;

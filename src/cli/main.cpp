@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       if (c.app->parsed()) return c.run();
   } catch (const quench::app::Interrupted& e) {
     std::cout.flush();
-    std::cerr << "interrupted" << (e.where.empty() ? "" : " during " + e.where) << ": stopped; nothing written, earlier results left as they were\n";
+    std::cerr << "interrupted" << (e.where.empty() ? "" : " during " + e.where)
+              << ": stopped; nothing written, earlier results left as they were\n";
     return quench::app::exit_code::interrupted;
   } catch (const quench::app::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
