@@ -211,7 +211,9 @@ class Integrator {
     Phase phase = initial_phase(s);
     double h = std::min(h_max_, 1e-3);
     auto k1 = rk::FirstStage::evaluate;  // how the next step gets f at its start
+    unsigned long iterations = 0;
     while (t < t_end) {
+      if (o_.checkpoint && (++iterations & 1023u) == 0) o_.checkpoint();
       if (sum.steps + sum.rejected >= o_.max_steps) {
         sum.status = SimStatus::max_steps;
         sum.message = "max_steps reached at t = " + format_number(t, 10);

@@ -28,6 +28,13 @@ bool staged(const fs::path& out, const std::string& name, const std::string& fil
 std::string sleeping_gnuplot(const TempDir& dir, int seconds = 60) {
   return fake_gnuplot_path(dir, "sleep" + std::to_string(seconds), "exec sleep " + std::to_string(seconds));
 }
+/// Scene NAME: the decreasing law at v0 = 1 from rest with triangle dither, R_T = 10, to T_END;
+/// `d_t` gives the D_T values ([simulate.tangential] lines).
+std::string simulate_scene(const std::string& name, const std::string& t_end, const std::string& d_t) {
+  return "[scene]\nname = \"" + name + "\"\n[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n"
+         "[simulate]\neffects = [\"damping\", \"friction\", \"tangential_dither\"]\nt_end = " + t_end +
+         "\ninitial = \"rest\"\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\nR_T = 10.0\n" + d_t + "\n";
+}
 }  // namespace
 
 TEST_CASE("app: SIGINT while `quench run` plots stops gnuplot, leaves no staging folder, keeps the old results, exits 130",
@@ -77,23 +84,7 @@ TEST_CASE("app: SIGINT during a [simulate] sweep stops its workers within second
           "[app][cli][interrupt]") {
   TempDir dir;
   // 200 runs to t = 20000: tens of seconds of work on two cores.
-  const auto scene = write_file(dir / "slow.toml", R"([scene]
-name = "slow"
-[friction]
-law = "decreasing"
-[[waveform]]
-shape = "triangle"
-[simulate]
-effects = ["damping", "friction", "tangential_dither"]
-t_end = 20000.0
-initial = "rest"
-v0 = 1.0
-[simulate.tangential]
-waveform = "triangle"
-D_T_range = [0.0, 16.0]
-D_T_points = 200
-R_T = 10.0
-)");
+  const auto scene = write_file(dir / "slow.toml", simulate_scene("slow", "20000.0", "D_T_range = [0.0, 16.0]\nD_T_points = 200"));
   const auto out = dir / "out";
   Child child({"run", scene.string(), "--out", out.string()}, dir.path());
   std::this_thread::sleep_for(std::chrono::seconds(1));  // well into the sweep
@@ -105,8 +96,27 @@ R_T = 10.0
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
-  CHECK_THAT(child.err(), Catch::Contains("interrupted during simulate"));
+  CHECK_THAT(child.err(), Catch::Contains("interrupted during simulat"));  // a run or the sweep noticed it
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("app: SIGINT during one long simulation (no progress callback) stops it too, exit 130", "[app][cli][interrupt]") {
+  TempDir dir;
+  // One run to t = 1e9: hours of work, checked by the integrator's checkpoint.
+  const auto scene = write_file(dir / "long.toml", simulate_scene("long", "1e9", "D_T = [4.0]"));
+  Child child({"run", scene.string(), "--out", (dir / "out").string()}, dir.path());
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const auto t0 = std::chrono::steady_clock::now();
+  child.signal(SIGINT);
+  const int status = child.wait_exit(std::chrono::seconds(20));
+  INFO(child.out() << child.err());
+  REQUIRE(status != -1);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_THAT(child.err(), Catch::Contains("interrupted during simulation"));
+  CHECK_THAT(child.err(), !Catch::Contains("quitting at once"));  // the first signal was enough
+  CHECK_FALSE(fs::exists(dir / "out"));
 }
 
 TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit", "[app][cli][interrupt]") {

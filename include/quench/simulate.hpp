@@ -64,6 +64,10 @@ struct IntegratorOptions {
   double h_max = 0.0;      ///< step bound; 0 = a quarter of the fastest dither period, or 0.5
   long max_steps = 200000000;  ///< iteration bound over the whole run
   int max_events_at_instant = 16;  ///< more events than this within 1e-12 of one time: error status
+  /// When set, called every 1024 iterations of a run; it may throw to abandon the run (the CLI
+  /// does on Ctrl-C). It only reads: results are the same with or without it. A plain function
+  /// pointer, so the options stay trivially copyable.
+  void (*checkpoint)() = nullptr;
   void validate() const;
 };
 

@@ -27,4 +27,17 @@ ProgressFactory interruptible(ProgressFactory inner) {
   };
 }
 
+namespace {
+void check_in_simulation() { throw_if_interrupted("simulation"); }
+}  // namespace
+
+Scene interruptible_scene(Scene scene) {
+  void (*const check)() = &check_in_simulation;
+  if (scene.simulate) scene.simulate->integrator.checkpoint = check;
+  if (scene.verify) scene.verify->growth.integrator.checkpoint = check;
+  if (scene.optimize && scene.optimize->verify) scene.optimize->verify->growth.integrator.checkpoint = check;
+  if (scene.basin) scene.basin->options.integrator.checkpoint = check;
+  return scene;
+}
+
 }  // namespace quench::app

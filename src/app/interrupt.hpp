@@ -26,5 +26,8 @@ void throw_if_interrupted(const std::string& where);
 /// Wraps a progress factory so that every callback it makes first checks for an interrupt (and
 /// still exists when `inner` is empty, so loops stay interruptible without progress bars).
 ProgressFactory interruptible(ProgressFactory inner);
+/// The scene with every integrator it configures checking for an interrupt (IntegratorOptions::
+/// checkpoint), so that one long simulation, which has no progress callback, stops too.
+Scene interruptible_scene(Scene scene);
 
 }  // namespace quench::app

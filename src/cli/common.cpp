@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
   // Refused before minutes of computing, not after.
   if (options.out_parent) app::check_results_destination(*options.out_parent / scene.name);
-  const app::SceneResults results = app::run_scene(scene, app::interruptible(app::stderr_progress()));
+  const app::SceneResults results =
+      app::run_scene(app::interruptible_scene(scene), app::interruptible(app::stderr_progress()));
   app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);
