@@ -34,7 +34,7 @@ struct ExecuteOptions {
   /// Extra text printed after the summary (e.g. the v, mu_bar, slope table of `quench friction`).
   std::function<std::string(const app::SceneResults&)> extra;
 };
-/// Runs the scene with progress on stderr, prints, writes; returns the exit status. A scene whose
+/// Runs the scene with progress on stderr, prints, writes; returns the exit status (app::exit_code). A scene whose
 /// cost estimate (cost_estimate.hpp) is above a threshold is refused (exit 2, nothing run or
 /// written) unless options.yes.
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options);

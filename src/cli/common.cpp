@@ -2,8 +2,10 @@
 #include <iostream>
 
 #include "app/cost_estimate.hpp"
+#include "app/interrupt.hpp"
 #include "app/progress.hpp"
 #include "app/reports.hpp"
+#include "app/results_folder.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {
@@ -28,19 +30,26 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
     }
     std::cerr << "note: " << text << " (--yes given)\n";
   }
-  const app::SceneResults results = app::run_scene(scene, app::stderr_progress());
+  // Refused before minutes of computing, not after.
+  if (options.out_parent) app::check_results_destination(*options.out_parent / scene.name);
+  const app::SceneResults results =
+      app::run_scene(app::interruptible_scene(scene), app::interruptible(app::stderr_progress()));
+  app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);
+  bool complete = results.notices.complete();
   if (options.out_parent) {
     const fs::path dir = *options.out_parent / scene.name;
-    const app::WriteReport report = app::write_results(results, dir, {options.plots}, app::stderr_progress());
+    const app::WriteReport report = app::write_results(results, dir, {options.plots}, app::interruptible(app::stderr_progress()));
     std::cout << "\nresults: " << report.directory.string() << "/ (";
     for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
     std::cout << ")\n";
     for (const auto& note : report.notes) std::cout << "note: " << note << "\n";
+    std::cout << app::notices_console(report.notices);
+    if (!report.notices.complete()) complete = false;
   }
   std::cout.flush();
-  return results.notices.complete() ? app::exit_code::ok : app::exit_code::incomplete;
+  return complete ? app::exit_code::ok : app::exit_code::incomplete;
 }
 
 fs::path default_root() {
