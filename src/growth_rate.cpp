@@ -82,6 +82,7 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   const SimulationSummary s = simulate(model, start, o.duration, o.integrator, &observer);
   GrowthRate g;
   g.message = centre_note;
+  g.status = s.status;
   if (s.status != SimStatus::completed) {
     g.message += "simulation did not complete: " + s.message;
     return g;

@@ -335,3 +335,147 @@ TEST_CASE("app: the verdict classifies the reported run with the library's class
   const nlohmann::json j = results_json(r);
   CHECK(j["outputs"]["simulate"]["runs"][0]["verdict"]["long_run"]["state"] == "dither_locked_stick");
 }
+
+// ---- runs that stop before t_end (issue 10, item 1) -------------------------------------------
+
+namespace {
+
+/// The notice of `notices.incomplete` whose key is `key` ("" = none), its message.
+std::string incomplete_message(const Notices& n, const std::string& key) {
+  for (const auto& i : n.incomplete)
+    if (i.key == key) return i.message;
+  return "";
+}
+
+const OutputFile& csv_named(const std::vector<OutputFile>& files, const std::string& name) {
+  for (const auto& f : files)
+    if (f.name == name) return f;
+  FAIL("no " << name);
+  return files.front();
+}
+
+}  // namespace
+
+TEST_CASE("app: a run stopped by max_steps is undecided in console, CSV and JSON, and the CLI exits incomplete",
+          "[app][simulate][incomplete]") {
+  // 10 steps cannot reach t_end = 300 (the undithered run from rest needs ~900): the run stops, so
+  // no long-run state may be claimed for it.
+  TempDir dir;
+  const std::string text = header + "[simulate]\neffects = [\"damping\", \"friction\"]\nt_end = 300.0\nv0 = 1.0\n"
+                                    "[simulate.outputs]\nverdict = true\n"
+                                    "[simulate.integrator]\nmax_steps = 10\n";
+  const SceneResults r = run_scene(parse(dir, text));
+  REQUIRE(r.simulate->runs.size() == 1);
+  const SimRun& run = r.simulate->runs[0];
+  REQUIRE(run.summary.status == SimStatus::max_steps);
+  const double t_stop = run.summary.final_state.t;
+  CHECK(t_stop < 300.0);
+  CHECK(run.verdict->long_run.state == LongRunState::undecided);
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("undecided") && Catch::Contains("max_steps") && Catch::Contains("INCOMPLETE"));
+  CHECK_THAT(console, !Catch::Contains("steady_sliding") && !Catch::Contains("decaying"));
+  CHECK_THAT(csv_named(csv_files(r), "runs.csv").content, Catch::Contains(",max_steps,") && Catch::Contains(",undecided,"));
+  const nlohmann::json j = results_json(r);
+  CHECK(j["outputs"]["simulate"]["runs"][0]["status"] == "max_steps");
+  CHECK(j["outputs"]["simulate"]["runs"][0]["verdict"]["long_run"]["state"] == "undecided");
+  REQUIRE(j["incomplete"].size() == 1);
+  CHECK(j["incomplete"][0]["key"] == "simulate.integrator.max_steps");
+  const std::string m = incomplete_message(r.notices, "simulate.integrator.max_steps");
+  CHECK_THAT(m, Catch::Contains("1 of 1 runs stopped before t_end = 300") && Catch::Contains(text_number(t_stop, 5)));
+
+  const auto scene = write_file(dir / "stopped.toml", text);
+  const auto cli = test::run_quench("run " + test::shell_quote(scene.string()) + " --no-plots --out " +
+                                        test::shell_quote((dir / "out").string()),
+                                    dir.path());
+  CHECK(cli.status == exit_code::incomplete);
+  CHECK_THAT(cli.output, Catch::Contains("undecided"));
+  CHECK(std::filesystem::exists(dir / "out" / "stopped" / "result.json"));  // written, and marked incomplete
+}
+
+TEST_CASE("app: the Fig. 11 sweep with max_steps = 2000 claims no range and says how many runs stopped and where",
+          "[app][simulate][incomplete]") {
+  // Every run of Fig. 11 needs ~10^4 steps per 300 time units (more at larger D_T): 2000 stop them
+  // all before t = 100 of 2000. The committed result (oscillating from rest on [3.67, 12.60]) must
+  // not turn into "none".
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, header +
+                                                  "[simulate]\nt_end = 2000.0\nv0 = 1.0\n[simulate.tangential]\n"
+                                                  "waveform = \"triangle\"\nD_T_range = [0.0, 16.0]\nD_T_points = 33\n"
+                                                  "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nbisection_tol = 1e-3\n"
+                                                  "[simulate.integrator]\nmax_steps = 2000\n"));
+  REQUIRE(r.simulate->sweeps.size() == 1);
+  const SimSweep& sw = r.simulate->sweeps[0];
+  CHECK_FALSE(sw.complete());
+  long long long_run_stops = 0;
+  for (const auto& s : sw.stopped) long_run_stops += !s.growth && !s.bisection;
+  CHECK(long_run_stops == 33);
+  CHECK(sw.oscillating_D_T.empty());
+  CHECK(sw.bisection_runs == 0);  // no two neighbours with a decided state: nothing to bisect
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("undecided: 33 of 33 runs stopped early (max_steps) at D_T = 0 … 16"));
+  CHECK_THAT(console, Catch::Contains("oscillating from rest:              D_T in undecided"));
+  CHECK_THAT(console, Catch::Contains("long run from rest changes at D_T = undecided"));
+  CHECK_THAT(console, !Catch::Contains("D_T in none") && !Catch::Contains("D_T = none"));
+  CHECK_THAT(incomplete_message(r.notices, "simulate.tangential"), Catch::Contains("33 of 33 runs stopped early"));
+  CHECK_THAT(incomplete_message(r.notices, "simulate.integrator.max_steps"), Catch::Contains("33 of 33 runs stopped"));
+  const nlohmann::json j = results_json(r)["outputs"]["simulate"]["sweeps"][0];
+  CHECK(j["complete"] == false);
+  std::size_t json_long_run = 0;
+  for (const auto& u : j["undecided_runs"]) json_long_run += u["run"] == "long_run" && u["status"] == "max_steps";
+  CHECK(json_long_run == 33);
+  // sweep.csv: an undecided run is neither oscillating (1) nor not (0)
+  const std::string sweep = csv_named(csv_files(r), "sweep.csv").content;
+  const std::string second = sweep.substr(sweep.find('\n') + 1, sweep.find('\n', sweep.find('\n') + 1) - sweep.find('\n') - 1);
+  CHECK_THAT(second, Catch::Contains(",undecided,,"));
+}
+
+TEST_CASE("app: a bisection step on a run that stopped early ends there and is reported undecided",
+          "[app][simulate][incomplete]") {
+  // Fig. 11 system, t_end = 300: the runs at D_T = 12 and 12.6 oscillate (stick-slip), the one at
+  // 12.8 slides; each needs at most ~13 900 integrator steps (accepted + rejected). The bisection's
+  // first step, 12.7, needs ~14 700 (the grazing orbit rejects many steps): with max_steps = 14000
+  // the grid is decided and that step is not, so the change stays bracketed by [12.6, 12.8].
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, header +
+                                                  "[simulate]\nt_end = 300.0\nv0 = 1.0\n[simulate.tangential]\n"
+                                                  "waveform = \"triangle\"\nD_T = [12.0, 12.6, 12.8]\n"
+                                                  "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nduration = 60.0\n"
+                                                  "bisection_tol = 0.05\n[simulate.integrator]\nmax_steps = 14000\n"));
+  for (const auto& run : r.simulate->runs) REQUIRE(run.summary.status == SimStatus::completed);
+  const SimSweep& sw = r.simulate->sweeps.at(0);
+  REQUIRE(sw.stopped.size() == 1);
+  const StoppedRun& s = sw.stopped[0];
+  CHECK(s.bisection);
+  CHECK_FALSE(s.growth);
+  CHECK(s.status == SimStatus::max_steps);
+  CHECK(s.D_T == Approx(12.7));
+  CHECK(s.bracket.lo == Approx(12.6));
+  CHECK(s.bracket.hi == Approx(12.8));
+  CHECK(sw.bisection_runs == 1);  // ended at its first step
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("long-run bisection met a run stopped early (max_steps) at D_T = 12.7: the change lies in "
+                                      "[12.6, 12.8]"));
+  CHECK_THAT(console, Catch::Contains("(undecided where runs stopped early)"));
+  CHECK_FALSE(r.notices.complete());
+  const nlohmann::json u = results_json(r)["outputs"]["simulate"]["sweeps"][0]["undecided_runs"];
+  REQUIRE(u.size() == 1);
+  CHECK(u[0]["bisection"] == true);
+  CHECK(u[0]["bracket"][0].get<double>() == Approx(12.6));
+}
+
+TEST_CASE("app: runs that reach t_end leave no incomplete notice and the CLI exits 0", "[app][simulate][incomplete]") {
+  TempDir dir;
+  const std::string text = header + "[simulate]\nt_end = 60.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+                                    "D_T = [2.0, 8.0, 14.0]\n[simulate.outputs]\nverdict = true\n[simulate.verdict]\n"
+                                    "duration = 60.0\nbisection_tol = 0.5\n";
+  const SceneResults r = run_scene(parse(dir, text));
+  CHECK(r.notices.complete());
+  CHECK(r.simulate->sweeps.at(0).complete());
+  CHECK(results_json(r)["outputs"]["simulate"]["sweeps"][0]["undecided_runs"].empty());
+  const auto scene = write_file(dir / "complete.toml", text);
+  const auto cli = test::run_quench("run " + test::shell_quote(scene.string()) + " --no-plots --out " +
+                                        test::shell_quote((dir / "out").string()),
+                                    dir.path());
+  CHECK(cli.status == exit_code::ok);
+  CHECK_THAT(cli.output, !Catch::Contains("INCOMPLETE"));
+}

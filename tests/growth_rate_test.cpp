@@ -40,3 +40,23 @@ TEST_CASE("a perturbation of 1e-6 gives the same linear verdict and rate as 1e-3
     }
   }
 }
+
+TEST_CASE("a perturbation run that stops early gives no rate and says it stopped", "[growth_rate]") {
+  // 200 steps cannot cover 200 time units at R_T = 10 (the dither period alone is 0.63, and the
+  // steps resolve it): the fit has no rate, and the status tells "stopped" from "no fit possible".
+  SimulationModel m;
+  m.law = &decreasing;
+  m.zeta = 0.005;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  const double Z = EffectiveFriction(decreasing, Waveform::triangle(), 0.8).value(1.0);
+  GrowthRateOptions o;
+  o.integrator.max_steps = 200;
+  const GrowthRate g = estimate_growth_rate(m, Z, o);
+  CHECK_FALSE(g.valid);
+  CHECK(g.status == SimStatus::max_steps);
+  CHECK_THAT(g.message, Catch::Contains("did not complete"));
+  const GrowthRate full = estimate_growth_rate(m, Z);
+  CHECK(full.valid);
+  CHECK(full.status == SimStatus::completed);
+}

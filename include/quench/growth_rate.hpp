@@ -30,6 +30,9 @@ struct GrowthRate {
   double fixed_point_x = 0.0;  ///< fitted fixed point of the section map (x)
   int points = 0;            ///< section points used
   bool valid = false;        ///< false when the fit is impossible (too few points, stick-slip saturation)
+  /// Of the perturbation run: anything but completed means it stopped before `duration`, so the
+  /// missing rate is undecided (not a property of the motion).
+  SimStatus status = SimStatus::completed;
   std::string message;
 };
 

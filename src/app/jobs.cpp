@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/incomplete.hpp"
+
 namespace quench::app {
 
 std::vector<double> linspace(double lo, double hi, int n) {
@@ -222,6 +224,7 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
   if (scene.basin)
     r.basin = in_section(scene, "basin", [&] { return run_basin(scene, *scene.basin, *built.law, progress); });
   if (r.scene.map) r.map = in_section(scene, "map", [&] { return run_map(r.scene, *r.scene.map, built, progress); });
+  collect_incomplete(r, r.notices);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

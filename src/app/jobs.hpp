@@ -220,6 +220,16 @@ struct SimRun {
   std::optional<MaybeValue> frequency_unstick;  ///< 2π / mean period between unstick events (late half)
   std::optional<SimVerdict> verdict;
 };
+/// A run a sweep's verdict rests on that stopped before its end time (max_steps, zeno, failed):
+/// what it would have decided is undecided, never a physical state.
+struct StoppedRun {
+  double D_T = 0.0;
+  bool growth = false;     ///< the growth-rate perturbation run (else the run itself: its long-run state)
+  bool bisection = false;  ///< a bisection step (else a grid point of the sweep)
+  SimStatus status = SimStatus::max_steps;
+  std::string message;     ///< the integrator's: where and why it stopped
+  Interval bracket{};      ///< bisection: the bracket the change is left in (not refined to tol)
+};
 /// A D_T sweep at one (v0, waveform): transitions refined by bisection, against averaging.
 struct SimSweep {
   double v0 = 0.0;
@@ -232,6 +242,8 @@ struct SimSweep {
   std::vector<Interval> oscillating_D_T;  ///< long run from the initial condition oscillates
   std::vector<Interval> averaging_unstable_D_T;  ///< R_T x unstable a_T at v0 (D < 0)
   int bisection_runs = 0;
+  std::vector<StoppedRun> stopped;  ///< grid points (ascending D_T, long run before growth), then bisections
+  bool complete() const { return stopped.empty(); }
 };
 /// [simulate.outputs] floquet: the forced periodic orbit of one run's model and its multipliers.
 struct FloquetRun {

@@ -1,8 +1,10 @@
 // Console summary of [simulate]: one line per run, then each sweep's ranges against averaging.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "app/incomplete.hpp"
 #include "app/reports.hpp"
 
 namespace quench::app {
@@ -14,6 +16,12 @@ std::string g(double x, int precision = 4) { return text_number(x, precision); }
 std::string maybe(const std::optional<MaybeValue>& m) {
   if (!m) return "";
   return m->value ? g(*m->value) : std::string("-");
+}
+/// A result built on runs of which some stopped early: "undecided" when nothing was found, else
+/// what was found with the caveat ("none" would read as a physical answer).
+std::string caveat(const std::string& found, bool undecided) {
+  if (!undecided) return found;
+  return found == "none" ? std::string("undecided") : found + " (undecided where runs stopped early)";
 }
 std::string list_text(const std::vector<double>& v) {
   if (v.empty()) return "none";
@@ -59,15 +67,21 @@ std::string simulate_console(const SceneResults& r) {
     os << "\n";
   }
   for (const auto& sw : out.sweeps) {
+    const bool rate_open = std::any_of(sw.stopped.begin(), sw.stopped.end(), [](const StoppedRun& s) { return s.growth; });
+    const bool state_open = std::any_of(sw.stopped.begin(), sw.stopped.end(), [](const StoppedRun& s) { return !s.growth; });
     os << "\n  D_T sweep, v0 = " << g(sw.v0) << ", " << sw.waveform << ", R_T = " << g(sw.R_T) << " ("
        << sw.runs.size() << " points + " << sw.bisection_runs << " bisection runs, tol " << g(spec.verdict.bisection_tol)
-       << ")\n"
-       << "    growth rate of steady sliding changes sign at D_T = " << list_text(sw.rate_changes) << "\n"
-       << "    linearly unstable (rate > 0):          D_T in " << intervals_text(sw.unstable_D_T, 5) << "\n"
+       << ")\n";
+    for (bool growth : {false, true})
+      if (const std::string s = stopped_grid_text(sw, growth); !s.empty()) os << "    undecided: " << s << "\n";
+    for (const auto& s : stopped_bisection_texts(sw)) os << "    undecided: " << s << "\n";
+    os << "    growth rate of steady sliding changes sign at D_T = " << caveat(list_text(sw.rate_changes), rate_open) << "\n"
+       << "    linearly unstable (rate > 0):          D_T in " << caveat(intervals_text(sw.unstable_D_T, 5), rate_open) << "\n"
        << "    averaging unstable (D < 0), R_T a_T:   D_T in " << intervals_text(sw.averaging_unstable_D_T, 5) << "\n"
-       << "    long run from " << to_string(spec.initial) << " changes at D_T = " << list_text(sw.state_changes) << "\n"
-       << "    oscillating from " << to_string(spec.initial) << ":              D_T in " << intervals_text(sw.oscillating_D_T, 5)
-       << "\n";
+       << "    long run from " << to_string(spec.initial) << " changes at D_T = " << caveat(list_text(sw.state_changes), state_open)
+       << "\n"
+       << "    oscillating from " << to_string(spec.initial) << ":              D_T in "
+       << caveat(intervals_text(sw.oscillating_D_T, 5), state_open) << "\n";
   }
   os << floquet_console(r);
   return os.str();

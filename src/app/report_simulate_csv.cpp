@@ -81,7 +81,10 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
         c.num(sw.v0).field(sw.waveform).num(run.D_T).num(run.a_T);
         c.field(v.growth.valid ? csv_number(v.growth.rate) : "").field(v.growth.valid ? csv_number(v.growth.uncertainty) : "");
         c.num(v.averaging_rate).field(std::string(to_string(v.long_run.state)));
-        c.integer(oscillating(v.long_run.state) ? 1 : 0).num(v.long_run.spread).integer(static_cast<long long>(i));
+        // undecided (e.g. stopped early) is neither oscillating nor not: empty
+        if (v.long_run.state == LongRunState::undecided) c.field("");
+        else c.integer(oscillating(v.long_run.state) ? 1 : 0);
+        c.num(v.long_run.spread).integer(static_cast<long long>(i));
         c.num(v.long_run.sticks_per_period).end();
       }
     files.push_back({"sweep.csv", c.take()});

@@ -153,6 +153,16 @@ json simulate_json(const SceneResults& r) {
   for (const auto& sw : out.sweeps) {
     json idx = json::array();
     for (std::size_t i : sw.runs) idx.push_back(i);
+    json stopped = json::array();  // the runs behind undecided parts of this sweep
+    for (const auto& st : sw.stopped) {
+      json e{{"D_T", json_number(st.D_T)},
+             {"run", st.growth ? "growth_rate" : "long_run"},
+             {"bisection", st.bisection},
+             {"status", std::string(to_string(st.status))},
+             {"message", st.message}};
+      if (st.bisection) e["bracket"] = json_intervals({st.bracket})[0];
+      stopped.push_back(e);
+    }
     sweeps.push_back({{"v0", json_number(sw.v0)},
                       {"waveform", sw.waveform},
                       {"R_T", json_number(sw.R_T)},
@@ -163,7 +173,9 @@ json simulate_json(const SceneResults& r) {
                       {"oscillating_from_initial_D_T", json_intervals(sw.oscillating_D_T)},
                       {"averaging_unstable_D_T", json_intervals(sw.averaging_unstable_D_T)},
                       {"bisection_tol", json_number(spec.verdict.bisection_tol)},
-                      {"bisection_runs", sw.bisection_runs}});
+                      {"bisection_runs", sw.bisection_runs},
+                      {"complete", sw.complete()},
+                      {"undecided_runs", stopped}});
   }
   json files = json::array({"runs.csv"});
   if (spec.outputs.series) files.push_back("time_series.csv");

@@ -88,10 +88,12 @@ class Simulator {
   }
 
   /// Only the long-run state (bisection): the classifier's observer, nothing else.
-  int oscillates(const RunKey& k) const {
+  SimulationSummary long_run_only(const RunKey& k, LongRun& verdict) const {
     const SimulationModel m = model(k);
     LongRunObserver long_run(m, 0.0, spec_.t_end, spec_.verdict.long_run);
-    return oscillation_flag(long_run.verdict(simulate(m, initial(k), spec_.t_end, spec_.integrator, &long_run)).state);
+    const SimulationSummary s = simulate(m, initial(k), spec_.t_end, spec_.integrator, &long_run);
+    verdict = long_run.verdict(s);
+    return s;
   }
 
   SimRun run(const RunKey& k) const {
@@ -242,6 +244,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
     int flag_lo;
     double result = 0.0;
     int evaluations = 0;
+    std::optional<StoppedRun> stopped;  ///< the step that met a run stopped early (bisection ended there)
   };
   std::vector<Job> jobs;
   std::vector<std::vector<double>> grids;
@@ -254,16 +257,22 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
     sw.runs = group.runs;
     std::vector<double> D;
     std::vector<int> rf, sf;
+    std::vector<StoppedRun> growth_stops;
     for (std::size_t i : sw.runs) {
       const SimRun& r = out.runs[i];
       D.push_back(r.D_T);
       rf.push_back(r.verdict->growth.valid ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
       sf.push_back(oscillation_flag(r.verdict->long_run.state));
+      if (r.summary.status != SimStatus::completed)
+        sw.stopped.push_back({r.D_T, false, false, r.summary.status, r.summary.message, {}});
+      if (r.verdict->growth.status != SimStatus::completed)
+        growth_stops.push_back({r.D_T, true, false, r.verdict->growth.status, r.verdict->growth.message, {}});
     }
+    sw.stopped.insert(sw.stopped.end(), growth_stops.begin(), growth_stops.end());
     const std::size_t index = out.sweeps.size();
     for (std::size_t g = 0; g + 1 < D.size(); ++g) {
-      if (rf[g] >= 0 && rf[g + 1] >= 0 && rf[g] != rf[g + 1]) jobs.push_back({index, true, g, D[g], D[g + 1], rf[g]});
-      if (sf[g] >= 0 && sf[g + 1] >= 0 && sf[g] != sf[g + 1]) jobs.push_back({index, false, g, D[g], D[g + 1], sf[g]});
+      if (rf[g] >= 0 && rf[g + 1] >= 0 && rf[g] != rf[g + 1]) jobs.push_back({index, true, g, D[g], D[g + 1], rf[g], 0.0, 0, {}});
+      if (sf[g] >= 0 && sf[g + 1] >= 0 && sf[g] != sf[g + 1]) jobs.push_back({index, false, g, D[g], D[g + 1], sf[g], 0.0, 0, {}});
     }
     sw.averaging_unstable_D_T = averaging_unstable_D_T(scene, law, sim.waveform(sw.waveform), sim.zeta(), sw.v0, sw.R_T,
                                                        D.front(), D.back());
@@ -277,17 +286,23 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
   parallel_for(jobs.size(), [&](std::size_t j) {
     Job& job = jobs[j];
     const SimSweep& sw = out.sweeps[job.sweep];
+    // A step on a run that stopped early has no flag (-1): the bisection ends there, and says so.
     const auto flag = [&](double D) -> int {
       ++job.evaluations;
       const RunKey k{sw.v0, sw.waveform, D};
       if (job.rate) {
         const SimVerdict v = sim.verdict_without_long_run(k);
+        if (v.growth.status != SimStatus::completed) job.stopped = StoppedRun{D, true, true, v.growth.status, v.growth.message, {}};
         return v.growth.valid ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
       }
-      return sim.oscillates(k);
+      LongRun verdict;
+      const SimulationSummary s = sim.long_run_only(k, verdict);
+      if (s.status != SimStatus::completed) job.stopped = StoppedRun{D, false, true, s.status, s.message, {}};
+      return oscillation_flag(verdict.state);
     };
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, flag);
     job.result = 0.5 * (bracket.lo + bracket.hi);
+    if (job.stopped) job.stopped->bracket = bracket;
   }, {}, bbar);
   for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
     std::map<std::size_t, double> rate_b, state_b;
@@ -296,6 +311,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
       (job.rate ? out.sweeps[s].rate_changes : out.sweeps[s].state_changes).push_back(job.result);
       (job.rate ? rate_b : state_b)[job.gap] = job.result;
       out.sweeps[s].bisection_runs += job.evaluations;
+      if (job.stopped) out.sweeps[s].stopped.push_back(*job.stopped);
     }
     out.sweeps[s].unstable_D_T = flag_intervals(grids[s], rate_flags[s], rate_b);
     out.sweeps[s].oscillating_D_T = flag_intervals(grids[s], state_flags[s], state_b);

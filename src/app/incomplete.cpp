@@ -1,0 +1,104 @@
+// Incomplete parts of a scene's results, found from the computed outputs (never recomputed).
+#include "app/incomplete.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+namespace {
+
+std::string g(double x) { return text_number(x, 5); }
+
+/// "4", "4, 4.5, 5" or "0 … 16" (more than four values: the first and the last).
+std::string values_text(const std::vector<double>& v) {
+  if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
+  std::string out;
+  for (double x : v) out.append(out.empty() ? "" : ", ").append(g(x));
+  return out;
+}
+
+/// "max_steps" or "max_steps/zeno": the distinct statuses, in enum order.
+template <class Range, class Status>
+std::string statuses_text(const Range& items, Status status_of) {
+  std::string out;
+  for (SimStatus s : {SimStatus::max_steps, SimStatus::zeno, SimStatus::failed})
+    if (std::any_of(items.begin(), items.end(), [&](const auto& i) { return status_of(i) == s; }))
+      out.append(out.empty() ? "" : "/").append(to_string(s));
+  return out;
+}
+
+/// The scene key a stop points at: the integrator bound it hit, else the section.
+std::string stop_key(SimStatus s) {
+  switch (s) {
+    case SimStatus::max_steps: return "simulate.integrator.max_steps";
+    case SimStatus::zeno: return "simulate.integrator.max_events_at_instant";
+    default: return "simulate";
+  }
+}
+
+void simulate_notices(const SceneResults& r, Notices& notices) {
+  const SimulateOutput& out = *r.simulate;
+  // the runs themselves, one notice per status
+  std::map<SimStatus, std::vector<const SimRun*>> by_status;
+  for (const auto& run : out.runs)
+    if (run.summary.status != SimStatus::completed) by_status[run.summary.status].push_back(&run);
+  for (const auto& [status, runs] : by_status) {
+    std::vector<double> t, v0, D_T;
+    for (const SimRun* run : runs) {
+      t.push_back(run->summary.final_state.t);
+      v0.push_back(run->v0);
+      D_T.push_back(run->D_T);
+    }
+    std::sort(t.begin(), t.end());
+    for (auto* v : {&v0, &D_T}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    notices.mark_incomplete(stop_key(status),
+                            std::to_string(runs.size()) + " of " + std::to_string(out.runs.size()) + " runs stopped before t_end = " +
+                                g(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + values_text(t) +
+                                ") at v0 = " + values_text(v0) + ", D_T = " + values_text(D_T) +
+                                ": their outputs end there and their long-run states are undecided");
+  }
+  for (const auto& sw : out.sweeps) {
+    if (sw.complete()) continue;
+    std::string parts;
+    for (bool growth : {false, true})
+      if (const std::string s = stopped_grid_text(sw, growth); !s.empty()) parts.append(parts.empty() ? "" : "; ").append(s);
+    for (const auto& s : stopped_bisection_texts(sw)) parts.append(parts.empty() ? "" : "; ").append(s);
+    notices.mark_incomplete("simulate.tangential", "D_T sweep at v0 = " + g(sw.v0) + ", " + sw.waveform + ": " + parts +
+                                                       "; its changes and ranges are undecided there");
+  }
+}
+
+}  // namespace
+
+std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
+  std::vector<StoppedRun> grid;
+  for (const auto& s : sweep.stopped)
+    if (!s.bisection && s.growth == growth) grid.push_back(s);
+  if (grid.empty()) return "";
+  std::vector<double> D;
+  for (const auto& s : grid) D.push_back(s.D_T);
+  return std::to_string(grid.size()) + " of " + std::to_string(sweep.runs.size()) + (growth ? " growth-rate runs" : " runs") +
+         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.status; }) + ") at D_T = " + values_text(D);
+}
+
+std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
+  std::vector<std::string> out;
+  for (const auto& s : sweep.stopped)
+    if (s.bisection)
+      out.push_back(std::string(s.growth ? "growth-rate" : "long-run") + " bisection met a run stopped early (" +
+                    std::string(to_string(s.status)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
+                    intervals_text({s.bracket}, 5));
+  return out;
+}
+
+void collect_incomplete(const SceneResults& results, Notices& notices) {
+  if (results.simulate) simulate_notices(results, notices);
+}
+
+}  // namespace quench::app

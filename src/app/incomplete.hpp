@@ -1,0 +1,20 @@
+#pragma once
+// The parts of a scene's results that are not a complete answer (a run that stopped before its
+// end time, a verdict or range built on one, a solver that did not converge), as notices for the
+// console, result.json and the CLI's exit code, and as the short texts the reports print.
+#include <string>
+
+#include "app/jobs.hpp"
+
+namespace quench::app {
+
+/// "33 of 33 runs stopped early (max_steps) at D_T = 0 … 16" for the sweep's grid points whose
+/// run (growth = false) or growth-rate perturbation run (growth = true) stopped early; "" if none.
+std::string stopped_grid_text(const SimSweep& sweep, bool growth);
+/// One line per bisection that ended on a run stopped early: where, why, the bracket left.
+std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep);
+
+/// Adds a notices.mark_incomplete for every incomplete part of `results`.
+void collect_incomplete(const SceneResults& results, Notices& notices);
+
+}  // namespace quench::app
