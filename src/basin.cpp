@@ -57,6 +57,9 @@ void BasinOptions::validate() const {
             "must be in 1 … 2000 each, got [" + std::to_string(nx) + ", " + std::to_string(ny) + "]");
   require_positive(t_end, "t_end");
   require(!reached.empty(), "reached", "needs at least one long-run state");
+  // undecided is no state a motion reaches (the run stopped early, or its tail was too short)
+  require(std::find(reached.begin(), reached.end(), LongRunState::undecided) == reached.end(), "reached",
+          "cannot hold undecided: it means no verdict (e.g. a run that stopped early), not a state reached");
   integrator.validate();
   long_run.validate();
 }
@@ -131,7 +134,10 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
     BasinStability& b = out[m];
     b.reached_states = o.reached;
     std::vector<LongRunState> states(n);
-    for (std::size_t i = 0; i < n; ++i) states[i] = outcomes[m * n + i].state;
+    for (std::size_t i = 0; i < n; ++i) {
+      states[i] = outcomes[m * n + i].state;
+      if (outcomes[m * n + i].status != SimStatus::completed) ++b.stopped;
+    }
     tally(b, states);
     if (keep_outcomes) {
       b.initial = initial;

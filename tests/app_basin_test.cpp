@@ -23,6 +23,11 @@ std::string error_of(const TempDir& dir, const std::string& text) { return test:
 
 Scene parse(const TempDir& dir, const std::string& text) { return parse_scene_file(write_file(dir / "basin.toml", text)); }
 
+// A 2 x 2 grid around steady sliding at v0 = 1.5 (x* = mu(1.5) = 0.525), 800 time units each.
+const std::string small_grid =
+    "[basin]\nv0 = 1.5\nt_end = 800.0\nx_range = [0.5, 0.55]\nv_range = [-0.025, 0.025]\n"
+    "sampling = \"grid\"\ncells = [2, 2]\nreached = [\"steady_sliding\"]\n";
+
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace
@@ -78,6 +83,8 @@ TEST_CASE("app: [basin] and verdict errors name file, line and key", "[app][basi
     CHECK_THAT(error_of(dir, base + "reached = [\"steady_slidng\"]\n"),
                Catch::Contains(":15: key 'basin.reached'") && Catch::Contains("did you mean 'steady_sliding'"));
     CHECK_THAT(error_of(dir, base + "reached = [\"decaying\", \"decaying\"]\n"), Catch::Contains("listed twice"));
+    CHECK_THAT(error_of(dir, base + "reached = [\"steady_sliding\", \"undecided\"]\n"),
+               Catch::Contains(":15: key 'basin.reached'") && Catch::Contains("cannot hold undecided"));
   }
   SECTION("a dither waveform that does not exist, and a D_T sweep without dither") {
     CHECK_THAT(error_of(dir, base + "[basin.tangential]\nwaveform = \"sine\"\n"),
@@ -110,10 +117,7 @@ TEST_CASE("app: a small [basin] scene with a sweep writes its CSVs, JSON, plots 
   // sweep over belt speeds 1.0 (steady sliding unstable, D = 0.1 - e^-2 < 0: nothing can reach it)
   // and 1.5.
   TempDir dir;
-  const Scene s = parse(dir, system_text +
-                                 "[basin]\nv0 = 1.5\nt_end = 800.0\nx_range = [0.5, 0.55]\nv_range = [-0.025, 0.025]\n"
-                                 "sampling = \"grid\"\ncells = [2, 2]\nreached = [\"steady_sliding\"]\n"
-                                 "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
+  const Scene s = parse(dir, system_text + small_grid + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
   const SceneResults r = run_scene(s);
   REQUIRE(r.basin);
   CHECK(r.basin->basin.reached.fraction == 1.0);
@@ -161,4 +165,39 @@ TEST_CASE("app: a [basin] with dither sweeps D_T through the dither-locked orbit
   CHECK(count(r.basin->sweep[0].basin, LongRunState::dither_locked_stick) == 1);
   CHECK(count(r.basin->sweep[1].basin, LongRunState::steady_sliding) == 1);
   CHECK_THAT(basin_console(r), Catch::Contains("triangle D_T = 12.65"));
+}
+
+TEST_CASE("app: basin runs that stop before t_end are undecided, counted apart, and mark the basin incomplete",
+          "[app][basin][incomplete]") {
+  // The scene above with max_steps = 50: none of the 800-time-unit runs (thousands of steps) ends.
+  // Their states are unknown, so the fraction reached is only bounded: [0, 0 + 4/4].
+  TempDir dir;
+  const Scene s = parse(dir, system_text + small_grid +
+                                 "[basin.integrator]\nmax_steps = 50\n[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
+  const SceneResults r = run_scene(s);
+  CHECK(r.basin->basin.stopped == 4);
+  CHECK(r.basin->basin.reached.count == 0);
+  for (const auto& p : r.basin->sweep) CHECK(p.basin.stopped == 4);
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("undecided: 4 of 4 runs stopped early, so reached lies in [0, 1]"));
+  REQUIRE(r.notices.incomplete.size() == 2);
+  CHECK(r.notices.incomplete[0].key == "basin.integrator");
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("4 of 4 runs stopped before t_end"));
+  CHECK(r.notices.incomplete[1].key == "basin.sweep");
+  CHECK_THAT(r.notices.incomplete[1].message, Catch::Contains("8 runs stopped before t_end at v0 = 1, 1.5"));
+  const nlohmann::json j = results_json(r);
+  CHECK(j["outputs"]["basin"]["stopped_early"] == 4);
+  std::string basin_csv;
+  for (const auto& f : csv_files(r))
+    if (f.name == "basin.csv") basin_csv = f.content;
+  CHECK_THAT(basin_csv, Catch::Contains(",undecided,,") && !Catch::Contains(",undecided,0,"));
+}
+
+TEST_CASE("app: a basin whose runs all reach t_end reports no stopped runs and no notice", "[app][basin][incomplete]") {
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, system_text + small_grid));
+  CHECK(r.basin->basin.stopped == 0);
+  CHECK(r.notices.complete());
+  CHECK_THAT(console_summary(r), !Catch::Contains("undecided:"));
+  CHECK(results_json(r)["outputs"]["basin"]["stopped_early"] == 0);
 }

@@ -69,6 +69,9 @@ struct BasinStability {
   std::array<BasinFraction, EnumNames<LongRunState>::table.size()> states{};
   std::vector<LongRunState> reached_states;  ///< BasinOptions::reached
   BasinFraction reached;                     ///< of the reached states together
+  /// Runs that stopped before t_end (max_steps, zeno, failed): undecided, neither reached nor
+  /// not, so the true fraction reached lies in [reached.fraction, reached.fraction + stopped/N].
+  long stopped = 0;
   bool counts_as_reached(LongRunState s) const;
 };
 

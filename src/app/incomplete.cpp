@@ -74,6 +74,25 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
   }
 }
 
+void basin_notices(const SceneResults& r, Notices& notices) {
+  const BasinOutput& out = *r.basin;
+  const std::size_t n = r.scene.basin->options.count();
+  if (out.basin.stopped > 0)
+    notices.mark_incomplete("basin.integrator", std::to_string(out.basin.stopped) + " of " + std::to_string(n) +
+                                                    " runs stopped before t_end: undecided, neither reached nor not");
+  std::vector<double> values;
+  long stopped = 0;
+  for (const auto& p : out.sweep)
+    if (p.basin.stopped > 0) {
+      values.push_back(p.value);
+      stopped += p.basin.stopped;
+    }
+  if (!values.empty())
+    notices.mark_incomplete("basin.sweep", std::to_string(stopped) + " runs stopped before t_end at " +
+                                               std::string(to_string(r.scene.basin->sweep->parameter)) + " = " +
+                                               values_text(values) + ": undecided, neither reached nor not");
+}
+
 }  // namespace
 
 std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
@@ -99,6 +118,7 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
 
 void collect_incomplete(const SceneResults& results, Notices& notices) {
   if (results.simulate) simulate_notices(results, notices);
+  if (results.basin) basin_notices(results, notices);
 }
 
 }  // namespace quench::app

@@ -35,11 +35,20 @@ json fraction_json(const BasinFraction& f) {
 json fractions_json(const BasinStability& b) {
   json states = json::object();
   for (std::size_t i = 0; i < states_table.size(); ++i) states[std::string(states_table[i].second)] = fraction_json(b.states[i]);
-  return {{"reached", fraction_json(b.reached)}, {"states", states}};
+  return {{"reached", fraction_json(b.reached)}, {"states", states}, {"stopped_early", b.stopped}};
 }
 
 std::string fraction_text(const BasinFraction& f) {
   return text_number(f.fraction, 4) + " +- " + text_number(f.standard_error, 2) + " (" + std::to_string(f.count) + ")";
+}
+
+/// "" or "; undecided: 12 of 1500 runs stopped early, so reached lies in [0.3, 0.308]": a
+/// stopped run is neither reached nor not.
+std::string stopped_text(const BasinStability& b, std::size_t n) {
+  if (b.stopped == 0) return "";
+  const double p = b.reached.fraction, hi = p + static_cast<double>(b.stopped) / static_cast<double>(n);
+  return "; undecided: " + std::to_string(b.stopped) + " of " + std::to_string(n) +
+         " runs stopped early, so reached lies in [" + text_number(p, 4) + ", " + text_number(hi, 4) + "]";
 }
 
 std::string parameter_label(BasinParameter p) { return p == BasinParameter::v0 ? "belt speed v0" : "dither amplitude D_T"; }
@@ -159,7 +168,9 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   for (std::size_t i = 0; i < b.outcomes.size(); ++i) {
     const LongRun& o = b.outcomes[i];
     c.integer(static_cast<long long>(i)).field(short_number(b.initial[i].x, 7)).field(short_number(b.initial[i].v, 7));
-    c.field(std::string(to_string(o.state))).integer(b.counts_as_reached(o.state) ? 1 : 0);
+    c.field(std::string(to_string(o.state)));
+    if (o.status != SimStatus::completed) c.field("");  // stopped early: neither reached nor not
+    else c.integer(b.counts_as_reached(o.state) ? 1 : 0);
     c.field(short_number(o.spread, 3)).field(short_number(o.sticks_per_period, 4)).end();
   }
   files.push_back({"basin.csv", c.take()});
@@ -196,7 +207,8 @@ std::string basin_console(const SceneResults& r) {
      << ", v0 = " << text_number(spec.v0, 4)
      << (spec.waveform ? ", " + *spec.waveform + " D_T = " + text_number(spec.D_T, 4) : std::string(", undithered")) << " ("
      << text_number(out.seconds, 3) << " s)\n"
-     << "  reached (" << state_list(o.reached) << "): " << fraction_text(out.basin.reached) << "\n";
+     << "  reached (" << state_list(o.reached) << "): " << fraction_text(out.basin.reached) << stopped_text(out.basin, o.count())
+     << "\n";
   for (std::size_t i = 0; i < states_table.size(); ++i)
     if (out.basin.states[i].count > 0)
       os << "    " << pad(std::string(states_table[i].second), 24) << fraction_text(out.basin.states[i]) << "\n";
@@ -204,7 +216,8 @@ std::string basin_console(const SceneResults& r) {
     os << "  sweep of " << to_string(spec.sweep->parameter) << " (" << out.sweep.size() << " values, "
        << text_number(out.sweep_seconds, 3) << " s): fraction reached +- standard error\n";
     for (const auto& p : out.sweep)
-      os << "    " << pad(text_number(p.value, 5), 10) << fraction_text(p.basin.reached) << "\n";
+      os << "    " << pad(text_number(p.value, 5), 10) << fraction_text(p.basin.reached) << stopped_text(p.basin, o.count())
+         << "\n";
   }
   return os.str();
 }
