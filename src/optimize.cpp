@@ -178,12 +178,11 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   s.solver = o.solver == SolverKind::ipopt ? "ipopt" : "nlopt " + std::string(to_string(o.algorithm));
   s.gradient = objective->gradient_method();
 
-  // Contradictory finite constraints are caught before any solve.
-  if (o.constraints.normalisation == Normalisation::unit_rms && o.constraints.coefficient_bound &&
-      0.5 * o.harmonics * *o.constraints.coefficient_bound * *o.constraints.coefficient_bound < 1.0) {
+  // Constraints that rule the normalisation out are caught before any solve: the same verdict and
+  // reason at every K, not whatever a solver makes of an empty feasible set.
+  if (std::string why = normalisation_contradiction(o.constraints, o.harmonics); !why.empty()) {
     s.termination = Termination::infeasible;
-    s.message = "unit rms needs 1/2 sum b_k^2 = 1, but |b_k| <= coefficient_bound allows at most " +
-                format_number(0.5 * o.harmonics * *o.constraints.coefficient_bound * *o.constraints.coefficient_bound, 6);
+    s.message = std::move(why);
     s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
   }
@@ -255,12 +254,15 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   result.objective = objective->reported(objective->evaluate(x, {}));
   result.moments = Waveform::fourier(x).moments();
   s.message = local.message;
-  if (local.termination == Termination::roundoff_limited && worst > 1e-6) {
-    // roundoff_limited promises a feasible point; a solver stuck far from feasibility (e.g.
-    // started at −10⁶ sin t under unit rms) must not be reported as one.
+  if (local.termination != Termination::failed && worst > 1e-6) {
+    // A point that breaks the constraints by more than rounding is no answer, whatever the solver
+    // reported (roundoff_limited, an unfinished exchange loop, a converged subproblem): one verdict
+    // for one cause at every K (e.g. a slew bound too tight for the normalisation at this K, or a
+    // solver stuck far from feasibility after a start at −10⁶ sin t under unit rms).
     s.termination = Termination::infeasible;
     s.message += "; the point is not feasible: continuum violation " + format_number(worst, 3) +
-                 " (the solver could not reach the constraints from this start)";
+                 " (no point meeting every constraint with the normalisation was found at K = " +
+                 std::to_string(o.harmonics) + ")";
   } else if (local.termination != Termination::converged) {
     s.termination = local.termination;
   } else if (!exchange_done) {
@@ -269,8 +271,8 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
                  " round(s)) with continuum violation " + format_number(worst_before_projection, 3) +
                  " before the final projection, so optimality is not established";
   } else if (worst > o.feasibility_tol) {
-    // The solver converged but the continuum constraints still fail by more than asked.
-    s.termination = worst > 1e-6 ? Termination::infeasible : Termination::max_iterations;
+    // The solver converged but the continuum constraints still fail by more than asked (≤ 1e-6).
+    s.termination = Termination::max_iterations;
     s.message += "; continuum violation " + format_number(worst, 3) + " exceeds feasibility_tol " +
                  format_number(o.feasibility_tol, 3);
   } else {

@@ -112,4 +112,29 @@ double finite_constraint_violation(std::span<const double> b, const WaveformCons
   return worst;
 }
 
+std::string normalisation_contradiction(const WaveformConstraints& c, int K) {
+  using std::numbers::pi;
+  const bool peak = c.normalisation == Normalisation::unit_peak;
+  if (c.coefficient_bound) {
+    const double b = *c.coefficient_bound;
+    if (peak && K * b < 1.0)
+      return "unit peak needs max g = 1, but |b_k| <= coefficient_bound = " + format_number(b, 6) + " allows at most K c = " +
+             format_number(K * b, 6) + " at K = " + std::to_string(K);
+    if (!peak && 0.5 * K * b * b < 1.0)
+      return "unit rms needs 1/2 sum b_k^2 = 1, but |b_k| <= coefficient_bound allows at most " + format_number(0.5 * K * b * b, 6);
+  }
+  if (c.slew_rate) {
+    const double s = *c.slew_rate;
+    if (peak && s < 2.0 / pi)
+      return "unit peak needs max g = 1, but g(0) = 0 and |g'| <= slew_rate = " + format_number(s, 6) +
+             " keep g(t) <= s t on [0, pi/2], so max g <= s pi/2 = " + format_number(s * pi / 2.0, 4) +
+             " at every K (unit peak needs slew_rate >= 2/pi = 0.63662)";
+    if (!peak && s < 2.0 * std::sqrt(3.0) / pi)
+      return "unit rms needs rms = 1, but g(0) = 0 and |g'| <= slew_rate = " + format_number(s, 6) +
+             " keep |g(t)| <= s t on [0, pi/2], so rms <= s pi/(2 sqrt 3) = " + format_number(s * pi / (2.0 * std::sqrt(3.0)), 4) +
+             " at every K (unit rms needs slew_rate >= 2 sqrt(3)/pi = 1.1027)";
+  }
+  return "";
+}
+
 }  // namespace quench

@@ -187,3 +187,45 @@ TEST_CASE("app: [optimize.verify] checks the optimum and the exact shapes by sim
   CHECK_THAT(n.optimize->verify_reason, Catch::Contains("no optimum"));
   CHECK_THAT(console_summary(n), Catch::Contains("optimum not verified"));
 }
+
+TEST_CASE("app: a unit-peak optimum held below peak 1 by a slew bound is not reported converged, and marks incomplete",
+          "[app][optimize][incomplete]") {
+  // K = 1: g = b sin t has slew |b|, so slew_rate = 0.7 caps the peak at 0.7 (> 2/pi: not ruled
+  // out before the solve). The solver converges on peak <= 1; the label says peak = 1.
+  TempDir dir;
+  const std::string text = "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_peak\"\nharmonics = 1\nslew_rate = 0.7\n";
+  const SceneResults r = run_scene(parse_scene_file(write_file(dir / "capped.toml", text)));
+  const OptimizeRun& run = r.optimize->rows.front().primary;
+  CHECK(run.result.summary.termination == Termination::converged);
+  CHECK(run.result.moments.peak == Approx(0.7).epsilon(1e-9));
+  CHECK(run.below_unit_peak);
+  CHECK_FALSE(run.optimal());
+  CHECK_THAT(console_summary(r), Catch::Contains("NOT unit peak: peak 0.7 < 1"));
+  REQUIRE(r.notices.incomplete.size() == 1);
+  CHECK(r.notices.incomplete[0].key == "optimize");
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("K = 1 (nlopt): peaks at 0.7, not 1"));
+  CHECK(results_json(r)["outputs"]["optimize"]["runs"][0]["result"]["below_unit_peak"] == true);
+
+  const auto cli = test::run_quench("run " + test::shell_quote((dir / "capped.toml").string()) + " --no-plots --out " +
+                                        test::shell_quote((dir / "out").string()),
+                                    dir.path());
+  CHECK(cli.status == exit_code::incomplete);
+}
+
+TEST_CASE("app: an infeasible slew bound gives the same verdict and reason at every K; a converged optimum no notice",
+          "[app][optimize][incomplete]") {
+  TempDir dir;
+  const SceneResults r = run_scene(parse_scene_file(write_file(
+      dir / "slew.toml", "[optimize]\nobjective = \"g2\"\nnormalisation = \"unit_rms\"\nharmonics = [4, 8]\nslew_rate = 0.5\n")));
+  REQUIRE(r.optimize->rows.size() == 2);
+  for (const auto& row : r.optimize->rows) CHECK(row.primary.result.summary.termination == Termination::infeasible);
+  CHECK(r.optimize->rows[0].primary.result.summary.message == r.optimize->rows[1].primary.result.summary.message);
+  REQUIRE(r.notices.incomplete.size() == 2);
+  CHECK_THAT(r.notices.incomplete[1].message, Catch::Contains("K = 8 (nlopt): infeasible") && Catch::Contains("slew_rate = 0.5"));
+
+  // K = 1 unit peak gmax is the sine b = [1], converged, peak exactly 1
+  const SceneResults ok = run_scene(parse_scene_file(
+      write_file(dir / "sine.toml", "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_peak\"\nharmonics = 1\n")));
+  CHECK(ok.optimize->rows.front().primary.optimal());
+  CHECK(ok.notices.complete());
+}

@@ -217,3 +217,32 @@ TEST_CASE("MMA and COBYLA reach the unit-rms optima too", "[optimize]") {
     CHECK(r.objective == Approx(std::sqrt(2 * s)).epsilon(1e-6));
   }
 }
+
+TEST_CASE("a slew bound that rules the normalisation out is infeasible at every K, for the same reason", "[optimize]") {
+  // Before, unit rms with slew_rate 0.5 ended "infeasible" at K = 4 and "max_iterations" at K = 8,
+  // and unit peak with 0.1 "converged" on a waveform of peak 0.137.
+  for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms}) {
+    std::string reason;
+    for (int K : {4, 8}) {
+      OptimizerOptions o = options(ObjectiveKind::g2, n, K);
+      o.constraints.slew_rate = n == Normalisation::unit_peak ? 0.1 : 0.5;
+      const auto r = optimize_waveform(o);
+      INFO(to_string(n) << " K = " << K << ": " << r.summary.message);
+      CHECK(r.summary.termination == Termination::infeasible);
+      CHECK(r.b.empty());
+      CHECK_THAT(r.summary.message, Catch::Matchers::Contains("slew_rate"));
+      if (K == 4) reason = r.summary.message;
+      else CHECK(r.summary.message == reason);
+    }
+  }
+}
+
+TEST_CASE("a solve that ends on a point breaking the constraints is infeasible, not max_iterations", "[optimize]") {
+  // K = 1 under unit rms: g = sqrt 2 sin t, slew sqrt 2 = 1.414 > 1.2; no point meets both, though
+  // 1.2 passes the K-independent bound 2 sqrt(3)/pi = 1.103.
+  OptimizerOptions o = options(ObjectiveKind::g2, Normalisation::unit_rms, 1);
+  o.constraints.slew_rate = 1.2;
+  const auto r = optimize_waveform(o);
+  CHECK(r.summary.termination == Termination::infeasible);
+  CHECK_THAT(r.summary.message, Catch::Matchers::Contains("not feasible") && Catch::Matchers::Contains("K = 1"));
+}

@@ -34,3 +34,28 @@ TEST_CASE("the continuum check finds the Gibbs overshoot of a square-wave series
   // a positive waveform under its peak: feasible
   CHECK(check_continuum(std::vector<double>{0.9}, WaveformConstraints{}).worst <= 0.0);
 }
+
+TEST_CASE("a slew or coefficient bound that rules the normalisation out is named with its bound", "[constraints]") {
+  // Bounds from g(0) = 0, |g'| <= s (so |g| <= s t on [0, pi/2]) and |g| <= sum |b_k|:
+  // unit peak needs s >= 2/pi and K c >= 1; unit rms needs s >= 2 sqrt(3)/pi and K c^2/2 >= 1.
+  WaveformConstraints peak, rms;
+  rms.normalisation = Normalisation::unit_rms;
+  peak.slew_rate = 0.1;  // max g <= 0.1 pi/2 = 0.15708
+  CHECK_THAT(normalisation_contradiction(peak, 4), Catch::Contains("max g <= s pi/2 = 0.1571"));
+  CHECK(normalisation_contradiction(peak, 4) == normalisation_contradiction(peak, 8));  // the same at every K
+  peak.slew_rate = 2.0 / pi + 1e-9;
+  CHECK(normalisation_contradiction(peak, 4).empty());
+  rms.slew_rate = 0.5;  // rms <= 0.5 pi/(2 sqrt 3) = 0.45345
+  CHECK_THAT(normalisation_contradiction(rms, 4), Catch::Contains("rms <= s pi/(2 sqrt 3) = 0.4534"));
+  rms.slew_rate = 2.0 * std::sqrt(3.0) / pi + 1e-9;
+  CHECK(normalisation_contradiction(rms, 4).empty());
+  // The rms bound is the triangle's: slope 2/pi at peak 1, rms 1/sqrt 3, so slope s gives s pi/(2 sqrt 3).
+  CHECK(Waveform::triangle().moments().rms == Approx(1.0 / std::sqrt(3.0)).epsilon(1e-9));
+  WaveformConstraints c;
+  c.coefficient_bound = 0.2;
+  CHECK_THAT(normalisation_contradiction(c, 4), Catch::Contains("K c = 0.8"));
+  CHECK(normalisation_contradiction(c, 5).empty());
+  c.normalisation = Normalisation::unit_rms;  // K c^2/2 = 0.08 at K = 4; 1 needs K = 50
+  CHECK_THAT(normalisation_contradiction(c, 4), Catch::Contains("at most 0.08"));
+  CHECK(normalisation_contradiction(c, 50).empty());
+}

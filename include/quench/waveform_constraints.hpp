@@ -52,6 +52,15 @@ struct ContinuumCheck {
 };
 ContinuumCheck check_continuum(std::span<const double> b, const WaveformConstraints& c);
 
+/// Why no K-harmonic series can meet the constraints together with its normalisation, from
+/// bounds that hold for every odd-harmonic series (the same reason at every K it applies to);
+/// "" when none of them rules the normalisation out (a solve may still find no feasible point).
+///   unit peak: max g ≤ Σ|b_k| ≤ K c, and g(0) = 0 with |g'| ≤ s gives g(t) ≤ s t on [0, π/2],
+///              so max g ≤ s π/2: needs K c ≥ 1 and s ≥ 2/π;
+///   unit rms:  ½ Σ b_k² ≤ K c²/2, and |g(t)| ≤ s t on [0, π/2] (g is symmetric about π/2)
+///              gives rms ≤ s π/(2√3) (the triangle of slope s): needs K c²/2 ≥ 1 and s ≥ 2√3/π.
+std::string normalisation_contradiction(const WaveformConstraints& c, int harmonics);
+
 /// Largest |b_k| bound violation and rms-normalisation residual (|½Σb² − 1| for unit_rms, else 0).
 double finite_constraint_violation(std::span<const double> b, const WaveformConstraints& c);
 

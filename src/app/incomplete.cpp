@@ -93,6 +93,27 @@ void basin_notices(const SceneResults& r, Notices& notices) {
                                                values_text(values) + ": undecided, neither reached nor not");
 }
 
+/// Why a run is not optimal, in one line.
+std::string not_optimal_text(const OptimizeRun& run) {
+  const OptimizerSummary& s = run.result.summary;
+  if (run.result.optimal() && run.below_unit_peak)
+    return "peaks at " + g(run.result.moments.peak) + ", not 1: not the unit-peak optimum its label says";
+  if (run.result.optimal() && run.worse_than_sine) return "converged by the solver, but worse than the exact sine";
+  return std::string(to_string(s.termination)) + ": " + s.message;
+}
+
+void optimize_notices(const OptimizeOutput& out, Notices& notices) {
+  for (const auto& row : out.rows) {
+    const std::string K = "K = " + std::to_string(row.harmonics) + " (";
+    if (!row.primary.optimal())
+      notices.mark_incomplete("optimize", K + std::string(to_string(row.primary.solver)) + "): " + not_optimal_text(row.primary));
+    // the comparison only checks the primary run: its failure leaves the answer standing
+    if (row.other && !row.other->optimal())
+      notices.warn("optimize.compare_solver",
+                   K + std::string(to_string(row.other->solver)) + " comparison): " + not_optimal_text(*row.other));
+  }
+}
+
 }  // namespace
 
 std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
@@ -119,6 +140,7 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
 void collect_incomplete(const SceneResults& results, Notices& notices) {
   if (results.simulate) simulate_notices(results, notices);
   if (results.basin) basin_notices(results, notices);
+  if (results.optimize) optimize_notices(*results.optimize, notices);
 }
 
 }  // namespace quench::app

@@ -165,8 +165,11 @@ struct OptimizeRun {
   /// App cross-check: the result is worse than the exact sine, a feasible K-harmonic point (so it
   /// is not optimal whatever the solver says).
   bool worse_than_sine = false;
-  /// Converged by the solver and not caught by the cross-check.
-  bool optimal() const { return result.optimal() && !worse_than_sine; }
+  /// Unit peak asked, but the result peaks below 1 (the solver bounds the peak by 1; a slew or
+  /// coefficient bound can hold it lower): not the unit-peak waveform its label says.
+  bool below_unit_peak = false;
+  /// Converged by the solver, not caught by the cross-check, and normalised as asked.
+  bool optimal() const { return result.optimal() && !worse_than_sine && !below_unit_peak; }
 };
 struct OptimizeRow {
   int harmonics = 0;

@@ -20,6 +20,8 @@ OptimizeRun measure(SolverKind solver, OptimizationResult result, const Waveform
     run.gap = std::numbers::pi / 2 - result.moments.G_max;
     const double worst = std::max(check_continuum(result.b, c).worst, finite_constraint_violation(result.b, c));
     run.worst_violation = std::max(0.0, worst);
+    // 1e-6: far above the solvers' rounding of an active peak (~1e-11), far below a bound's effect
+    run.below_unit_peak = c.normalisation == Normalisation::unit_peak && result.moments.peak < 1.0 - 1e-6;
   }
   run.result = std::move(result);
   return run;

@@ -40,6 +40,9 @@ std::size_t label_width(const SceneResults& r) {
 std::string run_status(const OptimizeRun& run) {
   const OptimizerSummary& s = run.result.summary;
   if (run.optimal()) return "converged";
+  if (run.below_unit_peak)
+    return std::string(to_string(s.termination)) + " by the solver, but NOT unit peak: peak " + g(run.result.moments.peak) +
+           " < 1 (a slew_rate or coefficient_bound holds it below 1 at this K)";
   if (run.worse_than_sine)
     return "NOT converged: " + std::string(to_string(s.termination)) + " by the solver (" + s.message +
            "), but worse than the exact sine, a feasible point";

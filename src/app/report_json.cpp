@@ -167,6 +167,7 @@ json run_json(const OptimizeRun& run) {
   return {{"solver", std::string(to_string(run.solver))},
           {"optimal", run.optimal()},
           {"worse_than_sine", run.worse_than_sine},
+          {"below_unit_peak", run.below_unit_peak},
           {"objective", json_number(r.objective)},
           {"b", json_numbers(r.b)},
           {"moments", moments(r.moments)},
