@@ -256,6 +256,8 @@ TEST_CASE("app: [simulate.outputs] floquet bisects the Fig. 11 edges and writes 
   CHECK(f.runs[2].result.kind != OrbitKind::sliding);
   REQUIRE(f.sweeps.size() == 1);
   const FloquetSweep& sw = f.sweeps[0];
+  CHECK(sw.complete());  // every orbit found, every bisection refined: nothing undecided
+  CHECK(sw.unfound_D_T.empty());
   REQUIRE(sw.unstable_D_T.size() == 1);
   CHECK(sw.unstable_D_T[0].lo > 5.4);
   CHECK(sw.unstable_D_T[0].lo < 5.544);
@@ -478,4 +480,29 @@ TEST_CASE("app: runs that reach t_end leave no incomplete notice and the CLI exi
                                     dir.path());
   CHECK(cli.status == exit_code::ok);
   CHECK_THAT(cli.output, !Catch::Contains("INCOMPLETE"));
+}
+
+TEST_CASE("app: periodic orbits not found leave the Floquet sweep undecided, not 'none', and mark it incomplete",
+          "[app][simulate][floquet][incomplete]") {
+  // One Newton iteration from averaging's equilibrium (off the orbit by ~1e-4) cannot meet the
+  // fixed-point tolerance 1e-11: no orbit is found, so no stability range may be claimed.
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, header +
+                                                  "[simulate]\nt_end = 60.0\nv0 = 1.0\n[simulate.tangential]\n"
+                                                  "waveform = \"triangle\"\nD_T = [4.0, 8.0, 14.0]\n[simulate.outputs]\n"
+                                                  "floquet = true\n[simulate.floquet]\nmax_iterations = 1\n"));
+  REQUIRE(r.simulate->floquet);
+  const FloquetSweep& sw = r.simulate->floquet->sweeps.at(0);
+  CHECK(sw.unfound_D_T == std::vector<double>{4.0, 8.0, 14.0});
+  CHECK_FALSE(sw.complete());
+  CHECK(sw.unstable_D_T.empty());
+  const std::string console = console_summary(r);
+  CHECK_THAT(console, Catch::Contains("undecided: orbit not found at 3 of 3 points, D_T = 4, 8, 14"));
+  CHECK_THAT(console, Catch::Contains("unstable orbit (max |lambda| > 1): D_T in undecided"));
+  REQUIRE(r.notices.incomplete.size() == 1);
+  CHECK(r.notices.incomplete[0].key == "simulate.floquet");
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("3 of 3 periodic orbits not found (no_convergence)"));
+  const nlohmann::json j = results_json(r)["outputs"]["simulate"]["floquet"]["sweeps"][0];
+  CHECK(j["complete"] == false);
+  CHECK(j["orbit_not_found_D_T"].size() == 3);
 }

@@ -75,7 +75,10 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
     sw.v0 = group.v0;
     sw.waveform = group.waveform;
     sw.R_T = models.R_T();
-    for (std::size_t i : group.runs) sw.runs.push_back(floquet_index[i]);
+    for (std::size_t i : group.runs) {
+      sw.runs.push_back(floquet_index[i]);
+      if (!out.runs[floquet_index[i]].result.converged()) sw.unfound_D_T.push_back(runs[i].D_T);
+    }
     const std::size_t index = out.sweeps.size();
     for (std::size_t g = 0; g + 1 < sw.runs.size(); ++g) {
       const FloquetRun& a = out.runs[sw.runs[g]];
@@ -97,6 +100,10 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, [&](double D) {
       ++job.edge.evaluations;
       const FloquetResult r = orbit_at(models, scene, spec, sw.v0, sw.waveform, D);
+      if (!r.converged()) {  // bisect_flag ends on the unknown flag: say where and why
+        job.edge.undecided_at = D;
+        job.edge.undecided_status = r.status;
+      }
       return job.kind == FloquetEdge::Kind::stability ? stable_flag(r) : sliding_flag(r);
     });
     job.edge.kind = job.kind;

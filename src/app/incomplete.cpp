@@ -12,14 +12,6 @@ namespace {
 
 std::string g(double x) { return text_number(x, 5); }
 
-/// "4", "4, 4.5, 5" or "0 … 16" (more than four values: the first and the last).
-std::string values_text(const std::vector<double>& v) {
-  if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
-  std::string out;
-  for (double x : v) out.append(out.empty() ? "" : ", ").append(g(x));
-  return out;
-}
-
 /// "max_steps" or "max_steps/zeno": the distinct statuses, in enum order.
 template <class Range, class Status>
 std::string statuses_text(const Range& items, Status status_of) {
@@ -59,8 +51,8 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
     }
     notices.mark_incomplete(stop_key(status),
                             std::to_string(runs.size()) + " of " + std::to_string(out.runs.size()) + " runs stopped before t_end = " +
-                                g(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + values_text(t) +
-                                ") at v0 = " + values_text(v0) + ", D_T = " + values_text(D_T) +
+                                g(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + value_list_text(t) +
+                                ") at v0 = " + value_list_text(v0) + ", D_T = " + value_list_text(D_T) +
                                 ": their outputs end there and their long-run states are undecided");
   }
   for (const auto& sw : out.sweeps) {
@@ -72,6 +64,33 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
     notices.mark_incomplete("simulate.tangential", "D_T sweep at v0 = " + g(sw.v0) + ", " + sw.waveform + ": " + parts +
                                                        "; its changes and ranges are undecided there");
   }
+}
+
+void floquet_notices(const SimulateOutput& out, Notices& notices) {
+  if (!out.floquet) return;
+  const FloquetOutput& f = *out.floquet;
+  std::vector<double> D;
+  std::vector<FloquetStatus> statuses;
+  for (const auto& run : f.runs)
+    if (!run.result.converged()) {
+      D.push_back(out.runs[run.run].D_T);
+      statuses.push_back(run.result.status);
+    }
+  if (!D.empty()) {
+    std::string why;
+    for (FloquetStatus s : {FloquetStatus::no_convergence, FloquetStatus::integration_failed})
+      if (std::find(statuses.begin(), statuses.end(), s) != statuses.end()) why.append(why.empty() ? "" : "/").append(to_string(s));
+    notices.mark_incomplete("simulate.floquet", std::to_string(D.size()) + " of " + std::to_string(f.runs.size()) +
+                                                    " periodic orbits not found (" + why + ") at D_T = " + value_list_text(D) +
+                                                    ": their stability is undecided (floquet.csv says why)");
+  }
+  for (const auto& sw : f.sweeps)
+    for (const auto& e : sw.edges)
+      if (e.undecided_at)
+        notices.mark_incomplete("simulate.floquet.bisection_tol",
+                                "v0 = " + g(sw.v0) + ", " + sw.waveform + ": the bisection of the edge near D_T = " + g(e.D_T) +
+                                    " met an orbit not found (" + std::string(to_string(e.undecided_status)) + ") at D_T = " +
+                                    g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
 }
 
 void basin_notices(const SceneResults& r, Notices& notices) {
@@ -90,7 +109,7 @@ void basin_notices(const SceneResults& r, Notices& notices) {
   if (!values.empty())
     notices.mark_incomplete("basin.sweep", std::to_string(stopped) + " runs stopped before t_end at " +
                                                std::string(to_string(r.scene.basin->sweep->parameter)) + " = " +
-                                               values_text(values) + ": undecided, neither reached nor not");
+                                               value_list_text(values) + ": undecided, neither reached nor not");
 }
 
 /// Why a run is not optimal, in one line.
@@ -116,6 +135,13 @@ void optimize_notices(const OptimizeOutput& out, Notices& notices) {
 
 }  // namespace
 
+std::string value_list_text(const std::vector<double>& v) {
+  if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
+  std::string out;
+  for (double x : v) out.append(out.empty() ? "" : ", ").append(g(x));
+  return out;
+}
+
 std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
   std::vector<StoppedRun> grid;
   for (const auto& s : sweep.stopped)
@@ -124,7 +150,7 @@ std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
   std::vector<double> D;
   for (const auto& s : grid) D.push_back(s.D_T);
   return std::to_string(grid.size()) + " of " + std::to_string(sweep.runs.size()) + (growth ? " growth-rate runs" : " runs") +
-         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.status; }) + ") at D_T = " + values_text(D);
+         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.status; }) + ") at D_T = " + value_list_text(D);
 }
 
 std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
@@ -138,7 +164,10 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
 }
 
 void collect_incomplete(const SceneResults& results, Notices& notices) {
-  if (results.simulate) simulate_notices(results, notices);
+  if (results.simulate) {
+    simulate_notices(results, notices);
+    floquet_notices(*results.simulate, notices);
+  }
   if (results.basin) basin_notices(results, notices);
   if (results.optimize) optimize_notices(*results.optimize, notices);
 }

@@ -8,6 +8,9 @@
 
 namespace quench::app {
 
+/// "4", "4, 4.5, 5" or "0 … 16" (more than four values: the first and the last), 5 digits.
+std::string value_list_text(const std::vector<double>& values);
+
 /// "33 of 33 runs stopped early (max_steps) at D_T = 0 … 16" for the sweep's grid points whose
 /// run (growth = false) or growth-rate perturbation run (growth = true) stopped early; "" if none.
 std::string stopped_grid_text(const SimSweep& sweep, bool growth);

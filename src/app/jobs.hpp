@@ -1,6 +1,7 @@
 #pragma once
 // run_scene: the one place that calls the library for a scene. It computes exactly the output
 // sections the scene has and returns everything the report writers need (they never recompute).
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <string>
@@ -264,6 +265,10 @@ struct FloquetEdge {
   double bracket = 0.0;  ///< width of the final bracket in D_T
   bool stable_below = false;  ///< stability edges: the side with smaller D_T is stable
   int evaluations = 0;
+  /// The bisection met an orbit it could not find (Newton did not converge, or a run of the map
+  /// stopped): it ended there, with the bracket wider than asked.
+  std::optional<double> undecided_at;
+  FloquetStatus undecided_status = FloquetStatus::converged;
 };
 struct FloquetSweep {
   double v0 = 0.0;
@@ -273,6 +278,10 @@ struct FloquetSweep {
   std::vector<FloquetEdge> edges;            ///< ascending D_T
   std::vector<Interval> unstable_D_T;        ///< max |λ| > 1, between bisected edges
   std::vector<Interval> averaging_unstable_D_T;  ///< R_T × averaging's unstable a_T at v0
+  std::vector<double> unfound_D_T;  ///< grid points whose orbit was not found: stability undecided there
+  bool complete() const {
+    return unfound_D_T.empty() && std::none_of(edges.begin(), edges.end(), [](const FloquetEdge& e) { return e.undecided_at; });
+  }
 };
 struct FloquetOutput {
   std::vector<FloquetRun> runs;  ///< dithered runs, in run order

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "app/csv_builder.hpp"
+#include "app/incomplete.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -21,7 +22,8 @@ std::string edges_text(const FloquetSweep& sw) {
     if (!out.empty()) out += ", ";
     out += text_number(e.D_T, 6) + " (" + edge_name(e.kind) +
            (e.kind == FloquetEdge::Kind::stability ? (e.stable_below ? ": stable below" : ": unstable below") : "") +
-           ", bracket " + text_number(e.bracket, 2) + ")";
+           ", bracket " + text_number(e.bracket, 2) +
+           (e.undecided_at ? ", undecided: no orbit at D_T = " + text_number(*e.undecided_at, 6) : std::string()) + ")";
   }
   return out;
 }
@@ -91,13 +93,16 @@ nlohmann::json floquet_json(const SceneResults& r) {
                        {"D_T", json_number(e.D_T)},
                        {"bracket", json_number(e.bracket)},
                        {"stable_below", e.stable_below},
-                       {"evaluations", e.evaluations}});
+                       {"evaluations", e.evaluations},
+                       {"undecided_at", e.undecided_at ? json_number(*e.undecided_at) : json(nullptr)}});
     sweeps.push_back({{"v0", json_number(sw.v0)},
                       {"waveform", sw.waveform},
                       {"R_T", json_number(sw.R_T)},
                       {"edges", edges},
                       {"unstable_D_T", json_intervals(sw.unstable_D_T)},
-                      {"averaging_unstable_D_T", json_intervals(sw.averaging_unstable_D_T)}});
+                      {"averaging_unstable_D_T", json_intervals(sw.averaging_unstable_D_T)},
+                      {"orbit_not_found_D_T", json_numbers(sw.unfound_D_T)},
+                      {"complete", sw.complete()}});
   }
   return {{"options",
            {{"section_phase", json_number(spec.options.section_phase)},
@@ -157,8 +162,13 @@ std::string floquet_console(const SceneResults& r) {
   if (failed > 0) os << " (" << failed << " not found: see floquet.csv)";
   os << "\n";
   for (const auto& sw : out.floquet->sweeps) {
-    os << "    v0 = " << text_number(sw.v0, 4) << ", " << sw.waveform << ": edges at D_T = " << edges_text(sw) << "\n"
-       << "      unstable orbit (max |lambda| > 1): D_T in " << intervals_text(sw.unstable_D_T, 6) << "\n"
+    std::string unstable = intervals_text(sw.unstable_D_T, 6);
+    if (!sw.complete()) unstable = unstable == "none" ? "undecided" : unstable + " (undecided where orbits were not found)";
+    os << "    v0 = " << text_number(sw.v0, 4) << ", " << sw.waveform << ": edges at D_T = " << edges_text(sw) << "\n";
+    if (!sw.unfound_D_T.empty())
+      os << "      undecided: orbit not found at " << sw.unfound_D_T.size() << " of " << sw.runs.size() << " points, D_T = "
+         << value_list_text(sw.unfound_D_T) << "\n";
+    os << "      unstable orbit (max |lambda| > 1): D_T in " << unstable << "\n"
        << "      averaging unstable (D < 0):       D_T in " << intervals_text(sw.averaging_unstable_D_T, 6) << "\n";
   }
   return os.str();
