@@ -1,5 +1,7 @@
 #include "quench/simulated_map.hpp"
 
+#include <algorithm>
+
 #include "quench/error.hpp"
 
 namespace quench {
@@ -63,23 +65,31 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
 
 std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
                                             double v0, double a_lo, double a_hi, const SimulatedMapOptions& o,
-                                            int scan_points, double a_tol) {
+                                            int scan_points, double a_tol, std::vector<double>* stopped) {
   system.validate();
   require(a_hi > a_lo && a_lo >= 0.0, "a_T_range", "needs 0 <= lo < hi");
   require(scan_points >= 2 && scan_points <= 10000, "scan_points", "must be in 2..10000");
   require_positive(a_tol, "a_tol");
-  auto unstable = [&](double a) {
+  // flag bit 0: unstable; bit 1: the perturbation run stopped early (no rate)
+  auto probe = [&](double a) {
     const EffectiveFriction ef(law, waveform, a);
     const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v0, o);
-    return g.valid && g.rate > 0.0;
+    return static_cast<char>((g.valid && g.rate > 0.0 ? 1 : 0) | (g.status != SimStatus::completed ? 2 : 0));
   };
   std::vector<double> a(static_cast<std::size_t>(scan_points));
   for (int i = 0; i < scan_points; ++i) a[static_cast<std::size_t>(i)] = a_lo + (a_hi - a_lo) * i / (scan_points - 1);
-  const auto flags = parallel_map<char>(a.size(), [&](std::size_t i) { return static_cast<char>(unstable(a[i])); }, o.parallel);
+  auto flags = parallel_map<char>(a.size(), [&](std::size_t i) { return probe(a[i]); }, o.parallel);
+  std::vector<double> stops;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (flags[i] & 2) stops.push_back(a[i]);
+    flags[i] &= 1;
+  }
   auto refine = [&](double lo, double hi, bool lo_state) {  // the switch point between two scan nodes
     for (int it = 0; it < 60 && hi - lo > a_tol; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (unstable(mid) == lo_state ? lo : hi) = mid;
+      const char f = probe(mid);
+      if (f & 2) stops.push_back(mid);
+      ((f & 1) == (lo_state ? 1 : 0) ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
   };
@@ -92,6 +102,10 @@ std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Wavef
     else out.push_back({start, x});
   }
   if (flags.back()) out.push_back({start, a_hi});
+  if (stopped) {
+    std::sort(stops.begin(), stops.end());
+    *stopped = std::move(stops);
+  }
   return out;
 }
 

@@ -137,3 +137,26 @@ TEST_CASE("app: [verify] finds the simulated boundary converging to averaging's 
   CHECK(finite_everywhere(j));
   CHECK_THAT(console_summary(r), Catch::Contains("lower end of interval 1"));
 }
+
+TEST_CASE("app: growth-rate runs that stop early leave the simulated set undecided and mark [verify] incomplete",
+          "[app][verify][incomplete]") {
+  // R_T = 10, 100 time units per perturbation run: the dithered probes (a_T = 0.5, 1, 1.5) need
+  // several thousand steps, so max_steps = 1500 stops them; the undithered a_T = 0 run completes.
+  // A stopped run has no rate and used to count as stable, giving "none" for [0.447, 1].
+  TempDir dir;
+  const std::string search = "[verify]\nwaveform = [\"sine\"]\nv0 = [1.0]\nR_T = [10]\na_T_range = [0.0, 1.5]\n"
+                             "scan_points = 4\na_T_tol = 0.1\nduration = 100.0\n";
+  const SceneResults r = run_scene(parse(dir, decreasing_sine + search + "[verify.integrator]\nmax_steps = 1500\n"));
+  const ConvergencePoint& p = r.verify->points.at(0);
+  CHECK(p.stopped_a_T == std::vector<double>{0.5, 1.0, 1.5});
+  CHECK_THAT(console_summary(r), Catch::Contains("undecided") && Catch::Contains("3 growth-rate runs stopped early"));
+  REQUIRE(r.notices.incomplete.size() == 1);
+  CHECK(r.notices.incomplete[0].key == "verify.integrator");
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("3 growth-rate runs stopped before their duration in 1 of 1"));
+  CHECK(results_json(r)["outputs"]["verify"]["points"][0]["stopped_a_T"].size() == 3);
+
+  const SceneResults full = run_scene(parse(dir, decreasing_sine + search));
+  CHECK(full.verify->points.at(0).stopped_a_T.empty());
+  CHECK(full.verify->points.at(0).simulated.size() == 1);  // close to averaging's [0.447, 1] at tol 0.1
+  CHECK(full.notices.complete());
+}

@@ -35,9 +35,12 @@ GrowthRate simulated_growth_rate(const FrictionLaw& law, const Waveform& wavefor
 
 /// The simulated unstable a_T set at belt speed v0 (growth rate > 0): a scan of `scan_points`
 /// values of a_T on [a_lo, a_hi], each sign change refined by bisection to `a_tol`. Compare with
-/// StabilityProblem::unstable_a_T (averaging); the two converge as R_T grows.
+/// StabilityProblem::unstable_a_T (averaging); the two converge as R_T grows. `stopped` (when
+/// given) receives, ascending, the a_T of every probe (scan or bisection) whose perturbation run
+/// stopped before its duration (max_steps, …): no rate there, counted as not unstable, so the set
+/// is undecided around them.
 std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Waveform& waveform, const SystemParams& system,
                                             double v0, double a_lo, double a_hi, const SimulatedMapOptions& options = {},
-                                            int scan_points = 16, double a_tol = 1e-3);
+                                            int scan_points = 16, double a_tol = 1e-3, std::vector<double>* stopped = nullptr);
 
 }  // namespace quench

@@ -93,6 +93,25 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
                                     g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
 }
 
+/// `section` is "verify" or "optimize.verify".
+void convergence_notices(const ConvergenceOutput& out, const std::string& section, Notices& notices) {
+  std::size_t points = 0, probes = 0;
+  std::vector<double> R_T;
+  for (const auto& p : out.points)
+    if (!p.stopped_a_T.empty()) {
+      ++points;
+      probes += p.stopped_a_T.size();
+      R_T.push_back(p.R_T);
+    }
+  if (points == 0) return;
+  std::sort(R_T.begin(), R_T.end());
+  R_T.erase(std::unique(R_T.begin(), R_T.end()), R_T.end());
+  notices.mark_incomplete(section + ".integrator",
+                          std::to_string(probes) + " growth-rate runs stopped before their duration in " + std::to_string(points) +
+                              " of " + std::to_string(out.points.size()) + " searches (R_T = " + value_list_text(R_T) +
+                              "): their simulated unstable a_T sets, and the errors and orders built on them, are undecided");
+}
+
 void basin_notices(const SceneResults& r, Notices& notices) {
   const BasinOutput& out = *r.basin;
   const std::size_t n = r.scene.basin->options.count();
@@ -169,6 +188,8 @@ void collect_incomplete(const SceneResults& results, Notices& notices) {
     floquet_notices(*results.simulate, notices);
   }
   if (results.basin) basin_notices(results, notices);
+  if (results.verify) convergence_notices(*results.verify, "verify", notices);
+  if (results.optimize && results.optimize->verify) convergence_notices(*results.optimize->verify, "optimize.verify", notices);
   if (results.optimize) optimize_notices(*results.optimize, notices);
 }
 

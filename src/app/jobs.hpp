@@ -126,6 +126,9 @@ struct ConvergencePoint {
   /// Index into `simulated` of the interval matched to each averaging interval (most overlap),
   /// -1 when none overlaps it.
   std::vector<int> match;
+  /// a_T of the probes whose perturbation run stopped early (no rate, counted as not unstable):
+  /// the simulated set is undecided around them.
+  std::vector<double> stopped_a_T;
   double seconds = 0.0;  ///< CPU time of the search (one thread)
 };
 /// One end of one averaging interval, followed over R_T: the convergence of the simulated end.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/csv_builder.hpp"
+#include "app/incomplete.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
@@ -56,6 +57,7 @@ json convergence_json(const ConvergenceOutput& out, const std::string& csv_name)
                       {"simulated_end_uncertainty", json_intervals(p.uncertainty)},
                       {"averaging_unstable_a_T", json_intervals(p.averaging)},
                       {"simulated_interval_of_each_averaging_interval", match},
+                      {"stopped_a_T", json_numbers(p.stopped_a_T)},
                       {"seconds", json_number(p.seconds)}});
   }
   json ends = json::array();
@@ -170,9 +172,16 @@ std::string convergence_console(const ConvergenceOutput& out, const std::string&
   for (const auto& p : out.points) lw = std::max(lw, p.waveform.size() + 2);
   os << "  " << pad("waveform", lw) << pad("v0", 7) << pad("R_T", 7) << pad("simulated unstable a_T", 34)
      << pad("averaging unstable a_T", 34) << "time\n";
-  for (const auto& p : out.points)
-    os << "  " << pad(p.waveform, lw) << pad(text_number(p.v0, 4), 7) << pad(text_number(p.R_T, 4), 7) << pad(intervals_text(p.simulated, 6), 34)
-       << pad(intervals_text(p.averaging, 6), 34) << text_number(p.seconds, 2) << " s\n";
+  for (const auto& p : out.points) {
+    // growth-rate runs that stopped early count as "not unstable": the set is undecided there
+    const std::string simulated = p.stopped_a_T.empty() ? intervals_text(p.simulated, 6) : "undecided";
+    os << "  " << pad(p.waveform, lw) << pad(text_number(p.v0, 4), 7) << pad(text_number(p.R_T, 4), 7) << pad(simulated, 34)
+       << pad(intervals_text(p.averaging, 6), 34) << text_number(p.seconds, 2) << " s";
+    if (!p.stopped_a_T.empty())
+      os << "  (" << p.stopped_a_T.size() << " growth-rate runs stopped early, at a_T = " << value_list_text(p.stopped_a_T)
+         << "; found " << intervals_text(p.simulated, 6) << ")";
+    os << "\n";
+  }
   if (out.ends.empty()) return os.str();
   std::set<double> all_R;
   for (const auto& e : out.ends) all_R.insert(e.R_T.begin(), e.R_T.end());

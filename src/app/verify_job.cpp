@@ -108,7 +108,8 @@ ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spe
         o.parallel.threads = 1;
         const auto start = std::chrono::steady_clock::now();
         const Waveform& w = *waveform_of[order[k]];
-        p.simulated = simulated_unstable_a_T(law, w, scene.system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol);
+        p.simulated =
+            simulated_unstable_a_T(law, w, scene.system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol, &p.stopped_a_T);
         const StabilityProblem averaging(law, w, scene.system, scene.stability);
         const auto uncertainty = [&](double a) {
           return a <= lo || a >= hi ? std::nan("") : end_uncertainty(law, w, averaging, p.v0, a, o);
