@@ -1,6 +1,7 @@
 #pragma once
 // run_scene: the one place that calls the library for a scene. It computes exactly the output
 // sections the scene has and returns everything the report writers need (they never recompute).
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <string>
@@ -125,6 +126,9 @@ struct ConvergencePoint {
   /// Index into `simulated` of the interval matched to each averaging interval (most overlap),
   /// -1 when none overlaps it.
   std::vector<int> match;
+  /// a_T of the probes whose perturbation run stopped early (no rate, counted as not unstable):
+  /// the simulated set is undecided around them.
+  std::vector<double> stopped_a_T;
   double seconds = 0.0;  ///< CPU time of the search (one thread)
 };
 /// One end of one averaging interval, followed over R_T: the convergence of the simulated end.
@@ -165,8 +169,11 @@ struct OptimizeRun {
   /// App cross-check: the result is worse than the exact sine, a feasible K-harmonic point (so it
   /// is not optimal whatever the solver says).
   bool worse_than_sine = false;
-  /// Converged by the solver and not caught by the cross-check.
-  bool optimal() const { return result.optimal() && !worse_than_sine; }
+  /// Unit peak asked, but the result peaks below 1 (the solver bounds the peak by 1; a slew or
+  /// coefficient bound can hold it lower): not the unit-peak waveform its label says.
+  bool below_unit_peak = false;
+  /// Converged by the solver, not caught by the cross-check, and normalised as asked.
+  bool optimal() const { return result.optimal() && !worse_than_sine && !below_unit_peak; }
 };
 struct OptimizeRow {
   int harmonics = 0;
@@ -220,6 +227,16 @@ struct SimRun {
   std::optional<MaybeValue> frequency_unstick;  ///< 2π / mean period between unstick events (late half)
   std::optional<SimVerdict> verdict;
 };
+/// A run a sweep's verdict rests on that stopped before its end time (max_steps, zeno, failed):
+/// what it would have decided is undecided, never a physical state.
+struct StoppedRun {
+  double D_T = 0.0;
+  bool growth = false;     ///< the growth-rate perturbation run (else the run itself: its long-run state)
+  bool bisection = false;  ///< a bisection step (else a grid point of the sweep)
+  SimStatus status = SimStatus::max_steps;
+  std::string message;     ///< the integrator's: where and why it stopped
+  Interval bracket{};      ///< bisection: the bracket the change is left in (not refined to tol)
+};
 /// A D_T sweep at one (v0, waveform): transitions refined by bisection, against averaging.
 struct SimSweep {
   double v0 = 0.0;
@@ -232,6 +249,8 @@ struct SimSweep {
   std::vector<Interval> oscillating_D_T;  ///< long run from the initial condition oscillates
   std::vector<Interval> averaging_unstable_D_T;  ///< R_T x unstable a_T at v0 (D < 0)
   int bisection_runs = 0;
+  std::vector<StoppedRun> stopped;  ///< grid points (ascending D_T, long run before growth), then bisections
+  bool complete() const { return stopped.empty(); }
 };
 /// [simulate.outputs] floquet: the forced periodic orbit of one run's model and its multipliers.
 struct FloquetRun {
@@ -249,6 +268,10 @@ struct FloquetEdge {
   double bracket = 0.0;  ///< width of the final bracket in D_T
   bool stable_below = false;  ///< stability edges: the side with smaller D_T is stable
   int evaluations = 0;
+  /// The bisection met an orbit it could not find (Newton did not converge, or a run of the map
+  /// stopped): it ended there, with the bracket wider than asked.
+  std::optional<double> undecided_at;
+  FloquetStatus undecided_status = FloquetStatus::converged;
 };
 struct FloquetSweep {
   double v0 = 0.0;
@@ -258,6 +281,10 @@ struct FloquetSweep {
   std::vector<FloquetEdge> edges;            ///< ascending D_T
   std::vector<Interval> unstable_D_T;        ///< max |λ| > 1, between bisected edges
   std::vector<Interval> averaging_unstable_D_T;  ///< R_T × averaging's unstable a_T at v0
+  std::vector<double> unfound_D_T;  ///< grid points whose orbit was not found: stability undecided there
+  bool complete() const {
+    return unfound_D_T.empty() && std::none_of(edges.begin(), edges.end(), [](const FloquetEdge& e) { return e.undecided_at; });
+  }
 };
 struct FloquetOutput {
   std::vector<FloquetRun> runs;  ///< dithered runs, in run order

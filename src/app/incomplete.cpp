@@ -1,0 +1,196 @@
+// Incomplete parts of a scene's results, found from the computed outputs (never recomputed).
+#include "app/incomplete.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "app/reports.hpp"
+
+namespace quench::app {
+
+namespace {
+
+std::string g(double x) { return text_number(x, 5); }
+
+/// "max_steps" or "max_steps/zeno": the distinct statuses, in enum order.
+template <class Range, class Status>
+std::string statuses_text(const Range& items, Status status_of) {
+  std::string out;
+  for (SimStatus s : {SimStatus::max_steps, SimStatus::zeno, SimStatus::failed})
+    if (std::any_of(items.begin(), items.end(), [&](const auto& i) { return status_of(i) == s; }))
+      out.append(out.empty() ? "" : "/").append(to_string(s));
+  return out;
+}
+
+/// The scene key a stop points at: the integrator bound it hit, else the section.
+std::string stop_key(SimStatus s) {
+  switch (s) {
+    case SimStatus::max_steps: return "simulate.integrator.max_steps";
+    case SimStatus::zeno: return "simulate.integrator.max_events_at_instant";
+    default: return "simulate";
+  }
+}
+
+void simulate_notices(const SceneResults& r, Notices& notices) {
+  const SimulateOutput& out = *r.simulate;
+  // the runs themselves, one notice per status
+  std::map<SimStatus, std::vector<const SimRun*>> by_status;
+  for (const auto& run : out.runs)
+    if (run.summary.status != SimStatus::completed) by_status[run.summary.status].push_back(&run);
+  for (const auto& [status, runs] : by_status) {
+    std::vector<double> t, v0, D_T;
+    for (const SimRun* run : runs) {
+      t.push_back(run->summary.final_state.t);
+      v0.push_back(run->v0);
+      D_T.push_back(run->D_T);
+    }
+    std::sort(t.begin(), t.end());
+    for (auto* v : {&v0, &D_T}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    notices.mark_incomplete(stop_key(status),
+                            std::to_string(runs.size()) + " of " + std::to_string(out.runs.size()) + " runs stopped before t_end = " +
+                                g(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + value_list_text(t) +
+                                ") at v0 = " + value_list_text(v0) + ", D_T = " + value_list_text(D_T) +
+                                ": their outputs end there and their long-run states are undecided");
+  }
+  for (const auto& sw : out.sweeps) {
+    if (sw.complete()) continue;
+    std::string parts;
+    for (bool growth : {false, true})
+      if (const std::string s = stopped_grid_text(sw, growth); !s.empty()) parts.append(parts.empty() ? "" : "; ").append(s);
+    for (const auto& s : stopped_bisection_texts(sw)) parts.append(parts.empty() ? "" : "; ").append(s);
+    notices.mark_incomplete("simulate.tangential", "D_T sweep at v0 = " + g(sw.v0) + ", " + sw.waveform + ": " + parts +
+                                                       "; its changes and ranges are undecided there");
+  }
+}
+
+void floquet_notices(const SimulateOutput& out, Notices& notices) {
+  if (!out.floquet) return;
+  const FloquetOutput& f = *out.floquet;
+  std::vector<double> D;
+  std::vector<FloquetStatus> statuses;
+  for (const auto& run : f.runs)
+    if (!run.result.converged()) {
+      D.push_back(out.runs[run.run].D_T);
+      statuses.push_back(run.result.status);
+    }
+  if (!D.empty()) {
+    std::string why;
+    for (FloquetStatus s : {FloquetStatus::no_convergence, FloquetStatus::integration_failed})
+      if (std::find(statuses.begin(), statuses.end(), s) != statuses.end()) why.append(why.empty() ? "" : "/").append(to_string(s));
+    notices.mark_incomplete("simulate.floquet", std::to_string(D.size()) + " of " + std::to_string(f.runs.size()) +
+                                                    " periodic orbits not found (" + why + ") at D_T = " + value_list_text(D) +
+                                                    ": their stability is undecided (floquet.csv says why)");
+  }
+  for (const auto& sw : f.sweeps)
+    for (const auto& e : sw.edges)
+      if (e.undecided_at)
+        notices.mark_incomplete("simulate.floquet.bisection_tol",
+                                "v0 = " + g(sw.v0) + ", " + sw.waveform + ": the bisection of the edge near D_T = " + g(e.D_T) +
+                                    " met an orbit not found (" + std::string(to_string(e.undecided_status)) + ") at D_T = " +
+                                    g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
+}
+
+/// `section` is "verify" or "optimize.verify".
+void convergence_notices(const ConvergenceOutput& out, const std::string& section, Notices& notices) {
+  std::size_t points = 0, probes = 0;
+  std::vector<double> R_T;
+  for (const auto& p : out.points)
+    if (!p.stopped_a_T.empty()) {
+      ++points;
+      probes += p.stopped_a_T.size();
+      R_T.push_back(p.R_T);
+    }
+  if (points == 0) return;
+  std::sort(R_T.begin(), R_T.end());
+  R_T.erase(std::unique(R_T.begin(), R_T.end()), R_T.end());
+  notices.mark_incomplete(section + ".integrator",
+                          std::to_string(probes) + " growth-rate runs stopped before their duration in " + std::to_string(points) +
+                              " of " + std::to_string(out.points.size()) + " searches (R_T = " + value_list_text(R_T) +
+                              "): their simulated unstable a_T sets, and the errors and orders built on them, are undecided");
+}
+
+void basin_notices(const SceneResults& r, Notices& notices) {
+  const BasinOutput& out = *r.basin;
+  const std::size_t n = r.scene.basin->options.count();
+  if (out.basin.stopped > 0)
+    notices.mark_incomplete("basin.integrator", std::to_string(out.basin.stopped) + " of " + std::to_string(n) +
+                                                    " runs stopped before t_end: undecided, neither reached nor not");
+  std::vector<double> values;
+  long stopped = 0;
+  for (const auto& p : out.sweep)
+    if (p.basin.stopped > 0) {
+      values.push_back(p.value);
+      stopped += p.basin.stopped;
+    }
+  if (!values.empty())
+    notices.mark_incomplete("basin.sweep", std::to_string(stopped) + " runs stopped before t_end at " +
+                                               std::string(to_string(r.scene.basin->sweep->parameter)) + " = " +
+                                               value_list_text(values) + ": undecided, neither reached nor not");
+}
+
+/// Why a run is not optimal, in one line.
+std::string not_optimal_text(const OptimizeRun& run) {
+  const OptimizerSummary& s = run.result.summary;
+  if (run.result.optimal() && run.below_unit_peak)
+    return "peaks at " + g(run.result.moments.peak) + ", not 1: not the unit-peak optimum its label says";
+  if (run.result.optimal() && run.worse_than_sine) return "converged by the solver, but worse than the exact sine";
+  return std::string(to_string(s.termination)) + ": " + s.message;
+}
+
+void optimize_notices(const OptimizeOutput& out, Notices& notices) {
+  for (const auto& row : out.rows) {
+    const std::string K = "K = " + std::to_string(row.harmonics) + " (";
+    if (!row.primary.optimal())
+      notices.mark_incomplete("optimize", K + std::string(to_string(row.primary.solver)) + "): " + not_optimal_text(row.primary));
+    // the comparison only checks the primary run: its failure leaves the answer standing
+    if (row.other && !row.other->optimal())
+      notices.warn("optimize.compare_solver",
+                   K + std::string(to_string(row.other->solver)) + " comparison): " + not_optimal_text(*row.other));
+  }
+}
+
+}  // namespace
+
+std::string value_list_text(const std::vector<double>& v) {
+  if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
+  std::string out;
+  for (double x : v) out.append(out.empty() ? "" : ", ").append(g(x));
+  return out;
+}
+
+std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
+  std::vector<StoppedRun> grid;
+  for (const auto& s : sweep.stopped)
+    if (!s.bisection && s.growth == growth) grid.push_back(s);
+  if (grid.empty()) return "";
+  std::vector<double> D;
+  for (const auto& s : grid) D.push_back(s.D_T);
+  return std::to_string(grid.size()) + " of " + std::to_string(sweep.runs.size()) + (growth ? " growth-rate runs" : " runs") +
+         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.status; }) + ") at D_T = " + value_list_text(D);
+}
+
+std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
+  std::vector<std::string> out;
+  for (const auto& s : sweep.stopped)
+    if (s.bisection)
+      out.push_back(std::string(s.growth ? "growth-rate" : "long-run") + " bisection met a run stopped early (" +
+                    std::string(to_string(s.status)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
+                    intervals_text({s.bracket}, 5));
+  return out;
+}
+
+void collect_incomplete(const SceneResults& results, Notices& notices) {
+  if (results.simulate) {
+    simulate_notices(results, notices);
+    floquet_notices(*results.simulate, notices);
+  }
+  if (results.basin) basin_notices(results, notices);
+  if (results.verify) convergence_notices(*results.verify, "verify", notices);
+  if (results.optimize && results.optimize->verify) convergence_notices(*results.optimize->verify, "optimize.verify", notices);
+  if (results.optimize) optimize_notices(*results.optimize, notices);
+}
+
+}  // namespace quench::app
