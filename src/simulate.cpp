@@ -33,12 +33,12 @@ void SimulationModel::validate() const {
 }
 
 void IntegratorOptions::validate() const {
-  require(rel_tol > 0.0 && rel_tol <= 1e-2, "rel_tol", "must be in (0, 1e-2]");
+  require(rel_tol > 0.0 && rel_tol <= 1e-2, "rel_tol", "must be in (0, 1e-2], got " + format_number(rel_tol));
   require_positive(abs_tol, "abs_tol");
-  require(event_tol > 0.0 && event_tol < 1e-3, "event_tol", "must be in (0, 1e-3)");
-  require(h_max >= 0.0, "h_max", "must be >= 0");
-  require(max_steps >= 1, "max_steps", "must be >= 1");
-  require(max_events_at_instant >= 2, "max_events_at_instant", "must be >= 2");
+  require(event_tol > 0.0 && event_tol < 1e-3, "event_tol", "must be in (0, 1e-3), got " + format_number(event_tol));
+  require(h_max >= 0.0, "h_max", "must be >= 0, got " + format_number(h_max));
+  require(max_steps >= 1, "max_steps", "must be >= 1, got " + std::to_string(max_steps));
+  require(max_events_at_instant >= 2, "max_events_at_instant", "must be >= 2, got " + std::to_string(max_events_at_instant));
   require(!(energy_balance && variational), "variational", "cannot be combined with energy_balance in one run");
 }
 

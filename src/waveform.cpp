@@ -136,6 +136,11 @@ Waveform Waveform::sampled_period(const std::vector<double>& y, bool symmetrize,
 }
 
 Waveform Waveform::normalised(Normalisation n) const {
+  // 1/peak would be inf and be reported as a non-finite scale, which names the wrong cause.
+  if (n != Normalisation::as_given)
+    require(unit_.peak > 0.0 && unit_.rms > 0.0, "waveform",
+            "the waveform is identically zero (every coefficient or sample is 0): there is no " +
+                std::string(n == Normalisation::unit_peak ? "peak" : "rms") + " to normalise");
   switch (n) {
     case Normalisation::as_given: return *this;
     case Normalisation::unit_peak: return Waveform(shape_, 1.0 / unit_.peak);

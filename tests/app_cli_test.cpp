@@ -107,7 +107,7 @@ TEST_CASE("app: quench check, table, friction, map and --help", "[app][cli]") {
 
   r = run_quench("map --cells 5000 10", dir.path());
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Catch::Contains("map.cells"));
+  CHECK_THAT(r.output, Catch::Contains("--cells"));
 
   r = run_quench("friction --normalisation unit_pk", dir.path());
   CHECK(r.status == 2);

@@ -135,7 +135,7 @@ TEST_CASE("app: run_scene computes exactly the sections asked, and reports carry
 
   const std::string summary = console_summary(r);
   CHECK_THAT(summary, Catch::Contains("UNSTABLE"));
-  CHECK_THAT(summary, Catch::Contains("v2S = "));
+  CHECK_THAT(summary, Catch::Contains("v_2^S = "));
 }
 
 TEST_CASE("app: write_results writes everything into the scene directory", "[app][output]") {

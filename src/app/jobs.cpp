@@ -50,6 +50,10 @@ TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vect
   return out;
 }
 
+// How close (relative) |v| must be to a_T G_max to count as on the singularity: a linspace grid
+// point meant to sit on it lands within a few ulps.
+constexpr double singular_tolerance = 1e-12;
+
 FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const Built& built) {
   FrictionCurvesOutput out;
   const std::vector<double> v = linspace(spec.v_range[0], spec.v_range[1], spec.points);
@@ -72,6 +76,8 @@ FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& sp
           p.slope = e.slope;
           p.sign_change = e.sign_change;
           p.defined = std::isfinite(e.value) && std::isfinite(e.slope);
+          const double edge = a_T * built.waveforms[w].G_max();
+          p.singular = a_T > 0.0 && std::abs(std::abs(x) - edge) <= singular_tolerance * edge;
         }
         curve.points.push_back(p);
       }

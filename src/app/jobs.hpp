@@ -45,6 +45,9 @@ struct CurvePoint {
   double mu_bar = 0.0;
   double slope = 0.0;
   bool sign_change = false;
+  /// |v| = a_T G_max to rounding: the slope has a square-root singularity there, so its value
+  /// is a rounding artefact (any size), not a slope.
+  bool singular = false;
 };
 struct FrictionCurve {
   std::string waveform;

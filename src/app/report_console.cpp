@@ -124,7 +124,7 @@ std::string console_summary(const SceneResults& r) {
     for (const auto& curve : c) {
       double lo = INFINITY, hi = -INFINITY;
       for (const auto& p : curve.points)
-        if (p.defined) {
+        if (p.defined && !p.singular) {  // a singular point's "slope" is a rounding artefact
           lo = std::min(lo, p.slope);
           hi = std::max(hi, p.slope);
         }
@@ -136,13 +136,16 @@ std::string console_summary(const SceneResults& r) {
     os << "\nthresholds\n";
     for (const auto& t : r.thresholds->waveforms) {
       os << "  " << pad(t.waveform, lw);
+      // The paper's symbols on both lines (JSON keys: README "Results"): v_2 upper undithered
+      // boundary, a_T^L full-quench strength, v_1 belt speed at the nose of the unstable region.
+      const std::string law = t.closed_form_law == "stribeck" ? "^S" : t.closed_form_law == "decreasing" ? "^D" : "";
       if (t.closed_form_law == "stribeck")
-        os << "closed form: v2S = " << maybe(t.v2S) << ", aL = " << maybe(t.aL) << ", v1S = " << maybe(t.v1S) << "\n  "
-           << pad("", lw);
+        os << "closed form: v_2^S = " << maybe(t.v2S) << ", a_T^L = " << maybe(t.aL) << ", v_1^S = " << maybe(t.v1S)
+           << "\n  " << pad("", lw);
       else if (t.closed_form_law == "decreasing")
-        os << "closed form: v2D = " << maybe(t.v2D) << "\n  " << pad("", lw);
-      os << "numerical:   v2 = " << maybe(t.v_upper_undithered) << ", a_full_quench = " << maybe(t.a_full_quench)
-         << ", v_nose = " << maybe(t.v_nose) << "\n";
+        os << "closed form: v_2^D = " << maybe(t.v2D) << "\n  " << pad("", lw);
+      os << "numerical:   v_2" << law << " = " << maybe(t.v_upper_undithered) << ", a_T^L = " << maybe(t.a_full_quench)
+         << ", v_1" << law << " = " << maybe(t.v_nose) << "\n";
     }
   }
   if (r.intervals) {
@@ -200,7 +203,7 @@ std::string friction_table(const SceneResults& r) {
        << pad("v", 16) << pad("mu_bar", 22) << "slope\n";
     for (const auto& p : c.points)
       os << pad(fixed(6, p.v), 16) << pad(p.defined ? general(15, p.mu_bar) : "set-valued", 22)
-         << (p.defined ? general(15, p.slope) : "-") << "\n";
+         << (!p.defined ? "-" : p.singular ? "singular (|v| = a_T G_max)" : general(15, p.slope)) << "\n";
   }
   return os.str();
 }

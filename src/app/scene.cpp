@@ -209,6 +209,7 @@ void validate_waveforms(Scene& s) {
       const Waveform wf = build_waveform(w);
       wf.require_assumptions(value_key);
       const WaveformMoments m = wf.moments();
+      if (m.peak == 0.0) fail(s, value_key, "the waveform is identically zero (every coefficient or sample is 0)");
       if (!(std::isfinite(m.G_max) && std::isfinite(m.mean_G2) && m.G_max > 0.0))
         fail(s, value_key, "waveform has no finite positive G_max");
     } catch (const InputError& e) {

@@ -25,10 +25,14 @@ Command add_friction_command(CLI::App& parent) {
   add_waveform_options(*sub, args->waveform);
   sub->add_option("--a-T", args->a_T, "dither strength(s) a_T >= 0")->capture_default_str();
   sub->add_option("--v-range", args->v_range, "slow slip velocity range LO HI")->expected(2)->capture_default_str();
-  sub->add_option("--points", args->points, "number of v values (>= 2)")->capture_default_str();
+  sub->add_option("--points", args->points, "number of v values (>= 2)")->capture_default_str()->check(integer_option());
   sub->add_option("--out", args->out, "also write results (CSV, JSON, plot) to OUT/friction/");
   sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
-  return {sub, [args] {
+  FlagKeys flags = law_and_waveform_flags();
+  flags.insert(flags.end(), {{"friction_curves.a_T", "--a-T"},
+                             {"friction_curves.v_range", "--v-range"},
+                             {"friction_curves.points", "--points"}});
+  return {sub, with_flags(flags, [args] {
             app::Scene scene = app::default_scene("friction");
             scene.title = "Effective friction, law " + args->law.law;
             apply_law_options(scene, args->law);
@@ -46,7 +50,7 @@ Command add_friction_command(CLI::App& parent) {
             if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
             options.plots = !args->no_plots;
             return execute_scene(scene, options);
-          }};
+          })};
 }
 
 }  // namespace quench::cli

@@ -28,14 +28,22 @@ Command add_map_command(CLI::App& parent) {
   add_waveform_options(*sub, args->waveform);
   sub->add_option("--a-T-range", args->a_T_range, "dither strength range LO HI")->expected(2)->capture_default_str();
   sub->add_option("--v0-range", args->v0_range, "belt speed range LO HI")->expected(2)->capture_default_str();
-  sub->add_option("--cells", args->cells, "grid cells N_A N_V (2..4000 each)")->expected(2)->capture_default_str();
+  sub->add_option("--cells", args->cells, "grid cells N_A N_V (2..4000 each)")->expected(2)->capture_default_str()
+      ->check(integer_option());
   sub->add_option("--boundary-points", args->boundary_points, "a_T values where boundaries are traced (0 = off)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_option());
   sub->add_flag("--no-area", args->no_area, "skip the unstable-area quadrature");
   sub->add_option("--name", args->name, "scene name, i.e. results sub-directory (default map-<law>)");
   sub->add_option("--out", args->out, "write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/");
   sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
-  return {sub, [args] {
+  FlagKeys flags = law_and_waveform_flags();
+  flags.insert(flags.end(), {{"map.a_T_range", "--a-T-range"},
+                             {"map.v0_range", "--v0-range"},
+                             {"map.cells", "--cells"},
+                             {"map.boundary_points", "--boundary-points"},
+                             {"scene.name", "--name"}});
+  return {sub, with_flags(flags, [args] {
             app::Scene scene = app::default_scene(args->name.empty() ? "map-" + args->law.law : args->name);
             scene.title = "Stability map, law " + args->law.law;
             apply_law_options(scene, args->law);
@@ -54,7 +62,7 @@ Command add_map_command(CLI::App& parent) {
             const int status = execute_scene(scene, options);
             if (args->out.empty()) std::cout << "(no files written: use --out DIR for map.csv, boundaries.csv, map.png)\n";
             return status;
-          }};
+          })};
 }
 
 }  // namespace quench::cli

@@ -19,7 +19,7 @@ Command add_table_command(CLI::App& parent) {
       "band-limited square-wave series K = 1, 2, 4, ..., HARMONICS in both normalisations.");
   sub->add_option("--harmonics", args->harmonics, "largest K of the square-wave series (>= 1)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
+      ->check(integer_option(1, 100000));
   sub->add_option("--out", args->out, "also write results to OUT/table/");
   return {sub, [args] {
             app::Scene scene = app::default_scene("table");

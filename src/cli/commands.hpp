@@ -4,8 +4,11 @@
 // run_scene → report path (execute_scene).
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -61,5 +64,19 @@ struct WaveformOptions {
 };
 void add_waveform_options(CLI::App& app, WaveformOptions& options);
 void apply_waveform_options(app::Scene& scene, const WaveformOptions& options);
+
+/// CLI11 check for an integer option: "--points: expects an integer, got 'abc'" (with the range
+/// when one is given) instead of CLI11's "Value abc not in range".
+CLI::Validator integer_option(long long lo = std::numeric_limits<long long>::min(),
+                              long long hi = std::numeric_limits<long long>::max());
+
+/// Scene key (or key prefix, indices dropped: "waveform.harmonics") -> the flag that sets it.
+using FlagKeys = std::vector<std::pair<std::string, std::string>>;
+/// The keys set by add_law_options and add_waveform_options.
+FlagKeys law_and_waveform_flags();
+/// `action`, except that a SceneError about a key one of `flags` sets is rethrown as an InputError
+/// that names the flag ("--a-T: dither strength a_T must be >= 0, got -1"): the user of a
+/// subcommand never wrote the scene, so its keys mean nothing to them.
+std::function<int()> with_flags(FlagKeys flags, std::function<int()> action);
 
 }  // namespace quench::cli

@@ -1,8 +1,11 @@
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 
 #include "app/progress.hpp"
 #include "app/reports.hpp"
+#include "app/scene_errors.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {
@@ -69,24 +72,101 @@ void apply_law_options(app::Scene& scene, const LawOptions& o) {
   }
 }
 
+namespace {
+// The shapes a flag can describe: fourier and sampled need coefficient or sample lists.
+const std::vector<std::string> cli_shapes{"sine", "triangle", "square", "square_series"};
+const std::string cli_shape_list = "sine, triangle, square, square_series";
+}  // namespace
+
 void add_waveform_options(CLI::App& app, WaveformOptions& o) {
-  app.add_option("--waveform", o.shapes, "waveform shape(s): sine, triangle, square, square_series")
-      ->capture_default_str();
+  app.add_option("--waveform", o.shapes, "waveform shape(s): " + cli_shape_list)->capture_default_str();
   app.add_option("--normalisation", o.normalisation, "as_given, unit_peak or unit_rms")->capture_default_str();
-  app.add_option("--harmonics", o.harmonics, "K for --waveform square_series")->capture_default_str();
+  app.add_option("--harmonics", o.harmonics, "K for --waveform square_series")
+      ->capture_default_str()
+      ->check(integer_option());
 }
 
 void apply_waveform_options(app::Scene& scene, const WaveformOptions& o) {
   const Normalisation n = from_string<Normalisation>(o.normalisation, "--normalisation");
   for (const auto& s : o.shapes) {
     app::WaveformSpec w;
+    if (s == "fourier" || s == "sampled")
+      throw InputError("--waveform", "'" + s + "' needs " + (s == "fourier" ? "coefficients b" : "samples") +
+                                         ": write a scene file for it (valid here: " + cli_shape_list + ")");
+    if (std::find(cli_shapes.begin(), cli_shapes.end(), s) == cli_shapes.end())
+      throw InputError("--waveform", app::unknown_name_message("shape", s, cli_shapes));
     w.shape = from_string<app::ShapeKeyword>(s, "--waveform");
-    if (w.shape == app::ShapeKeyword::fourier || w.shape == app::ShapeKeyword::sampled)
-      throw InputError("--waveform", "'" + s + "' needs coefficients or samples: write a scene file for it");
     w.normalisation = n;
     if (w.shape == app::ShapeKeyword::square_series) w.harmonics = o.harmonics;
     scene.waveforms.push_back(w);
   }
+}
+
+CLI::Validator integer_option(long long lo, long long hi) {
+  const bool ranged = lo != std::numeric_limits<long long>::min() || hi != std::numeric_limits<long long>::max();
+  const std::string what = ranged ? "an integer in " + std::to_string(lo) + ".." + std::to_string(hi) : "an integer";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        long long x = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+        if (ec != std::errc() || end != text.data() + text.size() || x < lo || x > hi)
+          return "expects " + what + ", got '" + text + "'";
+        return {};
+      },
+      ranged ? "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]" : "INT");
+}
+
+FlagKeys law_and_waveform_flags() {
+  return {{"system.zeta", "--zeta"},
+          {"system.F", "--F"},
+          {"friction.law", "--law"},
+          {"friction", "--param"},  // a law parameter, "friction.v_m"
+          {"waveform.harmonics", "--harmonics"},
+          {"waveform.normalisation", "--normalisation"},
+          {"waveform", "--waveform"}};
+}
+
+namespace {
+std::string without_indices(const std::string& key) {  // "waveform[2].b" -> "waveform.b"
+  std::string out;
+  bool inside = false;
+  for (char c : key) {
+    if (c == '[') inside = true;
+    if (!inside) out += c;
+    if (c == ']') inside = false;
+  }
+  return out;
+}
+
+const std::string* flag_for(const FlagKeys& flags, const std::string& key) {
+  for (const auto& [k, flag] : flags)
+    if (k == key) return &flag;
+  return nullptr;
+}
+
+int run_with_flags(const FlagKeys& flags, const std::function<int()>& action) {
+  try {
+    return action();
+  } catch (const app::SceneError& e) {
+    std::string key = without_indices(e.key());
+    std::string problem = e.problem();
+    // A library error keeps its own key in front ("system" + "zeta: must be >= 0").
+    const auto colon = problem.find(": ");
+    if (colon != std::string::npos && problem.find_first_of(" '") > colon &&
+        flag_for(flags, key + "." + problem.substr(0, colon))) {
+      key += "." + problem.substr(0, colon);
+      problem.erase(0, colon + 2);
+    }
+    for (std::string k = key;; k.resize(k.rfind('.'))) {  // "map.cells", then "map"
+      if (const std::string* flag = flag_for(flags, k)) throw InputError(*flag, problem);
+      if (k.find('.') == std::string::npos) throw;
+    }
+  }
+}
+}  // namespace
+
+std::function<int()> with_flags(FlagKeys flags, std::function<int()> action) {
+  return [flags = std::move(flags), action = std::move(action)] { return run_with_flags(flags, action); };
 }
 
 }  // namespace quench::cli

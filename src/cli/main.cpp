@@ -1,5 +1,8 @@
-// quench: averaging analysis of dithered friction oscillators (Michaux, Ferri & Cunefare 2008).
+// quench: dither design for friction-induced vibration (Michaux, Ferri & Cunefare 2008): averaging
+// analysis, waveform optimisation, event-driven simulation.
+#include <algorithm>
 #include <iostream>
+#include <string_view>
 
 #include "app/notices.hpp"
 #include "app/scene_errors.hpp"
@@ -8,14 +11,27 @@
 #include "quench/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"quench: stability of steady sliding under tangential dither, by the method of averaging.\n"
-               "Scenes (TOML) say what to compute; results go to results/<scene name>/."};
+  CLI::App app{"quench: designs dither waveforms that quench friction-induced vibration. It predicts the\n"
+               "stability of steady sliding under tangential dither by the method of averaging (effective\n"
+               "friction, thresholds, stability maps), optimises band-limited waveforms (NLopt, Ipopt) and\n"
+               "checks the predictions by event-driven stick-slip simulation (verdicts, Floquet multipliers,\n"
+               "basin stability). Scenes (TOML) say what to compute; results go to results/<scene name>/."};
   app.set_version_flag("--version", std::string(quench::version));
   app.require_subcommand(1);
   std::vector<quench::cli::Command> commands{
       quench::cli::add_run_command(app), quench::cli::add_check_command(app), quench::cli::add_table_command(app),
       quench::cli::add_friction_command(app), quench::cli::add_map_command(app),
       quench::cli::add_accuracy_command(app)};
+  // CLI11 would answer an unknown first word with "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const auto& c : commands) names.push_back(c.app->get_name());
+    if (std::find(names.begin(), names.end(), std::string_view(argv[1])) == names.end()) {
+      std::cerr << "error: " << quench::app::unknown_name_message("command", argv[1], names) << "\n"
+                << "Run with --help for more information.\n";
+      return quench::app::exit_code::bad_input;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
