@@ -90,17 +90,15 @@ Waveform Waveform::sampled(std::vector<double> y, bool symmetrize) {
     peak = std::max(peak, std::abs(y[i]));
   }
   const std::size_t n = y.size();
-  for (std::size_t i = 0; i < n / 2; ++i) {
-    const std::size_t j = n - 1 - i;
-    if (symmetrize) {
-      y[i] = y[j] = 0.5 * (y[i] + y[j]);
-    } else {
+  if (symmetrize) y = symmetrized_half(std::move(y));
+  else
+    for (std::size_t i = 0; i < n / 2; ++i) {
+      const std::size_t j = n - 1 - i;
       require(std::abs(y[i] - y[j]) <= 1e-9 * peak, "samples",
               "assumptions 3-4 (odd and antiperiodic, hence g(pi - t) = g(t)) fail: sample " + std::to_string(i) +
                   " (t = " + fmt(pi * static_cast<double>(i) / static_cast<double>(n - 1)) + ") is " + fmt(y[i]) +
                   " but sample " + std::to_string(j) + " is " + fmt(y[j]) + " (set symmetrize = true to average them)");
     }
-  }
   return Waveform(std::make_shared<SampledShape>(std::move(y)));
 }
 
@@ -116,8 +114,7 @@ Waveform Waveform::sampled_period(const std::vector<double>& y, bool symmetrize,
   for (double v : y) peak = std::max(peak, std::abs(v));
   require(peak > 0.0, "samples", "all samples are zero");
   if (symmetrize) {
-    // Projection onto odd, antiperiodic functions: (g(t) − g(−t) − g(t+π) + g(π−t)) / 4.
-    for (std::size_t i = 0; i < n; ++i) z[i] = 0.25 * (at(i) - at(n - i) - at(i + half) + at(half + n - i));
+    z = odd_antiperiodic_part(y);
   } else {
     const double tol = tolerance * peak;
     double mean = 0.0;
@@ -133,6 +130,23 @@ Waveform Waveform::sampled_period(const std::vector<double>& y, bool symmetrize,
   }
   std::vector<double> halfp(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(half) + 1);
   return sampled(std::move(halfp));
+}
+
+std::vector<double> Waveform::symmetrized_half(std::vector<double> y) {
+  const std::size_t n = y.size();
+  for (std::size_t i = 0; i < n / 2; ++i) y[i] = y[n - 1 - i] = 0.5 * (y[i] + y[n - 1 - i]);
+  return y;
+}
+
+std::vector<double> Waveform::odd_antiperiodic_part(const std::vector<double>& y) {
+  const std::size_t n = y.size();
+  require(n >= 2 && n % 2 == 0, "samples", "a full-period sample set needs an even count");
+  const std::size_t half = n / 2;
+  auto at = [&](std::size_t i) { return y[i % n]; };
+  // Projection onto odd, antiperiodic functions: (g(t) − g(−t) − g(t+π) + g(π−t)) / 4.
+  std::vector<double> z(n);
+  for (std::size_t i = 0; i < n; ++i) z[i] = 0.25 * (at(i) - at(n - i) - at(i + half) + at(half + n - i));
+  return z;
 }
 
 Waveform Waveform::normalised(Normalisation n) const {

@@ -118,6 +118,10 @@ class Waveform {
   /// keeps the half period.
   static Waveform sampled_period(const std::vector<double>& period_samples, bool symmetrize,
                                  double tolerance = 1e-9);
+  /// The half-period samples `sampled(y, true)` uses: each pair y_i, y_{n−1−i} averaged.
+  static std::vector<double> symmetrized_half(std::vector<double> half_period_samples);
+  /// The odd, antiperiodic part of full-period samples, the period `sampled_period(y, true)` keeps.
+  static std::vector<double> odd_antiperiodic_part(const std::vector<double>& period_samples);
 
   /// The waveform scaled to the given normalisation (as_given returns *this).
   Waveform normalised(Normalisation n) const;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/sampled_data.hpp"
+
 namespace quench::app {
 
 std::vector<double> linspace(double lo, double hi, int n) {
@@ -189,6 +191,7 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
     const std::string section = "waveform[" + std::to_string(i + 1) + "]";
     built.waveforms.push_back(in_section(scene, section, [&] { return build_waveform(scene.waveforms[i]); }));
     r.waveforms.push_back(describe(scene.waveforms[i], built.waveforms.back()));
+    if (auto change = symmetrize_change(scene.waveforms[i])) r.notices.warn(section + ".symmetrize", *change);
   }
   if (scene.table) r.table = in_section(scene, "table", [&] { return run_table(scene, *scene.table, r.waveforms); });
   if (scene.friction_curves)

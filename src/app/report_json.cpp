@@ -40,6 +40,7 @@ json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
       if (!w.file.empty()) {
         j["file"] = w.file;
         j["column"] = w.column;
+        j["time_column"] = w.time_column;
       } else {
         j["samples"] = json_numbers(w.samples);
       }

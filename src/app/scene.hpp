@@ -93,7 +93,8 @@ struct WaveformSpec {
   int harmonics = 0;         ///< square_series: K
   std::vector<double> samples;  ///< sampled: the values (loaded from `file` when given)
   std::string file;          ///< sampled: data file as written in the scene ("" = inline samples)
-  int column = 1;            ///< sampled: 1-based column of `file`
+  int column = 1;            ///< sampled: 1-based value column of `file` (default 2 in a file of 2+ columns)
+  int time_column = 0;       ///< sampled: 1-based time column of `file`, checked for equal steps (0 = none)
   SampleSpan span = SampleSpan::half;
   bool symmetrize = false;   ///< sampled: enforce the symmetries of assumptions 3–4 instead of checking them
 };

@@ -244,7 +244,7 @@ void read_waveform(const Section& sec, Scene& scene, const std::filesystem::path
     case ShapeKeyword::fourier: valid.emplace_back("b"); break;
     case ShapeKeyword::square_series: valid.emplace_back("harmonics"); break;
     case ShapeKeyword::sampled:
-      for (const char* k : {"samples", "file", "column", "span", "symmetrize"}) valid.emplace_back(k);
+      for (const char* k : {"samples", "file", "column", "time_column", "span", "symmetrize"}) valid.emplace_back(k);
       break;
     default: break;
   }
@@ -267,21 +267,31 @@ void read_waveform(const Section& sec, Scene& scene, const std::filesystem::path
   if (w.shape == ShapeKeyword::sampled) {
     if (auto sp = sec.enumeration<SampleSpan>("span")) w.span = *sp;
     if (auto s = sec.boolean("symmetrize")) w.symmetrize = *s;
+    std::optional<int> column, time_column;
     if (auto c = sec.integer("column")) {
       if (*c < 1) sec.fail("column", "columns are numbered from 1, got " + std::to_string(*c));
-      w.column = *c;
+      column = static_cast<int>(*c);
+    }
+    if (auto c = sec.integer("time_column")) {
+      if (*c < 0) sec.fail("time_column", "columns are numbered from 1 (0 = no time column), got " + std::to_string(*c));
+      if (column && *c == *column) sec.fail("time_column", "is the value column too (column = " + std::to_string(*c) + ")");
+      time_column = static_cast<int>(*c);
     }
     const bool inline_samples = sec.has("samples");
     const bool from_file = sec.has("file");
     if (inline_samples == from_file) sec.fail(inline_samples ? "file" : "samples", "give exactly one of samples = [...] or file = \"...\"");
     if (inline_samples) {
-      if (sec.has("column")) sec.fail("column", "only applies with file = \"...\"");
+      for (const char* k : {"column", "time_column"})
+        if (sec.has(k)) sec.fail(k, "only applies with file = \"...\"");
       w.samples = *sec.numbers("samples");
     } else {
       w.file = *sec.string("file");
       const std::filesystem::path p = std::filesystem::path(w.file).is_absolute() ? std::filesystem::path(w.file) : scene_dir / w.file;
       try {
-        w.samples = read_data_column(p, w.column);
+        SampledFile data = read_sampled_file(p, column, time_column);
+        w.samples = std::move(data.values);
+        w.column = data.column;
+        w.time_column = data.time_column;
       } catch (const std::runtime_error& e) {
         sec.fail("file", e.what());
       }
