@@ -134,7 +134,7 @@ void convergence_plot(const SceneResults& r, const ConvergenceOutput& out, const
                           "averaging| per interval end against R_T (log-log), error bars from the growth-rate fit, and a "
                           "reference slope -2 (error ~ 1/R_T^2).",
                        csv + " (waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,"
-                             "sim_hi_uncertainty,seconds)",
+                             "sim_hi_uncertainty; the seconds column goes to timings.json)",
                        stem + ".png", 900, 600);
   os << "set title " << gnuplot_quote(title.empty() ? scene_title : scene_title + ": " + title) << " noenhanced\n"
      << "set xlabel 'dither frequency ratio R_T'\nset ylabel '|simulated - averaging| boundary in a_T'\n"

@@ -2,6 +2,7 @@
 
 #include "app/atomic_output.hpp"
 #include "app/reports.hpp"
+#include "app/timings.hpp"
 
 namespace quench::app {
 
@@ -9,10 +10,16 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   WriteReport report;
   report.directory = std::filesystem::absolute(directory).lexically_normal();
   write_atomically(report.directory, [&](AtomicOutput& out) {
-    out.write("result.json", results_json(results).dump(2) + "\n");
+    nlohmann::json result = results_json(results);
+    const nlohmann::json timings = take_timings(result);  // wall-clock times: never the same twice
+    out.write("result.json", result.dump(2) + "\n");
     report.files.emplace_back("result.json");
+    if (!timings.is_null()) {
+      out.write("timings.json", timings.dump(2) + "\n");
+      report.files.emplace_back("timings.json");
+    }
     for (const auto& f : csv_files(results)) {
-      out.write(f.name, f.content);
+      out.write(f.name, without_timing_columns(f.content));
       report.files.push_back(f.name);
     }
     const auto scripts = plot_scripts(results);
