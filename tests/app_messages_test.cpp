@@ -4,10 +4,7 @@
 
 #include "app_test_util.hpp"
 
-using quench::app::test::run_quench;
-using quench::app::test::shell_quote;
-using quench::app::test::TempDir;
-using quench::app::test::write_file;
+using namespace quench::app::test;
 
 namespace {
 // Exit 2 and the output contains `text`.

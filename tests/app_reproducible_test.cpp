@@ -9,10 +9,7 @@
 #include "app/timings.hpp"
 #include "app_test_util.hpp"
 
-using quench::app::test::read_file;
-using quench::app::test::run_quench;
-using quench::app::test::shell_quote;
-using quench::app::test::TempDir;
+using namespace quench::app::test;
 
 namespace fs = std::filesystem;
 

@@ -1,0 +1,107 @@
+// README.md shows scene files and an error as they are (issue 10, item 8): every ```toml block
+// marked as an excerpt of problems/X.toml is checked line by line against that file, and the
+// error example is produced by running the CLI on the scene it shows.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <vector>
+
+#include "app_test_util.hpp"
+
+using namespace quench::app::test;
+
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path source = QUENCH_SOURCE_DIR;
+
+// The text of the first ``` block after position `from` (its fence line excluded); `from` is moved
+// past the block.
+std::string next_block(const std::string& text, std::size_t& from) {
+  const auto open = text.find("```", from);
+  REQUIRE(open != std::string::npos);
+  const auto body = text.find('\n', open) + 1;
+  const auto close = text.find("\n```", body - 1);
+  REQUIRE(close != std::string::npos);
+  from = close + 4;
+  return text.substr(body, close + 1 - body);
+}
+
+// A TOML line without its comment and surrounding blanks ('#' inside a string is kept).
+std::string code_of(const std::string& line) {
+  std::string out;
+  bool in_string = false;
+  for (char c : line) {
+    if (c == '"') in_string = !in_string;
+    if (c == '#' && !in_string) break;
+    out += c;
+  }
+  const auto b = out.find_first_not_of(" \t\r");
+  const auto e = out.find_last_not_of(" \t\r");
+  return b == std::string::npos ? "" : out.substr(b, e - b + 1);
+}
+
+struct TomlLine {
+  std::string section;  ///< the table header it sits under ("" before the first)
+  std::string code;
+};
+std::vector<TomlLine> toml_lines(const std::string& text) {
+  std::vector<TomlLine> out;
+  std::istringstream in(text);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    const std::string code = code_of(line);
+    if (code.empty()) continue;
+    if (code.front() == '[') section = code;
+    out.push_back({section, code});
+  }
+  return out;
+}
+
+std::vector<std::size_t> markers(const std::string& text, const std::string& marker) {
+  std::vector<std::size_t> at;
+  for (auto p = text.find(marker); p != std::string::npos; p = text.find(marker, p + 1)) at.push_back(p);
+  return at;
+}
+}  // namespace
+
+TEST_CASE("app: README's scene excerpts are lines of the scene files they name, in order and section", "[app][readme]") {
+  const std::string readme = read_file(source / "README.md");
+  const std::string marker = "<!-- excerpt of ";
+  const auto at = markers(readme, marker);
+  REQUIRE(at.size() >= 2);  // the fig9a and basin walk-throughs
+  for (std::size_t p : at) {
+    const auto name_begin = p + marker.size();
+    const std::string name = readme.substr(name_begin, readme.find(' ', name_begin) - name_begin);
+    INFO("README excerpt of " << name);
+    REQUIRE(fs::exists(source / name));
+    std::size_t from = p;
+    const auto excerpt = toml_lines(next_block(readme, from));
+    const auto file = toml_lines(read_file(source / name));
+    REQUIRE_FALSE(excerpt.empty());
+    std::size_t next = 0;
+    for (const auto& line : excerpt) {
+      INFO("README line: " << line.code << " (in " << line.section << ")");
+      while (next < file.size() && !(file[next].code == line.code && file[next].section == line.section)) ++next;
+      CHECK(next < file.size());  // not in the file, or not in this section, or out of order
+      if (next == file.size()) break;
+      ++next;
+    }
+  }
+}
+
+TEST_CASE("app: README's error example is what quench check prints for the scene it shows", "[app][readme][cli]") {
+  const std::string readme = read_file(source / "README.md");
+  const auto at = markers(readme, "<!-- error example:");
+  REQUIRE(at.size() == 1);
+  std::size_t from = at[0];
+  const std::string scene = next_block(readme, from);
+  const std::string expected = next_block(readme, from);
+  TempDir dir;
+  fs::create_directories(dir / "problems");
+  write_file(dir / "problems" / "bad.toml", scene);
+  const auto r = run_quench("check problems/bad.toml", dir.path(), "cd " + shell_quote(dir.path().string()) + " &&");
+  CHECK(r.status == 2);
+  CHECK(r.output == expected);
+  CHECK_FALSE(fs::exists(dir / "results"));
+}
