@@ -46,6 +46,7 @@ TEST_CASE("app: errors of a subcommand name its flag, not the scene key it build
   check_refused("friction --waveform square_series --harmonics 0", "error: --harmonics: must be between 1 and 100000, got 0");
   check_refused("map --a-T-range 1 0", "error: --a-T-range: range needs lo < hi, got [1, 0]");
   check_refused("map --cells 1 10", "error: --cells: must be between 2 and 4000, got 1");
+  check_refused("map --boundary-points 1", "error: --boundary-points: must be 0 (no boundaries) or between 2 and 100000, got 1");
   TempDir dir;
   for (const char* args : {"friction --a-T -1", "map --cells 1 10", "friction --zeta -1"}) {
     const auto r = run_quench(args, dir.path());

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "app/timings.hpp"
+#include "quench/optimize.hpp"
 #include "app_test_util.hpp"
 
 using namespace quench::app::test;
@@ -36,6 +37,15 @@ TEST_CASE("app: timings leave result.json and the CSV files for timings.json", "
         "K,solver,rounds\n1,nlopt,3\n2,ipopt,4\n");
   const std::string plain = "waveform,a_T,v0,D\nsine,0.1,0.2,-0.5\n";
   CHECK(quench::app::without_timing_columns(plain) == plain);
+}
+
+TEST_CASE("app: the optimizer's one-line report in result.json leaves out its wall time", "[app][output][reproducible]") {
+  quench::OptimizerSummary s;
+  s.solver = "nlopt slsqp";
+  s.seconds = 0.25;
+  s.objective_seconds = 0.125;
+  CHECK_THAT(s.brief_report(), Catch::EndsWith(", 0.25 s (0.125 s in the objective)"));
+  CHECK_THAT(s.brief_report(false), !Catch::Contains(" s (") && Catch::StartsWith("nlopt slsqp: "));
 }
 
 TEST_CASE("app: re-running the committed fig9a scene reproduces its files byte for byte", "[app][cli][reproducible]") {

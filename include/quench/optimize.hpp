@@ -98,7 +98,8 @@ struct OptimizerSummary {
   double seconds = 0.0;            ///< wall time
   double objective_seconds = 0.0;  ///< of which spent evaluating the objective and its gradient
   std::string gradient;            ///< how the objective's gradient was obtained
-  std::string brief_report() const;
+  /// One line: solver, termination, rounds, cuts, evaluations, violation and (with_times) wall time.
+  std::string brief_report(bool with_times = true) const;
 };
 
 struct OptimizationResult {

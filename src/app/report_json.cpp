@@ -160,7 +160,7 @@ json summary_json(const OptimizerSummary& s) {
           {"seconds", json_number(s.seconds)},
           {"objective_seconds", json_number(s.objective_seconds)},
           {"gradient", s.gradient},
-          {"brief_report", s.brief_report()}};
+          {"brief_report", s.brief_report(false)}};  // its times are "seconds", "objective_seconds"
 }
 
 json run_json(const OptimizeRun& run) {

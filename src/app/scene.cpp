@@ -271,7 +271,9 @@ void validate_outputs(Scene& s) {
     check_range(s, "map.v0_range", m->v0_range, false);
     check_count(s, "map.cells", m->cells[0], 2, max_cells);
     check_count(s, "map.cells", m->cells[1], 2, max_cells);
-    if (m->boundary_points != 0) check_count(s, "map.boundary_points", m->boundary_points, 2, max_points);
+    if (m->boundary_points != 0 && (m->boundary_points < 2 || m->boundary_points > max_points))
+      fail(s, "map.boundary_points", "must be 0 (no boundaries) or between 2 and " + std::to_string(max_points) + ", got " +
+                                         std::to_string(m->boundary_points));
   }
 }
 
