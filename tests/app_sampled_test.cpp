@@ -79,6 +79,9 @@ TEST_CASE("app: the time column is checked for equal steps; unequal times are re
     write_file(dir / "pad.csv", timed_file(0.0, 1.0, 6));
     CHECK_THAT(scene_parse_error(dir, file_scene("column = 2\ntime_column = 2\n"), "s.toml"),
                Catch::Contains("key 'waveform[1].time_column': is the value column too"));
+    // time_column = 2 alone: the default value column is 2 too.
+    CHECK_THAT(scene_parse_error(dir, file_scene("time_column = 2\n"), "s.toml"),
+               Catch::Contains("column 2 cannot be both the values and the times"));
   }
 }
 

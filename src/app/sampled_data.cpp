@@ -44,9 +44,7 @@ bool parse_double(const std::string& text, double& out) {
   auto [ptr, ec] = std::from_chars(begin, end, out);
   return ec == std::errc() && ptr == end;
 }
-}  // namespace
 
-namespace {
 struct Row {
   int line = 0;
   std::vector<std::string> fields;
@@ -126,6 +124,9 @@ SampledFile read_sampled_file(const std::filesystem::path& path, std::optional<i
   SampledFile out;
   out.column = column.value_or(width >= 2 ? 2 : 1);
   out.time_column = time_column.value_or(width >= 2 && out.column != 1 ? 1 : 0);
+  if (out.time_column == out.column)
+    throw std::runtime_error(path.string() + ": column " + std::to_string(out.column) +
+                             " cannot be both the values and the times (set column or time_column)");
   drop_header(rows, out.column);
   out.values = numbers(path, rows, out.column);
   if (out.values.empty())
