@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/incomplete.hpp"
+#include "app/sampled_data.hpp"
 
 namespace quench::app {
 
@@ -52,6 +53,10 @@ TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vect
   return out;
 }
 
+// How close (relative) |v| must be to a_T G_max to count as on the singularity: a linspace grid
+// point meant to sit on it lands within a few ulps.
+constexpr double singular_tolerance = 1e-12;
+
 FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const Built& built) {
   FrictionCurvesOutput out;
   const std::vector<double> v = linspace(spec.v_range[0], spec.v_range[1], spec.points);
@@ -74,6 +79,8 @@ FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& sp
           p.slope = e.slope;
           p.sign_change = e.sign_change;
           p.defined = std::isfinite(e.value) && std::isfinite(e.slope);
+          const double edge = a_T * built.waveforms[w].G_max();
+          p.singular = a_T > 0.0 && std::abs(std::abs(x) - edge) <= singular_tolerance * edge;
         }
         curve.points.push_back(p);
       }
@@ -185,6 +192,7 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
     const std::string section = "waveform[" + std::to_string(i + 1) + "]";
     built.waveforms.push_back(in_section(scene, section, [&] { return build_waveform(scene.waveforms[i]); }));
     r.waveforms.push_back(describe(scene.waveforms[i], built.waveforms.back()));
+    if (auto change = symmetrize_change(scene.waveforms[i])) r.notices.warn(section + ".symmetrize", *change);
   }
   if (scene.table) r.table = in_section(scene, "table", [&] { return run_table(scene, *scene.table, r.waveforms); });
   if (scene.friction_curves)

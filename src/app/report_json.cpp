@@ -40,6 +40,7 @@ json waveform_json(const WaveformSpec& w, const WaveformInfo* info) {
       if (!w.file.empty()) {
         j["file"] = w.file;
         j["column"] = w.column;
+        j["time_column"] = w.time_column;
       } else {
         j["samples"] = json_numbers(w.samples);
       }
@@ -159,7 +160,7 @@ json summary_json(const OptimizerSummary& s) {
           {"seconds", json_number(s.seconds)},
           {"objective_seconds", json_number(s.objective_seconds)},
           {"gradient", s.gradient},
-          {"brief_report", s.brief_report()}};
+          {"brief_report", s.brief_report(false)}};  // its times are "seconds", "objective_seconds"
 }
 
 json run_json(const OptimizeRun& run) {

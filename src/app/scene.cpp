@@ -213,6 +213,7 @@ void validate_waveforms(Scene& s) {
       const Waveform wf = build_waveform(w);
       wf.require_assumptions(value_key);
       const WaveformMoments m = wf.moments();
+      if (m.peak == 0.0) fail(s, value_key, "the waveform is identically zero (every coefficient or sample is 0)");
       if (!(std::isfinite(m.G_max) && std::isfinite(m.mean_G2) && m.G_max > 0.0))
         fail(s, value_key, "waveform has no finite positive G_max");
     } catch (const InputError& e) {
@@ -274,7 +275,9 @@ void validate_outputs(Scene& s) {
     check_range(s, "map.v0_range", m->v0_range, false);
     check_count(s, "map.cells", m->cells[0], 2, max_cells);
     check_count(s, "map.cells", m->cells[1], 2, max_cells);
-    if (m->boundary_points != 0) check_count(s, "map.boundary_points", m->boundary_points, 2, max_points);
+    if (m->boundary_points != 0 && (m->boundary_points < 2 || m->boundary_points > max_points))
+      fail(s, "map.boundary_points", "must be 0 (no boundaries) or between 2 and " + std::to_string(max_points) + ", got " +
+                                         std::to_string(m->boundary_points));
   }
 }
 

@@ -3,6 +3,7 @@
 #include "app/atomic_output.hpp"
 #include "app/reports.hpp"
 #include "app/results_folder.hpp"
+#include "app/timings.hpp"
 
 namespace quench::app {
 
@@ -65,7 +66,7 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   for (const auto& f : files) total += f.content.size();
   const ProgressCallback writing = bar("writing results");
   for (const auto& f : files) {
-    out.write(f.name, f.content);
+    out.write(f.name, without_timing_columns(f.content));
     report.files.push_back(f.name);
     if (writing) writing(done += f.content.size(), total);
   }
@@ -78,8 +79,13 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   // Written last, so that it records the plots that failed.
   nlohmann::json j = results_json(results);
   for (const auto& n : report.notices.incomplete) j["incomplete"].push_back({{"key", n.key}, {"message", n.message}});
+  const nlohmann::json timings = take_timings(j);  // wall-clock times: never the same twice
   out.write("result.json", j.dump(2) + "\n");
   report.files.insert(report.files.begin(), "result.json");
+  if (!timings.is_null()) {
+    out.write("timings.json", timings.dump(2) + "\n");
+    report.files.insert(report.files.begin() + 1, "timings.json");
+  }
   for (auto& note : folder_commit_notes(commit_results(out, report.files))) report.notes.push_back(std::move(note));
   return report;
 }
