@@ -1,4 +1,4 @@
-# Poincare section R_T t = 2 pi n: x_n vs x'_n, one panel per run (a point: steady; a closed orbit: oscillation).
+# Poincare section R_T t = 2 pi n: x_n vs x'_n, one panel per run (a point: steady; a closed orbit: oscillation), the transient skipped: only t >= 240, the tail the long-run verdict judges.
 # Scene: fig10_stribeck_dither - Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10
 # Data: poincare.csv (run,v0,waveform,D_T,t,x,v) (written by quench). Restyle freely, then rerun: gnuplot poincare.gp
 set terminal pngcairo size 1200,600 enhanced font 'Sans,10'
@@ -6,16 +6,24 @@ set output 'poincare.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set xlabel 'x_n'
-set ylabel 'x''_n'
+set xlabel '{/:Italic x}_n'
+set ylabel "{/:Italic x}'_n"
 unset key
-set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10' noenhanced
+set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10: section t = 2 pi n / R_T (R_T = 10), t >= 240 (transient skipped)' noenhanced
 set title 'undithered, v0 = 0.05' noenhanced
-plot 'poincare.csv' using 6:($1 == 0 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.14654766516130302:0.45624780085579386]
+set yrange [-0.15030540474165313:0.05953835260674539]
+plot 'poincare.csv' using (($1 == 0 && $5 >= 240) ? $6 : NaN):(($1 == 0 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 0.4, v0 = 0.05' noenhanced
-plot 'poincare.csv' using 6:($1 == 1 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.2585903727004756:0.39777255536267564]
+set yrange [-0.09939768737504467:0.025072178980989165]
+plot 'poincare.csv' using (($1 == 1 && $5 >= 240) ? $6 : NaN):(($1 == 1 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'sine, D_T = 0.4, v0 = 0.05' noenhanced
-plot 'poincare.csv' using 6:($1 == 2 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.30421351800371876:0.38056211870006185]
+set yrange [-0.07718337253205507:-0.008197117151789113]
+plot 'poincare.csv' using (($1 == 2 && $5 >= 240) ? $6 : NaN):(($1 == 2 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'square, D_T = 0.4, v0 = 0.05' noenhanced
-plot 'poincare.csv' using 6:($1 == 3 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.3100476199517815:0.312047619951852]
+set yrange [-0.06307832648695468:-0.061078326486507684]
+plot 'poincare.csv' using (($1 == 3 && $5 >= 240) ? $6 : NaN):(($1 == 3 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot

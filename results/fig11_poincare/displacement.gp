@@ -1,4 +1,4 @@
-# Displacement history x(t), one panel per run (as the paper's Fig. 10/11 top rows).
+# Displacement history x(t), one panel per run (as the paper's Fig. 10/11 top rows), all on one x scale.
 # Scene: fig11_poincare - Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14
 # Data: time_series.csv (run,v0,waveform,D_T,t,x,v) (written by quench). Restyle freely, then rerun: gnuplot displacement.gp
 set terminal pngcairo size 1200,600 enhanced font 'Sans,10'
@@ -6,10 +6,12 @@ set output 'displacement.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set xlabel 't (1/omega_0)'
-set ylabel 'x'
+set xlabel '{/:Italic t} (units of 1/{/Symbol w}_0)'
+set ylabel '{/:Italic x}'
 unset key
-set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14' noenhanced
+set yrange [-0.560786170581078:1.0840652478659893]
+set autoscale xfix
+set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14 (one x scale for all panels)' noenhanced
 set title 'undithered, v0 = 1' noenhanced
 plot 'time_series.csv' using 5:($1 == 0 ? $6 : NaN) with lines lw 1 lc 1
 set title 'triangle, D_T = 4.5, v0 = 1' noenhanced

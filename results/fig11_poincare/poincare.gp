@@ -1,4 +1,4 @@
-# Poincare section R_T t = 2 pi n: x_n vs x'_n, one panel per run (a point: steady; a closed orbit: oscillation).
+# Poincare section R_T t = 2 pi n: x_n vs x'_n, one panel per run (a point: steady; a closed orbit: oscillation), the transient skipped: only t >= 1600, the tail the long-run verdict judges.
 # Scene: fig11_poincare - Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14
 # Data: poincare.csv (run,v0,waveform,D_T,t,x,v) (written by quench). Restyle freely, then rerun: gnuplot poincare.gp
 set terminal pngcairo size 1200,600 enhanced font 'Sans,10'
@@ -6,16 +6,24 @@ set output 'poincare.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set xlabel 'x_n'
-set ylabel 'x''_n'
+set xlabel '{/:Italic x}_n'
+set ylabel "{/:Italic x}'_n"
 unset key
-set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14' noenhanced
+set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14: section t = 2 pi n / R_T (R_T = 10), t >= 1600 (transient skipped)' noenhanced
 set title 'undithered, v0 = 1' noenhanced
-plot 'poincare.csv' using 6:($1 == 0 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.28768352832914595:0.2937786280687037]
+set yrange [-0.0029697357840774738:0.002950381782440203]
+plot 'poincare.csv' using (($1 == 0 && $5 >= 1600) ? $6 : NaN):(($1 == 0 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 4.5, v0 = 1' noenhanced
-plot 'poincare.csv' using 6:($1 == 1 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [-0.4203854226450816:1.0110108881685795]
+set yrange [-1.108924230441169:0.3959092001284855]
+plot 'poincare.csv' using (($1 == 1 && $5 >= 1600) ? $6 : NaN):(($1 == 1 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 8, v0 = 1' noenhanced
-plot 'poincare.csv' using 6:($1 == 2 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [-0.11870883540818543:0.7070199406072283]
+set yrange [-1.0654231456957395:-0.20305417246048607]
+plot 'poincare.csv' using (($1 == 2 && $5 >= 1600) ? $6 : NaN):(($1 == 2 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 14, v0 = 1' noenhanced
-plot 'poincare.csv' using 6:($1 == 3 ? $7 : NaN) with points pt 7 ps 0.3 lc 2
+set xrange [0.19515100896740037:0.19715100911078945]
+set yrange [-1.1113819902250042:-1.1091614467744377]
+plot 'poincare.csv' using (($1 == 3 && $5 >= 1600) ? $6 : NaN):(($1 == 3 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot

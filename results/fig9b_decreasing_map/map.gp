@@ -1,23 +1,23 @@
-# Unstable region {D < 0} of steady sliding: traced boundaries v0_lo, v0_hi vs a_T, one colour per waveform.
+# Unstable region {D < 0} of steady sliding: each band between its traced boundaries v_lo, v_hi (one curve per branch), shaded and keyed per waveform.
 # Scene: fig9b_decreasing_map - Fig. 9b: decreasing-law stability map, unit rms
-# Data: boundaries.csv (waveform,a_T,v_lo,v_hi) (written by quench). Restyle freely, then rerun: gnuplot map.gp
-set terminal pngcairo size 900,600 enhanced font 'Sans,10'
+# Data: boundaries.csv (waveform,a_T,v_lo,v_hi,branch) (written by quench). Restyle freely, then rerun: gnuplot map.gp
+set terminal pngcairo size 1000,600 enhanced font 'Sans,10'
 set output 'map.png'
 set datafile separator ','
 set datafile missing ''
 set grid
 set title 'Fig. 9b: decreasing-law stability map, unit rms' noenhanced
-set xlabel 'dither strength a_T'
-set ylabel 'belt speed v_0'
+set xlabel 'dither strength {/:Italic a_T}'
+set ylabel 'belt speed {/:Italic v}_0'
 set xrange [0:1.5]
 set yrange [0:3]
-set key top right noenhanced
-plot 'boundaries.csv' using 2:(strcol(1) eq 'sine' ? $3 : NaN):4 with filledcurves fs transparent solid 0.12 lc 1 notitle, \
-     'boundaries.csv' using 2:(strcol(1) eq 'sine' ? $3 : NaN) with lines lw 2 lc 1 title 'sine', \
-     'boundaries.csv' using 2:(strcol(1) eq 'sine' ? $4 : NaN) with lines lw 2 lc 1 notitle, \
-     'boundaries.csv' using 2:(strcol(1) eq 'triangle' ? $3 : NaN):4 with filledcurves fs transparent solid 0.12 lc 2 notitle, \
-     'boundaries.csv' using 2:(strcol(1) eq 'triangle' ? $3 : NaN) with lines lw 2 lc 2 title 'triangle', \
-     'boundaries.csv' using 2:(strcol(1) eq 'triangle' ? $4 : NaN) with lines lw 2 lc 2 notitle, \
-     'boundaries.csv' using 2:(strcol(1) eq 'square' ? $3 : NaN):4 with filledcurves fs transparent solid 0.12 lc 3 notitle, \
-     'boundaries.csv' using 2:(strcol(1) eq 'square' ? $3 : NaN) with lines lw 2 lc 3 title 'square', \
-     'boundaries.csv' using 2:(strcol(1) eq 'square' ? $4 : NaN) with lines lw 2 lc 3 notitle
+set key outside right top noenhanced
+plot 'boundaries.csv' using 2:((strcol(1) eq 'sine' && $5 == 0) ? $3 : NaN):4 with filledcurves fs transparent solid 0.15 lc 1 title 'unstable, sine', \
+     'boundaries.csv' using 2:((strcol(1) eq 'sine' && $5 == 0) ? $3 : NaN) with lines lw 2 dt 1 lc 1 notitle, \
+     'boundaries.csv' using 2:((strcol(1) eq 'sine' && $5 == 0) ? $4 : NaN) with lines lw 2 dt 1 lc 1 notitle, \
+     'boundaries.csv' using 2:((strcol(1) eq 'triangle' && $5 == 0) ? $3 : NaN):4 with filledcurves fs transparent solid 0.15 lc 2 title 'unstable, triangle', \
+     'boundaries.csv' using 2:((strcol(1) eq 'triangle' && $5 == 0) ? $3 : NaN) with lines lw 2 dt 2 lc 2 notitle, \
+     'boundaries.csv' using 2:((strcol(1) eq 'triangle' && $5 == 0) ? $4 : NaN) with lines lw 2 dt 2 lc 2 notitle, \
+     'boundaries.csv' using 2:((strcol(1) eq 'square' && $5 == 0) ? $3 : NaN):4 with filledcurves fs transparent solid 0.15 lc 3 title 'unstable, square', \
+     'boundaries.csv' using 2:((strcol(1) eq 'square' && $5 == 0) ? $3 : NaN) with lines lw 2 dt 3 lc 3 notitle, \
+     'boundaries.csv' using 2:((strcol(1) eq 'square' && $5 == 0) ? $4 : NaN) with lines lw 2 dt 3 lc 3 notitle

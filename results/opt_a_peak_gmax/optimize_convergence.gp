@@ -6,13 +6,13 @@ set output 'optimize_convergence.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set title 'Optimal G_max with K harmonics, unit peak: gmax' noenhanced
-set xlabel 'harmonics K'
-set ylabel 'gmax' noenhanced
+set title 'Optimal G_max with K harmonics, unit peak' noenhanced
+set xlabel 'harmonics {/:Italic K}'
+set ylabel '{/:Italic G}_{max}'
 set logscale x
-set key bottom right noenhanced
+set key outside right top noenhanced
 set logscale y2
-set y2label 'gap pi/2 - G_max' noenhanced
+set y2label 'gap {/Symbol p}/2 - {/:Italic G}_{max}'
 set y2tics
 set ytics nomirror
 plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum', \

@@ -6,11 +6,11 @@ set output 'optimize_convergence.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set title 'Optimal <G^2> with K harmonics, unit rms: g2' noenhanced
-set xlabel 'harmonics K'
-set ylabel 'g2' noenhanced
+set title 'Optimal <G^2> with K harmonics, unit rms' noenhanced
+set xlabel 'harmonics {/:Italic K}'
+set ylabel '⟨{/:Italic G}^2⟩'
 set logscale x
-set key bottom right noenhanced
+set key outside right top noenhanced
 plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum', \
      'comparison.csv' using 1:3 with lines dt 2 lw 1 title 'exact sine', \
      'comparison.csv' using 1:4 with lines dt 3 lw 1 title 'exact triangle', \

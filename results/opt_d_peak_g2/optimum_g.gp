@@ -1,4 +1,4 @@
-# Optimal waveforms g(t) over one period for the largest K, against the exact square and sine of the same normalisation.
+# Optimal waveforms g(t) over one period, one curve per K, against the exact square and sine of the same normalisation.
 # Scene: opt_d_peak_g2 - Optimal <G^2> with K harmonics, unit peak (multistart)
 # Data: waveforms.csv (K,t,g,G) (written by quench). Restyle freely, then rerun: gnuplot optimum_g.gp
 set terminal pngcairo size 900,600 enhanced font 'Sans,10'
@@ -7,14 +7,18 @@ set datafile separator ','
 set datafile missing ''
 set grid
 set title 'Optimal <G^2> with K harmonics, unit peak (multistart) (unit_peak)' noenhanced
-set xlabel 't'
-set ylabel 'g(t)'
+set xlabel '{/:Italic t}'
+set ylabel '{/:Italic g}({/:Italic t})'
 set xrange [0:2*pi]
 set samples 2001
 set key outside right noenhanced
+set palette defined (0 '#1f3b99', 0.5 '#2ca02c', 1 '#d62728')
+unset colorbox
 plot 1*sgn(sin(x)) with lines lw 1 lc rgb 'gray40' dt 2 title 'square', \
      1*sin(x) with lines lw 1 lc rgb 'gray60' dt 3 title 'sine', \
-     'waveforms.csv' using 2:($1 == 4 ? $3 : NaN) with lines lw 1.5 lt 1 title 'optimum K = 4', \
-     'waveforms.csv' using 2:($1 == 8 ? $3 : NaN) with lines lw 1.5 lt 2 title 'optimum K = 8', \
-     'waveforms.csv' using 2:($1 == 16 ? $3 : NaN) with lines lw 1.5 lt 3 title 'optimum K = 16', \
-     'waveforms.csv' using 2:($1 == 32 ? $3 : NaN) with lines lw 1.5 lt 4 title 'optimum K = 32'
+     'waveforms.csv' using 2:($1 == 1 ? $3 : NaN) with lines lw 1.5 lc palette frac 0 title 'optimum K = 1', \
+     'waveforms.csv' using 2:($1 == 2 ? $3 : NaN) with lines lw 1.5 lc palette frac 0.2 title 'optimum K = 2', \
+     'waveforms.csv' using 2:($1 == 4 ? $3 : NaN) with lines lw 1.5 lc palette frac 0.4 title 'optimum K = 4', \
+     'waveforms.csv' using 2:($1 == 8 ? $3 : NaN) with lines lw 1.5 lc palette frac 0.6 title 'optimum K = 8', \
+     'waveforms.csv' using 2:($1 == 16 ? $3 : NaN) with lines lw 1.5 lc palette frac 0.8 title 'optimum K = 16', \
+     'waveforms.csv' using 2:($1 == 32 ? $3 : NaN) with lines lw 1.5 lc palette frac 1 title 'optimum K = 32'

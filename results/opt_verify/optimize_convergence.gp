@@ -6,11 +6,11 @@ set output 'optimize_convergence.png'
 set datafile separator ','
 set datafile missing ''
 set grid
-set title 'Least dither strength over belt speeds 0.4-1.2, verified by simulation at v0 = 1.2: required_strength' noenhanced
-set xlabel 'harmonics K'
-set ylabel 'required_strength' noenhanced
+set title 'Least dither strength over belt speeds 0.4-1.2, verified by simulation at v0 = 1.2' noenhanced
+set xlabel 'harmonics {/:Italic K}'
+set ylabel 'required strength max_{v_0} {/:Italic a}*(v_0)'
 set logscale x
-set key bottom right noenhanced
+set key outside right top noenhanced
 plot 'comparison.csv' using 1:2 with linespoints lw 2 pt 7 title 'optimum', \
      'comparison.csv' using 1:3 with lines dt 2 lw 1 title 'exact sine', \
      'comparison.csv' using 1:4 with lines dt 3 lw 1 title 'exact triangle', \

@@ -1,6 +1,6 @@
 # Convergence of the simulated stability boundary in a_T to averaging's as R_T grows: |simulated - averaging| per interval end against R_T (log-log), error bars from the growth-rate fit, and a reference slope -2 (error ~ 1/R_T^2).
 # Scene: opt_verify - Least dither strength over belt speeds 0.4-1.2, verified by simulation at v0 = 1.2
-# Data: optimize_verify.csv (waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,sim_hi_uncertainty,seconds) (written by quench). Restyle freely, then rerun: gnuplot optimize_verify.gp
+# Data: optimize_verify.csv (waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,sim_hi_uncertainty; the seconds column goes to timings.json) (written by quench). Restyle freely, then rerun: gnuplot optimize_verify.gp
 set terminal pngcairo size 900,600 enhanced font 'Sans,10'
 set output 'optimize_verify.png'
 set datafile separator ','
