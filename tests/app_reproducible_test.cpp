@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <set>
+#include <sstream>
 
 #include "app/timings.hpp"
 #include "quench/optimize.hpp"
@@ -67,8 +68,16 @@ TEST_CASE("app: re-running the committed fig9a scene reproduces its files byte f
     if (name != "timings.json") CHECK(read_file(a / name) == read_file(b / name));
   }
   CHECK(read_file(a / "result.json").find("seconds") == std::string::npos);
-  // Against the committed files: the data, scripts and image. (The committed result.json still
-  // holds its run time until results/ is regenerated; the comparison of two runs above covers it.)
+  // Against the committed files: the data, scripts, image and result.json (whose "scene_file" is
+  // the path the scene was given as: relative in the committed run, absolute here).
+  const auto without_scene_file = [](const std::string& text) {
+    std::string out;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("\"scene_file\":") == std::string::npos) out += line + "\n";
+    return out;
+  };
+  CHECK(without_scene_file(read_file(a / "result.json")) == without_scene_file(read_file(committed / "result.json")));
   for (const char* name : {"map.csv", "boundaries.csv", "intervals.csv", "map.gp", "map.png"}) {
     INFO(name);
     if (name == std::string("map.png") && !fs::exists(a / name)) continue;  // no gnuplot on PATH
