@@ -2,6 +2,9 @@
 // real cause, the flag or key the user wrote, and the value given.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <sstream>
+
 #include "app_test_util.hpp"
 
 using namespace quench::app::test;
@@ -110,6 +113,27 @@ TEST_CASE("app: quench friction marks the slope at |v| = a_T G_max singular inst
   CHECK_THAT(r.output, !Catch::Contains("108081159"));
   // Away from it the slope is printed: mu_bar'(0.2) = 0.103125 for the Stribeck law (README Fig. 5).
   CHECK_THAT(r.output, Catch::Contains("0.103125"));
+
+  // friction_curves.csv leaves the slope empty there (mu_bar itself is finite and kept).
+  const auto w = run_quench("friction --waveform sine --a-T 0.1 --v-range -0.6 0.6 --points 13 --no-plots --out " + shell_quote((dir / "out").string()), dir.path());
+  REQUIRE(w.status == 0);
+  const std::string csv = read_file(dir / "out" / "friction" / "friction_curves.csv");
+  std::istringstream lines(csv);
+  int singular_rows = 0, rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("sine,", 0) != 0) continue;
+    ++rows;
+    // waveform,a_T,v,mu_bar,slope: the edge |v| = a_T G_max = 0.1 to rounding of the grid
+    std::istringstream fields(line);
+    std::string field;
+    for (int i = 0; i < 3; ++i) std::getline(fields, field, ',');
+    const bool at_edge = std::abs(std::abs(std::stod(field)) - 0.1) < 1e-12;
+    const bool slope_empty = line.back() == ',';
+    CHECK(slope_empty == at_edge);
+    singular_rows += at_edge;
+  }
+  CHECK(rows == 13);
+  CHECK(singular_rows == 2);
 }
 
 TEST_CASE("app: the top-level help describes averaging, optimisation and simulation", "[app][cli][messages]") {

@@ -133,6 +133,28 @@ TEST_CASE("app: the map of a Stribeck scene includes the optimum of the largest 
   CHECK(r.optimize->map_waveform == "optimum K=3");
 }
 
+TEST_CASE("app: the map takes the largest K that is optimal, not a larger one that stopped early", "[app][optimize]") {
+  // One exchange round of 10 evaluations cannot settle K = 8 (its continuum check fails), while
+  // K = 1 under unit peak is the sine itself: the map must draw K = 1 and call nothing else optimum.
+  TempDir dir;
+  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
+      "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 8]\nmax_evaluations = 10\nmax_exchange_rounds = 1\n\n"
+      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n"));
+  const SceneResults r = run_scene(scene);
+  REQUIRE(r.optimize->rows.size() == 2);
+  REQUIRE(r.optimize->rows[0].primary.optimal());
+  REQUIRE_FALSE(r.optimize->rows[1].primary.optimal());
+  CHECK(r.optimize->map_waveform == "optimum K=1");
+  CHECK_FALSE(r.notices.complete());
+
+  // With no optimal K at all, the largest K's coefficients are drawn under a label that says so.
+  OptimizeOutput none = *r.optimize;
+  none.rows.erase(none.rows.begin());
+  const auto w = optimum_waveform(scene, none);
+  REQUIRE(w);
+  CHECK(w->label == "best found K=8 (max_iterations)");
+}
+
 TEST_CASE("app: an infeasible optimisation scene ends with a clear message and no optimum", "[app][optimize]") {
   TempDir dir;
   const Scene scene = parse_scene_file(write_file(dir / "infeasible.toml",

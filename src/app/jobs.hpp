@@ -343,8 +343,10 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress = {})
 /// exact shapes' objectives.
 OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law,
                             const ProgressFactory& progress = {});
-/// The optimum of the largest K that produced coefficients, as a fourier waveform (as_given) with
-/// a label unique in the scene ("optimum K=64"); none when no K produced coefficients.
+/// The optimum of the largest K whose run is optimal, as a fourier waveform (as_given) with a label
+/// unique in the scene ("optimum K=64"); when no K is optimal, the largest K that produced
+/// coefficients, labelled with its termination ("best found K=64 (max_iterations)"); none when no
+/// K produced coefficients.
 std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out);
 
 /// The [simulate] job (simulate_job.cpp): every run, its requested outputs, sweeps.

@@ -102,15 +102,27 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
 }
 
 std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out) {
-  const OptimizeRow* best = nullptr;
-  for (const auto& row : out.rows)
-    if (!row.primary.result.b.empty() && (best == nullptr || row.harmonics > best->harmonics)) best = &row;
+  // The largest K whose run is optimal; only when none is, the largest K with coefficients, labelled
+  // with its termination so the map and [optimize.verify] never call a non-optimum "optimum".
+  const auto largest = [&](bool optimal_only) {
+    const OptimizeRow* best = nullptr;
+    for (const auto& row : out.rows)
+      if (!row.primary.result.b.empty() && (!optimal_only || row.primary.optimal()) &&
+          (best == nullptr || row.harmonics > best->harmonics))
+        best = &row;
+    return best;
+  };
+  const OptimizeRow* best = largest(true);
+  const bool optimal = best != nullptr;
+  if (!optimal) best = largest(false);
   if (best == nullptr) return std::nullopt;
   WaveformSpec w;
   w.shape = ShapeKeyword::fourier;
   w.normalisation = Normalisation::as_given;
   w.b = best->primary.result.b;
-  w.label = "optimum K=" + std::to_string(best->harmonics);
+  w.label = optimal ? "optimum K=" + std::to_string(best->harmonics)
+                    : "best found K=" + std::to_string(best->harmonics) + " (" +
+                          std::string(to_string(best->primary.result.summary.termination)) + ")";
   const auto taken = [&](const std::string& label) {
     return std::any_of(scene.waveforms.begin(), scene.waveforms.end(), [&](const WaveformSpec& s) { return s.label == label; });
   };

@@ -86,7 +86,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     for (const auto& curve : r.friction_curves->curves)
       for (const auto& p : curve.points) {
         c.field(curve.waveform).num(curve.a_T).num(p.v);
-        c.field(empty_or(p.defined, p.mu_bar)).field(empty_or(p.defined, p.slope)).end();
+        c.field(empty_or(p.defined, p.mu_bar)).field(empty_or(p.defined && !p.singular, p.slope)).end();
       }
     files.push_back({"friction_curves.csv", c.take()});
   }

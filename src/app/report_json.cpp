@@ -80,7 +80,7 @@ json curves_json(const FrictionCurvesOutput& c) {
   }
   return {{"curves", curves}, {"file", "friction_curves.csv"},
           {"columns", {"waveform", "a_T", "v", "mu_bar", "slope"}},
-          {"note", "mu_bar and slope are empty in the CSV where friction is set-valued (v = 0 with a_T = 0)"}};
+          {"note", "mu_bar and slope are empty in the CSV where friction is set-valued (v = 0 with a_T = 0); slope is empty where |v| = a_T G_max to rounding (a square-root singularity: no finite slope)"}};
 }
 
 json thresholds_json(const ThresholdsOutput& t) {
