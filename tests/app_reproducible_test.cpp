@@ -68,7 +68,7 @@ TEST_CASE("app: re-running the committed fig9a scene reproduces its files byte f
     if (name != "timings.json") CHECK(read_file(a / name) == read_file(b / name));
   }
   CHECK(read_file(a / "result.json").find("seconds") == std::string::npos);
-  // Against the committed files: the data, scripts, image and result.json (whose "scene_file" is
+  // Against the committed files: the data, scripts and result.json (whose "scene_file" is
   // the path the scene was given as: relative in the committed run, absolute here).
   const auto without_scene_file = [](const std::string& text) {
     std::string out;
@@ -78,9 +78,10 @@ TEST_CASE("app: re-running the committed fig9a scene reproduces its files byte f
     return out;
   };
   CHECK(without_scene_file(read_file(a / "result.json")) == without_scene_file(read_file(committed / "result.json")));
-  for (const char* name : {"map.csv", "boundaries.csv", "intervals.csv", "map.gp", "map.png"}) {
+  // Not map.png: its bytes depend on the machine's gnuplot build and fonts (a fresh Debian 12 with
+  // only gnuplot-nox renders other glyphs), not on quench; the two runs above compare it.
+  for (const char* name : {"map.csv", "boundaries.csv", "intervals.csv", "map.gp"}) {
     INFO(name);
-    if (name == std::string("map.png") && !fs::exists(a / name)) continue;  // no gnuplot on PATH
     CHECK(read_file(a / name) == read_file(committed / name));
   }
 }
