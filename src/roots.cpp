@@ -52,7 +52,8 @@ FirstCrossing first_positive(const std::function<double(double)>& f, double a, d
   auto eval = [&](double t) {
     ++out.evaluations;
     const double v = f(t);
-    require(std::isfinite(v), "first_positive", "function is not finite at t = " + format_number(t, 17));
+    // the message is formatted only on failure: this runs at every evaluation of the stick search
+    if (!std::isfinite(v)) require(false, "first_positive", "function is not finite at t = " + format_number(t, 17));
     return v;
   };
   double fa = eval(a);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "law_kernel.hpp"
 #include "quench/error.hpp"
 #include "quench/waveform_breaks.hpp"
 #include "quench/polynomial_roots.hpp"
@@ -62,10 +63,10 @@ struct Rhs {
   static constexpr bool Work = X == Extra::work, Var = X == Extra::variational;
   static constexpr std::size_t N = Work ? 5 : (Var ? 7 : 2);
   using Vec = std::array<double, N>;
-  const SimulationModel& m;
+  LawKernel law;
   double zeta, F, v0, D = 0.0, aN = 0.0;
   PiecewiseWave tangential, normal;
-  explicit Rhs(const SimulationModel& model) : m(model), zeta(model.zeta), F(model.F), v0(model.v0) {
+  explicit Rhs(const SimulationModel& model) : law(*model.law), zeta(model.zeta), F(model.F), v0(model.v0) {
     if constexpr (Tangential) {
       D = model.tangential->amplitude;
       tangential = PiecewiseWave(model.tangential->waveform, model.tangential->frequency);
@@ -109,7 +110,10 @@ struct Rhs {
     // continued past w = 0: a step that holds an event sees a smooth right-hand side; the
     // event is then located on its dense output and only the part before it is kept
     const double load = normal_force(tau), w = sign * (v0 - y);
-    const double f = sign * load * m.law->mu_plus_continued(w);
+    double mu = 0.0, dmu = 0.0;
+    if constexpr (Var) law.both(w, mu, dmu);
+    else mu = law.mu(w);
+    const double f = sign * load * mu;
     double acc = -x + f;
     if constexpr (Damping) acc -= 2.0 * zeta * y;
     double g = 0.0;
@@ -126,7 +130,7 @@ struct Rhs {
     }
     if constexpr (Var) {
       // J = [[0, 1], [−1, c]], c = ∂x''/∂x' = −2ζ − F(t) μ₊'(w); Φ' = J Φ
-      double c = -load * m.law->dmu_plus_continued(w);
+      double c = -load * dmu;
       if constexpr (Damping) c -= 2.0 * zeta;
       ds[2] = s[4];
       ds[3] = s[5];

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "quench/waveform_shapes.hpp"
+
 namespace quench {
 
 using std::numbers::pi;
@@ -22,7 +24,13 @@ std::vector<double> phase_breaks(const Waveform& w) {
   return out;
 }
 
-PiecewiseWave::PiecewiseWave(const Waveform& w, double R) : waveform_(&w), R_(R), breaks_(phase_breaks(w)) {}
+PiecewiseWave::PiecewiseWave(const Waveform& w, double R)
+    : waveform_(&w), scale_(w.scale()), R_(R), breaks_(phase_breaks(w)) {
+  const WaveformShape& shape = w.shape();
+  if (dynamic_cast<const SineShape*>(&shape)) shape_ = Shape::sine;
+  else if (dynamic_cast<const TriangleShape*>(&shape)) shape_ = Shape::triangle;
+  else if (dynamic_cast<const SquareShape*>(&shape)) shape_ = Shape::square;
+}
 
 void PiecewiseWave::start(double t) {
   constexpr double two_pi = 2 * pi;

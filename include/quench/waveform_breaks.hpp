@@ -44,7 +44,7 @@ class PiecewiseWave {
     double r = phase_ + R_ * tau;
     if (breaks_.empty()) return smooth_value(r);
     r = std::clamp(r, lo_, hi_);
-    return first_half_ ? waveform_->g_half(r) : -waveform_->g_half(std::clamp(r - kPi, 0.0, kPi));
+    return first_half_ ? g_half(r) : -g_half(std::clamp(r - kPi, 0.0, kPi));
   }
   /// Moves now on by dt ≥ 0. `onto_end`: the move ends exactly on the current piece's end (dt is
   /// to_piece_end()); the phase is set to the break and the next piece is selected.
@@ -62,10 +62,25 @@ class PiecewiseWave {
     constexpr double two_pi = 2 * kPi;
     if (r >= two_pi) r -= two_pi * std::floor(r / two_pi);
     if (r == 0.0 || r == kPi) return 0.0;
-    return r < kPi ? waveform_->g_half(r) : -waveform_->g_half(r - kPi);
+    return r < kPi ? g_half(r) : -g_half(r - kPi);
+  }
+  // The built-in shapes' formulas inlined (the same expressions as waveform_shapes.cpp, so the
+  // values are bit-identical): the integrators evaluate g at every stage, and a virtual call
+  // there cost more than the formula. Other shapes go through the virtual call.
+  enum class Shape { other, sine, triangle, square };
+  double g_half(double r) const {
+    switch (shape_) {
+      case Shape::sine: return scale_ * std::sin(r);
+      case Shape::triangle: return scale_ * (r <= 0.5 * kPi ? 2.0 * r / kPi : 2.0 * (kPi - r) / kPi);
+      case Shape::square: return scale_ * 1.0;
+      case Shape::other: break;
+    }
+    return waveform_->g_half(r);
   }
   void select_piece();  // the piece holding phase_ (forward side at a break)
   const Waveform* waveform_ = nullptr;
+  Shape shape_ = Shape::other;
+  double scale_ = 1.0;  // the waveform's scale, for the inlined shapes
   double R_ = 1.0;
   std::vector<double> breaks_;
   std::size_t piece_ = 0;

@@ -1,0 +1,102 @@
+// The right-hand side inlines the built-in laws and waveform shapes (src/law_kernel.hpp,
+// PiecewiseWave); any other law or shape goes through its virtual functions. The reference here
+// is that virtual path: wrappers that forward to a built-in law or shape but are not recognised
+// as one must give runs equal to the last bit.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "quench/friction.hpp"
+#include "quench/simulate.hpp"
+#include "quench/waveform_shapes.hpp"
+
+using namespace quench;
+
+namespace {
+
+// Forwards every call to another law: not a DecreasingLaw or StribeckLaw to the kernel.
+class OpaqueLaw final : public FrictionLaw {
+ public:
+  explicit OpaqueLaw(const FrictionLaw& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  double mu_plus(double w) const override { return inner_.mu_plus(w); }
+  double dmu_plus(double w) const override { return inner_.dmu_plus(w); }
+  double mu_plus_continued(double w) const override { return inner_.mu_plus_continued(w); }
+  double dmu_plus_continued(double w) const override { return inner_.dmu_plus_continued(w); }
+  double velocity_scale() const override { return inner_.velocity_scale(); }
+  std::vector<LawParameter> parameters() const override { return inner_.parameters(); }
+
+ private:
+  const FrictionLaw& inner_;
+};
+
+// Forwards every call to another shape: not a built-in shape to PiecewiseWave.
+class OpaqueShape final : public WaveformShape {
+ public:
+  explicit OpaqueShape(std::shared_ptr<const WaveformShape> inner) : inner_(std::move(inner)) {}
+  WaveformKind kind() const override { return inner_->kind(); }
+  double g_half(double t) const override { return inner_->g_half(t); }
+  double H(double tau) const override { return inner_->H(tau); }
+  std::vector<double> breakpoints() const override { return inner_->breakpoints(); }
+  double curvature_bound() const override { return inner_->curvature_bound(); }
+  double solve_H(double h) const override { return inner_->solve_H(h); }
+  WaveformMoments moments() const override { return inner_->moments(); }
+
+ private:
+  std::shared_ptr<const WaveformShape> inner_;
+};
+
+SimulationModel model(const FrictionLaw& law, const Waveform& w) {
+  SimulationModel m;
+  m.law = &law;
+  m.v0 = 0.3;
+  m.tangential = TangentialDither{w, 3.0, 10.0};
+  return m;
+}
+
+void require_same(const SimulationSummary& a, const SimulationSummary& b) {
+  REQUIRE(a.status == b.status);
+  CHECK(a.steps == b.steps);
+  CHECK(a.rejected == b.rejected);
+  CHECK(a.stick_events + a.reversal_events == b.stick_events + b.reversal_events);
+  CHECK(a.final_state.x == b.final_state.x);  // bit for bit
+  CHECK(a.final_state.y == b.final_state.y);
+  CHECK(a.variational.has_value() == b.variational.has_value());
+  if (a.variational && b.variational) {
+    for (int i = 0; i < 4; ++i) CHECK(a.variational->phi[i] == b.variational->phi[i]);
+    CHECK(a.variational->trace_integral == b.variational->trace_integral);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("inlined friction laws give the virtual path's runs to the last bit", "[simulate][kernels]") {
+  const DecreasingLaw decreasing(0.4, 0.29, 0.2);
+  const StribeckLaw stribeck(0.4, 0.29, 0.5);
+  for (const FrictionLaw* law : {static_cast<const FrictionLaw*>(&decreasing), static_cast<const FrictionLaw*>(&stribeck)}) {
+    const OpaqueLaw opaque(*law);
+    for (bool variational : {false, true}) {
+      IntegratorOptions o;
+      o.variational = variational;
+      const Waveform w = Waveform::triangle();
+      const auto fast = simulate(model(*law, w), {}, 60.0, o);
+      const auto slow = simulate(model(opaque, w), {}, 60.0, o);
+      INFO(law->name());
+      REQUIRE(fast.stick_events + fast.reversal_events > 4);  // the events' paths are exercised
+      require_same(fast, slow);
+    }
+  }
+}
+
+TEST_CASE("inlined waveform shapes give the virtual path's runs to the last bit", "[simulate][kernels]") {
+  const DecreasingLaw law(0.4, 0.29, 0.2);
+  for (const Waveform& builtin : {Waveform::sine(), Waveform::triangle(), Waveform::square()}) {
+    const Waveform scaled = builtin.scaled(0.75);  // the scale is applied as Waveform::g_half does
+    const Waveform opaque(std::make_shared<OpaqueShape>(std::shared_ptr<const WaveformShape>(
+                              &scaled.shape(), [](const WaveformShape*) {})),
+                          scaled.scale());
+    const auto fast = simulate(model(law, scaled), {}, 60.0);
+    const auto slow = simulate(model(law, opaque), {}, 60.0);
+    require_same(fast, slow);
+  }
+}
