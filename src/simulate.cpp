@@ -141,6 +141,25 @@ struct Rhs {
   }
 };
 
+// The run's time as a compensated sum of its steps (Kahan/Møller two-sum): t advanced by
+// t += h rounds at ulp(t) every step (2.3e-13 at t = 2000), and over 10⁵ steps that random walk
+// moved the end of a Fig. 11 run by ~3e-11 in time, 3e-10 in x', whatever the tolerance. The
+// forcing never saw it (it carries its own phase), only the end of the run did.
+struct RunTime {
+  double t = 0.0, lo = 0.0;  // the time is t + lo, |lo| ≤ ulp(t)/2
+  double remaining(double t_end) const { return (t_end - t) - lo; }
+  void advance(double dt) {
+    const double sum = t + dt, b = sum - t;
+    lo += (t - (sum - b)) + (dt - b);
+    t = sum + lo;  // fold the compensation back in
+    lo -= t - sum;
+  }
+  void set(double value) {
+    t = value;
+    lo = 0.0;
+  }
+};
+
 // The event function on one step: w(θ) = sign·(v0 − y(θ)) in the power basis of θ.
 template <class Dense>
 std::array<double, Dense::degree + 1> slip_velocity_polynomial(const Dense& d, double sign, double v0) {
@@ -210,7 +229,9 @@ class Integrator {
       s[2] = 1.0;  // Φ(t0) = I
       s[5] = 1.0;
     }
-    double t = start.t;
+    RunTime now;
+    now.set(start.t);
+    double& t = now.t;
     f_.start(t);
     Phase phase = initial_phase(s);
     double h = std::min(h_max_, 1e-3);
@@ -232,7 +253,7 @@ class Integrator {
           break;
         }
         stick_segment(t, end.t, dither_phase0, s, sum);
-        t = end.t;
+        now.set(end.t);
         if (t >= t_end) break;
         phase = end.direction > 0 ? Phase::slip_positive : Phase::slip_negative;
         ++sum.unstick_events;
@@ -245,7 +266,8 @@ class Integrator {
       auto rhs = [this, sign](double tau, const Vec& z, Vec& dz) { f_(tau, z, sign, dz); };
       // the step lies on one smooth piece of the forcing and ends on its end at the latest
       const double to_break = f_.to_break();
-      const double hh = std::min({h, h_max_, t_end - t, to_break});
+      const double remaining = now.remaining(t_end);
+      const double hh = std::min({h, h_max_, remaining, to_break});
       const bool on_break = hh == to_break;  // the step ends on a break: the forcing may jump
       Vec out;
       const double err = stepper_.step(rhs, 0.0, s, hh, o_.rel_tol, o_.abs_tol, k1, out);
@@ -278,7 +300,8 @@ class Integrator {
         // the forcing may jump
         k1 = on_break ? rk::FirstStage::evaluate : rk::FirstStage::from_last;
         f_.advance(hh, on_break);
-        t = hh == t_end - t ? t_end : t + hh;
+        if (hh == remaining) now.set(t_end);
+        else now.advance(hh);
         ++sum.steps;
         h = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -kExponent));
         continue;
@@ -302,7 +325,7 @@ class Integrator {
       if (obs_) segment(t, t + he, phase, stepper_.dense(rhs));
       ++sum.steps;
       s = at_event;
-      t += he;
+      now.advance(he);
       f_.advance(he, false);
       s[1] = m_.v0;
       const double req = required_force(0.0, s[0]);

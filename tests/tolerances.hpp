@@ -23,5 +23,9 @@ inline constexpr double averaging_amplitude_rel = 0.1;
 /// The envelope ratio of two windows of a decaying oscillation vs exp(−σ Δt): the extremes that
 /// set a window's range sit up to half a cycle apart, an O(σπ) = 1% effect at σ = 0.003; twice that.
 inline constexpr double envelope_ratio_rel = 0.02;
+/// Final states of one long stick-slip run (Fig. 11, t = 2000, ~10⁵ steps) that must agree: the
+/// motion contracts (|Φ| ~ 1e-48 over the run), so only the integrators' own errors separate them;
+/// ten times the 1e-12 spread the compensated run time leaves (the uncompensated t drifted 3e-10).
+inline constexpr double long_run_final_abs = 2e-11;
 
 }  // namespace quench::test
