@@ -3,7 +3,8 @@
 // odeiv2 rk8pd with the paper's switching method (integrate, and when the slip velocity changes
 // sign, back up and re-integrate with bisected steps until the switching time converges), in
 // the same process. Accuracy of each is the final-state error against quench (DOP853) at rel_tol
-// 1e-13; quench's times are the best of 10 runs.
+// 1e-13 (good to ~2e-11 since the run's time is a compensated sum); quench's times are the best
+// of 10 runs. The last line is issue 11's target: the cheapest quench run within 2e-10.
 //   build/bench/integrator_bench
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -119,8 +120,12 @@ int main() {
   std::printf("Fig. 11 run, triangle, D_T = 8, t in [0, 2000]; errors of the final state vs quench at 1e-13\n");
   std::printf("%-34s %10s %10s %12s\n", "method", "tolerance", "time [ms]", "error");
   double quench_ms = 0.0, quench_err = 0.0;
+  // the issue-11 target: the cheapest method and tolerance whose final state is within 2e-10
+  const double target_err = 2e-10;
+  double target_ms = HUGE_VAL, target_e = 0.0, target_tol = 0.0;
+  RkMethod target_method = RkMethod::dop853;
   for (RkMethod method : {RkMethod::dopri5, RkMethod::dop853}) {
-    for (double tol : {1e-8, 1e-10}) {
+    for (double tol : {1e-8, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
       IntegratorOptions o;
       o.method = method;
       o.rel_tol = tol;
@@ -142,12 +147,18 @@ int main() {
         quench_ms = best;
         quench_err = e;
       }
+      if (e <= target_err && best < target_ms) {
+        target_ms = best;
+        target_e = e;
+        target_tol = tol;
+        target_method = method;
+      }
     }
   }
   // The reference at several tolerances; "equal accuracy" is its cheapest run at least as
   // accurate as quench's default run (fair to the reference: a looser tolerance that still
   // reaches the accuracy counts).
-  double ref_ms = HUGE_VAL, ref_err = 0.0;
+  double ref_ms = HUGE_VAL, ref_err = 0.0, ref_target_ms = HUGE_VAL, ref_target_err = 0.0;
   for (double tol : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 1e-12}) {
     long steps = 0;
     const auto t0 = Clock::now();
@@ -159,6 +170,10 @@ int main() {
       ref_ms = ms;
       ref_err = e;
     }
+    if (e <= target_e && ms < ref_target_ms) {
+      ref_target_ms = ms;
+      ref_target_err = e;
+    }
   }
   if (std::isfinite(ref_ms))
     std::printf("default (%s) at 1e-10: %.1f ms, error %.1e; reference at equal accuracy: %.1f ms, error %.1e: %.1fx faster\n",
@@ -166,5 +181,14 @@ int main() {
                 ref_ms / quench_ms);
   else
     std::printf("the reference did not reach quench's accuracy %.1e at any tolerance tried\n", quench_err);
+  if (!std::isfinite(target_ms))
+    std::printf("target (error <= %.0e): no quench run tried reached it\n", target_err);
+  else if (std::isfinite(ref_target_ms))
+    std::printf("target (error <= %.0e): cheapest quench run %s at %.0e: %.1f ms, error %.1e; reference at equal accuracy: %.1f ms, error %.1e: %.1fx faster\n",
+                target_err, std::string(to_string(target_method)).c_str(), target_tol, target_ms, target_e, ref_target_ms,
+                ref_target_err, ref_target_ms / target_ms);
+  else
+    std::printf("target (error <= %.0e): cheapest quench run %s at %.0e: %.1f ms, error %.1e; the reference did not reach it\n",
+                target_err, std::string(to_string(target_method)).c_str(), target_tol, target_ms, target_e);
   return 0;
 }
