@@ -11,19 +11,19 @@ set ylabel "{/:Italic x}'_n"
 unset key
 set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10: section t = 2 pi n / R_T (R_T = 10), t >= 240 (transient skipped)' noenhanced
 set title 'undithered, v0 = 0.05' noenhanced
-set xrange [0.14654766516130302:0.45624780085579386]
-set yrange [-0.15030540474165313:0.05953835260674539]
+set xrange [0.14654766516130563:0.45624780085579325]
+set yrange [-0.15030540474165321:0.05953835260674539]
 plot 'poincare.csv' using (($1 == 0 && $5 >= 240) ? $6 : NaN):(($1 == 0 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.2585903727004756:0.39777255536267564]
-set yrange [-0.09939768737504467:0.025072178980989165]
+set xrange [0.2585903727004637:0.39777255536266454]
+set yrange [-0.09939768737505249:0.02507217898107277]
 plot 'poincare.csv' using (($1 == 1 && $5 >= 240) ? $6 : NaN):(($1 == 1 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'sine, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.30421351800371876:0.38056211870006185]
-set yrange [-0.07718337253205507:-0.008197117151789113]
+set xrange [0.3042135180036951:0.38056211870004697]
+set yrange [-0.07718337253206933:-0.008197117151771618]
 plot 'poincare.csv' using (($1 == 2 && $5 >= 240) ? $6 : NaN):(($1 == 2 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'square, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.3100476199517815:0.312047619951852]
-set yrange [-0.06307832648695468:-0.061078326486507684]
+set xrange [0.31004761995169844:0.31204761995184155]
+set yrange [-0.06307832648748006:-0.061078326486574644]
 plot 'poincare.csv' using (($1 == 3 && $5 >= 240) ? $6 : NaN):(($1 == 3 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot

@@ -11,19 +11,19 @@ set ylabel "{/:Italic x}'_n"
 unset key
 set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14: section t = 2 pi n / R_T (R_T = 10), t >= 1600 (transient skipped)' noenhanced
 set title 'undithered, v0 = 1' noenhanced
-set xrange [0.28768352832914595:0.2937786280687037]
-set yrange [-0.0029697357840774738:0.002950381782440203]
+set xrange [0.28768352832914584:0.29377862806870375]
+set yrange [-0.0029697357840740395:0.002950381782436803]
 plot 'poincare.csv' using (($1 == 0 && $5 >= 1600) ? $6 : NaN):(($1 == 0 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 4.5, v0 = 1' noenhanced
-set xrange [-0.4203854226450816:1.0110108881685795]
-set yrange [-1.108924230441169:0.3959092001284855]
+set xrange [-0.42038542265405626:1.0110108880926574]
+set yrange [-1.1089242304405924:0.39590920012814973]
 plot 'poincare.csv' using (($1 == 1 && $5 >= 1600) ? $6 : NaN):(($1 == 1 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 8, v0 = 1' noenhanced
-set xrange [-0.11870883540818543:0.7070199406072283]
-set yrange [-1.0654231456957395:-0.20305417246048607]
+set xrange [-0.11870883538723845:0.7070199406255983]
+set yrange [-1.0654231456955712:-0.20305417246072408]
 plot 'poincare.csv' using (($1 == 2 && $5 >= 1600) ? $6 : NaN):(($1 == 2 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 14, v0 = 1' noenhanced
-set xrange [0.19515100896740037:0.19715100911078945]
-set yrange [-1.1113819902250042:-1.1091614467744377]
+set xrange [0.19515100888484965:0.19715100888510295]
+set yrange [-1.1113819902036521:-1.1091614467666544]
 plot 'poincare.csv' using (($1 == 3 && $5 >= 1600) ? $6 : NaN):(($1 == 3 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot
