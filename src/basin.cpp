@@ -32,6 +32,21 @@ SimState start(const BasinPoint& p, double v0) {
   return {0.0, p.x, p.v, phase};
 }
 
+/// Initial condition i of a random draw with `seed`, or grid cell i.
+BasinPoint basin_point(const BasinOptions& o, std::uint64_t seed, std::size_t i) {
+  const BasinRegion& r = o.region;
+  double u = 0.0, w = 0.0;
+  if (o.sampling == BasinSampling::random) {
+    u = counter_uniform(seed, 2 * i);
+    w = counter_uniform(seed, 2 * i + 1);
+  } else {
+    const std::size_t ny = static_cast<std::size_t>(o.ny);
+    u = (static_cast<double>(i / ny) + 0.5) / o.nx;
+    w = (static_cast<double>(i % ny) + 0.5) / o.ny;
+  }
+  return {r.x_lo + (r.x_hi - r.x_lo) * u, r.v_lo + (r.v_hi - r.v_lo) * w};
+}
+
 void tally(BasinStability& b, const std::vector<LongRunState>& states) {
   std::array<long, EnumNames<LongRunState>::table.size()> counts{};
   long reached = 0;
@@ -42,6 +57,21 @@ void tally(BasinStability& b, const std::vector<LongRunState>& states) {
   const long n = static_cast<long>(states.size());
   for (std::size_t i = 0; i < counts.size(); ++i) b.states[i] = basin_fraction(counts[i], n);
   b.reached = basin_fraction(reached, n);
+}
+
+/// The basin of items [first, first + n): their states tallied, the runs that stopped counted.
+template <class Item, class StateOf, class StoppedOf>
+BasinStability summarise(const std::vector<Item>& items, std::size_t first, std::size_t n,
+                         const std::vector<LongRunState>& reached, StateOf state_of, StoppedOf stopped_of) {
+  BasinStability b;
+  b.reached_states = reached;
+  std::vector<LongRunState> states(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    states[i] = state_of(items[first + i]);
+    if (stopped_of(items[first + i])) ++b.stopped;
+  }
+  tally(b, states);
+  return b;
 }
 
 }  // namespace
@@ -76,20 +106,8 @@ double counter_uniform(std::uint64_t seed, std::uint64_t counter) {
 
 std::vector<BasinPoint> basin_initial_conditions(const BasinOptions& o) {
   o.validate();
-  const BasinRegion& r = o.region;
   std::vector<BasinPoint> out(o.count());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    double u = 0.0, w = 0.0;
-    if (o.sampling == BasinSampling::random) {
-      u = counter_uniform(o.seed, 2 * i);
-      w = counter_uniform(o.seed, 2 * i + 1);
-    } else {
-      const std::size_t ny = static_cast<std::size_t>(o.ny);
-      u = (static_cast<double>(i / ny) + 0.5) / o.nx;
-      w = (static_cast<double>(i % ny) + 0.5) / o.ny;
-    }
-    out[i] = {r.x_lo + (r.x_hi - r.x_lo) * u, r.v_lo + (r.v_hi - r.v_lo) * w};
-  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = basin_point(o, o.seed, i);
   return out;
 }
 
@@ -132,19 +150,48 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
   std::vector<BasinStability> out(models.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
     BasinStability& b = out[m];
-    b.reached_states = o.reached;
-    std::vector<LongRunState> states(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      states[i] = outcomes[m * n + i].state;
-      if (outcomes[m * n + i].status != SimStatus::completed) ++b.stopped;
-    }
-    tally(b, states);
+    b = summarise(
+        outcomes, m * n, n, o.reached, [](const LongRun& r) { return r.state; },
+        [](const LongRun& r) { return r.status != SimStatus::completed; });
     if (keep_outcomes) {
       b.initial = initial;
       b.outcomes.assign(outcomes.begin() + static_cast<std::ptrdiff_t>(m * n),
                         outcomes.begin() + static_cast<std::ptrdiff_t>((m + 1) * n));
     }
   }
+  return out;
+}
+
+std::uint64_t basin_cell_seed(std::uint64_t seed, std::size_t cell) {
+  // 63 bits: a TOML integer holds it, so one cell can be rerun as a single [basin] scene
+  return splitmix64(splitmix64(seed) ^ splitmix64(static_cast<std::uint64_t>(cell))) >> 1;
+}
+
+std::vector<BasinStability> basin_map(const std::vector<SimulationModel>& cells, const BasinOptions& o,
+                                      const ParallelOptions& parallel,
+                                      const std::function<void(std::size_t, std::size_t)>& progress) {
+  require(!cells.empty(), "cells", "needs at least one cell");
+  o.validate();
+  for (const SimulationModel& m : cells) m.validate();
+  const std::size_t n = o.count();
+  // Only the verdict per run: a publication-size map has 10^7 runs and more.
+  struct Verdict {
+    LongRunState state;
+    bool stopped;
+  };
+  const std::vector<Verdict> verdicts = parallel_map<Verdict>(
+      n * cells.size(),
+      [&](std::size_t k) {
+        const SimulationModel& m = cells[k / n];
+        const BasinPoint p = basin_point(o, basin_cell_seed(o.seed, k / n), k % n);
+        const LongRun r = classify_long_run(m, start(p, m.v0), o.t_end, o.long_run, o.integrator);
+        return Verdict{r.state, r.status != SimStatus::completed};
+      },
+      parallel, progress);
+  std::vector<BasinStability> out;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    out.push_back(summarise(
+        verdicts, c * n, n, o.reached, [](const Verdict& v) { return v.state; }, [](const Verdict& v) { return v.stopped; }));
   return out;
 }
 

@@ -201,3 +201,112 @@ TEST_CASE("app: a basin whose runs all reach t_end reports no stopped runs and n
   CHECK_THAT(console_summary(r), !Catch::Contains("undecided:"));
   CHECK(results_json(r)["outputs"]["basin"]["stopped_early"] == 0);
 }
+
+namespace {
+
+// Fig. 11's system (decreasing law, triangle dither, R_T = 10): a 2 x 2 (D_T, v0) map, 3 random
+// initial conditions per cell, short runs (the map's cells against single [basin] scenes).
+const std::string map_head =
+    "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n"
+    "[basin]\nv0 = 1.0\nt_end = 150.0\nx_range = [-1.0, 1.0]\nv_range = [-1.0, 1.0]\npoints = 3\nseed = 5\n"
+    "[basin.tangential]\nwaveform = \"triangle\"\nR_T = 10.0\n";  // [basin.map] opens on line 15
+const std::string small_map = "[basin.map]\nD_T_range = [4.0, 14.0]\nD_T_points = 2\nv0_range = [0.8, 1.2]\nv0_points = 2\n";
+
+}  // namespace
+
+TEST_CASE("app: [basin.map] parses its ranges; its errors name file, line and key", "[app][basin]") {
+  TempDir dir;
+  const Scene s = parse(dir, map_head + small_map);
+  REQUIRE(s.basin->map);
+  CHECK(s.basin->map->D_T == std::vector<double>{4.0, 14.0});
+  CHECK(s.basin->map->v0 == std::vector<double>{0.8, 1.2});
+  CHECK_THAT(error_of(dir, map_head + "[basin.map]\nv0_range = [0.8, 1.2]\n"),
+             Catch::Contains("basin.toml:15: key 'basin.map.D_T_range'") && Catch::Contains("missing"));
+  CHECK_THAT(error_of(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\n"),
+             Catch::Contains("basin.toml:15: key 'basin.map.v0_range'") && Catch::Contains("missing"));
+  CHECK_THAT(error_of(dir, map_head + small_map + "v0_pionts = 3\n"),
+             Catch::Contains("basin.toml:20: key 'basin.map.v0_pionts'") && Catch::Contains("did you mean 'v0_points'"));
+  CHECK_THAT(error_of(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nD_T_points = 1\nv0_range = [0.8, 1.2]\n"),
+             Catch::Contains("basin.toml:17: key 'basin.map.D_T_points'") && Catch::Contains("between 2 and"));
+  CHECK_THAT(error_of(dir, map_head + "[basin.map]\nD_T_range = [-1.0, 14.0]\nv0_range = [0.8, 1.2]\n"),
+             Catch::Contains("basin.toml:16: key 'basin.map.D_T_range'") && Catch::Contains(">= 0"));
+  CHECK_THAT(error_of(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nv0_range = [1.2, 0.8]\n"),
+             Catch::Contains("basin.toml:17: key 'basin.map.v0_range'") && Catch::Contains("lo < hi"));
+  CHECK_THAT(error_of(dir, system_text + basin_head + small_map),
+             Catch::Contains("basin.toml:15: key 'basin.map'") && Catch::Contains("[basin.tangential]"));
+}
+
+TEST_CASE("app: every [basin.map] cell equals the single [basin] at its (D_T, v0) with the cell's seed", "[app][basin]") {
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, map_head + small_map));
+  REQUIRE(r.basin->map);
+  const BasinMapOutput& map = *r.basin->map;
+  REQUIRE(map.cells.size() == 4);
+  const std::vector<std::pair<double, double>> at{{4.0, 0.8}, {4.0, 1.2}, {14.0, 0.8}, {14.0, 1.2}};  // D_T-major
+  for (std::size_t c = 0; c < at.size(); ++c) {
+    INFO("cell " << c);
+    CHECK(map.cells[c].D_T == at[c].first);
+    CHECK(map.cells[c].v0 == at[c].second);
+    // independent path: a scene of its own, no map, the cell's parameters and seed
+    const std::string single = "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n[basin]\nv0 = " +
+                               scene_number(at[c].second) +
+                               "\nt_end = 150.0\nx_range = [-1.0, 1.0]\nv_range = [-1.0, 1.0]\npoints = 3\nseed = " +
+                               std::to_string(basin_cell_seed(5, c)) + "\n[basin.tangential]\nwaveform = \"triangle\"\nD_T = " +
+                               scene_number(at[c].first) + "\nR_T = 10.0\n";
+    const SceneResults alone = run_scene(parse(dir, single));
+    for (std::size_t s = 0; s < alone.basin->basin.states.size(); ++s)
+      CHECK(map.cells[c].basin.states[s].count == alone.basin->basin.states[s].count);
+    CHECK(map.cells[c].basin.reached.count == alone.basin->basin.reached.count);
+    CHECK(map.cells[c].basin.stopped == alone.basin->basin.stopped);
+  }
+  // averaging: at v0 = 0.8 and 1.2 sliding is averaging-unstable somewhere in D_T 4 ... 14 (Fig. 11: 5.54 ... 12.73 at v0 = 1)
+  REQUIRE(map.averaging_unstable_D_T.size() == 2);
+  CHECK(!map.averaging_unstable_D_T[1].empty());
+}
+
+TEST_CASE("app: a [basin.map] writes basin_map.csv, the heat map, JSON and the projected cost", "[app][basin]") {
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, map_head + small_map));
+  const BasinMapOutput& map = *r.basin->map;
+  std::string csv, averaging;
+  for (const auto& f : csv_files(r)) {
+    if (f.name == "basin_map.csv") csv = f.content;
+    if (f.name == "basin_map_averaging.csv") averaging = f.content;
+  }
+  CHECK(lines(csv) == 5);  // header + 4 cells
+  CHECK_THAT(csv, Catch::StartsWith("D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped,"));
+  CHECK_THAT(csv, Catch::Contains("\n4,0.8,3,"));
+  CHECK_THAT(averaging, Catch::StartsWith("v0,D_T_lo,D_T_hi\n"));
+  std::string script;
+  for (const auto& p : plot_scripts(r))
+    if (p.script_name == "basin_map.gp") script = p.content;
+  CHECK_THAT(script, Catch::Contains("with image") && Catch::Contains("set cbrange [0:1]") &&
+                         Catch::Contains("basin_map_averaging.csv"));
+  // the projection: runs x time per run / cores, time per run = CPU time / runs (4 cells x 3)
+  CHECK(map.per_run_seconds == Approx(map.cpu_seconds / 12.0).epsilon(1e-12));
+  CHECK(map.cpu_seconds > 0.0);
+  CHECK(projected_seconds(4e7, 0.01, 64) == Approx(4e7 * 0.01 / 64).epsilon(1e-15));
+  const nlohmann::json j = results_json(r);
+  const nlohmann::json& p = j["outputs"]["basin"]["map"]["publication_map"];
+  CHECK(p["runs"] == 200.0 * 200.0 * 1000.0);
+  CHECK(p["core_seconds"].get<double>() == Approx(4e7 * map.per_run_seconds).epsilon(1e-12));
+  REQUIRE(p["on_cores"].size() == 3);
+  for (const auto& c : p["on_cores"])
+    CHECK(c["wall_seconds"].get<double>() == Approx(4e7 * map.per_run_seconds / c["cores"].get<double>()).epsilon(1e-12));
+  CHECK(j["outputs"]["basin"]["map"]["cells"].size() == 4);
+  CHECK(finite_everywhere(j));
+  CHECK_THAT(console_summary(r), Catch::Contains("time per run") && Catch::Contains("200 x 200 x 1000 map (40000000 runs)") &&
+                                     Catch::Contains("on 1024 cores"));
+}
+
+TEST_CASE("app: map runs that stop before t_end mark basin.map incomplete", "[app][basin][incomplete]") {
+  TempDir dir;
+  const SceneResults r = run_scene(parse(dir, map_head + "[basin.integrator]\nmax_steps = 50\n" + small_map));
+  long stopped = 0;
+  for (const auto& c : r.basin->map->cells) stopped += c.basin.stopped;
+  CHECK(stopped == 12);
+  bool marked = false;
+  for (const auto& n : r.notices.incomplete)
+    marked = marked || (n.key == "basin.map" && n.message.find("12 runs stopped before t_end in 4 of 4 cells") != std::string::npos);
+  CHECK(marked);
+}

@@ -99,3 +99,36 @@ TEST_CASE("app cost: quench run refuses a costly scene without --yes, runs it wi
     CHECK_FALSE(fs::exists(out));
   }
 }
+
+namespace {
+
+std::string basin_map_scene(int cells, int points) {
+  return "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n[basin]\nv0 = 1.0\nt_end = 200.0\n"
+         "x_range = [-1.0, 1.0]\nv_range = [-1.0, 1.0]\npoints = " + std::to_string(points) +
+         "\n[basin.tangential]\nwaveform = \"triangle\"\nR_T = 10.0\n[basin.map]\nD_T_range = [2.0, 14.0]\nD_T_points = " +
+         std::to_string(cells) + "\nv0_range = [0.6, 1.4]\nv0_points = " + std::to_string(cells) + "\n";
+}
+
+double part_seconds(const CostEstimate& c, const std::string& prefix) {
+  for (const auto& p : c.parts)
+    if (p.what.rfind(prefix, 0) == 0) return p.seconds;
+  return -1.0;
+}
+
+}  // namespace
+
+TEST_CASE("app cost: a basin map is estimated, within a small factor of its measured time per run", "[app][cost][basin]") {
+  // A publication-size map (200 x 200 cells x 1000 initial conditions) is far above the thresholds.
+  CHECK(estimate(basin_map_scene(200, 1000)).above({}));
+  CHECK(part_seconds(estimate(basin_map_scene(4, 10)), "basin map: 16 cells x 10 runs") > 0.0);
+  CHECK(part_seconds(estimate(basin_map_scene(8, 10)), "basin map") ==
+        Approx(4.0 * part_seconds(estimate(basin_map_scene(4, 10)), "basin map")));
+  // measured: the map's own time per run (CPU time / runs) against the estimate per run
+  const Scene s = parse_scene_string(basin_map_scene(2, 4), "cost.toml");
+  const SceneResults r = run_scene(s);
+  const double measured = r.basin->map->per_run_seconds;
+  const double predicted = part_seconds(estimate_cost(s, 1), "basin map") / 16.0;
+  INFO("measured " << measured << " s per run, estimated " << predicted << " s");
+  CHECK(predicted > measured / 8.0);
+  CHECK(predicted < measured * 8.0);
+}

@@ -159,3 +159,47 @@ TEST_CASE("basin: bad options throw", "[basin]") {
   o.nx = 0;
   CHECK_THROWS_AS(o.validate(), InputError);
 }
+
+TEST_CASE("basin: a map cell is the single basin drawn with the cell's seed; any thread count gives the same map",
+          "[basin]") {
+  BasinOptions o;
+  o.region = {-2.0, 2.0, 0.0, 2.0};
+  o.points = 5;
+  o.seed = 3;
+  o.t_end = 300.0;
+  o.reached = {LongRunState::steady_sliding, LongRunState::decaying};
+  const std::vector<SimulationModel> cells{bstab(1.0), bstab(1.5), bstab(1.9)};
+  const auto one = basin_map(cells, o, ParallelOptions{1});
+  const auto two = basin_map(cells, o, ParallelOptions{2});
+  REQUIRE(one.size() == 3);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    INFO("cell " << c);
+    BasinOptions alone_options = o;
+    alone_options.seed = basin_cell_seed(o.seed, c);
+    const BasinStability alone = basin_stability(cells[c], alone_options);  // independent path: the single basin
+    for (std::size_t s = 0; s < alone.states.size(); ++s) {
+      CHECK(one[c].states[s].count == alone.states[s].count);
+      CHECK(two[c].states[s].count == alone.states[s].count);
+    }
+    CHECK(one[c].reached.count == alone.reached.count);
+    CHECK(one[c].reached.standard_error == alone.reached.standard_error);
+    CHECK(one[c].stopped == alone.stopped);
+    CHECK(one[c].outcomes.empty());
+  }
+  // every cell draws its own points: the seeds differ
+  CHECK(basin_cell_seed(3, 0) != basin_cell_seed(3, 1));
+  CHECK(basin_cell_seed(3, 0) != basin_cell_seed(4, 0));
+  CHECK(basin_cell_seed(3, 0) < (std::uint64_t{1} << 63));
+}
+
+TEST_CASE("basin: map runs stopped early are counted apart, neither reached nor not", "[basin]") {
+  BasinOptions o;
+  o.region = {-2.0, 2.0, 0.0, 2.0};
+  o.points = 4;
+  o.t_end = 300.0;
+  o.integrator.max_steps = 50;  // far fewer than 300 time units need: every run stops
+  const auto map = basin_map({bstab(1.5)}, o, ParallelOptions{2});
+  CHECK(map[0].stopped == 4);
+  CHECK(map[0].reached.count == 0);
+  CHECK_THROWS_AS(basin_map({}, o), InputError);
+}

@@ -89,4 +89,16 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
                                         bool keep_outcomes = false, const ParallelOptions& parallel = {},
                                         const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The seed of cell `cell` of a basin map: every cell draws its own random initial conditions,
+/// fixed by (seed, cell) alone (splitmix64 of the pair), below 2^63 (a scene's seed holds it).
+std::uint64_t basin_cell_seed(std::uint64_t seed, std::size_t cell);
+
+/// The basin in each cell of a parameter map, cells[c] its model: cell c's initial conditions are
+/// basin_initial_conditions of `options` with seed basin_cell_seed(options.seed, c) (a grid is
+/// the same in every cell). Fractions only (no initial conditions or outcomes kept). Work item
+/// k = (cell k / N, initial condition k % N) is a pure function of k; all in one parallel loop.
+std::vector<BasinStability> basin_map(const std::vector<SimulationModel>& cells, const BasinOptions& options,
+                                      const ParallelOptions& parallel = {},
+                                      const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 }  // namespace quench

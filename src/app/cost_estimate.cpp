@@ -96,6 +96,13 @@ void add_basin(const Scene& scene, unsigned threads, CostEstimate& out) {
   const double steps = values * points * run_steps(o.t_end, b.waveform ? b.R_T : 0.0, o.integrator);
   out.parts.push_back({"basin: " + count_text(values * points) + " runs to t = " + count_text(o.t_end), steps * seconds_per_basin_step / threads,
                        points * (bytes_per_label + 3 * bytes_per_number), "basin.csv"});
+  if (!b.map) return;
+  // The map's D_T = 0 cells are undithered, but a map is mostly dithered cells: count them all so.
+  const double cells = static_cast<double>(b.map->D_T.size() * b.map->v0.size());
+  const double map_steps = cells * points * run_steps(o.t_end, b.R_T, o.integrator);
+  out.parts.push_back({"basin map: " + count_text(cells) + " cells x " + count_text(points) + " runs to t = " + count_text(o.t_end),
+                       map_steps * seconds_per_basin_step / threads,
+                       cells * (2 * bytes_per_label + 12 * bytes_per_number), "basin_map.csv"});
 }
 
 void add_convergence(const std::string& name, const ConvergenceSpec& c, double waveforms, unsigned threads, CostEstimate& out) {

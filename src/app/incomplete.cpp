@@ -129,6 +129,17 @@ void basin_notices(const SceneResults& r, Notices& notices) {
     notices.mark_incomplete("basin.sweep", std::to_string(stopped) + " runs stopped before t_end at " +
                                                std::string(to_string(r.scene.basin->sweep->parameter)) + " = " +
                                                value_list_text(values) + ": undecided, neither reached nor not");
+  if (!out.map) return;
+  long map_stopped = 0, map_cells = 0;
+  for (const auto& c : out.map->cells)
+    if (c.basin.stopped > 0) {
+      map_stopped += c.basin.stopped;
+      ++map_cells;
+    }
+  if (map_stopped > 0)
+    notices.mark_incomplete("basin.map", std::to_string(map_stopped) + " runs stopped before t_end in " +
+                                             std::to_string(map_cells) + " of " + std::to_string(out.map->cells.size()) +
+                                             " cells (basin_map.csv column stopped): undecided, neither reached nor not");
 }
 
 /// Why a run is not optimal, in one line.

@@ -307,11 +307,33 @@ struct BasinSweepPoint {
   double value = 0.0;
   BasinStability basin;
 };
+/// One cell of [basin.map] (fractions only).
+struct BasinMapCell {
+  double D_T = 0.0, v0 = 0.0;
+  BasinStability basin;
+};
+struct BasinMapOutput {
+  std::vector<BasinMapCell> cells;  ///< D_T-major: cell i·n_v0 + j at (D_T[i], v0[j])
+  /// Per v0 of the map: averaging's unstable D_T intervals (R_T × unstable a_T) inside the D_T range.
+  std::vector<std::vector<Interval>> averaging_unstable_D_T;
+  double seconds = 0.0;          ///< wall time of the map's runs
+  unsigned threads = 1;          ///< worker threads they ran on
+  double cpu_seconds = 0.0;      ///< the process's CPU time over them (all threads)
+  double per_run_seconds = 0.0;  ///< cpu_seconds / runs: one run on one core, whatever else loads the machine
+};
+/// The wall time of `runs` independent runs of `per_run_seconds` each on `cores` cores (ideal
+/// split: the runs share nothing): runs × per_run_seconds / cores.
+double projected_seconds(double runs, double per_run_seconds, double cores);
+/// The publication-size map the summary projects to: 200 × 200 cells × 1000 initial conditions.
+constexpr int publication_map_cells = 200;
+constexpr int publication_map_points = 1000;
+
 struct BasinOutput {
   BasinStability basin;  ///< at the section's own v0 (and D_T), with every initial condition's outcome
   double seconds = 0.0;  ///< wall time of the basin's runs
   std::vector<BasinSweepPoint> sweep;  ///< [basin.sweep] values in order (empty without a sweep)
   double sweep_seconds = 0.0;
+  std::optional<BasinMapOutput> map;  ///< [basin.map]
 };
 
 struct SceneResults {
@@ -375,7 +397,8 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
                           const std::vector<SimRun>& runs, const ProgressFactory& progress = {});
 
 /// The [basin] job (basin_job.cpp): the basin at the section's parameters, then its sweep; all
-/// runs in parallel (bit-identical for any thread count), progress bars "basin" and "basin sweep".
+/// runs in parallel (bit-identical for any thread count), progress bars "basin", "basin sweep" and
+/// "basin map".
 BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionLaw& law,
                       const ProgressFactory& progress = {});
 

@@ -108,6 +108,113 @@ PlotScript sweep_script(const SceneResults& r) {
   return {"basin_sweep.gp", "basin_sweep.png", os.str()};
 }
 
+PlotScript map_script(const SceneResults& r) {
+  const BasinMapOutput& map = *r.basin->map;
+  const BasinMapSpec& ms = *r.scene.basin->map;
+  const double dD = (ms.D_T.back() - ms.D_T.front()) / static_cast<double>(ms.D_T.size() - 1);
+  const double dv = (ms.v0.back() - ms.v0.front()) / static_cast<double>(ms.v0.size() - 1);
+  std::ostringstream os;
+  os << gnuplot_header(r, "Basin-stability map: per (D_T, v0) cell the fraction of initial conditions reaching the "
+                          "counted states (colour 0 ... 1); white edges, averaging's unstable D_T range at each v0.",
+                       "basin_map.csv (D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped, "
+                       "then <state>_fraction per state), basin_map_averaging.csv (v0,D_T_lo,D_T_hi)",
+                       "basin_map.png", 900, 700);
+  os << "set title " << gnuplot_quote(title(r)) << " noenhanced\n"
+     << "set xlabel 'dither amplitude D_T'\nset ylabel 'belt speed v_0'\n"
+     << "set xrange [" << csv_number(ms.D_T.front() - dD / 2) << ":" << csv_number(ms.D_T.back() + dD / 2) << "]\n"
+     << "set yrange [" << csv_number(ms.v0.front() - dv / 2) << ":" << csv_number(ms.v0.back() + dv / 2) << "]\n"
+     << "set cbrange [0:1]\nset cblabel " << gnuplot_quote("fraction reached: " + state_list(r.scene.basin->options.reached))
+     << " noenhanced\nset palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')\n"
+     << "set key outside bottom center horizontal noenhanced\nset grid front\n"
+     << "plot 'basin_map.csv' skip 1 using 1:2:5 with image notitle";
+  bool any = false;
+  for (const auto& iv : map.averaging_unstable_D_T) any = any || !iv.empty();
+  if (any)
+    os << ", \\\n     'basin_map_averaging.csv' skip 1 using 2:1 with points pt 7 ps 0.8 lc rgb 'white' "
+          "title 'averaging: D < 0 from D_T', \\\n     'basin_map_averaging.csv' skip 1 using 3:1 with points pt 6 ps 0.8 "
+          "lc rgb 'white' title 'averaging: D < 0 up to D_T'";
+  os << "\n";
+  return {"basin_map.gp", "basin_map.png", os.str()};
+}
+
+/// "12 ms", "4.2 min", "3.1 h", "2.5 days": a duration for the summary.
+std::string duration_text(double s) {
+  if (s < 1.0) return text_number(s * 1e3, 3) + " ms";
+  if (s < 120.0) return text_number(s, 3) + " s";
+  if (s < 7200.0) return text_number(s / 60.0, 3) + " min";
+  if (s < 3 * 86400.0) return text_number(s / 3600.0, 3) + " h";
+  return text_number(s / 86400.0, 3) + " days";
+}
+
+constexpr std::array<int, 3> projected_cores{2, 64, 1024};
+
+double publication_runs() {
+  return static_cast<double>(publication_map_cells) * publication_map_cells * publication_map_points;
+}
+
+json map_json(const BasinMapOutput& map) {
+  json cells = json::array();
+  for (const auto& c : map.cells) {
+    json cell = fractions_json(c.basin);
+    cell["D_T"] = json_number(c.D_T);
+    cell["v0"] = json_number(c.v0);
+    cells.push_back(cell);
+  }
+  json averaging = json::array();
+  const std::size_t nv = map.averaging_unstable_D_T.size();
+  for (std::size_t j = 0; j < nv; ++j)
+    averaging.push_back({{"v0", json_number(map.cells[j].v0)}, {"unstable_D_T", json_intervals(map.averaging_unstable_D_T[j])}});
+  json on = json::array();
+  for (int n : projected_cores)
+    on.push_back({{"cores", n}, {"wall_seconds", json_number(projected_seconds(publication_runs(), map.per_run_seconds, n))}});
+  return {{"cells", cells},
+          {"averaging_unstable_D_T", averaging},
+          {"seconds", json_number(map.seconds)},
+          {"cpu_seconds", json_number(map.cpu_seconds)},
+          {"per_run_seconds", json_number(map.per_run_seconds)},
+          {"publication_map",
+           {{"cells", json::array({publication_map_cells, publication_map_cells})},
+            {"initial_conditions", publication_map_points},
+            {"runs", publication_runs()},
+            {"core_seconds", json_number(projected_seconds(publication_runs(), map.per_run_seconds, 1))},
+            {"on_cores", on}}}};
+}
+
+void fraction_columns(Csv& c, const BasinStability& b) {
+  c.integer(b.reached.count).num(b.reached.fraction).num(b.reached.standard_error);
+}
+
+std::string map_console(const SceneResults& r) {
+  const BasinMapOutput& map = *r.basin->map;
+  const BasinMapSpec& ms = *r.scene.basin->map;
+  const std::size_t n = r.scene.basin->options.count();
+  const double runs = static_cast<double>(map.cells.size() * n);
+  std::ostringstream os;
+  os << "  map over D_T x v0 (" << ms.D_T.size() << " x " << ms.v0.size() << " cells, " << n << " initial conditions each, "
+     << std::to_string(static_cast<long long>(runs)) << " runs in " << duration_text(map.seconds) << " on " << map.threads
+     << " threads): fraction reached, rows v0, columns D_T = " << text_number(ms.D_T.front(), 4) << " ... "
+     << text_number(ms.D_T.back(), 4) << "\n";
+  for (std::size_t j = ms.v0.size(); j-- > 0;) {
+    os << "    v0 " << pad(text_number(ms.v0[j], 4), 7);
+    long stopped = 0;
+    for (std::size_t i = 0; i < ms.D_T.size(); ++i) {
+      const BasinStability& b = map.cells[i * ms.v0.size() + j].basin;
+      os << " " << pad(text_number(b.reached.fraction, 2), 4);
+      stopped += b.stopped;
+    }
+    if (stopped > 0) os << "  (" << stopped << " stopped early)";
+    os << "\n";
+  }
+  os << "  time per run " << duration_text(map.per_run_seconds) << " on one core (CPU time / runs); a "
+     << publication_map_cells << " x " << publication_map_cells << " x " << publication_map_points << " map ("
+     << std::to_string(static_cast<long long>(publication_runs())) << " runs) projects to "
+     << text_number(projected_seconds(publication_runs(), map.per_run_seconds, 1) / 3600.0, 3) << " core-hours:";
+  for (int c : projected_cores)
+    os << " " << duration_text(projected_seconds(publication_runs(), map.per_run_seconds, c)) << " on " << c << " cores"
+       << (c == projected_cores.back() ? "\n" : ",");
+  return os.str();
+}
+
 }  // namespace
 
 json basin_inputs_json(const BasinSpec& spec) {
@@ -137,6 +244,14 @@ json basin_inputs_json(const BasinSpec& spec) {
       j["sweep"]["range_points"] = sw->range_points;
     }
   }
+  if (const auto& m = spec.map)
+    j["map"] = {{"D_T", json_numbers(m->D_T)},
+                {"v0", json_numbers(m->v0)},
+                {"D_T_range", json::array({json_number(m->D_T_range[0]), json_number(m->D_T_range[1])})},
+                {"D_T_points", m->D_T_points},
+                {"v0_range", json::array({json_number(m->v0_range[0]), json_number(m->v0_range[1])})},
+                {"v0_points", m->v0_points},
+                {"cell_seeds", "basin_cell_seed(seed, cell index), cell index = D_T index x v0_points + v0 index"}};
   return j;
 }
 
@@ -158,6 +273,11 @@ json basin_json(const SceneResults& r) {
                   {"seconds", json_number(out.sweep_seconds)}};
     files.push_back("basin_sweep.csv");
   }
+  if (out.map) {
+    j["map"] = map_json(*out.map);
+    files.push_back("basin_map.csv");
+    files.push_back("basin_map_averaging.csv");
+  }
   j["files"] = files;
   return j;
 }
@@ -174,6 +294,23 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     c.field(short_number(o.spread, 3)).field(short_number(o.sticks_per_period, 4)).end();
   }
   files.push_back({"basin.csv", c.take()});
+  if (const auto& map = r.basin->map) {
+    std::string header = "D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped";
+    for (const auto& [state, name] : states_table) header.append(",").append(name).append("_fraction");
+    Csv m(header);
+    for (const auto& cell : map->cells) {
+      m.num(cell.D_T).num(cell.v0).integer(static_cast<long long>(r.scene.basin->options.count()));
+      fraction_columns(m, cell.basin);
+      m.integer(cell.basin.stopped);
+      for (const BasinFraction& f : cell.basin.states) m.num(f.fraction);
+      m.end();
+    }
+    files.push_back({"basin_map.csv", m.take()});
+    Csv a("v0,D_T_lo,D_T_hi");
+    for (std::size_t j = 0; j < map->averaging_unstable_D_T.size(); ++j)
+      for (const Interval& iv : map->averaging_unstable_D_T[j]) a.num(map->cells[j].v0).num(iv.lo).num(iv.hi).end();
+    files.push_back({"basin_map_averaging.csv", a.take()});
+  }
   if (!r.scene.basin->sweep) return;
   std::string header = "parameter,value,points,reached_count,reached_fraction,reached_standard_error";
   for (const auto& [state, name] : states_table)
@@ -182,7 +319,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   const std::string parameter(to_string(r.scene.basin->sweep->parameter));
   for (const auto& p : r.basin->sweep) {
     s.field(parameter).num(p.value).integer(static_cast<long long>(r.scene.basin->options.count()));
-    s.integer(p.basin.reached.count).num(p.basin.reached.fraction).num(p.basin.reached.standard_error);
+    fraction_columns(s, p.basin);
     for (const BasinFraction& f : p.basin.states) s.num(f.fraction).num(f.standard_error);
     s.end();
   }
@@ -192,6 +329,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
 void basin_plot_scripts(const SceneResults& r, std::vector<PlotScript>& scripts) {
   if (!r.basin->basin.outcomes.empty()) scripts.push_back(basin_script(r));
   if (!r.basin->sweep.empty()) scripts.push_back(sweep_script(r));
+  if (r.basin->map) scripts.push_back(map_script(r));
 }
 
 std::string basin_console(const SceneResults& r) {
@@ -219,6 +357,7 @@ std::string basin_console(const SceneResults& r) {
       os << "    " << pad(text_number(p.value, 5), 10) << fraction_text(p.basin.reached) << stopped_text(p.basin, o.count())
          << "\n";
   }
+  if (out.map) os << map_console(r);
   return os.str();
 }
 

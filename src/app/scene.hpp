@@ -244,6 +244,15 @@ struct BasinSweepSpec {
   Range range{0.0, 0.0};
   int range_points = 11;
 };
+/// [basin.map]: the basin at every (D_T, v0) of a grid (needs [basin.tangential]); each cell
+/// draws its own initial conditions (basin_map, seed from the cell index), D_T-major order.
+struct BasinMapSpec {
+  Range D_T_range{0.0, 0.0};
+  int D_T_points = 11;
+  Range v0_range{0.0, 0.0};
+  int v0_points = 11;
+  std::vector<double> D_T, v0;  ///< resolved from the ranges
+};
 /// [basin]: basin stability of the scene's system at one belt speed (and dither), over a region
 /// of initial conditions (basin.hpp): effects damping and friction, tangential dither when
 /// [basin.tangential] is given.
@@ -256,6 +265,7 @@ struct BasinSpec {
   /// integrator: the library's options, every default filled in.
   BasinOptions options{};
   std::optional<BasinSweepSpec> sweep;
+  std::optional<BasinMapSpec> map;
 };
 
 struct Scene {

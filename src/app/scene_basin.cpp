@@ -38,6 +38,16 @@ void validate_sweep(Scene& s, BasinSpec& spec) {
     fail(s, key, "initial conditions x values would be more than " + num(max_runs) + " runs");
 }
 
+void validate_map(Scene& s, BasinSpec& spec) {
+  BasinMapSpec& m = *spec.map;
+  if (!spec.waveform) fail(s, "basin.map", "a (D_T, v0) map needs a [basin.tangential] table (waveform, R_T)");
+  m.D_T = resolved_range(s, "basin.map.D_T_range", "basin.map.D_T_points", m.D_T_range, m.D_T_points, max_sweep_values);
+  m.v0 = resolved_range(s, "basin.map.v0_range", "basin.map.v0_points", m.v0_range, m.v0_points, max_sweep_values);
+  if (m.D_T.front() < 0.0) fail(s, "basin.map.D_T_range", "dither amplitude D_T must be >= 0, got " + num(m.D_T.front()));
+  const double runs = static_cast<double>(spec.options.count()) * static_cast<double>(m.D_T.size() * m.v0.size());
+  if (runs > max_runs) fail(s, "basin.map", "initial conditions x cells would be more than " + num(max_runs) + " runs");
+}
+
 }  // namespace
 
 void validate_basin(Scene& s) {
@@ -62,6 +72,7 @@ void validate_basin(Scene& s) {
     rethrow_in_scene(s, "basin", e);
   }
   if (spec.sweep) validate_sweep(s, spec);
+  if (spec.map) validate_map(s, spec);
 }
 
 }  // namespace quench::app

@@ -504,7 +504,7 @@ void read_simulate(const Section& s, Scene& scene) {
 
 void read_basin(const Section& s, Scene& scene) {
   s.allow({"v0", "t_end", "x_range", "v_range", "sampling", "points", "seed", "cells", "reached", "tangential", "verdict",
-           "integrator", "sweep"});
+           "integrator", "sweep", "map"});
   BasinSpec spec;
   BasinOptions& o = spec.options;
   if (auto v = s.number("v0")) spec.v0 = *v;
@@ -575,6 +575,20 @@ void read_basin(const Section& s, Scene& scene) {
     }
     if (auto n = ws.integer("range_points")) sw.range_points = *n;
     spec.sweep = sw;
+  }
+  if (auto t = s.sub_table("map")) {
+    Section ms(*t, s.key("map"), scene);
+    ms.allow({"D_T_range", "D_T_points", "v0_range", "v0_points"});
+    BasinMapSpec m;
+    auto dither = ms.range("D_T_range");
+    auto belt = ms.range("v0_range");
+    if (!dither) ms.fail("D_T_range", "missing: the dither amplitudes of the map, D_T_range = [lo, hi]");
+    if (!belt) ms.fail("v0_range", "missing: the belt speeds of the map, v0_range = [lo, hi]");
+    m.D_T_range = *dither;
+    m.v0_range = *belt;
+    if (auto n = ms.integer("D_T_points")) m.D_T_points = *n;
+    if (auto n = ms.integer("v0_points")) m.v0_points = *n;
+    spec.map = m;
   }
   scene.basin = spec;
 }
