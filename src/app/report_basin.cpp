@@ -115,7 +115,7 @@ PlotScript map_script(const SceneResults& r) {
   const double dv = (ms.v0.back() - ms.v0.front()) / static_cast<double>(ms.v0.size() - 1);
   std::ostringstream os;
   os << gnuplot_header(r, "Basin-stability map: per (D_T, v0) cell the fraction of initial conditions reaching the "
-                          "counted states (colour 0 ... 1); white edges, averaging's unstable D_T range at each v0.",
+                          "counted states (colour 0 ... 1); red marks, averaging's unstable D_T range at each v0.",
                        "basin_map.csv (D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped, "
                        "then <state>_fraction per state), basin_map_averaging.csv (v0,D_T_lo,D_T_hi)",
                        "basin_map.png", 900, 700);
@@ -130,9 +130,9 @@ PlotScript map_script(const SceneResults& r) {
   bool any = false;
   for (const auto& iv : map.averaging_unstable_D_T) any = any || !iv.empty();
   if (any)
-    os << ", \\\n     'basin_map_averaging.csv' skip 1 using 2:1 with points pt 7 ps 0.8 lc rgb 'white' "
+    os << ", \\\n     'basin_map_averaging.csv' skip 1 using 2:1 with points pt 7 ps 0.8 lc rgb '#e41a1c' "
           "title 'averaging: D < 0 from D_T', \\\n     'basin_map_averaging.csv' skip 1 using 3:1 with points pt 6 ps 0.8 "
-          "lc rgb 'white' title 'averaging: D < 0 up to D_T'";
+          "lc rgb '#e41a1c' title 'averaging: D < 0 up to D_T'";
   os << "\n";
   return {"basin_map.gp", "basin_map.png", os.str()};
 }
@@ -155,10 +155,11 @@ double publication_runs() {
 json map_json(const BasinMapOutput& map) {
   json cells = json::array();
   for (const auto& c : map.cells) {
-    json cell = fractions_json(c.basin);
-    cell["D_T"] = json_number(c.D_T);
-    cell["v0"] = json_number(c.v0);
-    cells.push_back(cell);
+    // reached and stopped only: every state's fraction is in basin_map.csv (keeps result.json small)
+    cells.push_back({{"D_T", json_number(c.D_T)},
+                     {"v0", json_number(c.v0)},
+                     {"reached", fraction_json(c.basin.reached)},
+                     {"stopped_early", c.basin.stopped}});
   }
   json averaging = json::array();
   const std::size_t nv = map.averaging_unstable_D_T.size();
@@ -199,7 +200,7 @@ std::string map_console(const SceneResults& r) {
     long stopped = 0;
     for (std::size_t i = 0; i < ms.D_T.size(); ++i) {
       const BasinStability& b = map.cells[i * ms.v0.size() + j].basin;
-      os << " " << pad(text_number(b.reached.fraction, 2), 4);
+      os << " " << pad(text_number(b.reached.fraction, 2), 5);
       stopped += b.stopped;
     }
     if (stopped > 0) os << "  (" << stopped << " stopped early)";
