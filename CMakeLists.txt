@@ -22,6 +22,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: sweeps across processes under mpirun/srun (src/app/distributed.cpp). The library
+# never needs it; without MPI the same binary runs every sweep in one process.
+find_package(MPI COMPONENTS CXX QUIET)
+option(QUENCH_WITH_MPI "Distribute sweeps over MPI ranks (needs MPI, e.g. libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(QUENCH_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "QUENCH_WITH_MPI is ON but no MPI was found: install libopenmpi-dev openmpi-bin (scripts/setup.sh does)")
+endif()
+message(STATUS "quench: MPI sweeps ${QUENCH_WITH_MPI}")
 
 # Strict warnings for the project's own targets only.
 add_library(quench_warnings INTERFACE)
@@ -48,6 +56,10 @@ target_include_directories(quench_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(quench_app PUBLIC quench_lib tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json PRIVATE quench_warnings)
 target_compile_definitions(quench_app PUBLIC QUENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(QUENCH_WITH_MPI)
+  target_link_libraries(quench_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(quench_app PRIVATE QUENCH_WITH_MPI=1)
+endif()
 
 # --- the command-line program ---
 file(GLOB QUENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

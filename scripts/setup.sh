@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
           coinor-libipopt-dev catch2 libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          liblapack-dev libblas-dev libbenchmark-dev gnuplot-nox)
+          liblapack-dev libblas-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

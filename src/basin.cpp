@@ -122,13 +122,13 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
   }
   const std::size_t n = initial.size();
   // One flat loop over (value, point): the slow values do not idle the other threads.
-  const std::vector<LongRun> outcomes = parallel_map<LongRun>(
+  const std::vector<LongRun> outcomes = distributed_map<LongRun>(
       n * models.size(),
       [&](std::size_t k) {
         const SimulationModel& m = models[k / n];
         return classify_long_run(m, start(initial[k % n], m.v0), o.t_end, o.long_run, o.integrator);
       },
-      parallel, progress);
+      encode_long_run, decode_long_run, parallel, progress);
   std::vector<BasinStability> out(models.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
     BasinStability& b = out[m];

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "quench/bytes.hpp"
 #include "quench/error.hpp"
 
 namespace quench {
@@ -167,6 +168,25 @@ LongRun classify_long_run(const SimulationModel& model, const SimState& initial,
   LongRunObserver observer(model, initial.t, t_end, o);
   const SimulationSummary s = simulate(model, initial, t_end, integrator, &observer);
   return observer.verdict(s);
+}
+
+std::string encode_long_run(const LongRun& r) {
+  ByteWriter w;
+  w.put(r.state).put(r.reason).put(r.status).put(r.period).put(r.t_tail).put(r.t_end).put(r.section_points);
+  w.put(r.spread).put(r.spread_first).put(r.spread_second).put(r.envelope_first).put(r.envelope_second);
+  w.put(r.size).put(r.threshold).put(r.tail_sticks).put(r.tail_stick_time).put(r.sticks_per_period);
+  return w.take();
+}
+
+LongRun decode_long_run(const std::string& bytes) {
+  LongRun r;
+  ByteReader in(bytes);
+  in.get(r.state), in.get(r.reason), in.get(r.status), in.get(r.period), in.get(r.t_tail), in.get(r.t_end);
+  in.get(r.section_points), in.get(r.spread), in.get(r.spread_first), in.get(r.spread_second);
+  in.get(r.envelope_first), in.get(r.envelope_second), in.get(r.size), in.get(r.threshold), in.get(r.tail_sticks);
+  in.get(r.tail_stick_time), in.get(r.sticks_per_period);
+  if (!in.done()) throw InputError("bytes", "LongRun record longer than expected");
+  return r;
 }
 
 }  // namespace quench

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "quench/bytes.hpp"
 #include "quench/error.hpp"
 
 namespace quench {
@@ -39,20 +40,30 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
   m.a_T = cell_centres(window.a_lo, window.a_hi, n_a);
   m.v0 = cell_centres(window.v_lo, window.v_hi, n_v);
   const std::size_t nv = m.v0.size(), cells = m.a_T.size() * nv;
-  m.rate.assign(cells, 0.0);
-  m.averaging_rate.assign(cells, 0.0);
-  m.valid.assign(cells, 0);
-  parallel_for(
+  struct Cell {  // trivially copyable: its bytes are its encoding
+    double averaging_rate, rate;
+    char valid;
+  };
+  const auto encode = [](const Cell& c) { return ByteWriter().put(c).take(); };
+  const auto decode = [](const std::string& b) {
+    Cell c{};
+    ByteReader(b).get(c);
+    return c;
+  };
+  const std::vector<Cell> out = distributed_map<Cell>(
       cells,
       [&](std::size_t c) {
         const double a = m.a_T[c / nv], v = m.v0[c % nv];
         const EffectiveFriction ef(law, waveform, a);
-        m.averaging_rate[c] = -0.5 * (2.0 * system.zeta + system.F * ef.slope(v));
         const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v, o);
-        m.rate[c] = g.valid ? g.rate : 0.0;
-        m.valid[c] = g.valid ? 1 : 0;
+        return Cell{-0.5 * (2.0 * system.zeta + system.F * ef.slope(v)), g.valid ? g.rate : 0.0, g.valid ? char{1} : char{0}};
       },
-      o.parallel, progress);
+      encode, decode, o.parallel, progress);
+  for (const Cell& c : out) {
+    m.averaging_rate.push_back(c.averaging_rate);
+    m.rate.push_back(c.rate);
+    m.valid.push_back(c.valid);
+  }
   std::size_t valid = 0, agree = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     if (!m.valid[c]) continue;

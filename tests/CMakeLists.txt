@@ -18,3 +18,10 @@ if(QUENCH_APP_TESTS)
   add_dependencies(quench_app_tests quench)
   catch_discover_tests(quench_app_tests)
 endif()
+
+# Sweeps under mpirun write byte for byte what one process writes (only with MPI built in).
+if(QUENCH_WITH_MPI AND TARGET quench)
+  add_test(NAME mpi_sweep_matches_single_process
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.sh $<TARGET_FILE:quench> ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi_sweep_matches_single_process PROPERTIES TIMEOUT 120)
+endif()

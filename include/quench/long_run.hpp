@@ -92,6 +92,10 @@ struct LongRun {
   double sticks_per_period = 0.0;  ///< tail_sticks per section period of the tail
 };
 
+/// Lossless bytes of a LongRun and back (bytes.hpp), for results that cross processes.
+std::string encode_long_run(const LongRun& r);
+LongRun decode_long_run(const std::string& bytes);
+
 /// The section period of a model: 2π/R_T with tangential dither, 2π without.
 double section_period(const SimulationModel& model);
 

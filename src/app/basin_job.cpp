@@ -3,6 +3,7 @@
 // at each value of [basin.sweep] with the same initial conditions.
 #include <chrono>
 
+#include "app/distributed.hpp"
 #include "app/jobs.hpp"
 
 namespace quench::app {
@@ -31,7 +32,7 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
   };
   BasinOutput out;
   auto start = std::chrono::steady_clock::now();
-  out.basin = basin_stability(model(spec.v0, spec.D_T), spec.options, {}, progress ? progress("basin") : ProgressCallback{});
+  out.basin = basin_stability(model(spec.v0, spec.D_T), spec.options, distributed::parallel_options(), progress ? progress("basin") : ProgressCallback{});
   out.seconds = seconds_since(start);
   if (!spec.sweep) return out;
   const BasinSweepSpec& sw = *spec.sweep;
@@ -40,7 +41,7 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
     return sw.parameter == BasinParameter::v0 ? model(value, spec.D_T) : model(spec.v0, value);
   };
   std::vector<BasinStability> basins =
-      basin_sweep(at, sw.values, spec.options, false, {}, progress ? progress("basin sweep") : ProgressCallback{});
+      basin_sweep(at, sw.values, spec.options, false, distributed::parallel_options(), progress ? progress("basin sweep") : ProgressCallback{});
   for (std::size_t i = 0; i < basins.size(); ++i) out.sweep.push_back({sw.values[i], std::move(basins[i])});
   out.sweep_seconds = seconds_since(start);
   return out;

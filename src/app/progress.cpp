@@ -1,5 +1,7 @@
 #include "app/progress.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -8,6 +10,28 @@
 namespace quench::app {
 
 bool stderr_is_tty() { return isatty(fileno(stderr)) != 0; }
+
+std::string duration_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char buf[48];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%ld s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+  return buf;
+}
+
+std::string progress_text(std::size_t done, std::size_t total, double elapsed) {
+  const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%zu/%zu (%.1f%%)", done, total, fraction * 100.0);
+  std::string out = buf;
+  if (done == 0 || !(elapsed > 0.0)) return out + ", ETA --";
+  const double rate = static_cast<double>(done) / elapsed;
+  std::snprintf(buf, sizeof buf, rate >= 10.0 ? ", %.0f/s" : ", %.2g/s", rate);
+  out += buf;
+  if (done >= total) return out + ", done in " + duration_text(elapsed);
+  return out + ", ETA " + duration_text(static_cast<double>(total - done) / rate);
+}
 
 ProgressBar::ProgressBar(std::string label, bool tty) : label_(std::move(label)), tty_(tty) {}
 
@@ -25,14 +49,15 @@ void ProgressBar::update(std::size_t done, std::size_t total) {
     const int filled = static_cast<int>(fraction * width);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.append(static_cast<std::size_t>(width - filled), '.');
-    std::fprintf(stderr, "\r%-24s [%s] %5.1f%% (%zu/%zu)", label_.c_str(), bar.c_str(), fraction * 100.0, done, total);
+    // Padded so a shorter line overwrites the end of a longer one.
+    std::fprintf(stderr, "\r%-24s [%s] %-48s", label_.c_str(), bar.c_str(), progress_text(done, total, elapsed).c_str());
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   } else {
     const int quarter = static_cast<int>(fraction * 4.0);
-    if (quarter <= last_quarter_ || elapsed < 2.0) return;
+    if (quarter <= last_quarter_ || elapsed < 1.0) return;
     last_quarter_ = quarter;
-    std::fprintf(stderr, "%s: %d%% (%zu/%zu)\n", label_.c_str(), quarter * 25, done, total);
+    std::fprintf(stderr, "%s: %s\n", label_.c_str(), progress_text(done, total, elapsed).c_str());
   }
 }
 

@@ -18,6 +18,7 @@ struct MapArgs {
   std::string out;
   bool no_plots = false;
   bool yes = false;
+  bool quiet = false;
 };
 }  // namespace
 
@@ -39,6 +40,7 @@ Command add_map_command(CLI::App& parent) {
   sub->add_option("--out", args->out, "write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/");
   sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
   add_yes_flag(*sub, args->yes);
+  add_quiet_flag(*sub, args->quiet);
   FlagKeys flags = law_and_waveform_flags();
   flags.insert(flags.end(), {{"map.a_T_range", "--a-T-range"},
                              {"map.v0_range", "--v0-range"},
@@ -61,6 +63,7 @@ Command add_map_command(CLI::App& parent) {
             ExecuteOptions options;
             options.plots = !args->no_plots;
             options.yes = args->yes;
+            options.quiet = args->quiet;
             if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
             const int status = execute_scene(scene, options);
             if (args->out.empty()) std::cout << "(no files written: use --out DIR for map.csv, boundaries.csv, map.png)\n";

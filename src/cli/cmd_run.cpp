@@ -10,6 +10,7 @@ struct RunArgs {
   std::string out;
   bool no_plots = false;
   bool yes = false;
+  bool quiet = false;
 };
 }  // namespace
 
@@ -22,6 +23,7 @@ Command add_run_command(CLI::App& parent) {
                   "results go to OUT/<scene name>/");
   sub->add_flag("--no-plots", args->no_plots, "write data and .gp scripts but do not run gnuplot");
   add_yes_flag(*sub, args->yes);
+  add_quiet_flag(*sub, args->quiet);
   return {sub, [args] {
             const std::filesystem::path file =
                 args->scene.empty() ? default_root() / "problems" / "default.toml" : std::filesystem::path(args->scene);
@@ -30,6 +32,7 @@ Command add_run_command(CLI::App& parent) {
             options.out_parent = args->out.empty() ? default_results_parent(file) : std::filesystem::path(args->out);
             options.plots = !args->no_plots;
             options.yes = args->yes;
+            options.quiet = args->quiet;
             return execute_scene(scene, options);
           }};
 }

@@ -9,6 +9,7 @@ struct TableArgs {
   int harmonics = 64;
   std::string out;
   bool yes = false;
+  bool quiet = false;
 };
 }  // namespace
 
@@ -23,6 +24,7 @@ Command add_table_command(CLI::App& parent) {
       ->check(integer_option(1, 100000));
   sub->add_option("--out", args->out, "also write results to OUT/table/");
   add_yes_flag(*sub, args->yes);
+  add_quiet_flag(*sub, args->quiet);
   return {sub, [args] {
             app::Scene scene = app::default_scene("table");
             scene.title = "Waveform moments (paper Table 2) and square-wave series convergence";
@@ -41,6 +43,7 @@ Command add_table_command(CLI::App& parent) {
             app::validate_scene(scene);
             ExecuteOptions options;
             options.yes = args->yes;
+            options.quiet = args->quiet;
             if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
             return execute_scene(scene, options);
           }};

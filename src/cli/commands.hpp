@@ -34,15 +34,18 @@ struct ExecuteOptions {
   bool plots = true;
   bool summary = true;  ///< print the console summary
   bool yes = false;     ///< run even when the cost estimate is above its thresholds (--yes)
+  bool quiet = false;   ///< no progress lines on stderr (--quiet)
   /// Extra text printed after the summary (e.g. the v, mu_bar, slope table of `quench friction`).
   std::function<std::string(const app::SceneResults&)> extra;
 };
-/// Runs the scene with progress on stderr, prints, writes; returns the exit status (app::exit_code). A scene whose
+/// Runs the scene with progress on stderr, prints, writes (under MPI: rank 0 alone prints, draws progress and writes); returns the exit status (app::exit_code). A scene whose
 /// cost estimate (cost_estimate.hpp) is above a threshold is refused (exit 2, nothing run or
 /// written) unless options.yes.
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options);
 /// The --yes flag of the commands that run a scene.
 void add_yes_flag(CLI::App& app, bool& yes);
+/// The --quiet flag of the commands that run a scene (no progress lines).
+void add_quiet_flag(CLI::App& app, bool& quiet);
 
 /// The repository root for defaults: the current directory if it has problems/, else QUENCH_SOURCE_DIR.
 std::filesystem::path default_root();

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cost_estimate.hpp"
+#include "app/distributed.hpp"
 #include "app/interrupt.hpp"
 #include "app/progress.hpp"
 #include "app/reports.hpp"
@@ -21,6 +22,10 @@ void add_yes_flag(CLI::App& app, bool& yes) {
                    " s or write over " + std::to_string(static_cast<int>(app::cost_bytes_threshold / 1e6)) + " MB");
 }
 
+void add_quiet_flag(CLI::App& app, bool& quiet) {
+  app.add_flag("-q,--quiet", quiet, "print no progress lines on stderr");
+}
+
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
   const app::CostEstimate cost = app::estimate_cost(scene);
   const app::CostThresholds limits = app::cost_thresholds();
@@ -35,15 +40,17 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
   }
   // Refused before minutes of computing, not after.
   if (options.out_parent) app::check_results_destination(*options.out_parent / scene.name);
+  const bool root = app::distributed::root();
+  const bool progress = !options.quiet && root;  // other ranks' work is counted by rank 0
   const app::SceneResults results =
-      app::run_scene(app::interruptible_scene(scene), app::interruptible(app::stderr_progress()));
+      app::run_scene(app::interruptible_scene(scene), app::interruptible(app::stderr_progress(progress)));
   app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);
   bool complete = results.notices.complete();
-  if (options.out_parent) {
+  if (options.out_parent && root) {
     const fs::path dir = *options.out_parent / scene.name;
-    const app::WriteReport report = app::write_results(results, dir, {options.plots}, app::interruptible(app::stderr_progress()));
+    const app::WriteReport report = app::write_results(results, dir, {options.plots}, app::interruptible(app::stderr_progress(progress)));
     std::cout << "\nresults: " << report.directory.string() << "/ (";
     for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
     std::cout << ")\n";

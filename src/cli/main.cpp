@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "app/distributed.hpp"
 #include "app/interrupt.hpp"
 #include "app/notices.hpp"
 #include "app/scene_errors.hpp"
@@ -13,7 +14,27 @@
 #include "quench/version.hpp"
 #include "signals.hpp"
 
+namespace {
+int run(int argc, char** argv);
+}
+
+// Under mpirun every rank runs the same command; only rank 0 talks to the user, and all ranks
+// end with rank 0's status. An error or interrupt seen by some ranks only ends them all
+// (MPI_Abort) once the rank's own clean-up (staging folders) has run, so none waits forever.
 int main(int argc, char** argv) {
+  quench::app::distributed::init(argc, argv);
+  if (!quench::app::distributed::root()) std::freopen("/dev/null", "w", stdout);
+  int code = run(argc, argv);
+  if (quench::app::distributed::size() > 1 && code != quench::app::exit_code::ok &&
+      code != quench::app::exit_code::incomplete)
+    quench::app::distributed::abort(code);
+  code = quench::app::distributed::agree(code);
+  quench::app::distributed::finalize();
+  return code;
+}
+
+namespace {
+int run(int argc, char** argv) {
   // Line by line even into a pipe or file, so progress and summaries appear as they happen
   // (std::cout writes through stdout while synchronised with stdio, the default).
   std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
@@ -65,3 +86,4 @@ int main(int argc, char** argv) {
   }
   return quench::app::exit_code::bad_input;
 }
+}  // namespace

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Runs a small sweep scene in one process and under mpirun with 2 and 3 ranks, and compares every
+# file written (timings.json aside: wall times) byte for byte. Usage: mpi_compare.sh QUENCH MPIEXEC
+set -euo pipefail
+quench=$1
+mpiexec=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# Basin of bSTAB's oscillator and its sweep over the belt speed: 5 phases of dynamic work items.
+cat >"$work/mpi_sweep.toml" <<'TOML'
+[scene]
+name = "mpi_sweep"
+[system]
+zeta = 0.05
+[friction]
+law = "decreasing"
+mu_s = 1.0
+mu_m = 0.5
+v_m = 0.5
+[basin]
+v0 = 1.5
+t_end = 200.0
+x_range = [-2.0, 2.0]
+v_range = [0.0, 2.0]
+points = 40
+reached = ["steady_sliding", "decaying"]
+[basin.sweep]
+parameter = "v0"
+range = [1.1, 2.0]
+range_points = 4
+TOML
+"$quench" run "$work/mpi_sweep.toml" --no-plots --quiet --out "$work/one" >"$work/one.log"
+# As root in CI containers, and more ranks than cores.
+flags=(--allow-run-as-root --oversubscribe)
+for n in 2 3; do
+  "$mpiexec" "${flags[@]}" -np "$n" "$quench" run "$work/mpi_sweep.toml" --no-plots --out "$work/np$n" >"$work/np$n.log"
+  diff -r -x timings.json "$work/one" "$work/np$n"
+  # Rank 0 alone prints: the summary once.
+  [ "$(grep -c '^scene mpi_sweep' "$work/np$n.log")" -eq 1 ] || { cat "$work/np$n.log"; exit 1; }
+  echo "mpirun -np $n: every file identical to the single-process run"
+done
