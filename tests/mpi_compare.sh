@@ -6,7 +6,8 @@ quench=$1
 mpiexec=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Basin of bSTAB's oscillator and its sweep over the belt speed: 5 phases of dynamic work items.
+# A D_T sweep of [simulate] (Fig. 11's law, short runs, every output), then the basin of
+# steady sliding and its sweep over the belt speed: three distributed phases.
 cat >"$work/mpi_sweep.toml" <<'TOML'
 [scene]
 name = "mpi_sweep"
@@ -17,6 +18,26 @@ law = "decreasing"
 mu_s = 1.0
 mu_m = 0.5
 v_m = 0.5
+[[waveform]]
+shape = "triangle"
+[simulate]
+effects = ["damping", "friction", "tangential_dither"]
+t_end = 100.0
+initial = "rest"
+v0 = [1.0, 1.5]
+[simulate.tangential]
+waveform = "triangle"
+D_T_range = [0.0, 8.0]
+D_T_points = 5
+R_T = 10.0
+[simulate.outputs]
+series = true
+poincare = true
+stick_fraction = true
+frequency = true
+dither_power = true
+energy = true
+verdict = true
 [basin]
 v0 = 1.5
 t_end = 200.0

@@ -47,6 +47,7 @@ class ByteReader {
     at_ += n;
   }
   bool done() const { return at_ == in_.size(); }
+  std::size_t remaining() const { return in_.size() - at_; }
 
  private:
   void need(std::size_t n) const {

@@ -8,7 +8,9 @@
 #include <map>
 #include <numbers>
 
+#include "app/distributed.hpp"
 #include "app/jobs.hpp"
+#include "app/sim_run_bytes.hpp"
 #include "app/sim_setup.hpp"
 #include "quench/averaging.hpp"
 #include "quench/growth_rate.hpp"
@@ -229,9 +231,10 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
   SimulateOutput out;
   const Simulator sim(scene, spec, law);
   const std::vector<RunKey> keys = enumerate_runs(spec);
-  out.runs.resize(keys.size());
-  parallel_for(keys.size(), [&](std::size_t i) { out.runs[i] = sim.run(keys[i]); }, {},
-               progress ? progress("simulate") : ProgressCallback{});
+  // The grid runs may go to other MPI ranks; the bisections below stay here (each step needs the last).
+  out.runs = distributed_map<SimRun>(
+      keys.size(), [&](std::size_t i) { return sim.run(keys[i]); }, encode_sim_run, decode_sim_run,
+      distributed::parallel_options(), progress ? progress("simulate") : ProgressCallback{});
   if (spec.outputs.floquet) out.floquet = run_floquet(scene, spec, law, out.runs, progress);
   if (!spec.outputs.verdict || !spec.tangential) return out;
 
