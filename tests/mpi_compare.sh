@@ -60,3 +60,19 @@ for n in 2 3; do
   [ "$(grep -c '^scene mpi_sweep' "$work/np$n.log")" -eq 1 ] || { cat "$work/np$n.log"; exit 1; }
   echo "mpirun -np $n: every file identical to the single-process run"
 done
+
+# SIGINT to mpirun during a long sweep: every rank stops (rank 0 aborts them after its clean-up),
+# nothing is written and no staging folder is left behind.
+sed -e 's/^points = 40$/points = 40000/' -e 's/^t_end = 200.0$/t_end = 1000.0/' "$work/mpi_sweep.toml" >"$work/long.toml"
+mkdir "$work/long"
+"$mpiexec" "${flags[@]}" -np 2 "$quench" run "$work/long.toml" --no-plots --yes --quiet --out "$work/long" \
+  >"$work/long.log" 2>&1 &
+launcher=$!
+sleep 3
+kill -INT "$launcher"
+status=0
+wait "$launcher" || status=$?
+[ "$status" -ne 0 ] || { echo "interrupted mpirun exited 0"; exit 1; }
+grep -q "interrupted" "$work/long.log" || { cat "$work/long.log"; exit 1; }
+[ -z "$(ls -A "$work/long")" ] || { ls -la "$work/long"; exit 1; }
+echo "mpirun -np 2 interrupted: exit $status, nothing written"
