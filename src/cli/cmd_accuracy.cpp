@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/accuracy.hpp"
+#include "app/distributed.hpp"
 #include "app/interrupt.hpp"
 #include "app/progress.hpp"
 #include "app/report_accuracy.hpp"
@@ -41,6 +42,7 @@ Command add_accuracy_command(CLI::App& parent) {
             auto bars = std::make_shared<std::map<std::string, std::unique_ptr<app::ProgressBar>>>();
             const app::AccuracyProgress progress = [bars, tty](const std::string& study, std::size_t done, std::size_t total) {
               app::throw_if_interrupted(study);
+              if (!app::distributed::root()) return;
               auto& bar = (*bars)[study];
               if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
               bar->update(done, total);
@@ -61,6 +63,9 @@ Command add_accuracy_command(CLI::App& parent) {
               for (auto& st : part) studies.push_back(std::move(st));
             }
             for (const auto& s : studies) std::cout << s.name << ": " << s.verdict << "\n\n";
+            // Under mpirun every rank ran the studies (they time one machine, so they are not
+            // distributed); rank 0 alone writes.
+            if (!app::distributed::root()) return 0;
             const app::AccuracyWriteReport report = app::write_accuracy_report(studies, dir, {!args->no_plots});
             std::cout << "results: " << report.directory.string() << "/ (";
             for (std::size_t i = 0; i < report.files.size(); ++i) std::cout << (i ? ", " : "") << report.files[i];
