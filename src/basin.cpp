@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "quench/error.hpp"
 
@@ -140,13 +141,13 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
   }
   const std::size_t n = initial.size();
   // One flat loop over (value, point): the slow values do not idle the other threads.
-  const std::vector<LongRun> outcomes = parallel_map<LongRun>(
+  const std::vector<LongRun> outcomes = distributed_map<LongRun>(
       n * models.size(),
       [&](std::size_t k) {
         const SimulationModel& m = models[k / n];
         return classify_long_run(m, start(initial[k % n], m.v0), o.t_end, o.long_run, o.integrator);
       },
-      parallel, progress);
+      encode_long_run, decode_long_run, parallel, progress);
   std::vector<BasinStability> out(models.size());
   for (std::size_t m = 0; m < models.size(); ++m) {
     BasinStability& b = out[m];
@@ -179,7 +180,17 @@ std::vector<BasinStability> basin_map(const std::vector<SimulationModel>& cells,
     LongRunState state;
     bool stopped;
   };
-  const std::vector<Verdict> verdicts = parallel_map<Verdict>(
+  // Two bytes per run across ranks (state, stopped); decode checks both, so a corrupt record throws.
+  const auto encode = [](const Verdict& v) {
+    return std::string{static_cast<char>(v.state), static_cast<char>(v.stopped ? 1 : 0)};
+  };
+  const auto decode = [](const std::string& b) {
+    constexpr int states = static_cast<int>(EnumNames<LongRunState>::table.size());
+    if (b.size() != 2 || b[0] < 0 || b[0] >= states || (b[1] != 0 && b[1] != 1))
+      throw std::runtime_error("basin_map: a run's record from another rank is corrupt");
+    return Verdict{static_cast<LongRunState>(b[0]), b[1] == 1};
+  };
+  const std::vector<Verdict> verdicts = distributed_map<Verdict>(
       n * cells.size(),
       [&](std::size_t k) {
         const SimulationModel& m = cells[k / n];
@@ -187,7 +198,7 @@ std::vector<BasinStability> basin_map(const std::vector<SimulationModel>& cells,
         const LongRun r = classify_long_run(m, start(p, m.v0), o.t_end, o.long_run, o.integrator);
         return Verdict{r.state, r.status != SimStatus::completed};
       },
-      parallel, progress);
+      encode, decode, parallel, progress);
   std::vector<BasinStability> out;
   for (std::size_t c = 0; c < cells.size(); ++c)
     out.push_back(summarise(

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <thread>
 
+#include "app/distributed.hpp"
 #include "app/jobs.hpp"
 
 namespace quench::app {
@@ -37,7 +38,7 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
   };
   BasinOutput out;
   auto start = std::chrono::steady_clock::now();
-  out.basin = basin_stability(model(spec.v0, spec.D_T), spec.options, {}, progress ? progress("basin") : ProgressCallback{});
+  out.basin = basin_stability(model(spec.v0, spec.D_T), spec.options, distributed::parallel_options(), progress ? progress("basin") : ProgressCallback{});
   out.seconds = seconds_since(start);
   if (spec.sweep) {
     const BasinSweepSpec& sw = *spec.sweep;
@@ -46,7 +47,7 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
       return sw.parameter == BasinParameter::v0 ? model(value, spec.D_T) : model(spec.v0, value);
     };
     std::vector<BasinStability> basins =
-        basin_sweep(at, sw.values, spec.options, false, {}, progress ? progress("basin sweep") : ProgressCallback{});
+        basin_sweep(at, sw.values, spec.options, false, distributed::parallel_options(), progress ? progress("basin sweep") : ProgressCallback{});
     for (std::size_t i = 0; i < basins.size(); ++i) out.sweep.push_back({sw.values[i], std::move(basins[i])});
     out.sweep_seconds = seconds_since(start);
   }
@@ -59,7 +60,7 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
   start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   std::vector<BasinStability> basins =
-      basin_map(cells, spec.options, {}, progress ? progress("basin map") : ProgressCallback{});
+      basin_map(cells, spec.options, distributed::parallel_options(), progress ? progress("basin map") : ProgressCallback{});
   map.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   map.seconds = seconds_since(start);
   const double runs = static_cast<double>(cells.size() * spec.options.count());
