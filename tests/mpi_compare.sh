@@ -7,7 +7,7 @@ mpiexec=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # A D_T sweep of [simulate] (Fig. 11's law, short runs, every output), then the basin of
-# steady sliding and its sweep over the belt speed: three distributed phases.
+# steady sliding, its sweep over the belt speed and its (D_T, v0) map: four distributed phases.
 cat >"$work/mpi_sweep.toml" <<'TOML'
 [scene]
 name = "mpi_sweep"
@@ -45,10 +45,19 @@ x_range = [-2.0, 2.0]
 v_range = [0.0, 2.0]
 points = 40
 reached = ["steady_sliding", "decaying"]
+[basin.tangential]
+waveform = "triangle"
+D_T = 2.0
+R_T = 10.0
 [basin.sweep]
 parameter = "v0"
 range = [1.1, 2.0]
 range_points = 4
+[basin.map]
+D_T_range = [0.0, 4.0]
+D_T_points = 3
+v0_range = [1.1, 2.0]
+v0_points = 2
 TOML
 "$quench" run "$work/mpi_sweep.toml" --no-plots --quiet --out "$work/one" >"$work/one.log"
 # As root in CI containers, and more ranks than cores.
