@@ -10,8 +10,10 @@
 
 namespace quench::app {
 
-/// Above either, `quench run` (and the other scene commands) refuse without --yes.
-constexpr double cost_seconds_threshold = 60.0;
+/// Above either, `quench run` (and the other scene commands) refuse without --yes. Five minutes:
+/// the committed scenes (the basin map is the longest, ~2 min on 2 cores) run as they are, while
+/// a mistyped t_end, K or grid (hours, GB) is stopped before it starts.
+constexpr double cost_seconds_threshold = 300.0;
 constexpr double cost_bytes_threshold = 200e6;
 
 struct CostThresholds {
