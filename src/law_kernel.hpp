@@ -1,71 +1,85 @@
 #pragma once
-// The friction law as the integrators' right-hand sides evaluate it, at every stage: the built-in
-// laws' formulas inlined (the same expressions as friction.cpp, so the values are bit-identical),
-// any other law through its virtual functions. The virtual call cost more than the formula.
+// The friction force as the integrators' right-hand sides evaluate it, at every stage: for one
+// slip direction s = ±1 and load scale F, the force on the mass as a function of its velocity y,
+//   f(y) = s·F·μ₊(w),  w = s·(v0 − y)   (μ₊ continued past w = 0, FrictionLaw::mu_plus_continued),
+// and its slope df/dy = −F·μ₊'(w).
+//
+// Why it is written this way: a run is a chain of dependent stages, y → f(y) → next stage, so
+// its speed is the latency of that chain, not its operation count. The built-in laws' formulas
+// are inlined with the direction's constants folded in (no virtual call, no division): the
+// decreasing law's exponent is one multiply-add of y, f one multiply-add of the exponential.
+// The folded constants round differently from FrictionLaw's expressions, by a few ulps of μ
+// (tests/simulate_kernels_test.cpp bounds it); any other law goes through its virtual functions.
 #include <cmath>
 
 #include "quench/friction.hpp"
 
 namespace quench {
 
-class LawKernel {
+class SlipFriction {
  public:
-  explicit LawKernel(const FrictionLaw& law) : law_(&law) {
+  SlipFriction() = default;
+  /// direction: +1 (slip v0 − x' > 0) or −1; F: the load the force is scaled by.
+  SlipFriction(const FrictionLaw& law, double direction, double v0, double F)
+      : law_(&law), sign_(direction), v0_(v0), F_(F) {
     if (const auto* d = dynamic_cast<const DecreasingLaw*>(&law)) {
+      // f = s F μ_m + s F (μ_s − μ_m) exp(a0 + a1 y), a1 = s / v_m, a0 = −a1 v0
       kind_ = Kind::decreasing;
-      base_ = d->mu_m();
-      span_ = d->mu_s() - d->mu_m();
-      slope_ = -span_ / d->v_m();
-      v_m_ = d->v_m();
+      c1_ = direction / d->v_m();
+      c0_ = -c1_ * v0;
+      base_ = direction * F * d->mu_m();
+      span_ = direction * F * (d->mu_s() - d->mu_m());
+      slope_ = F * (d->mu_s() - d->mu_m()) / d->v_m();  // df/dy = slope · exp(…)
     } else if (const auto* s = dynamic_cast<const StribeckLaw*>(&law)) {
+      // u = w / v_m = b0 + b1 y; f = s F μ_s − s F (3/2)(μ_s − μ_m)(u − u³/3)
       kind_ = Kind::stribeck;
-      base_ = s->mu_s();
-      span_ = 1.5 * (s->mu_s() - s->mu_m());
-      slope_ = -1.5 * (s->mu_s() - s->mu_m()) / s->v_m();
-      v_m_ = s->v_m();
+      c1_ = -direction / s->v_m();
+      c0_ = direction * v0 / s->v_m();
+      base_ = direction * F * s->mu_s();
+      span_ = direction * F * 1.5 * (s->mu_s() - s->mu_m());
+      slope_ = F * 1.5 * (s->mu_s() - s->mu_m()) / s->v_m();  // df/dy = slope · (1 − u²)
     }
   }
-  /// FrictionLaw::mu_plus_continued(w).
-  double mu(double w) const {
+  /// f(y).
+  double force(double y) const {
     switch (kind_) {
-      case Kind::decreasing: return base_ + span_ * std::exp(-w / v_m_);
+      case Kind::decreasing: return base_ + span_ * std::exp(c0_ + c1_ * y);
       case Kind::stribeck: {
-        const double x = w / v_m_;
-        return base_ - span_ * (x - x * x * x / 3.0);
+        const double u = c0_ + c1_ * y;
+        return base_ - span_ * (u - u * u * u / 3.0);
       }
       case Kind::other: break;
     }
-    return law_->mu_plus_continued(w);
+    return sign_ * F_ * law_->mu_plus_continued(sign_ * (v0_ - y));
   }
-  /// FrictionLaw::dmu_plus_continued(w).
-  double dmu(double w) const {
+  /// f(y) and df/dy together (one exponential for the decreasing law).
+  void force_and_slope(double y, double& f, double& slope) const {
     switch (kind_) {
-      case Kind::decreasing: return slope_ * std::exp(-w / v_m_);
+      case Kind::decreasing: {
+        const double e = std::exp(c0_ + c1_ * y);
+        f = base_ + span_ * e;
+        slope = slope_ * e;
+        return;
+      }
       case Kind::stribeck: {
-        const double x = w / v_m_;
-        return slope_ * (1.0 - x * x);
+        const double u = c0_ + c1_ * y;
+        f = base_ - span_ * (u - u * u * u / 3.0);
+        slope = slope_ * (1.0 - u * u);
+        return;
       }
       case Kind::other: break;
     }
-    return law_->dmu_plus_continued(w);
-  }
-  /// mu(w) and dmu(w) together: one exp for the exponential law.
-  void both(double w, double& value, double& derivative) const {
-    if (kind_ == Kind::decreasing) {
-      const double e = std::exp(-w / v_m_);
-      value = base_ + span_ * e;
-      derivative = slope_ * e;
-      return;
-    }
-    value = mu(w);
-    derivative = dmu(w);
+    const double w = sign_ * (v0_ - y);
+    f = sign_ * F_ * law_->mu_plus_continued(w);
+    slope = -F_ * law_->dmu_plus_continued(w);
   }
 
  private:
   enum class Kind { other, decreasing, stribeck };
-  const FrictionLaw* law_;
+  const FrictionLaw* law_ = nullptr;
   Kind kind_ = Kind::other;
-  double base_ = 0.0, span_ = 0.0, slope_ = 0.0, v_m_ = 1.0;
+  double sign_ = 1.0, v0_ = 0.0, F_ = 1.0;
+  double c0_ = 0.0, c1_ = 0.0, base_ = 0.0, span_ = 0.0, slope_ = 0.0;
 };
 
 }  // namespace quench

@@ -63,10 +63,15 @@ struct Rhs {
   static constexpr bool Work = X == Extra::work, Var = X == Extra::variational;
   static constexpr std::size_t N = Work ? 5 : (Var ? 7 : 2);
   using Vec = std::array<double, N>;
-  LawKernel law;
+  SlipFriction positive, negative;  // the friction force in each slip direction (law_kernel.hpp)
   double zeta, F, v0, D = 0.0, aN = 0.0;
   PiecewiseWave tangential, normal;
-  explicit Rhs(const SimulationModel& model) : law(*model.law), zeta(model.zeta), F(model.F), v0(model.v0) {
+  explicit Rhs(const SimulationModel& model)
+      : positive(*model.law, 1.0, model.v0, model.F),
+        negative(*model.law, -1.0, model.v0, model.F),
+        zeta(model.zeta),
+        F(model.F),
+        v0(model.v0) {
     if constexpr (Tangential) {
       D = model.tangential->amplitude;
       tangential = PiecewiseWave(model.tangential->waveform, model.tangential->frequency);
@@ -105,24 +110,25 @@ struct Rhs {
     if constexpr (Normal) R = std::max(R, normal.frequency());
     return R > 0.0 ? 2 * pi / R : 2 * pi;
   }
-  void operator()(double tau, const Vec& s, double sign, Vec& ds) const {
+  // Continued past w = 0: a step that holds an event sees a smooth right-hand side; the event is
+  // then located on its dense output and only the part before it is kept. Written so that the
+  // chain y → friction → x'' is as short as it can be (the forcing and the rest of x'' do not
+  // depend on the friction and overlap with it).
+  [[gnu::always_inline]] void operator()(double tau, const Vec& s, double sign, Vec& ds) const {
+    const SlipFriction& friction = sign > 0.0 ? positive : negative;
     const double x = s[0], y = s[1];
-    // continued past w = 0: a step that holds an event sees a smooth right-hand side; the
-    // event is then located on its dense output and only the part before it is kept
-    const double load = normal_force(tau), w = sign * (v0 - y);
-    double mu = 0.0, dmu = 0.0;
-    if constexpr (Var) law.both(w, mu, dmu);
-    else mu = law.mu(w);
-    const double f = sign * load * mu;
-    double acc = -x + f;
-    if constexpr (Damping) acc -= 2.0 * zeta * y;
     double g = 0.0;
-    if constexpr (Tangential) {
-      g = dither(tau);
-      acc += g;
-    }
+    if constexpr (Tangential) g = dither(tau);
+    double rest = g - x;  // x'' without friction
+    if constexpr (Damping) rest -= 2.0 * zeta * y;
+    double load = 1.0;  // F(t)/F
+    if constexpr (Normal) load = 1.0 + aN * normal.value(tau);
+    double f = 0.0, slope = 0.0;
+    if constexpr (Var) friction.force_and_slope(y, f, slope);
+    else f = friction.force(y);
+    if constexpr (Normal) f *= load;
     ds[0] = y;
-    ds[1] = acc;
+    ds[1] = rest + f;
     if constexpr (Work) {
       ds[2] = Damping ? -2.0 * zeta * y * y : 0.0;
       ds[3] = f * y;
@@ -130,7 +136,7 @@ struct Rhs {
     }
     if constexpr (Var) {
       // J = [[0, 1], [−1, c]], c = ∂x''/∂x' = −2ζ − F(t) μ₊'(w); Φ' = J Φ
-      double c = -load * dmu;
+      double c = load * slope;
       if constexpr (Damping) c -= 2.0 * zeta;
       ds[2] = s[4];
       ds[3] = s[5];
@@ -210,6 +216,13 @@ class Integrator {
   using Vec = typename F::Vec;
   static constexpr bool kWork = F::Work, kVar = F::Var;
   static constexpr double kExponent = 1.0 / (Stepper::error_order + 1);
+  // err^(−1/(q+1)), the step-size factor's core, once per step: for DOP853 (q + 1 = 6) a square
+  // and a cube root, several times cheaper than pow
+  static double inverse_root(double err) {
+    err = std::max(err, 1e-300);
+    if constexpr (Stepper::error_order == 5) return 1.0 / std::cbrt(std::sqrt(err));
+    else return std::pow(err, -kExponent);
+  }
 
  public:
   Integrator(const SimulationModel& m, const IntegratorOptions& o, SimObserver* obs)
@@ -273,7 +286,7 @@ class Integrator {
       const double err = stepper_.step(rhs, 0.0, s, hh, o_.rel_tol, o_.abs_tol, k1, out);
       if (!(err <= 1.0)) {
         ++sum.rejected;
-        h = hh * std::max(0.2, 0.9 * std::pow(std::max(err, 1e-300), -kExponent));
+        h = hh * std::max(0.2, 0.9 * inverse_root(err));
         if (!std::isfinite(err)) h = 0.1 * hh;
         k1 = rk::FirstStage::keep;  // same start: f(t, s) is still valid
         continue;
@@ -303,7 +316,7 @@ class Integrator {
         if (hh == remaining) now.set(t_end);
         else now.advance(hh);
         ++sum.steps;
-        h = hh * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -kExponent));
+        h = hh * std::min(5.0, 0.9 * inverse_root(err));
         continue;
       }
       // Reach the event by a real step, refined by Newton on real steps (w' = −sign·x''), so

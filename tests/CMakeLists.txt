@@ -6,7 +6,8 @@ file(GLOB QUENCH_LIB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 list(FILTER QUENCH_LIB_TESTS EXCLUDE REGEX "/app_[^/]*_test\\.cpp$")
 add_executable(quench_tests test_main.cpp ${QUENCH_LIB_TESTS})
 target_link_libraries(quench_tests PRIVATE quench_lib Catch2::Catch2 quench_warnings)
-target_include_directories(quench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ for the private kernels the library tests check directly (law_kernel.hpp)
+target_include_directories(quench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 catch_discover_tests(quench_tests)
 
 file(GLOB QUENCH_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app_*_test.cpp)

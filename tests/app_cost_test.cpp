@@ -19,9 +19,9 @@ std::string map_scene(int cells) {
          "]\nboundary_points = 0\narea = false\n";
 }
 
-std::string simulate_scene(double t_end) {
+std::string simulate_scene(double t_end, const std::string& D_T = "D_T = [8.0]") {
   return "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n[simulate]\nt_end = " + std::to_string(t_end) +
-         "\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T = [8.0]\n";
+         "\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n" + D_T + "\n";
 }
 
 std::string series_scene(int K) {
@@ -37,9 +37,10 @@ TEST_CASE("app cost: the estimate grows with cells, simulated time and harmonics
   CHECK(estimate(map_scene(200)).bytes() < estimate(map_scene(400)).bytes());
   CHECK(estimate(simulate_scene(1e3)).seconds() < estimate(simulate_scene(1e4)).seconds());
   CHECK(estimate(series_scene(100)).seconds() < estimate(series_scene(1000)).seconds());
-  // The issue's cases are all above the thresholds: K = 10^5, t_end = 1e12, a 4000 x 4000 map.
+  // The issue's cases are all above the thresholds: K = 10^5, t_end = 1e12 over a Fig. 11 sweep,
+  // a 4000 x 4000 map. (One run to 1e12 is not: max_steps stops it after ~1 min.)
   CHECK(estimate(series_scene(100000)).above({}));
-  CHECK(estimate(simulate_scene(1e12)).above({}));
+  CHECK(estimate(simulate_scene(1e12, "D_T_range = [0.0, 16.0]\nD_T_points = 33")).above({}));
   CHECK(estimate(map_scene(4000)).above({}));
   CHECK_FALSE(estimate(map_scene(100)).above({}));
   // A 4000 x 4000 map: 16e6 rows of about 48 bytes, the ~773 MB the issue measured.

@@ -434,15 +434,15 @@ TEST_CASE("app: the Fig. 11 sweep with max_steps = 2000 claims no range and says
 TEST_CASE("app: a bisection step on a run that stopped early ends there and is reported undecided",
           "[app][simulate][incomplete]") {
   // Fig. 11 system, t_end = 300: the runs at D_T = 12 and 12.6 oscillate (stick-slip), the one at
-  // 12.8 slides; each needs at most ~13 900 integrator steps (accepted + rejected). The bisection's
-  // first step, 12.7, needs ~14 700 (the grazing orbit rejects many steps): with max_steps = 14000
+  // 12.8 slides; each needs at most ~21 550 integrator steps (accepted + rejected). The bisection's
+  // first step, 12.7, needs ~22 430 (the grazing orbit rejects many steps): with max_steps = 22000
   // the grid is decided and that step is not, so the change stays bracketed by [12.6, 12.8].
   TempDir dir;
   const SceneResults r = run_scene(parse(dir, header +
                                                   "[simulate]\nt_end = 300.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T = [12.0, 12.6, 12.8]\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nduration = 60.0\n"
-                                                  "bisection_tol = 0.05\n[simulate.integrator]\nmax_steps = 14000\n"));
+                                                  "bisection_tol = 0.05\n[simulate.integrator]\nmax_steps = 22000\n"));
   for (const auto& run : r.simulate->runs) REQUIRE(run.summary.status == SimStatus::completed);
   const SimSweep& sw = r.simulate->sweeps.at(0);
   REQUIRE(sw.stopped.size() == 1);

@@ -239,6 +239,7 @@ TEST_CASE("DOPRI5 and DOP853 agree on square-wave stick-slip at late times (jump
   IntegratorOptions a, b;
   a.method = RkMethod::dopri5;
   b.method = RkMethod::dop853;
+  a.rel_tol = b.rel_tol = 1e-10;  // both within ~1e-10 of a 1e-13 run on the triangle (integrator_bench)
   const auto sa = simulate(m, {}, 2000.0, a), sb = simulate(m, {}, 2000.0, b);
   REQUIRE(sa.status == SimStatus::completed);
   REQUIRE(sb.status == SimStatus::completed);

@@ -28,4 +28,12 @@ inline constexpr double envelope_ratio_rel = 0.02;
 /// ten times the 1e-12 spread the compensated run time leaves (the uncompensated t drifted 3e-10).
 inline constexpr double long_run_final_abs = 2e-11;
 
+/// The integrators' inlined friction forces against FrictionLaw's expressions: 32 units of
+/// double rounding (2^-52) of the law's scale; folding a direction's constants into the exponent
+/// moves exp's argument by a few ulps, which exp multiplies by |argument| (≤ 21 in the test).
+inline constexpr double inlined_law_rel = 32 * 2.220446049250313e-16;
+/// Runs with the inlined laws against the virtual path, 60 time units: rounding-level changes of
+/// the force, carried along the run (measured 1e-15 … 1e-14).
+inline constexpr double inlined_run_rel = 1e-12;
+
 }  // namespace quench::test

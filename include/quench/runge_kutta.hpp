@@ -94,12 +94,15 @@ class Dopri5 {
     if (first == FirstStage::evaluate) f(t, y, k_[0]);
     else if (first == FirstStage::from_last) k_[0] = k_[6];
     Vec z;
+    // the newest stage's term is added last, pre-scaled by h: one multiply-add between a stage
+    // and the next (the run is a chain of dependent stages; its latency is the run's time)
     auto stage = [&](int s, double cs, std::initializer_list<double> a) {
+      const double h_last = h * *(a.end() - 1);
       for (std::size_t i = 0; i < N; ++i) {
         double acc = 0.0;
         int j = 0;
-        for (double aj : a) acc += aj * k_[j++][i];
-        z[i] = y[i] + h * acc;
+        for (auto it = a.begin(); it + 1 != a.end(); ++it) acc += *it * k_[j++][i];
+        z[i] = (y[i] + h * acc) + h_last * k_[j][i];
       }
       f(cs == 1.0 ? t + h : t + cs * h, z, k_[s]);
     };
@@ -108,8 +111,9 @@ class Dopri5 {
     stage(3, 4.0 / 5, {44.0 / 45, -56.0 / 15, 32.0 / 9});
     stage(4, 8.0 / 9, {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729});
     stage(5, 1.0, {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656});
+    const double h_b5 = h * b[5];
     for (std::size_t i = 0; i < N; ++i)
-      y1[i] = y[i] + h * (b[0] * k_[0][i] + b[2] * k_[2][i] + b[3] * k_[3][i] + b[4] * k_[4][i] + b[5] * k_[5][i]);
+      y1[i] = (y[i] + h * (b[0] * k_[0][i] + b[2] * k_[2][i] + b[3] * k_[3][i] + b[4] * k_[4][i])) + h_b5 * k_[5][i];
     f(t + h, y1, k_[6]);
     double err = 0.0;
     for (std::size_t i = 0; i < Controlled; ++i) {
@@ -271,9 +275,6 @@ struct Dop853Tableau {
                                              0.1664377182454986536961530415e1, -0.3503288487499736816886487290,
                                              0.3341791187130174790297318841, 0.8192320648511571246570742613e-1,
                                              -0.2235530786388629525884427845e-1};
-  /// b − b̂₃ for the 3rd-order estimator: b minus these three weights at stages 0, 8, 11.
-  static constexpr double bhh1 = 0.244094488188976377952755905512, bhh2 = 0.733846688281611857341361741547,
-                          bhh3 = 0.220588235294117647058823529412e-1;
   /// Dense-output weights of the 4 higher coefficients (over all 16 stages).
   static constexpr std::array<std::array<double, 16>, 4> d = [] {
     std::array<std::array<double, 16>, 4> D{};
@@ -301,8 +302,14 @@ struct Dop853Tableau {
   }();
 };
 
-/// Dormand–Prince 8(5,3) with Hairer's combined error norm over the first `Controlled`
-/// components: err = h·‖e5‖²/√(n(‖e5‖² + 0.01‖e3‖²)) in the scaled RMS norm (dop853.f).
+/// Dormand–Prince 8(5,3), error norm over the first `Controlled` components: the 5th-order
+/// embedded estimate alone, err = h·‖e5‖ in the scaled RMS norm. dop853.f combines it with the
+/// 3rd-order one, err = h·‖e5‖²/√(n(‖e5‖² + 0.01‖e3‖²)), which behaves like an 8th-order
+/// estimate but is not tolerance-proportional on friction runs: on the Fig. 11 run its final
+/// error jumped between 3e-11 and 2.4e-8 over rel_tol 1e-11 … 1e-9, while the 5th-order estimate
+/// alone falls steadily with rel_tol and reached a quarter of the error at the same cost
+/// (README, "Integrator benchmark"). The 5th-order estimate bounds the propagated 8th-order
+/// solution's error from above, so rel_tol reads conservatively.
 template <std::size_t N, std::size_t Controlled = N>
 class Dop853 {
  public:
@@ -310,34 +317,28 @@ class Dop853 {
   using Dense = DensePolynomial<N, 8>;
   using T = Dop853Tableau;
   static constexpr int order = 8;
-  static constexpr int error_order = 7;  ///< Hairer's dop853 uses the exponent 1/8
+  static constexpr int error_order = 5;  ///< of the 5th-order estimate: step-size exponent 1/6
 
   template <class F>
   double step(const F& f, double t, const Vec& y, double h, double rtol, double atol, FirstStage first, Vec& y1) {
     if (first == FirstStage::evaluate) f(t, y, k_[0]);
     else if (first == FirstStage::from_last) k_[0] = k_[12];
     stages<1, 12>(f, t, y, h);
-    double bk[N];  // Σ b_j k_j, also the start of the 3rd-order error estimate
-    for (std::size_t i = 0; i < N; ++i) {
-      bk[i] = weighted<0, 12, 12>(i);
-      y1[i] = y[i] + h * bk[i];
-    }
+    const double h_last = h * T::a[12][11];
+    for (std::size_t i = 0; i < N; ++i)  // the newest stage last (see stage())
+      y1[i] = (y[i] + h * weighted<0, 12, 11>(i)) + h_last * k_[11][i];
     f(t + h, y1, k_[12]);
-    double e5n = 0.0, e3n = 0.0;
+    double e5n = 0.0;
     for (std::size_t i = 0; i < Controlled; ++i) {
       const double sc = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
       const double e5 = weighted<2, 0, 12>(i);
-      const double e3 = bk[i] - (T::bhh1 * k_[0][i] + T::bhh2 * k_[8][i] + T::bhh3 * k_[11][i]);
       e5n += (e5 / sc) * (e5 / sc);
-      e3n += (e3 / sc) * (e3 / sc);
     }
-    double deno = e5n + 0.01 * e3n;
-    if (deno <= 0.0) deno = 1.0;
     y0_ = y;
     y1_ = y1;
     t_ = t;
     h_ = h;
-    return std::abs(h) * e5n * std::sqrt(1.0 / (static_cast<double>(Controlled) * deno));
+    return std::abs(h) * std::sqrt(e5n / static_cast<double>(Controlled));
   }
   const Vec& last_derivative() const { return k_[12]; }
   static constexpr bool dense_needs_evaluations = true;  ///< 3 more evaluations of f
@@ -396,10 +397,15 @@ class Dop853 {
       return acc;
     }(std::make_index_sequence<Count>{});
   }
+  // A run is a chain of dependent stages, and its time is that chain's latency: the newest
+  // stage's term is added last, pre-scaled by h, so one multiply-add separates a stage from the
+  // next (the other terms are summed while the newest stage is being evaluated).
   template <std::size_t S, class F>
   [[gnu::always_inline]] void stage(const F& f, double t, const Vec& y, double h) {
+    static_assert(T::a[S][S - 1] != 0.0, "every stage of the tableau uses the one before it");
+    const double h_last = h * T::a[S][S - 1];
     Vec z;
-    for (std::size_t i = 0; i < N; ++i) z[i] = y[i] + h * weighted<0, S, S>(i);
+    for (std::size_t i = 0; i < N; ++i) z[i] = (y[i] + h * weighted<0, S, S - 1>(i)) + h_last * k_[S - 1][i];
     if constexpr (T::c[S] == 1.0) f(t + h, z, k_[S]);
     else f(t + T::c[S] * h, z, k_[S]);
   }

@@ -39,7 +39,7 @@ class PiecewiseWave {
   double to_piece_end() const { return breaks_.empty() ? HUGE_VAL : (hi_ - phase_) / R_; }
   /// g at time offset τ ≥ 0 from now: the current piece's formula at the phase φ + R·τ clamped
   /// into the piece (for a smooth waveform: anywhere).
-  double value(double tau) const {
+  [[gnu::always_inline]] double value(double tau) const {
     if (!waveform_) return 0.0;
     double r = phase_ + R_ * tau;
     if (breaks_.empty()) return smooth_value(r);

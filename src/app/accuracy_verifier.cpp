@@ -55,7 +55,7 @@ void floquet_study(const FloquetKnob& k, const AccuracyProgress& progress, std::
   s.quantity = "|max |lambda| - reference| (the spectral radius of the monodromy matrix)";
   s.reference = "Fig. 11 system (decreasing law, v0 = 1, triangle, R_T = 10); the forced orbit by Newton to 1e-13 at rel_tol " +
                 sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " + sci(kRefEventTol) +
-                ". Newton's own tolerance at each point: max(1e-11, rel_tol) (the map is no more accurate than that). "
+                ". Newton's own tolerance at each point: the default 1e-11, or rel_tol where the map is too noisy for 1e-11. "
                 "Time: one floquet_stability call, best of 3.";
   s.default_setting = k.default_setting;
   s.tighter = -1;
@@ -70,8 +70,11 @@ void floquet_study(const FloquetKnob& k, const AccuracyProgress& progress, std::
     }
     for (double setting : k.settings) {
       const IntegratorOptions o = k.options(setting);
-      const double tolerance = std::max(FloquetOptions{}.tolerance, o.rel_tol);
-      const FloquetResult r = orbit_of(orbit.D_T, o, tolerance);
+      // Newton to the app's own tolerance; where the map is too noisy for it (loose rel_tol),
+      // to rel_tol, which the map's error does not exceed
+      double tolerance = FloquetOptions{}.tolerance;
+      FloquetResult r = orbit_of(orbit.D_T, o, tolerance);
+      if (!r.converged() && o.rel_tol > tolerance) r = orbit_of(orbit.D_T, o, tolerance = o.rel_tol);
       report_progress(progress, s.name, ++done, total);
       if (!r.converged()) {
         failed.push_back(orbit.series + " at " + short_number(setting, 3) + " (" + r.message + ")");

@@ -16,10 +16,11 @@ namespace {
 constexpr double seconds_per_map_cell = 1.2e-6;      // D at one (a_T, v0), closed-form kernels
 constexpr double seconds_per_boundary = 1.0e-4;      // unstable_v0 at one a_T
 constexpr double seconds_per_harmonic2 = 1.4e-7;     // a K-harmonic waveform's moments (time ∝ K²)
-constexpr double seconds_per_step = 3.5e-6;          // one integrator step with its observers
-constexpr double seconds_per_basin_step = 0.8e-6;    // basin runs carry only the long-run observer
-constexpr double steps_per_time_dithered = 3.0;      // per unit time and unit R_T (steps follow the dither)
-constexpr double steps_per_time_undithered = 3.0;    // per unit time
+constexpr double seconds_per_step = 2.0e-6;          // one integrator step with its observers
+constexpr double seconds_per_bare_step = 0.4e-6;     // one step of a run that only reports its end
+constexpr double seconds_per_basin_step = 0.5e-6;    // basin runs carry only the long-run observer
+constexpr double steps_per_time_dithered = 5.5;      // per unit time and unit R_T (steps follow the dither)
+constexpr double steps_per_time_undithered = 5.5;    // per unit time
 constexpr double bytes_per_number = 13.0;            // shortest round-trip text and its comma
 constexpr double bytes_per_label = 10.0;
 
@@ -40,16 +41,26 @@ std::string count_text(double n) {
   return buf;
 }
 
-double steps_per_time(double R_T) { return R_T > 0.0 ? steps_per_time_dithered * R_T : steps_per_time_undithered; }
+// Steps per unit time at the integrator's tolerance, relative to DOP853 at its default 1e-10
+// (the figures above): h ∝ rel_tol^(1/(q+1)) with q the error estimate's order (5 for DOP853,
+// 4 for DOPRI5, which takes 1.6 times DOP853's steps at 1e-10 on the Fig. 11 run).
+double tolerance_factor(const IntegratorOptions& o) {
+  const double ratio = 1e-10 / o.rel_tol;
+  return o.method == RkMethod::dopri5 ? 1.6 * std::pow(ratio, 0.2) : std::pow(ratio, 1.0 / 6.0);
+}
+
+double steps_per_time(double R_T, const IntegratorOptions& o) {
+  return (R_T > 0.0 ? steps_per_time_dithered * R_T : steps_per_time_undithered) * tolerance_factor(o);
+}
 
 /// Steps of one simulated run of length t (R_T = 0: undithered), at most max_steps.
 double run_steps(double t, double R_T, const IntegratorOptions& integrator) {
-  return std::min(t * steps_per_time(R_T), static_cast<double>(integrator.max_steps));
+  return std::min(t * steps_per_time(R_T, integrator), static_cast<double>(integrator.max_steps));
 }
 
 /// The simulated time a run reaches: t_end, or less when max_steps stops it first.
 double reached_time(double t_end, double R_T, const IntegratorOptions& integrator) {
-  return run_steps(t_end, R_T, integrator) / steps_per_time(R_T);
+  return run_steps(t_end, R_T, integrator) / steps_per_time(R_T, integrator);
 }
 
 void add_map(const Scene& scene, unsigned threads, CostEstimate& out) {
@@ -70,10 +81,14 @@ void add_simulate(const Scene& scene, unsigned threads, CostEstimate& out) {
   double runs = static_cast<double>(s.v0.size());
   if (s.tangential) runs *= static_cast<double>(s.tangential->waveforms.size() * s.tangential->D_T.size());
   double steps = runs * run_steps(s.t_end, R_T, s.integrator);
+  // observers that sample or accumulate along the run cost more than the steps themselves
+  const SimOutputsSpec& w = s.outputs;
+  const bool observed = w.series || w.poincare || w.envelope || w.stick_fraction || w.frequency || w.dither_power || w.energy;
   if (s.outputs.verdict) steps += runs * run_steps(s.verdict.growth.duration, R_T, s.integrator);
   out.parts.push_back({"simulate: " + count_text(runs) + " run(s) to t = " + format_number(s.t_end, 3) + ", ~" +
                            format_number(steps, 2) + " steps",
-                       steps * seconds_per_step / std::min<double>(threads, runs), 0.0, ""});
+                       steps * (observed ? seconds_per_step : seconds_per_bare_step) / std::min<double>(threads, runs), 0.0,
+                       ""});
   const double row = bytes_per_label + 6 * bytes_per_number + 2;
   const double t_reached = reached_time(s.t_end, R_T, s.integrator);
   if (s.outputs.series) {
