@@ -159,7 +159,7 @@ int main() {
   // accurate as quench's default run (fair to the reference: a looser tolerance that still
   // reaches the accuracy counts).
   double ref_ms = HUGE_VAL, ref_err = 0.0, ref_target_ms = HUGE_VAL, ref_target_err = 0.0;
-  for (double tol : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 1e-12}) {
+  for (double tol : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 1e-12, 1e-13}) {
     long steps = 0;
     const auto t0 = Clock::now();
     const auto [x, y] = reference_run(tol, steps);
@@ -180,7 +180,8 @@ int main() {
                 std::string(to_string(IntegratorOptions{}.method)).c_str(), quench_ms, quench_err, ref_ms, ref_err,
                 ref_ms / quench_ms);
   else
-    std::printf("the reference did not reach quench's accuracy %.1e at any tolerance tried\n", quench_err);
+    std::printf("default (%s) at 1e-10: %.1f ms, error %.1e; the reference did not reach that accuracy at any tolerance tried\n",
+                std::string(to_string(IntegratorOptions{}.method)).c_str(), quench_ms, quench_err);
   if (!std::isfinite(target_ms))
     std::printf("target (error <= %.0e): no quench run tried reached it\n", target_err);
   else if (std::isfinite(ref_target_ms))

@@ -6,8 +6,10 @@ quench=$1
 mpiexec=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# A D_T sweep of [simulate] (Fig. 11's law, short runs, every output), then the basin of
-# steady sliding, its sweep over the belt speed and its (D_T, v0) map: four distributed phases.
+# A D_T sweep of [simulate] (Fig. 11's law, short runs, every output) with its long-run and
+# growth-rate bisections and its Floquet orbits and their bisections, the simulated boundary
+# searches of [verify], then the basin of steady sliding, its sweep over the belt speed and its
+# (D_T, v0) map: every distributed phase.
 cat >"$work/mpi_sweep.toml" <<'TOML'
 [scene]
 name = "mpi_sweep"
@@ -24,7 +26,7 @@ shape = "triangle"
 effects = ["damping", "friction", "tangential_dither"]
 t_end = 100.0
 initial = "rest"
-v0 = [1.0, 1.5]
+v0 = [0.5, 1.5]
 [simulate.tangential]
 waveform = "triangle"
 D_T_range = [0.0, 8.0]
@@ -38,6 +40,15 @@ frequency = true
 dither_power = true
 energy = true
 verdict = true
+floquet = true
+[verify]
+waveform = ["triangle"]
+v0 = [1.5]
+R_T = [10, 20]
+a_T_range = [0.0, 1.2]
+scan_points = 6
+a_T_tol = 1e-2
+duration = 60.0
 [basin]
 v0 = 1.5
 t_end = 200.0

@@ -3,8 +3,10 @@
 // numbers as their object bytes, strings with their length. Both ends are the same binary, so
 // neither endianness nor padding needs converting; decoding reads exactly what was written.
 #include <cstring>
+#include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "quench/error.hpp"
 
@@ -56,5 +58,33 @@ class ByteReader {
   const std::string& in_;
   std::size_t at_ = 0;
 };
+
+/// A vector of trivially copyable values: its size, then its elements.
+template <class T>
+void put_vector(ByteWriter& w, const std::vector<T>& v) {
+  w.put(v.size());
+  for (const T& x : v) w.put(x);
+}
+template <class T>
+void get_vector(ByteReader& r, std::vector<T>& v) {
+  std::size_t n = 0;
+  r.get(n);
+  if (n > r.remaining() / sizeof(T)) throw InputError("bytes", "record shorter than its vector");
+  v.resize(n);
+  for (T& x : v) r.get(x);
+}
+/// An optional: whether it is set, then put(value) when it is.
+template <class T, class Put>
+void put_optional(ByteWriter& w, const std::optional<T>& o, Put put) {
+  w.put(o.has_value());
+  if (o) put(*o);
+}
+template <class T, class Get>
+void get_optional(ByteReader& r, std::optional<T>& o, Get get) {
+  bool has = false;
+  r.get(has);
+  o.reset();
+  if (has) get(o.emplace());
+}
 
 }  // namespace quench

@@ -14,7 +14,6 @@ set ylabel 'max |t - t_ref| over all switching events (time units)' noenhanced
 set key outside right top noenhanced font ',8'
 floor = 1e-17
 err(e) = (e > floor ? e : floor)
-set label 1 'errors below 1e-17 (exact zeros included) are drawn at 1e-17' at graph 0.01, graph 0.03 font ',8' noenhanced
 set label 2 'knob: event_tol (event times located to event_tol max(1, |t|))' at screen 0.01, screen 0.015 font ',8' noenhanced
 set bmargin 5
 plot 'integrator_event_tol.csv' using 5:(strcol(2) eq 'dop853_rel_tol_1e-10' ? err($4) : NaN) with linespoints lw 1.5 pt 7 ps 0.9 lc rgb '#1f77b4' title 'dop853_rel_tol_1e-10', \

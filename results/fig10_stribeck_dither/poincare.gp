@@ -11,19 +11,19 @@ set ylabel "{/:Italic x}'_n"
 unset key
 set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10: section t = 2 pi n / R_T (R_T = 10), t >= 240 (transient skipped)' noenhanced
 set title 'undithered, v0 = 0.05' noenhanced
-set xrange [0.14654766516130563:0.45624780085579325]
-set yrange [-0.15030540474165321:0.05953835260674539]
+set xrange [0.14654766501536698:0.45624780087169503]
+set yrange [-0.15030540474493836:0.05953835260690183]
 plot 'poincare.csv' using (($1 == 0 && $5 >= 240) ? $6 : NaN):(($1 == 0 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.2585903727004637:0.39777255536266454]
-set yrange [-0.09939768737505249:0.02507217898107277]
+set xrange [0.2585903727067566:0.39777255537906925]
+set yrange [-0.0993976873718792:0.02507217911508723]
 plot 'poincare.csv' using (($1 == 1 && $5 >= 240) ? $6 : NaN):(($1 == 1 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'sine, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.3042135180036951:0.38056211870004697]
-set yrange [-0.07718337253206933:-0.008197117151771618]
+set xrange [0.3042135180069483:0.3805621186952006]
+set yrange [-0.07718337252957637:-0.00819711715862017]
 plot 'poincare.csv' using (($1 == 2 && $5 >= 240) ? $6 : NaN):(($1 == 2 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'square, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.31004761995169844:0.31204761995184155]
-set yrange [-0.06307832648748006:-0.061078326486574644]
+set xrange [0.31004761995003194:0.3120476199501425]
+set yrange [-0.06307832648759994:-0.061078326487044976]
 plot 'poincare.csv' using (($1 == 3 && $5 >= 240) ? $6 : NaN):(($1 == 3 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/distributed.hpp"
+#include "quench/bytes.hpp"
+#include "quench/parallel.hpp"
+
 namespace quench::app {
 
 namespace {
@@ -155,6 +159,45 @@ void finish_study(AccuracyStudy& s, const std::vector<std::string>& extra, const
   for (const auto& series : study_series(s)) append(trend_sentence(s, series, floor_meaning));
   for (const auto& e : extra) append(e);
   s.verdict = v;
+}
+
+namespace {
+
+std::string encode_study_item(const StudyItem& item) {
+  ByteWriter w;
+  w.put(item.points.size());
+  for (const AccuracyPoint& p : item.points)
+    w.put(p.setting).put(p.error).put(p.seconds).put(p.value).put(p.series).put(p.note).put(p.label);
+  w.put(item.remarks.size());
+  for (const std::string& r : item.remarks) w.put(r);
+  return w.take();
+}
+
+StudyItem decode_study_item(const std::string& bytes) {
+  ByteReader r(bytes);
+  StudyItem item;
+  std::size_t n = 0;
+  r.get(n);
+  if (n > r.remaining()) throw InputError("bytes", "study item shorter than its points");
+  item.points.resize(n);
+  for (AccuracyPoint& p : item.points)
+    r.get(p.setting), r.get(p.error), r.get(p.seconds), r.get(p.value), r.get(p.series), r.get(p.note), r.get(p.label);
+  r.get(n);
+  if (n > r.remaining()) throw InputError("bytes", "study item shorter than its remarks");
+  item.remarks.resize(n);
+  for (std::string& s : item.remarks) r.get(s);
+  if (!r.done()) throw InputError("bytes", "study item longer than expected");
+  return item;
+}
+
+}  // namespace
+
+std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(std::size_t)>& f,
+                                   const AccuracyProgress& progress, const std::string& study) {
+  ParallelOptions one = distributed::parallel_options();
+  one.threads = 1;  // the items time themselves: one at a time per process
+  const auto report = [&](std::size_t done, std::size_t total) { report_progress(progress, study, done, total); };
+  return distributed_map<StudyItem>(n, f, encode_study_item, decode_study_item, one, report);
 }
 
 }  // namespace quench::app

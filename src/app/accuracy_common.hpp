@@ -56,6 +56,18 @@ double log_log_slope(const AccuracyStudy& study, const std::string& series, doub
 /// The verdict of a study: a trend sentence per series (trend_sentence) and then `extra`.
 void finish_study(AccuracyStudy& study, const std::vector<std::string>& extra, const std::string& floor_meaning = "");
 
+/// What one work item of a study computes: its points, and remarks for the study's verdict
+/// (e.g. which runs stopped early).
+struct StudyItem {
+  std::vector<AccuracyPoint> points;
+  std::vector<std::string> remarks;
+};
+/// Items 0 … n−1 of a study, item i from f(i), returned in item order: spread over the MPI ranks
+/// when quench runs under mpirun (distributed.hpp), else in this process; one item at a time per
+/// process either way, since the items time themselves. progress(study, done, n) as they finish.
+std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(std::size_t)>& f,
+                                   const AccuracyProgress& progress, const std::string& study);
+
 /// Reports (study, done, total) if `progress` is set.
 inline void report_progress(const AccuracyProgress& progress, const std::string& study, std::size_t done,
                             std::size_t total) {

@@ -231,6 +231,18 @@ IntegratorOptions bounded(IntegratorOptions o) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// A point of the switching-time studies: the worst event-time error at a tolerance setting.
+AccuracyPoint switching_point(double setting, std::string series, double seconds, const SwitchingError& e) {
+  AccuracyPoint p;
+  p.setting = setting;
+  p.label = tol_label(setting);
+  p.series = std::move(series);
+  p.seconds = seconds;
+  p.error = e.max_dt;
+  p.value = e.max_dt;
+  return p;
+}
+
 // Study 1: rel_tol → switching times and amplitude (one set of Fig. 11 runs), and the threshold.
 void step_tolerance_studies(bool quick, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
   const IntegratorOptions defaults;
@@ -287,37 +299,35 @@ void step_tolerance_studies(bool quick, const AccuracyProgress& progress, std::v
                   ref_text + ": a_ref = " + short_number(ref_threshold.value, 12) + " (averaging: " + short_number(avg_lo, 6) +
                   ")" + check_threshold + ". Time: the whole search.";
 
-  const std::size_t total = tols.size() * methods.size();
-  std::size_t done = 0;
-  for (RkMethod method : methods) {
-    const std::string series = std::string(to_string(method));
-    for (double tol : tols) {
-      const IntegratorOptions o = bounded(at_rel_tol(method, tol));
-      const Fig11Run run = observe_fig11(o, w);
-      const double seconds = time_fig11(o, w);
-      const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
-      AccuracyPoint p;
-      p.setting = tol;
-      p.label = tol_label(tol);
-      p.series = series;
-      p.seconds = seconds;
-      p.error = e.max_dt;
-      p.value = e.max_dt;
-      p.note = events_note(e, run.summary);
-      sw.points.push_back(p);
-      p.error = std::abs(run.amplitude - ref.amplitude);
-      p.value = run.amplitude;
-      p.note = "A = " + short_number(run.amplitude, 12) + "; " + std::to_string(run.summary.steps) + " steps";
-      amp.points.push_back(p);
-      Threshold t;
-      p.seconds = time_best([&] { t = sine_threshold(o); }, 1).seconds;
-      p.error = t.found ? std::abs(t.value - ref_threshold.value) : kThresholdHi - kThresholdLo;
-      p.value = t.value;
-      p.note = t.found ? "a = " + short_number(t.value, 12) + "; " + std::to_string(t.evaluations) + " growth-rate runs"
-                       : t.message;
-      thr.points.push_back(p);
-      report_progress(progress, "integrator_rel_tol", ++done, total);
-    }
+  // one item per (method, tol): its switching, amplitude and threshold points, in that order
+  const auto items = study_items(tols.size() * methods.size(), [&](std::size_t i) {
+    const RkMethod method = methods[i / tols.size()];
+    const double tol = tols[i % tols.size()];
+    const IntegratorOptions o = bounded(at_rel_tol(method, tol));
+    const Fig11Run run = observe_fig11(o, w);
+    const double seconds = time_fig11(o, w);
+    const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
+    StudyItem item;
+    AccuracyPoint p = switching_point(tol, std::string(to_string(method)), seconds, e);
+    p.note = events_note(e, run.summary);
+    item.points.push_back(p);
+    p.error = std::abs(run.amplitude - ref.amplitude);
+    p.value = run.amplitude;
+    p.note = "A = " + short_number(run.amplitude, 12) + "; " + std::to_string(run.summary.steps) + " steps";
+    item.points.push_back(p);
+    Threshold t;
+    p.seconds = time_best([&] { t = sine_threshold(o); }, 1).seconds;
+    p.error = t.found ? std::abs(t.value - ref_threshold.value) : kThresholdHi - kThresholdLo;
+    p.value = t.value;
+    p.note = t.found ? "a = " + short_number(t.value, 12) + "; " + std::to_string(t.evaluations) + " growth-rate runs"
+                     : t.message;
+    item.points.push_back(p);
+    return item;
+  }, progress, "integrator_rel_tol");
+  for (const StudyItem& item : items) {
+    sw.points.push_back(item.points.at(0));
+    amp.points.push_back(item.points.at(1));
+    thr.points.push_back(item.points.at(2));
   }
   std::string thr_default_text;
   auto at_default = [&](const AccuracyStudy& s) {
@@ -368,31 +378,27 @@ void event_tolerance_study(bool quick, const AccuracyProgress& progress, std::ve
                 sci(kRefEventTol) + " (" + std::to_string(ref.events.size()) + " events). Time: one run.";
   s.default_setting = defaults.event_tol;
   s.tighter = -1;
-  const std::size_t total = tols.size() * rel_tols.size();
-  std::size_t done = 0;
+  const auto items = study_items(tols.size() * rel_tols.size(), [&](std::size_t i) {
+    const double rel = rel_tols[i / tols.size()], et = tols[i % tols.size()];
+    IntegratorOptions o = bounded(at_rel_tol(RkMethod::dop853, rel));
+    if (rel == kRefRelTol) o.abs_tol = kRefAbsTol;
+    o.event_tol = et;
+    const Fig11Run run = observe_fig11(o, w);
+    const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
+    StudyItem item;
+    AccuracyPoint p = switching_point(et, "dop853_rel_tol_" + short_number(rel, 2), time_fig11(o, w), e);
+    p.note = events_note(e, run.summary) + "; amplitude error " + sci(std::abs(run.amplitude - ref.amplitude));
+    if (run.summary.status != SimStatus::completed)  // a remark: the run that stalled
+      item.remarks.push_back(tol_label(et) + " (rel_tol " + short_number(rel, 2) + ", " +
+                             std::string(to_string(run.summary.status)) + " at t = " +
+                             short_number(run.summary.final_state.t, 4) + ")");
+    item.points.push_back(p);
+    return item;
+  }, progress, s.name);
   std::vector<std::string> stalled;
-  for (double rel : rel_tols) {
-    const std::string series = "dop853_rel_tol_" + short_number(rel, 2);
-    for (double et : tols) {
-      IntegratorOptions o = bounded(at_rel_tol(RkMethod::dop853, rel));
-      if (rel == kRefRelTol) o.abs_tol = kRefAbsTol;
-      o.event_tol = et;
-      const Fig11Run run = observe_fig11(o, w);
-      const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
-      AccuracyPoint p;
-      p.setting = et;
-      p.label = tol_label(et);
-      p.series = series;
-      p.seconds = time_fig11(o, w);
-      p.error = e.max_dt;
-      p.value = e.max_dt;
-      p.note = events_note(e, run.summary) + "; amplitude error " + sci(std::abs(run.amplitude - ref.amplitude));
-      if (run.summary.status != SimStatus::completed)
-        stalled.push_back(tol_label(et) + " (rel_tol " + short_number(rel, 2) + ", " + std::string(to_string(run.summary.status)) +
-                          " at t = " + short_number(run.summary.final_state.t, 4) + ")");
-      s.points.push_back(p);
-      report_progress(progress, s.name, ++done, total);
-    }
+  for (const StudyItem& item : items) {
+    s.points.insert(s.points.end(), item.points.begin(), item.points.end());
+    stalled.insert(stalled.end(), item.remarks.begin(), item.remarks.end());
   }
   std::string stall_text;
   if (!stalled.empty()) {
@@ -489,39 +495,35 @@ void dither_cost_study(bool quick, const AccuracyProgress& progress, std::vector
                 " steps; at the defaults it takes " + time_text(avg_seconds) + "). Time: one simulated run.";
   s.default_setting = TangentialDither{}.frequency;
   s.tighter = +1;
-  const std::size_t total = Rs.size() * series.size();
-  std::size_t done = 0;
-  for (const Series& se : series) {
-    for (double R : Rs) {
-      SimulationModel m = fig11_model();
-      m.tangential->amplitude = a_T * R;
-      m.tangential->frequency = R;
-      IntegratorOptions o = at_rel_tol(se.method, se.rel_tol);
-      o.max_steps = 100 * kMaxSteps;
-      const SimState start{0.0, Z_bar + offset, a_T * wave.G(0.0), Phase::slip_positive};
-      PoincareObserver section(R);
-      const SimulationSummary run = simulate(m, start, t_end, o, &section);
-      const double seconds = time_best([&] { (void)simulate(m, start, t_end, o); }).seconds;
-      double err = 0.0;
-      for (const auto& q : section.points()) err = std::max(err, std::abs(q.x - Z.x_at(q.t)));
-      AccuracyPoint p;
-      p.setting = R;
-      p.label = "R_T = " + short_number(R, 5);
-      p.series = se.name;
-      p.seconds = seconds;
-      p.value = err;
-      p.error = err;
-      p.note = std::to_string(run.steps) + " steps: " + short_number(static_cast<double>(run.steps) / t_end, 4) +
-               " per unit time, " + short_number(static_cast<double>(run.steps) * 2.0 * std::numbers::pi / (R * t_end), 3) +
-               " per dither period; error x R_T^2 = " + short_number(err * R * R, 3) + "; " +
-               std::to_string(run.stick_events + run.reversal_events) + " switching events";
-      if (run.status != SimStatus::completed) p.note += "; stopped: " + run.message;
-      s.points.push_back(p);
-      report_progress(progress, s.name, ++done, total);
-    }
-  }
-  // Per series: the constant c of c/R_T² from the first point, how far the points follow it, and
-  // how the time grows.
+  const auto items = study_items(Rs.size() * series.size(), [&](std::size_t i) {
+    const Series& se = series[i / Rs.size()];
+    const double R = Rs[i % Rs.size()];
+    SimulationModel m = fig11_model();
+    m.tangential->amplitude = a_T * R;
+    m.tangential->frequency = R;
+    IntegratorOptions o = at_rel_tol(se.method, se.rel_tol);
+    o.max_steps = 100 * kMaxSteps;
+    const SimState start{0.0, Z_bar + offset, a_T * wave.G(0.0), Phase::slip_positive};
+    PoincareObserver section(R);
+    const SimulationSummary run = simulate(m, start, t_end, o, &section);
+    const double seconds = time_best([&] { (void)simulate(m, start, t_end, o); }).seconds;
+    double err = 0.0;
+    for (const auto& q : section.points()) err = std::max(err, std::abs(q.x - Z.x_at(q.t)));
+    AccuracyPoint p;
+    p.setting = R;
+    p.label = "R_T = " + short_number(R, 5);
+    p.series = se.name;
+    p.seconds = seconds;
+    p.value = err;
+    p.error = err;
+    p.note = std::to_string(run.steps) + " steps: " + short_number(static_cast<double>(run.steps) / t_end, 4) +
+             " per unit time, " + short_number(static_cast<double>(run.steps) * 2.0 * std::numbers::pi / (R * t_end), 3) +
+             " per dither period; error x R_T^2 = " + short_number(err * R * R, 3) + "; " +
+             std::to_string(run.stick_events + run.reversal_events) + " switching events";
+    if (run.status != SimStatus::completed) p.note += "; stopped: " + run.message;
+    return StudyItem{{p}, {}};
+  }, progress, s.name);
+  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
   for (const Series& se : series) {
     std::vector<const AccuracyPoint*> pts;
     for (double R : Rs)
@@ -597,10 +599,9 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyP
   s.tighter = -1;
   IntegratorOptions o;  // the defaults, as for the exact model
   o.max_steps = 40 * kMaxSteps;
-  std::size_t done = 0;
-  for (double e : eps) {
+  const auto items = study_items(eps.size(), [&](std::size_t i) {
     FrictionSmoothing sm;
-    sm.epsilon = e;
+    sm.epsilon = eps[i];
     EventsAndExtrema obs(c.late_from);
     const SmoothedSummary r = simulate_smoothed(m, sm, {}, c.t_end, o, &obs);
     const double seconds = time_best([&] { (void)simulate_smoothed(m, sm, {}, c.t_end, o); }).seconds;
@@ -610,20 +611,22 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyP
                        sci(std::abs(r.final_state.x - ref.final_state.x));
     if (r.status != SimStatus::completed) note += "; stopped: " + r.message;
     AccuracyPoint p;
-    p.setting = e;
-    p.label = short_number(e, 2);
+    p.setting = eps[i];
+    p.label = short_number(eps[i], 2);
     p.seconds = seconds;
     p.series = "amplitude";
     p.value = obs.amplitude();
     p.error = std::abs(obs.amplitude() - A_ref);
     p.note = note;
-    s.points.push_back(p);
+    StudyItem item;
+    item.points.push_back(p);
     p.series = "stick_fraction";
     p.value = r.creep_time / c.t_end;
     p.error = std::abs(r.creep_time / c.t_end - stick_ref);
-    s.points.push_back(p);
-    report_progress(progress, s.name, ++done, eps.size());
-  }
+    item.points.push_back(p);
+    return item;
+  }, progress, s.name);
+  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
   // The verdict: how the error falls with ε (a power law, or a floor), what ε = the library's
   // default gives, what the smallest ε costs, and — extrapolated — what matching the exact model
   // at its defaults would cost.

@@ -12,6 +12,7 @@
 #include "app/accuracy.hpp"
 #include "app/accuracy_common.hpp"
 #include "app/accuracy_systems.hpp"
+#include "app/distributed.hpp"
 #include "quench/averaging.hpp"
 #include "quench/basin.hpp"
 #include "quench/floquet.hpp"
@@ -60,36 +61,42 @@ void floquet_study(const FloquetKnob& k, const AccuracyProgress& progress, std::
   s.default_setting = k.default_setting;
   s.tighter = -1;
   std::vector<std::string> failed;
-  const std::size_t total = k.orbits.size() * k.settings.size();
-  std::size_t done = 0;
+  // the references first (one orbit each), then one item per (orbit, setting)
+  std::vector<FloquetResult> refs;
   for (const Orbit& orbit : k.orbits) {
-    const FloquetResult ref = orbit_of(orbit.D_T, reference_options(), 1e-13);
-    if (!ref.converged()) {
-      failed.push_back(orbit.series + " (reference: " + ref.message + ")");
-      continue;
+    refs.push_back(orbit_of(orbit.D_T, reference_options(), 1e-13));
+    if (!refs.back().converged()) failed.push_back(orbit.series + " (reference: " + refs.back().message + ")");
+  }
+  const auto items = study_items(k.orbits.size() * k.settings.size(), [&](std::size_t i) {
+    const Orbit& orbit = k.orbits[i / k.settings.size()];
+    const FloquetResult& ref = refs[i / k.settings.size()];
+    const double setting = k.settings[i % k.settings.size()];
+    StudyItem item;
+    if (!ref.converged()) return item;
+    const IntegratorOptions o = k.options(setting);
+    // Newton to the app's own tolerance; where the map is too noisy for it (loose rel_tol),
+    // to rel_tol, which the map's error does not exceed
+    double tolerance = FloquetOptions{}.tolerance;
+    FloquetResult r = orbit_of(orbit.D_T, o, tolerance);
+    if (!r.converged() && o.rel_tol > tolerance) r = orbit_of(orbit.D_T, o, tolerance = o.rel_tol);
+    if (!r.converged()) {
+      item.remarks.push_back(orbit.series + " at " + short_number(setting, 3) + " (" + r.message + ")");
+      return item;
     }
-    for (double setting : k.settings) {
-      const IntegratorOptions o = k.options(setting);
-      // Newton to the app's own tolerance; where the map is too noisy for it (loose rel_tol),
-      // to rel_tol, which the map's error does not exceed
-      double tolerance = FloquetOptions{}.tolerance;
-      FloquetResult r = orbit_of(orbit.D_T, o, tolerance);
-      if (!r.converged() && o.rel_tol > tolerance) r = orbit_of(orbit.D_T, o, tolerance = o.rel_tol);
-      report_progress(progress, s.name, ++done, total);
-      if (!r.converged()) {
-        failed.push_back(orbit.series + " at " + short_number(setting, 3) + " (" + r.message + ")");
-        continue;
-      }
-      AccuracyPoint p;
-      p.setting = setting;
-      p.series = orbit.series;
-      p.value = r.spectral_radius;
-      p.error = std::abs(r.spectral_radius - ref.spectral_radius);
-      p.seconds = time_best([&] { (void)orbit_of(orbit.D_T, o, tolerance); }).seconds;
-      p.note = std::string(to_string(r.kind)) + " orbit, " + std::to_string(r.iterations) + " Newton iterations; det M off by " +
-               sci(std::abs(r.det - ref.det)) + "; reference max |lambda| = " + short_number(ref.spectral_radius, 12);
-      s.points.push_back(p);
-    }
+    AccuracyPoint p;
+    p.setting = setting;
+    p.series = orbit.series;
+    p.value = r.spectral_radius;
+    p.error = std::abs(r.spectral_radius - ref.spectral_radius);
+    p.seconds = time_best([&] { (void)orbit_of(orbit.D_T, o, tolerance); }).seconds;
+    p.note = std::string(to_string(r.kind)) + " orbit, " + std::to_string(r.iterations) + " Newton iterations; det M off by " +
+             sci(std::abs(r.det - ref.det)) + "; reference max |lambda| = " + short_number(ref.spectral_radius, 12);
+    item.points.push_back(p);
+    return item;
+  }, progress, s.name);
+  for (const StudyItem& item : items) {
+    s.points.insert(s.points.end(), item.points.begin(), item.points.end());
+    failed.insert(failed.end(), item.remarks.begin(), item.remarks.end());
   }
   std::string failed_text;
   if (!failed.empty()) {
@@ -128,7 +135,7 @@ void basin_study(bool quick, const AccuracyProgress& progress, std::vector<Accur
   BasinOptions ref_options = o;
   ref_options.points = n_ref;
   ref_options.seed = 1000003;  // not one of the study's seeds 1 … seeds
-  const BasinFraction ref = basin_stability(m, ref_options).reached;
+  const BasinFraction ref = basin_stability(m, ref_options, distributed::parallel_options()).reached;
 
   AccuracyStudy s;
   s.name = "verifier_basin_sample_size";
@@ -149,7 +156,7 @@ void basin_study(bool quick, const AccuracyProgress& progress, std::vector<Accur
       b.points = n;
       b.seed = static_cast<std::uint64_t>(seed);
       const auto start = std::chrono::steady_clock::now();
-      const BasinFraction f = basin_stability(m, b).reached;
+      const BasinFraction f = basin_stability(m, b, distributed::parallel_options()).reached;
       if (seed == 1) seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       sum2 += (f.fraction - ref.fraction) * (f.fraction - ref.fraction);
       mean += f.fraction / seeds;

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/distributed.hpp"
 #include "app/jobs.hpp"
 #include "app/sim_setup.hpp"
+#include "app/sweep_bytes.hpp"
 #include "quench/averaging.hpp"
 #include "quench/parallel.hpp"
 #include "quench/stability.hpp"
@@ -42,7 +44,7 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
   std::vector<std::size_t> dithered;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].waveform.empty() && runs[i].D_T > 0.0) dithered.push_back(i);
-  out.runs = parallel_map<FloquetRun>(
+  out.runs = distributed_map<FloquetRun>(
       dithered.size(),
       [&](std::size_t k) {
         const SimRun& run = runs[dithered[k]];
@@ -56,7 +58,8 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
         }
         return fr;
       },
-      {}, progress ? progress("floquet") : ProgressCallback{});
+      encode_floquet_run, decode_floquet_run, distributed::parallel_options(),
+      progress ? progress("floquet") : ProgressCallback{});
 
   // Sweeps: every (v0, waveform) with at least 3 dithered D_T.
   struct Job {
@@ -94,23 +97,28 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
     out.sweeps.push_back(std::move(sw));
   }
   const double tol = spec.floquet.bisection_tol;
-  parallel_for(jobs.size(), [&](std::size_t j) {
-    Job& job = jobs[j];
+  // the bisections are independent of each other: they go to the MPI ranks like the orbits
+  const std::vector<FloquetEdge> edges = distributed_map<FloquetEdge>(jobs.size(), [&](std::size_t j) {
+    const Job& job = jobs[j];
+    FloquetEdge edge;
     const FloquetSweep& sw = out.sweeps[job.sweep];
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, [&](double D) {
-      ++job.edge.evaluations;
+      ++edge.evaluations;
       const FloquetResult r = orbit_at(models, scene, spec, sw.v0, sw.waveform, D);
       if (!r.converged()) {  // bisect_flag ends on the unknown flag: say where and why
-        job.edge.undecided_at = D;
-        job.edge.undecided_status = r.status;
+        edge.undecided_at = D;
+        edge.undecided_status = r.status;
       }
       return job.kind == FloquetEdge::Kind::stability ? stable_flag(r) : sliding_flag(r);
     });
-    job.edge.kind = job.kind;
-    job.edge.D_T = 0.5 * (bracket.lo + bracket.hi);
-    job.edge.bracket = bracket.length();
-    job.edge.stable_below = job.kind == FloquetEdge::Kind::stability && job.flag_lo == 1;
-  }, {}, progress && !jobs.empty() ? progress("floquet bisection") : ProgressCallback{});
+    edge.kind = job.kind;
+    edge.D_T = 0.5 * (bracket.lo + bracket.hi);
+    edge.bracket = bracket.length();
+    edge.stable_below = job.kind == FloquetEdge::Kind::stability && job.flag_lo == 1;
+    return edge;
+  }, encode_floquet_edge, decode_floquet_edge, distributed::parallel_options(),
+     progress && !jobs.empty() ? progress("floquet bisection") : ProgressCallback{});
+  for (std::size_t j = 0; j < jobs.size(); ++j) jobs[j].edge = edges[j];
 
   for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
     FloquetSweep& sw = out.sweeps[s];

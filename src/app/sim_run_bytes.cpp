@@ -8,32 +8,6 @@ namespace quench::app {
 namespace {
 
 // Every field in declaration order; PODs (SimState, SimPoint, EnergyBalance, ...) as their bytes.
-template <class T>
-void put_vector(ByteWriter& w, const std::vector<T>& v) {
-  w.put(v.size());
-  for (const T& x : v) w.put(x);
-}
-template <class T>
-void get_vector(ByteReader& r, std::vector<T>& v) {
-  std::size_t n = 0;
-  r.get(n);
-  if (n > r.remaining() / sizeof(T)) throw InputError("bytes", "SimRun record shorter than its vector");
-  v.resize(n);
-  for (T& x : v) r.get(x);
-}
-template <class T, class Put>
-void put_optional(ByteWriter& w, const std::optional<T>& o, Put put) {
-  w.put(o.has_value());
-  if (o) put(*o);
-}
-template <class T, class Get>
-void get_optional(ByteReader& r, std::optional<T>& o, Get get) {
-  bool has = false;
-  r.get(has);
-  o.reset();
-  if (has) get(o.emplace());
-}
-
 void put_maybe(ByteWriter& w, const MaybeValue& m) {
   put_optional(w, m.value, [&](double v) { w.put(v); });
   w.put(m.reason);

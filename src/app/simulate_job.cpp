@@ -12,6 +12,7 @@
 #include "app/jobs.hpp"
 #include "app/sim_run_bytes.hpp"
 #include "app/sim_setup.hpp"
+#include "app/sweep_bytes.hpp"
 #include "quench/averaging.hpp"
 #include "quench/growth_rate.hpp"
 #include "quench/parallel.hpp"
@@ -231,7 +232,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
   SimulateOutput out;
   const Simulator sim(scene, spec, law);
   const std::vector<RunKey> keys = enumerate_runs(spec);
-  // The grid runs may go to other MPI ranks; the bisections below stay here (each step needs the last).
+  // The grid runs may go to other MPI ranks, and so may the bisections below.
   out.runs = distributed_map<SimRun>(
       keys.size(), [&](std::size_t i) { return sim.run(keys[i]); }, encode_sim_run, decode_sim_run,
       distributed::parallel_options(), progress ? progress("simulate") : ProgressCallback{});
@@ -286,27 +287,36 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
   }
   const double tol = spec.verdict.bisection_tol;
   const ProgressCallback bbar = progress && !jobs.empty() ? progress("bisection") : ProgressCallback{};
-  parallel_for(jobs.size(), [&](std::size_t j) {
-    Job& job = jobs[j];
+  // Each bisection is sequential (a step needs the last) but independent of the others: the
+  // bisections go to the MPI ranks like the grid runs.
+  const std::vector<BisectionOutcome> outcomes = distributed_map<BisectionOutcome>(jobs.size(), [&](std::size_t j) {
+    const Job& job = jobs[j];
+    BisectionOutcome b;
     const SimSweep& sw = out.sweeps[job.sweep];
     // A step on a run that stopped early has no flag (-1): the bisection ends there, and says so.
     const auto flag = [&](double D) -> int {
-      ++job.evaluations;
+      ++b.evaluations;
       const RunKey k{sw.v0, sw.waveform, D};
       if (job.rate) {
         const SimVerdict v = sim.verdict_without_long_run(k);
-        if (v.growth.status != SimStatus::completed) job.stopped = StoppedRun{D, true, true, v.growth.status, v.growth.message, {}};
+        if (v.growth.status != SimStatus::completed) b.stopped = StoppedRun{D, true, true, v.growth.status, v.growth.message, {}};
         return v.growth.valid ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
       }
       LongRun verdict;
       const SimulationSummary s = sim.long_run_only(k, verdict);
-      if (s.status != SimStatus::completed) job.stopped = StoppedRun{D, false, true, s.status, s.message, {}};
+      if (s.status != SimStatus::completed) b.stopped = StoppedRun{D, false, true, s.status, s.message, {}};
       return oscillation_flag(verdict.state);
     };
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, flag);
-    job.result = 0.5 * (bracket.lo + bracket.hi);
-    if (job.stopped) job.stopped->bracket = bracket;
-  }, {}, bbar);
+    b.D_T = 0.5 * (bracket.lo + bracket.hi);
+    if (b.stopped) b.stopped->bracket = bracket;
+    return b;
+  }, encode_bisection_outcome, decode_bisection_outcome, distributed::parallel_options(), bbar);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    jobs[j].result = outcomes[j].D_T;
+    jobs[j].evaluations = outcomes[j].evaluations;
+    jobs[j].stopped = outcomes[j].stopped;
+  }
   for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
     std::map<std::size_t, double> rate_b, state_b;
     for (const Job& job : jobs) {

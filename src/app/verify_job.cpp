@@ -8,7 +8,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "app/distributed.hpp"
 #include "app/jobs.hpp"
+#include "app/sweep_bytes.hpp"
 #include "quench/parallel.hpp"
 #include "quench/simulated_map.hpp"
 
@@ -92,16 +94,16 @@ ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spe
       }
     }
   }
-  // A search costs in proportion to R_T: the largest go first so the threads finish together.
-  // Each search runs on one thread and writes only its own point, so the order changes nothing.
+  // A search costs in proportion to R_T: the largest go first so the threads (and MPI ranks)
+  // finish together. Each search runs on one thread and fills only its own point.
   std::vector<std::size_t> order(out.points.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return out.points[a].R_T > out.points[b].R_T; });
-  parallel_for(
+  const std::vector<std::string> searches = distributed_map<std::string>(
       order.size(),
       [&](std::size_t k) {
-        ConvergencePoint& p = out.points[order[k]];
+        ConvergencePoint p = out.points[order[k]];
         SimulatedMapOptions o;
         o.R_T = p.R_T;
         o.growth = spec.growth;
@@ -116,8 +118,11 @@ ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spe
         };
         for (const auto& i : p.simulated) p.uncertainty.push_back({uncertainty(i.lo), uncertainty(i.hi)});
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return encode_convergence_search(p);
       },
-      {}, progress);
+      [](std::string bytes) { return bytes; }, [](const std::string& bytes) { return bytes; },
+      distributed::parallel_options(), progress);
+  for (std::size_t k = 0; k < order.size(); ++k) decode_convergence_search(searches[k], out.points[order[k]]);
   for (auto& p : out.points) p.match = match_intervals(p.averaging, p.simulated);
 
   // The ends: one series over R_T per averaging interval end inside the range.
