@@ -81,6 +81,17 @@ for n in 2 3; do
   echo "mpirun -np $n: every file identical to the single-process run"
 done
 
+# The integrator's and verifier's accuracy studies, whose runs are distributed too: the same
+# settings, values and errors (columns 1-4; the times and notes with times differ by nature).
+for layer in integrator verifier; do
+  "$quench" accuracy --quick --only "$layer" --no-plots --out "$work/acc1" >/dev/null
+  "$mpiexec" "${flags[@]}" -np 2 "$quench" accuracy --quick --only "$layer" --no-plots --out "$work/acc2" >/dev/null
+  for f in "$work/acc1/$layer"_*.csv; do
+    diff <(cut -d, -f1-4 "$f") <(cut -d, -f1-4 "$work/acc2/$(basename "$f")")
+  done
+  echo "mpirun -np 2: the $layer accuracy studies' values and errors identical to the single-process run"
+done
+
 # SIGINT to mpirun during a long sweep: every rank stops (rank 0 aborts them after its clean-up),
 # nothing is written and no staging folder is left behind.
 sed -e 's/^points = 40$/points = 40000/' -e 's/^t_end = 200.0$/t_end = 1000.0/' "$work/mpi_sweep.toml" >"$work/long.toml"
