@@ -51,7 +51,7 @@ TEST_CASE("verifier accuracy studies: Floquet multipliers converge with rel_tol 
     INFO(series);
     REQUIRE(pts.size() == 2);
     CHECK(pts.back().error < pts.front().error);
-    CHECK(pts.back().error < 1e-10);  // measured 1.4e-13 and 3.8e-13
+    CHECK(pts.back().error < 1e-10);  // measured 1.3e-15 and 2.7e-13
   }
   const AccuracyStudy& e = study("verifier_floquet_event_tol");
   REQUIRE(series_of(e).size() == 2);

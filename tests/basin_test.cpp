@@ -203,3 +203,27 @@ TEST_CASE("basin: map runs stopped early are counted apart, neither reached nor 
   CHECK(map[0].reached.count == 0);
   CHECK_THROWS_AS(basin_map({}, o), InputError);
 }
+
+TEST_CASE("basin: the basin runs' looser default tolerance classifies as simulate's default does", "[basin]") {
+  // bSTAB's friction oscillator at belt speed 1.5, 400 random initial conditions over the scene's
+  // region to t = 1000: every long-run state at basin_integrator_defaults() (rel_tol 1e-8) equals
+  // the state at IntegratorOptions' default (1e-10). (The committed scene: all 5000 agree.)
+  BasinOptions o;
+  o.region = {-2.0, 2.0, 0.0, 2.0};
+  o.t_end = 1000.0;
+  o.points = 400;
+  o.reached = {LongRunState::steady_sliding};
+  REQUIRE(o.integrator.rel_tol == 1e-8);
+  const BasinStability loose = basin_stability(bstab(1.5), o);
+  o.integrator = IntegratorOptions{};
+  const BasinStability tight = basin_stability(bstab(1.5), o);
+  REQUIRE(loose.outcomes.size() == tight.outcomes.size());
+  int sliding = 0;
+  for (std::size_t i = 0; i < loose.outcomes.size(); ++i) {
+    INFO("initial condition " << i);
+    CHECK(loose.outcomes[i].state == tight.outcomes[i].state);
+    sliding += loose.outcomes[i].state == LongRunState::steady_sliding;
+  }
+  CHECK(loose.stopped == 0);
+  CHECK((sliding > 50 && sliding < 350));  // both attractors are represented in the sample
+}

@@ -29,6 +29,17 @@ struct BasinRegion {
   double v_lo = -1.0, v_hi = 1.0;
 };
 
+/// The integrator settings of basin runs: rel_tol 1e-8, abs_tol 1e-10 (simulate's default is
+/// 1e-10). A basin run only has to be classified (long_run.hpp), and on the 5000 initial
+/// conditions of the bSTAB scene (problems/basin_friction_bstab.toml) every state at 1e-8 is the
+/// state at 1e-10, for 0.6 times the time; tests/basin_test.cpp checks it on a sample.
+inline IntegratorOptions basin_integrator_defaults() {
+  IntegratorOptions o;
+  o.rel_tol = 1e-8;
+  o.abs_tol = 1e-10;
+  return o;
+}
+
 struct BasinOptions {
   BasinRegion region;
   BasinSampling sampling = BasinSampling::random;
@@ -36,7 +47,7 @@ struct BasinOptions {
   std::uint64_t seed = 1;   ///< random: any value; the same seed gives the same points
   int nx = 20, ny = 20;     ///< grid: cells in x and x', 1 … 2000 each (N = nx·ny)
   double t_end = 500.0;     ///< simulated time of every run (from t = 0), > 0
-  IntegratorOptions integrator{};
+  IntegratorOptions integrator = basin_integrator_defaults();
   LongRunOptions long_run{};
   /// The states that count as reaching the attractor of interest (the basin fraction); not empty.
   std::vector<LongRunState> reached{LongRunState::steady_sliding, LongRunState::dither_locked_stick};
