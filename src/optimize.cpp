@@ -51,6 +51,18 @@ void OptimizerOptions::validate() const {
   require(feasibility_tol > 0.0 && feasibility_tol < 1.0, "feasibility_tol", "must be in (0, 1)");
   require(max_exchange_rounds >= 1 && max_exchange_rounds <= 1000, "max_exchange_rounds", "must be in 1..1000");
   require(initial_cuts >= 0 && initial_cuts <= 100000, "initial_cuts", "must be in 0..100000");
+  require(max_seconds > 0.0 && max_seconds <= 1e6, "max_seconds", "must be in (0, 1e6]");
+  // Measured (K = 8, gmax and g2 under unit peak): NLopt's MMA solves a dual with one variable
+  // per constraint cut at every iteration (~100 cuts here, each dual up to 10⁵ evaluations) and
+  // converges linearly towards the optimum's vertex of many active peak cuts: 20 s and 16 000
+  // iterations did not reach it (1.46839 against 1.46842), without coefficient bounds it
+  // diverged (peak 6e85), and with its dual bounded it stopped early at a wrong point. Under unit
+  // rms (positivity cuts only) it converges in milliseconds.
+  require(!(solver == SolverKind::nlopt && algorithm == NloptAlgorithm::mma &&
+            constraints.normalisation == Normalisation::unit_peak),
+          "algorithm",
+          "mma cannot solve unit-peak problems (it converges linearly to their vertex of many active peak cuts, "
+          "solving a dual over every cut each iteration); use slsqp, cobyla, multistart or solver = \"ipopt\"");
   if (!start_coefficients.empty()) {
     require(static_cast<int>(start_coefficients.size()) == harmonics, "start_coefficients",
             "needs exactly `harmonics` values");
@@ -127,14 +139,23 @@ detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOp
   if (o.algorithm != NloptAlgorithm::multistart) return detail::solve_nlopt(p, o.algorithm, x0, o);
   // Multistart: SLSQP from the given start and from `starts − 1` seeded random points (first
   // round only; later rounds refine the best from there). Best feasible value wins.
+  const auto begin = Clock::now();
   detail::LocalResult best = detail::solve_nlopt(p, NloptAlgorithm::slsqp, x0, o);
   if (!first_round) return best;
   for (int s = 1; s < o.starts; ++s) {
+    detail::LocalProblem q = p;  // what is left of the budget
+    q.seconds_left = p.seconds_left - std::chrono::duration<double>(Clock::now() - begin).count();
+    if (q.seconds_left <= 0.0) {
+      best.termination = Termination::time_limit;
+      best.message = "time limit (max_seconds) hit after " + std::to_string(s) + " of " + std::to_string(o.starts) +
+                     " multistart solves";
+      break;
+    }
     auto start = start_coefficients(StartKind::random, o.harmonics, o.constraints.normalisation,
                                     o.seed + static_cast<unsigned>(s));
     if (o.constraints.normalisation == Normalisation::unit_peak)
       for (double& v : start) v *= 0.95;
-    detail::LocalResult r = detail::solve_nlopt(p, NloptAlgorithm::slsqp, start, o);
+    detail::LocalResult r = detail::solve_nlopt(q, NloptAlgorithm::slsqp, start, o);
     auto usable = [&](const detail::LocalResult& x) {
       return (x.termination == Termination::converged || x.termination == Termination::roundoff_limited) &&
              p.violation(x.b) <= 1e-8;
@@ -198,9 +219,16 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   ContinuumCheck check;
   double worst = HUGE_VAL;
   bool reached = false, stalled = false;
+  bool timed_out = false;
   for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
-    const detail::LocalProblem p = local_problem(o, *objective, cuts, s.evaluations, s.objective_seconds);
+    detail::LocalProblem p = local_problem(o, *objective, cuts, s.evaluations, s.objective_seconds);
+    p.seconds_left = o.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
+    if (p.seconds_left <= 0.0) {
+      timed_out = true;
+      break;
+    }
     local = solve_local(p, o, x, s.exchange_rounds == 1);
+    if (local.termination == Termination::time_limit) timed_out = true;
     x = local.b;
     check = check_continuum(x, o.constraints);
     // The rms residual is removed exactly by the renormalisation below (for objectives that
@@ -210,7 +238,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
     worst = std::max(check.worst, finite_constraint_violation(x, loop_constraints));
     s.cuts = static_cast<int>(cuts.size());
     reached = worst <= o.feasibility_tol;
-    if (reached || local.termination == Termination::failed) break;
+    if (reached || timed_out || local.termination == Termination::failed) break;
     // Exchange: add every violated local maximum not already a cut.
     int added = 0;
     for (std::size_t i = 0; i < check.maxima.size(); ++i) {
@@ -255,7 +283,14 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   result.objective = objective->reported(objective->evaluate(x, {}));
   result.moments = Waveform::fourier(x).moments();
   s.message = local.message;
-  if (local.termination != Termination::failed && worst > 1e-6) {
+  if (timed_out) {
+    // Out of time: whatever the point is, it is the best so far and nothing more is claimed.
+    s.termination = Termination::time_limit;
+    if (s.message.empty() || local.termination != Termination::time_limit)
+      s.message = "time limit max_seconds = " + format_number(o.max_seconds, 3) + " s hit";
+    s.message += " in exchange round " + std::to_string(s.exchange_rounds) + "; continuum violation " +
+                 format_number(worst, 3) + " after the final projection";
+  } else if (local.termination != Termination::failed && worst > 1e-6) {
     // A point that breaks the constraints by more than rounding is no answer, whatever the solver
     // reported (roundoff_limited, an unfinished exchange loop, a converged subproblem): one verdict
     // for one cause at every K (e.g. a slew bound too tight for the normalisation at this K, or a

@@ -17,6 +17,7 @@ struct LocalProblem {
   std::vector<double> rhs;
   int* evaluations = nullptr;          ///< incremented per objective evaluation
   double* objective_seconds = nullptr; ///< time spent in the objective
+  double seconds_left = 1e6;           ///< the solve's wall-time budget (OptimizerOptions::max_seconds)
   std::size_t cuts() const { return rhs.size(); }
   /// Largest violation of the finite constraints at b.
   double violation(const std::vector<double>& b) const;

@@ -3,6 +3,7 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "optimize_backend.hpp"
@@ -112,7 +113,7 @@ std::pair<Termination, std::string> describe(Ipopt::ApplicationReturnStatus s) {
     case Maximum_Iterations_Exceeded: return {Termination::max_iterations, "Ipopt Maximum_Iterations_Exceeded"};
     case Restoration_Failed: return {Termination::infeasible, "Ipopt Restoration_Failed: could not return to feasibility"};
     case Error_In_Step_Computation: return {Termination::failed, "Ipopt Error_In_Step_Computation"};
-    case Maximum_CpuTime_Exceeded: return {Termination::max_iterations, "Ipopt Maximum_CpuTime_Exceeded"};
+    case Maximum_CpuTime_Exceeded: return {Termination::time_limit, "Ipopt Maximum_CpuTime_Exceeded: time limit (max_seconds) hit"};
     case Not_Enough_Degrees_Of_Freedom: return {Termination::failed, "Ipopt Not_Enough_Degrees_Of_Freedom"};
     case Invalid_Problem_Definition: return {Termination::failed, "Ipopt Invalid_Problem_Definition"};
     case Invalid_Option: return {Termination::failed, "Ipopt Invalid_Option"};
@@ -132,6 +133,8 @@ LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const Opt
   app->Options()->SetNumericValue("tol", std::max(o.f_tol_rel, 1e-14) * 1e3);
   app->Options()->SetNumericValue("constr_viol_tol", o.feasibility_tol);
   app->Options()->SetIntegerValue("max_iter", o.max_evaluations);
+  // Ipopt 3.11 (Debian 12) has no max_wall_time; the solve is single-threaded, so CPU time is it
+  app->Options()->SetNumericValue("max_cpu_time", std::max(p.seconds_left, 1e-3));
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   // Ipopt relaxes every bound by 1e-8 by default; the exchange loop needs the cuts as stated.
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);

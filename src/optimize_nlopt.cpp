@@ -44,7 +44,7 @@ std::pair<Termination, std::string> describe(nlopt_result r) {
     case NLOPT_FTOL_REACHED: return {Termination::converged, "NLOPT_FTOL_REACHED: objective tolerance reached"};
     case NLOPT_XTOL_REACHED: return {Termination::converged, "NLOPT_XTOL_REACHED: coefficient tolerance reached"};
     case NLOPT_MAXEVAL_REACHED: return {Termination::max_iterations, "NLOPT_MAXEVAL_REACHED: evaluation limit hit"};
-    case NLOPT_MAXTIME_REACHED: return {Termination::max_iterations, "NLOPT_MAXTIME_REACHED: time limit hit"};
+    case NLOPT_MAXTIME_REACHED: return {Termination::time_limit, "NLOPT_MAXTIME_REACHED: time limit (max_seconds) hit"};
     case NLOPT_ROUNDOFF_LIMITED:
       return {Termination::roundoff_limited, "NLOPT_ROUNDOFF_LIMITED: progress limited by rounding (the point is "
                                              "kept and checked on the continuum, but optimality is unproven)"};
@@ -92,6 +92,7 @@ LocalResult solve_nlopt(const LocalProblem& p, NloptAlgorithm algorithm, std::ve
   nlopt_set_xtol_rel(opt, o.x_tol_rel);
   nlopt_set_ftol_rel(opt, o.f_tol_rel);
   nlopt_set_maxeval(opt, o.max_evaluations);
+  nlopt_set_maxtime(opt, std::max(p.seconds_left, 1e-3));
   if (algorithm == NloptAlgorithm::cobyla) {
     std::vector<double> step(n, 0.05);
     nlopt_set_initial_step(opt, step.data());

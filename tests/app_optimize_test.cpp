@@ -51,8 +51,8 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   CHECK(scene_error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
         file + ":3: key 'optimize.harmonic': unknown key 'harmonic', did you mean 'harmonics'? (valid: objective, "
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
-               "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, slew_rate, "
-               "coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
+               "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, "
+               "slew_rate, coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
                "window_nodes, verify)");
   const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
   CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
@@ -62,6 +62,11 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   CHECK_THAT(scene_error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
   CHECK_THAT(scene_error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
   CHECK_THAT(scene_error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
+  CHECK_THAT(scene_error(dir, "[optimize]\nmax_seconds = -1.0\n"), Catch::StartsWith(file + ":2: key 'optimize.max_seconds': "));
+  // MMA cannot do unit-peak problems: refused with the reason before anything is computed
+  const std::string mma = scene_error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
+  CHECK_THAT(mma, Catch::StartsWith(file + ":3: key 'optimize.algorithm': "));
+  CHECK_THAT(mma, Catch::Contains("mma cannot solve unit-peak problems"));
 }
 
 TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {

@@ -246,3 +246,51 @@ TEST_CASE("a solve that ends on a point breaking the constraints is infeasible, 
   CHECK(r.summary.termination == Termination::infeasible);
   CHECK_THAT(r.summary.message, Catch::Matchers::Contains("not feasible") && Catch::Matchers::Contains("K = 1"));
 }
+
+TEST_CASE("the problem MMA stalled on: COBYLA solves it, MMA is refused with the reason", "[optimize][hard]") {
+  // Unit-peak gmax at K = 8: NLopt's MMA ran for minutes without output (the issue); it is now
+  // refused before any solve, and COBYLA, derivative-free, reaches SLSQP's optimum in bounded work.
+  OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 8);
+  const auto reference = optimize_waveform(o);  // SLSQP
+  REQUIRE(reference.optimal());
+  o.algorithm = NloptAlgorithm::mma;
+  try {
+    (void)optimize_waveform(o);
+    FAIL("MMA under unit peak must be refused");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "algorithm");
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("unit-peak") && Catch::Matchers::Contains("cobyla"));
+  }
+  o.algorithm = NloptAlgorithm::cobyla;
+  const auto c = optimize_waveform(o);
+  INFO(c.summary.brief_report());
+  REQUIRE(c.optimal());
+  CHECK(c.objective == Approx(reference.objective).epsilon(1e-8));
+  CHECK(c.summary.evaluations <= o.max_evaluations * o.max_exchange_rounds);  // bounded by the options
+}
+
+TEST_CASE("max_seconds ends a run with time_limit and its best point, for every solver", "[optimize]") {
+  // Unit-peak gmax at K = 32 takes NLopt ~0.2 s and Ipopt seconds; a 2 ms budget cannot finish.
+  for (SolverKind solver : {SolverKind::nlopt, SolverKind::ipopt}) {
+    OptimizerOptions o = options(ObjectiveKind::gmax, Normalisation::unit_peak, 32, solver);
+    o.max_seconds = 2e-3;
+    const auto r = optimize_waveform(o);
+    INFO(r.summary.brief_report());
+    CHECK(r.summary.termination == Termination::time_limit);
+    CHECK_FALSE(r.optimal());
+    CHECK(r.b.size() == 32u);
+    CHECK(std::isfinite(r.objective));
+    CHECK(r.summary.seconds < 1.0);  // the budget, plus one solver iteration and the final check
+  }
+  // multistart counts its starts against the same budget
+  OptimizerOptions m = options(ObjectiveKind::g2, Normalisation::unit_peak, 16);
+  m.algorithm = NloptAlgorithm::multistart;
+  m.starts = 10000;
+  m.max_seconds = 0.05;
+  const auto r = optimize_waveform(m);
+  CHECK(r.summary.termination == Termination::time_limit);
+  CHECK(r.summary.seconds < 2.0);
+  OptimizerOptions bad;
+  bad.max_seconds = 0.0;
+  CHECK_THROWS_AS(bad.validate(), InputError);
+}

@@ -54,15 +54,17 @@ enum class Termination {
   converged,               ///< solver reports convergence and the continuum check passes
   roundoff_limited,        ///< the solver stopped on rounding: feasible, but optimality is unproven
   max_iterations,          ///< an evaluation or exchange-round limit was hit
+  time_limit,              ///< OptimizerOptions::max_seconds ran out (the best point so far is kept)
   infeasible,              ///< constraints cannot all hold (or the solver could not find a feasible point)
   failed,                  ///< the solver stopped with an error
 };
 template <>
 struct EnumNames<Termination> {
-  static constexpr std::array<std::pair<Termination, std::string_view>, 5> table{
+  static constexpr std::array<std::pair<Termination, std::string_view>, 6> table{
       {{Termination::converged, "converged"},
        {Termination::roundoff_limited, "roundoff_limited"},
        {Termination::max_iterations, "max_iterations"},
+       {Termination::time_limit, "time_limit"},
        {Termination::infeasible, "infeasible"},
        {Termination::failed, "failed"}}};
 };
@@ -83,6 +85,10 @@ struct OptimizerOptions {
   double feasibility_tol = 1e-11;          ///< target worst violation on the continuum, > 0
   int max_exchange_rounds = 40;            ///< ≥ 1
   int initial_cuts = 0;                    ///< grid cuts per family on [0, π/2]; 0 = 4K + 16
+  /// Wall-time limit of the whole optimisation (all rounds and starts), seconds, in (0, 1e6]:
+  /// every local solve gets what is left (NLopt maxtime, Ipopt max_cpu_time), and a run that
+  /// uses it up ends with Termination::time_limit and the best point found so far.
+  double max_seconds = 300.0;
   void validate() const;                   ///< throws InputError
 };
 

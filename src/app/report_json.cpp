@@ -232,6 +232,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
          {"max_evaluations", o.max_evaluations},
          {"feasibility_tol", json_number(o.feasibility_tol)},
          {"max_exchange_rounds", o.max_exchange_rounds},
+         {"max_seconds", o.max_seconds},
          {"initial_cuts", o.initial_cuts},
          {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
          {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)},
