@@ -2,6 +2,7 @@
 // gmax at K = 32 with NLopt SLSQP (and Ipopt for comparison), each timed in this process, with
 // the time in the objective (the evaluator) against the rest (solver + exchange loop).
 //   build/bench/optimize_bench [K = 32]
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
   int status = 0;
   std::printf("K = %d\n%-22s %-8s %14s %10s %12s %12s %8s %s\n", K, "study", "solver", "objective", "time [s]",
               "objective[s]", "solver[s]", "rounds", "termination");
-  for (const Study& s : studies)
+  for (const Study& s : studies) {
+    double seconds[2] = {0.0, 0.0}, value[2] = {0.0, 0.0};
     for (SolverKind solver : {SolverKind::nlopt, SolverKind::ipopt}) {
       OptimizerOptions o;
       o.harmonics = K;
@@ -36,6 +38,11 @@ int main(int argc, char** argv) {
                   r.objective, m.seconds, m.objective_seconds, m.seconds - m.objective_seconds, m.exchange_rounds,
                   std::string(to_string(m.termination)).c_str());
       if (solver == SolverKind::nlopt && (m.seconds > 0.5 || !r.optimal())) status = 1;
+      seconds[solver == SolverKind::ipopt] = m.seconds;
+      value[solver == SolverKind::ipopt] = r.objective;
     }
+    std::printf("%-22s Ipopt / NLopt time %.2fx, |objective difference| %.1e\n", s.name, seconds[1] / seconds[0],
+                std::abs(value[1] - value[0]));
+  }
   return status;
 }

@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
           coinor-libipopt-dev catch2 libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          liblapack-dev libblas-dev libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+# libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
+# Debian's reference BLAS made that 2-3x slower (README, "Optimisation"). Serial, so results do
+# not depend on a thread count.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

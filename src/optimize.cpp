@@ -2,6 +2,7 @@
 #include "quench/optimize.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -107,8 +108,23 @@ std::vector<ConstraintCut> initial_grid(const OptimizerOptions& o) {
   return cuts;
 }
 
+// The row of one cut, scaled to unit max-norm (positivity rows grow like k, and SQP subproblems
+// stall on badly scaled constraint sets); returns its right-hand side, scaled alike.
+double scaled_row(const ConstraintCut& cut, const WaveformConstraints& constraints, std::span<double> row) {
+  double rhs = constraint_row(cut, constraints, row);
+  double norm = 0.0;
+  for (double a : row) norm = std::max(norm, std::abs(a));
+  if (norm > 0.0) {
+    for (double& a : row) a /= norm;
+    rhs /= norm;
+  }
+  return rhs;
+}
+
+// The finite problem on the cuts `subset` (indices into `cuts`).
 detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& objective,
-                                   const std::vector<ConstraintCut>& cuts, int& evaluations, double& seconds) {
+                                   const std::vector<ConstraintCut>& cuts, const std::vector<std::size_t>& subset,
+                                   int& evaluations, double& seconds) {
   detail::LocalProblem p;
   p.K = o.harmonics;
   p.objective = &objective;
@@ -116,26 +132,47 @@ detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& o
   p.evaluations = &evaluations;
   p.objective_seconds = &seconds;
   const std::size_t K = static_cast<std::size_t>(o.harmonics);
-  p.rows.resize(cuts.size() * K);
-  for (std::size_t i = 0; i < cuts.size(); ++i) {
-    const std::span<double> row(p.rows.data() + i * K, K);
-    double rhs = constraint_row(cuts[i], o.constraints, row);
-    // Rows scaled to unit max-norm: positivity rows grow like k, and SQP subproblems stall on
-    // badly scaled constraint sets.
-    double norm = 0.0;
-    for (double a : row) norm = std::max(norm, std::abs(a));
-    if (norm > 0.0) {
-      for (double& a : row) a /= norm;
-      rhs /= norm;
-    }
-    p.rhs.push_back(rhs);
-  }
+  p.rows.resize(subset.size() * K);
+  for (std::size_t i = 0; i < subset.size(); ++i)
+    p.rhs.push_back(scaled_row(cuts[subset[i]], o.constraints, std::span<double>(p.rows.data() + i * K, K)));
+  p.cut_index = subset;
+  p.all_cuts = cuts.size();
   return p;
 }
 
+// Ipopt's working set for the next round: the cuts within kWorkingSlack of active at x (scaled
+// rows), those with a multiplier above 1e-6 of the largest, and the ones just added (index ≥ first_new). An
+// interior-point iteration factorises a dense block per cut, so hundreds of long-inactive grid
+// cuts cost most of its time; a dropped cut that matters again is found violated on the
+// continuum and comes back (the exchange loop's feasibility check sees every cut and more).
+// Measured at K = 32 unit-peak gmax (13 rounds, ~440 cuts): slack 1e-2 keeps 284 cuts, 1e-3
+// keeps 251 (the near-square optimum has a long flat top of nearly active peak cuts); 1e-3 was
+// the fastest of 1e-2 … 0.
+constexpr double kWorkingSlack = 1e-3, kWorkingMultiplier = 1e-6;
+std::vector<std::size_t> working_set(const std::vector<ConstraintCut>& cuts, const std::vector<double>& x,
+                                     const WaveformConstraints& constraints, const detail::IpoptWarmStart& warm,
+                                     std::size_t first_new) {
+  std::vector<std::size_t> out;
+  std::vector<double> row(x.size());
+  // an interior point's multipliers are never exactly 0: "nonzero" is above 1e-6 of the largest
+  double largest = 0.0;
+  for (double m : warm.cut_multipliers) largest = std::max(largest, std::abs(m));
+  for (std::size_t i = 0; i < cuts.size(); ++i) {
+    bool keep = i >= first_new || (i < warm.cut_multipliers.size() && std::abs(warm.cut_multipliers[i]) > kWorkingMultiplier * largest);
+    if (!keep) {
+      const double rhs = scaled_row(cuts[i], constraints, row);
+      double lhs = 0.0;
+      for (std::size_t j = 0; j < x.size(); ++j) lhs += row[j] * x[j];
+      keep = rhs - lhs <= kWorkingSlack;
+    }
+    if (keep) out.push_back(i);
+  }
+  return out;
+}
+
 detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOptions& o, const std::vector<double>& x0,
-                                bool first_round) {
-  if (o.solver == SolverKind::ipopt) return detail::solve_ipopt(p, x0, o);
+                                bool first_round, detail::IpoptWarmStart& warm) {
+  if (o.solver == SolverKind::ipopt) return detail::solve_ipopt(p, x0, o, &warm);
   if (o.algorithm != NloptAlgorithm::multistart) return detail::solve_nlopt(p, o.algorithm, x0, o);
   // Multistart: SLSQP from the given start and from `starts − 1` seeded random points (first
   // round only; later rounds refine the best from there). Best feasible value wins.
@@ -220,14 +257,17 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   double worst = HUGE_VAL;
   bool reached = false, stalled = false;
   bool timed_out = false;
+  detail::IpoptWarmStart warm;  // Ipopt: each round starts from the last one's primal-dual point
+  std::vector<std::size_t> working(cuts.size());  // the cuts of the next solve: all, or Ipopt's working set
+  std::iota(working.begin(), working.end(), std::size_t{0});
   for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
-    detail::LocalProblem p = local_problem(o, *objective, cuts, s.evaluations, s.objective_seconds);
+    detail::LocalProblem p = local_problem(o, *objective, cuts, working, s.evaluations, s.objective_seconds);
     p.seconds_left = o.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
     if (p.seconds_left <= 0.0) {
       timed_out = true;
       break;
     }
-    local = solve_local(p, o, x, s.exchange_rounds == 1);
+    local = solve_local(p, o, x, s.exchange_rounds == 1, warm);
     if (local.termination == Termination::time_limit) timed_out = true;
     x = local.b;
     check = check_continuum(x, o.constraints);
@@ -240,6 +280,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
     reached = worst <= o.feasibility_tol;
     if (reached || timed_out || local.termination == Termination::failed) break;
     // Exchange: add every violated local maximum not already a cut.
+    const std::size_t first_new = cuts.size();
     int added = 0;
     for (std::size_t i = 0; i < check.maxima.size(); ++i) {
       if (check.maxima_violation[i] <= o.feasibility_tol) break;
@@ -255,6 +296,12 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
     if (added == 0) {  // the violation sits on a cut already: the solver's tolerance limits it
       stalled = true;
       break;
+    }
+    if (o.solver == SolverKind::ipopt && warm.valid()) {
+      working = working_set(cuts, x, o.constraints, warm, first_new);
+    } else {
+      working.resize(cuts.size());
+      std::iota(working.begin(), working.end(), std::size_t{0});
     }
   }
   // Whether the exchange loop itself finished: the projection below makes any point feasible, so

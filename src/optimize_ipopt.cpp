@@ -17,7 +17,8 @@ using Ipopt::Number;
 
 class WaveformTNLP final : public Ipopt::TNLP {
  public:
-  WaveformTNLP(const LocalProblem& p, std::vector<double> x0) : p_(p), x0_(std::move(x0)) {}
+  WaveformTNLP(const LocalProblem& p, std::vector<double> x0, const IpoptWarmStart* warm)
+      : p_(p), x0_(std::move(x0)), warm_(warm && warm->valid() ? warm : nullptr) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = p_.K;
@@ -40,8 +41,21 @@ class WaveformTNLP final : public Ipopt::TNLP {
     if (rms()) g_l[m - 1] = g_u[m - 1] = 1.0;
     return true;
   }
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-    for (Index j = 0; j < n; ++j) x[j] = x0_[static_cast<std::size_t>(j)];
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if (init_x)
+      for (Index j = 0; j < n; ++j) x[j] = warm_ ? warm_->x[static_cast<std::size_t>(j)] : x0_[static_cast<std::size_t>(j)];
+    if (init_z && warm_)
+      for (Index j = 0; j < n; ++j) {
+        z_L[j] = warm_->z_lower[static_cast<std::size_t>(j)];
+        z_U[j] = warm_->z_upper[static_cast<std::size_t>(j)];
+      }
+    if (init_lambda && warm_) {
+      // the old cuts keep their multipliers, the new ones start inactive
+      const std::vector<double>& old = warm_->cut_multipliers;
+      for (std::size_t i = 0; i < p_.cuts(); ++i) lambda[i] = p_.cut_index[i] < old.size() ? old[p_.cut_index[i]] : 0.0;
+      if (rms()) lambda[m - 1] = warm_->rms_multiplier.value_or(0.0);
+    }
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -82,20 +96,29 @@ class WaveformTNLP final : public Ipopt::TNLP {
       for (Index j = 0; j < n; ++j) values[cuts * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)] = x[j];
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number f, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L, const Number* z_U, Index m,
+                         const Number*, const Number* lambda, Number f, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solution_.assign(x, x + n);
     value_ = f;
+    end_.x = solution_;
+    end_.z_lower.assign(z_L, z_L + n);
+    end_.z_upper.assign(z_U, z_U + n);
+    end_.cut_multipliers.assign(p_.all_cuts, 0.0);
+    for (std::size_t i = 0; i < p_.cuts(); ++i) end_.cut_multipliers[p_.cut_index[i]] = lambda[i];
+    end_.rms_multiplier.reset();
+    if (rms()) end_.rms_multiplier = lambda[m - 1];
   }
 
   std::vector<double> solution_;
   double value_ = 0.0;
+  IpoptWarmStart end_;  ///< the primal-dual end point, for the next round's warm start
 
  private:
   bool rms() const { return p_.constraints->normalisation == Normalisation::unit_rms; }
   const LocalProblem& p_;
   std::vector<double> x0_;
+  const IpoptWarmStart* warm_;
 };
 
 std::pair<Termination, std::string> describe(Ipopt::ApplicationReturnStatus s) {
@@ -124,8 +147,8 @@ std::pair<Termination, std::string> describe(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const OptimizerOptions& o) {
-  Ipopt::SmartPtr<WaveformTNLP> nlp = new WaveformTNLP(p, x0);
+LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const OptimizerOptions& o, IpoptWarmStart* warm) {
+  Ipopt::SmartPtr<WaveformTNLP> nlp = new WaveformTNLP(p, x0, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
@@ -138,6 +161,15 @@ LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const Opt
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   // Ipopt relaxes every bound by 1e-8 by default; the exchange loop needs the cuts as stated.
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+  if (warm && warm->valid()) {
+    // The previous round's primal-dual point is nearly optimal for this one (a few cuts more):
+    // start there with a small barrier instead of re-centring from scratch.
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    app->Options()->SetNumericValue("warm_start_bound_push", 1e-9);
+    app->Options()->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    app->Options()->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    app->Options()->SetNumericValue("mu_init", 1e-6);
+  }
   LocalResult r;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     r.message = "Ipopt could not be initialised";
@@ -150,6 +182,7 @@ LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const Opt
   r.message = message;
   r.b = nlp->solution_.empty() ? x0 : nlp->solution_;
   r.value = nlp->value_;
+  if (warm) *warm = termination == Termination::converged ? nlp->end_ : IpoptWarmStart{};
   return r;
 }
 

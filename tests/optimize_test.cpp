@@ -67,7 +67,7 @@ TEST_CASE("unit peak, gmax: NLopt and Ipopt agree, optimum feasible on the conti
     INFO("K " << K << ": " << a.summary.brief_report() << " | " << b.summary.brief_report());
     REQUIRE(a.optimal());
     REQUIRE(b.optimal());
-    CHECK(a.objective == Approx(b.objective).epsilon(1e-6));
+    CHECK(std::abs(a.objective - b.objective) <= 1e-9);  // issue 12: the two solvers agree to 1e-9
     CHECK(a.objective > previous);
     CHECK(a.objective < pi / 2);
     previous = a.objective;
@@ -293,4 +293,20 @@ TEST_CASE("max_seconds ends a run with time_limit and its best point, for every 
   OptimizerOptions bad;
   bad.max_seconds = 0.0;
   CHECK_THROWS_AS(bad.validate(), InputError);
+}
+
+TEST_CASE("Ipopt's warm-started exchange rounds on a working set reach NLopt's optimum to 1e-9 (K = 16)",
+          "[optimize]") {
+  // From round 2 Ipopt starts at the last round's primal-dual point and sees only the cuts near
+  // activity (src/optimize.cpp, working_set); the loop still checks every cut on the continuum.
+  const auto a = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 16));
+  const auto b = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 16, SolverKind::ipopt));
+  INFO(a.summary.brief_report() << " | " << b.summary.brief_report());
+  REQUIRE(a.optimal());
+  REQUIRE(b.optimal());
+  CHECK(b.summary.exchange_rounds > 2);  // the warm start and the working set were used
+  CHECK(std::abs(a.objective - b.objective) <= 1e-9);
+  const auto [gmax, qmin] = dense_scan(b.b);
+  CHECK(gmax <= 1.0 + 1e-9);
+  CHECK(qmin >= -1e-9);
 }
