@@ -88,6 +88,14 @@ TEST_CASE("app: run_scene optimises each K and reports coefficients, termination
     CHECK(run["compare"]["summary"]["termination"] == "converged");
   }
   CHECK(runs[1]["result"]["b"].size() == 2);
+  // every result carries its certificate: unit-peak gmax has the dual-LP bound, sqrt(3/2) at K = 2
+  for (const auto& run : runs) {
+    CHECK(run["result"]["certificate"] == "dual LP");
+    CHECK(run["result"]["gap"].get<double>() >= -1e-12);
+    CHECK(run["result"]["gap"].get<double>() <= 1e-8);
+  }
+  CHECK(runs[1]["result"]["bound"].get<double>() == Approx(std::sqrt(1.5)).epsilon(1e-9));
+  CHECK_THAT(console_summary(r), Catch::Contains("certificate (dual LP): no waveform of the class exceeds"));
   CHECK(j["inputs"]["optimize"]["x_tol_rel"] == 1e-12);
   const auto& comparison = j["outputs"]["optimize"]["comparison"];
   REQUIRE(comparison.size() == 2);

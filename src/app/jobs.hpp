@@ -10,6 +10,7 @@
 #include "app/notices.hpp"
 #include "app/scene.hpp"
 #include "quench/basin.hpp"
+#include "quench/certificate.hpp"
 #include "quench/long_run.hpp"
 #include "quench/thresholds.hpp"
 
@@ -175,6 +176,8 @@ struct OptimizeRun {
   /// Unit peak asked, but the result peaks below 1 (the solver bounds the peak by 1; a slew or
   /// coefficient bound can hold it lower): not the unit-peak waveform its label says.
   bool below_unit_peak = false;
+  /// The bound no waveform of the class can beat, and the optimum's gap to it (certificate.hpp).
+  Certificate certificate;
   /// Converged by the solver, not caught by the cross-check, and normalised as asked.
   bool optimal() const { return result.optimal() && !worse_than_sine && !below_unit_peak; }
 };

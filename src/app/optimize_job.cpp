@@ -84,6 +84,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     o.harmonics = row.harmonics;
     row.primary = measure(o.solver, optimize_waveform(o, context), o.constraints);
     cross_check(row.primary, *objective, o);
+    row.primary.certificate = certify(o, row.primary.result.b, row.primary.result.objective);
     if (!spec.compare_solver) {
       row.other_reason = "compare_solver = false";
     } else if (spec.compare_max_harmonics > 0 && row.harmonics > spec.compare_max_harmonics) {
@@ -92,6 +93,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
       o.solver = other_solver(o.solver);
       row.other = measure(o.solver, optimize_waveform(o, context), o.constraints);
       cross_check(*row.other, *objective, o);
+      row.other->certificate = certify(o, row.other->result.b, row.other->result.objective);
       row.solver_difference = std::abs(row.primary.result.objective - row.other->result.objective);
     }
     out.rows.push_back(std::move(row));

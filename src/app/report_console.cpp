@@ -67,6 +67,12 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
     os << run_status(p) << "\n";
     if (row.other && !row.other->optimal())
       os << "  " << pad("", 6) << to_string(row.other->solver) << " comparison " << run_status(*row.other) << "\n";
+    const Certificate& c = p.certificate;
+    if (c.bound)
+      os << "  " << pad("", 6) << "certificate (" << to_string(c.kind) << "): no waveform of the class exceeds "
+         << general(12, *c.bound) << ", gap " << sci(1, *c.gap) << "\n";
+    else
+      os << "  " << pad("", 6) << "certificate: " << c.message << "\n";
   }
   os << "\n  comparison: " << to_string(o.objective) << " of the exact shapes (" << to_string(o.constraints.normalisation)
      << ") and the optimum\n  " << pad("K", 6) << pad("optimum", 14);

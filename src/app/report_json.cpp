@@ -175,6 +175,12 @@ json run_json(const OptimizeRun& run) {
           {"l2_to_square", json_number(run.l2_to_square)},
           {"gap_pi_over_2_minus_G_max", json_number(run.gap)},
           {"worst_violation", json_number(run.worst_violation)},
+          {"certificate", std::string(to_string(run.certificate.kind))},
+          {"bound", run.certificate.bound ? json_number(*run.certificate.bound) : json(nullptr)},
+          {"gap", run.certificate.gap ? json_number(*run.certificate.gap) : json(nullptr)},
+          {"certificate_detail", {{"points", run.certificate.points},
+                                  {"residual_term", json_number(run.certificate.residual_term)},
+                                  {"message", run.certificate.message}}},
           {"summary", summary_json(r.summary)}};
 }
 
