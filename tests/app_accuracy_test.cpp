@@ -166,6 +166,13 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
   check_falls(study(all, "optimizer_solver_tol"), "nlopt_slsqp (e) rms full_quench", 1e-6);
   // The exchange loop keeps its promise on the independent dense scan.
   for (const auto& p : study(all, "optimizer_exchange_tol_violation").points) CHECK(p.error <= 1.5 * p.setting);
+  // The certified gap closes as the exchange tolerance tightens, and is within 1e-8 at the default.
+  const AccuracyStudy& c = study(all, "optimizer_certificate_gap");
+  CHECK(c.default_setting == o.feasibility_tol);
+  const auto gaps = series_trend(c, "K = 8").points;  // loose -> tight
+  REQUIRE(gaps.size() == 2);
+  CHECK(gaps.back()->error <= gaps.front()->error);
+  CHECK(gaps.back()->error <= 1e-8);
 }
 
 TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and keeps the other layers",

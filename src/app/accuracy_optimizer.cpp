@@ -17,6 +17,7 @@
 
 #include "app/accuracy.hpp"
 #include "app/accuracy_common.hpp"
+#include "quench/certificate.hpp"
 #include "quench/friction.hpp"
 #include "quench/optimize.hpp"
 
@@ -494,12 +495,56 @@ AccuracyStudy solver_tol_study(bool quick, const AccuracyProgress& progress) {
 
 }  // namespace
 
+// The certificate's gap (certificate.hpp) against the exchange tolerance, one series per K: how
+// close to the class's best the optimum is proven to be, and what the proof costs.
+AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
+  const OptimizerOptions defaults{};
+  AccuracyStudy s;
+  s.name = "optimizer_certificate_gap";
+  s.title = "Optimizer: certified gap of the unit-peak G_max optimum against the exchange tolerance";
+  s.knob = "feasibility_tol (the exchange loop's target violation on the continuum)";
+  s.quantity = "bound - G_max, the dual-LP bound on every K-harmonic unit-peak waveform minus the optimum (>= 0)";
+  s.reference = "none needed: the bound is a proof (weak LP duality, include/quench/certificate.hpp), so its gap is an "
+                "upper bound on the optimum's distance to the global optimum of its class. Time: optimisation plus "
+                "certificate (NLopt SLSQP).";
+  s.default_setting = defaults.feasibility_tol;
+  s.tighter = -1;
+  const std::vector<int> Ks = quick ? std::vector<int>{8} : std::vector<int>{8, 32};
+  const std::vector<double> tols = quick ? std::vector<double>{1e-6, 1e-11}
+                                         : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
+  std::size_t done = 0;
+  for (int K : Ks)
+    for (double tol : tols) {
+      OptimizerOptions o = problem_options(Problem::a_peak_gmax, K, SolverKind::nlopt);
+      o.feasibility_tol = tol;
+      OptimizationResult r;
+      Certificate c;
+      const Timing t = time_best([&] {
+        r = optimize_waveform(o);
+        c = certify(o, r.b, r.objective);
+      });
+      AccuracyPoint p;
+      p.setting = tol;
+      p.series = "K = " + std::to_string(K);
+      p.value = c.bound.value_or(std::nan(""));
+      p.error = c.gap ? std::max(*c.gap, 0.0) : std::nan("");
+      p.seconds = t.seconds;
+      p.note = std::string(to_string(r.summary.termination)) + "; G_max = " + short_number(r.objective, 12) + "; " + c.message;
+      s.points.push_back(p);
+      report_progress(progress, s.name, ++done, Ks.size() * tols.size());
+    }
+  finish_study(s, {"The gap is what the optimum is proven to be within, not an estimate: below it no K-harmonic "
+                   "unit-peak waveform can be better."});
+  return s;
+}
+
 std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const AccuracyProgress& progress) {
   std::vector<AccuracyStudy> out;
   out.push_back(harmonics_study(quick, progress));
   for (auto& s : exchange_studies(quick, progress)) out.push_back(std::move(s));
   for (auto& s : grid_studies(quick, progress)) out.push_back(std::move(s));
   out.push_back(solver_tol_study(quick, progress));
+  out.push_back(certificate_study(quick, progress));
   return out;
 }
 
