@@ -115,6 +115,21 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     CHECK(run.series.empty());
     CHECK(!run.verdict);
   }
+  SECTION("poincare_from keeps the section's points from then on; the frequency still sees them all") {
+    const SceneResults all = run_scene(parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\n"));
+    const SceneResults tail =
+        run_scene(parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\npoincare_from = 40.0\n"));
+    const SimRun &a = all.simulate->runs.at(0), &b = tail.simulate->runs.at(0);
+    REQUIRE(!b.poincare.empty());
+    std::vector<SimPoint> late;
+    for (const SimPoint& p : a.poincare)
+      if (p.t >= 40.0) late.push_back(p);
+    REQUIRE(late.size() == b.poincare.size());  // exactly the points at t >= 40, bit for bit
+    for (std::size_t i = 0; i < late.size(); ++i) CHECK((late[i].t == b.poincare[i].t && late[i].x == b.poincare[i].x));
+    REQUIRE((a.frequency && b.frequency));
+    CHECK(a.frequency->value == b.frequency->value);
+    CHECK(results_json(tail)["inputs"]["simulate"]["outputs"]["poincare_from"] == 40.0);
+  }
 }
 
 TEST_CASE("app: an output not asked for constructs and attaches no observer", "[app][simulate]") {

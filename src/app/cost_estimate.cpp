@@ -95,12 +95,13 @@ void add_simulate(const Scene& scene, unsigned threads, CostEstimate& out) {
     const double points = runs * std::max(0.0, t_reached - s.outputs.series_from) / s.outputs.series_interval;
     out.parts.push_back({"simulate series: " + count_text(points) + " points", 0.0, points * row, "time_series.csv"});
   }
-  if (s.outputs.poincare || s.outputs.envelope) {
-    const double points = runs * t_reached * std::max(R_T, 1.0) / (2.0 * M_PI);
-    const double files = (s.outputs.poincare ? 1.0 : 0.0) + (s.outputs.envelope ? 1.0 : 0.0);
-    out.parts.push_back({"simulate sections: " + count_text(points) + " points", 0.0, files * points * row,
-                         s.outputs.poincare ? "poincare.csv" : "envelope.csv"});
-  }
+  // one section point per dither period (or per unit of 2π without dither) of the recorded time
+  const auto section = [&](const char* file, double from) {
+    const double points = runs * std::max(0.0, t_reached - from) * std::max(R_T, 1.0) / (2.0 * M_PI);
+    out.parts.push_back({std::string("simulate ") + file + ": " + count_text(points) + " points", 0.0, points * row, file});
+  };
+  if (s.outputs.poincare) section("poincare.csv", s.outputs.poincare_from);
+  if (s.outputs.envelope) section("envelope.csv", 0.0);
 }
 
 void add_basin(const Scene& scene, unsigned threads, CostEstimate& out) {

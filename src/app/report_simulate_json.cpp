@@ -97,6 +97,7 @@ json simulate_inputs_json(const SimulateSpec& spec) {
   const SimOutputsSpec& o = spec.outputs;
   j["outputs"] = {{"series", o.series},       {"series_interval", json_number(o.series_interval)},
                   {"series_from", json_number(o.series_from)},
+                  {"poincare_from", json_number(o.poincare_from)},
                   {"poincare", o.poincare},   {"envelope", o.envelope},
                   {"stick_fraction", o.stick_fraction}, {"frequency", o.frequency},
                   {"dither_power", o.dither_power},     {"energy", o.energy},

@@ -195,6 +195,7 @@ struct SimOutputsSpec {
   bool series = false;
   double series_interval = 0.05;
   double series_from = 0.0;  ///< series recorded for t >= series_from (long runs: only the end)
+  double poincare_from = 0.0;  ///< Poincaré points kept for t >= poincare_from (e.g. the tail the plot draws)
   bool poincare = false;
   bool envelope = false;
   bool stick_fraction = false;

@@ -463,12 +463,13 @@ void read_simulate(const Section& s, Scene& scene) {
   }
   if (auto t = s.sub_table("outputs")) {
     Section os(*t, s.key("outputs"), scene);
-    os.allow({"series", "series_interval", "series_from", "poincare", "envelope", "stick_fraction", "frequency",
+    os.allow({"series", "series_interval", "series_from", "poincare", "poincare_from", "envelope", "stick_fraction", "frequency",
               "dither_power", "energy", "verdict", "floquet"});
     SimOutputsSpec& o = spec.outputs;
     if (auto b = os.boolean("series")) o.series = *b;
     if (auto v = os.number("series_interval")) o.series_interval = *v;
     if (auto v = os.number("series_from")) o.series_from = *v;
+    if (auto v = os.number("poincare_from")) o.poincare_from = *v;
     if (auto b = os.boolean("poincare")) o.poincare = *b;
     if (auto b = os.boolean("envelope")) o.envelope = *b;
     if (auto b = os.boolean("stick_fraction")) o.stick_fraction = *b;

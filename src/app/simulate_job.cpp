@@ -122,7 +122,8 @@ class Simulator {
       for (const auto& p : series->samples())
         if (p.t >= o.series_from) r.series.push_back({p.t, p.x, p.y});
     if (o.poincare)
-      for (const auto& p : poincare->points()) r.poincare.push_back({p.t, p.x, p.y});
+      for (const auto& p : poincare->points())
+        if (p.t >= o.poincare_from) r.poincare.push_back({p.t, p.x, p.y});
     if (envelope)
       for (const auto& p : envelope->points()) r.envelope.push_back({p.t, p.x, 0.0});
     if (o.stick_fraction) r.stick_fraction = r.summary.stick_time / spec_.t_end;
