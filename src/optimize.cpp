@@ -179,8 +179,8 @@ detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOp
   const auto begin = Clock::now();
   detail::LocalResult best = detail::solve_nlopt(p, NloptAlgorithm::slsqp, x0, o);
   if (!first_round) return best;
+  detail::LocalProblem q = p;  // the same problem with what is left of the budget
   for (int s = 1; s < o.starts; ++s) {
-    detail::LocalProblem q = p;  // what is left of the budget
     q.seconds_left = p.seconds_left - std::chrono::duration<double>(Clock::now() - begin).count();
     if (q.seconds_left <= 0.0) {
       best.termination = Termination::time_limit;

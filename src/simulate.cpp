@@ -114,8 +114,12 @@ struct Rhs {
   // then located on its dense output and only the part before it is kept. Written so that the
   // chain y → friction → x'' is as short as it can be (the forcing and the rest of x'' do not
   // depend on the friction and overlap with it).
-  [[gnu::always_inline]] void operator()(double tau, const Vec& s, double sign, Vec& ds) const {
-    const SlipFriction& friction = sign > 0.0 ? positive : negative;
+  /// The friction force of slip direction `sign` (+1 or −1).
+  const SlipFriction& friction(double sign) const { return sign > 0.0 ? positive : negative; }
+  void operator()(double tau, const Vec& s, double sign, Vec& ds) const { (*this)(tau, s, friction(sign), ds); }
+  /// The right-hand side with the slip direction's friction already chosen (a step's stages all
+  /// share it).
+  [[gnu::always_inline]] void operator()(double tau, const Vec& s, const SlipFriction& friction, Vec& ds) const {
     const double x = s[0], y = s[1];
     double g = 0.0;
     if constexpr (Tangential) g = dither(tau);
@@ -276,7 +280,7 @@ class Integrator {
       }
       const double sign = phase == Phase::slip_positive ? 1.0 : -1.0;
       // the stepper works in the offset τ from t (see Rhs)
-      auto rhs = [this, sign](double tau, const Vec& z, Vec& dz) { f_(tau, z, sign, dz); };
+      auto rhs = [this, &friction = f_.friction(sign)](double tau, const Vec& z, Vec& dz) { f_(tau, z, friction, dz); };
       // the step lies on one smooth piece of the forcing and ends on its end at the latest
       const double to_break = f_.to_break();
       const double remaining = now.remaining(t_end);
