@@ -8,6 +8,8 @@
 #include <span>
 
 #include "quench/error.hpp"
+#include "quench/moment_front.hpp"
+#include "quench/quadrature.hpp"
 #include "quench/waveform_constraints.hpp"
 
 namespace quench {
@@ -130,15 +132,92 @@ Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, dou
   return best;
 }
 
+bool moment_objective(ObjectiveKind k) {
+  return k == ObjectiveKind::gmax || k == ObjectiveKind::g2 || k == ObjectiveKind::stribeck_area ||
+         k == ObjectiveKind::full_quench;
+}
+
+// The best of the unit-rms front family (moment_front.hpp) for the objective: its global optimum
+// over the sphere, hence a bound with positivity, slew and coefficient bounds as well.
+Certificate family_scan(const OptimizerOptions& o, const Objective& objective, const std::vector<double>& b,
+                        const CertificateOptions& options) {
+  const int K = static_cast<int>(b.size());
+  const auto phi = [&](double s) { return objective.evaluate(rms_front_coefficients(K, s), {}); };
+  const Extremum best = find_extremum(phi, 0.0, 1.0, false, options.scan_points);
+  Certificate cert;
+  cert.kind = CertificateKind::family_scan;
+  cert.family_s = best.t;
+  cert.bound = objective.reported(best.value);
+  cert.gap = objective.evaluate(b, {}) - best.value;  // both minimised: the gap in natural units
+  const std::vector<double> member = rms_front_coefficients(K, best.t);
+  const double violation =
+      std::max(check_continuum(member, o.constraints).worst, finite_constraint_violation(member, o.constraints));
+  cert.attained = violation <= o.feasibility_tol;
+  cert.message = "best of the unit-rms front family at s = " + format_number(best.t, 6) + " (" +
+                 std::to_string(options.scan_points) + "-point scan refined by Brent); " +
+                 (cert.attained ? "that member meets every constraint, so the bound is attained"
+                                : "that member violates the constraints by " + format_number(violation, 3) +
+                                      ": the bound is a relaxation's and may be loose");
+  return cert;
+}
+
+// No bound: the optimum against solves from seeded random starts.
+Certificate multistart_evidence(const OptimizerOptions& o, const ObjectiveContext& context, const Objective& objective,
+                                const std::vector<double>& b, const CertificateOptions& options) {
+  Certificate cert;
+  const std::string why = "no global bound for " + std::string(to_string(o.objective)) + " under " +
+                          std::string(to_string(o.constraints.normalisation)) + ": the optimum is local";
+  if (options.evidence_starts == 0 || b.empty()) {
+    cert.message = why + (b.empty() ? "" : " (no multistart evidence: evidence_starts = 0)");
+    return cert;
+  }
+  const double at_b = objective.evaluate(b, {});
+  double best = 0.0, worst = 0.0;
+  for (int i = 1; i <= options.evidence_starts; ++i) {
+    OptimizerOptions q = o;
+    q.start = StartKind::random;
+    q.start_coefficients.clear();
+    q.seed = o.seed + 1000u + static_cast<unsigned>(i);
+    if (q.algorithm == NloptAlgorithm::multistart) q.algorithm = NloptAlgorithm::slsqp;
+    const OptimizationResult r = optimize_waveform(q, context);
+    ++cert.starts;
+    if (!r.optimal()) continue;
+    const double v = objective.evaluate(r.b, {});
+    if (cert.starts_converged++ == 0) best = worst = v;
+    best = std::min(best, v);
+    worst = std::max(worst, v);
+  }
+  std::string evidence = std::to_string(cert.starts) + " solves from random starts, " +
+                         std::to_string(cert.starts_converged) + " converged";
+  if (cert.starts_converged > 0) {
+    cert.best_start = objective.reported(best);
+    cert.worst_start = objective.reported(worst);
+    cert.beaten = best < at_b - 1e-9 * (1.0 + std::abs(at_b));
+    evidence += "; their optima span " + format_number(worst - best, 3) +
+                (cert.beaten ? "; the best beats this optimum by " + format_number(at_b - best, 3) + ": it is not global"
+                             : "; none beats this optimum by more than 1e-9 relative (the best differs by " +
+                                   format_number(std::abs(best - at_b), 3) + ")");
+  }
+  cert.message = why + "; evidence: " + evidence;
+  return cert;
+}
+
 }  // namespace
 
-Certificate certify(const OptimizerOptions& o, const std::vector<double>& b, double objective) {
+void CertificateOptions::validate() const {
+  require(evidence_starts >= 0 && evidence_starts <= 1000, "evidence_starts", "must be in 0..1000");
+  require(scan_points >= 3 && scan_points <= 1000000, "scan_points", "must be in 3..1000000");
+}
+
+Certificate certify(const OptimizerOptions& o, const ObjectiveContext& context, const std::vector<double>& b,
+                    double objective, const CertificateOptions& options) {
+  options.validate();
   if (!b.empty() && o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak)
     return dual_lp(o, b, objective);
-  Certificate cert;
-  cert.message = "no global bound for " + std::string(to_string(o.objective)) + " under " +
-                 std::string(to_string(o.constraints.normalisation)) + " yet: the optimum is local";
-  return cert;
+  const auto f = make_objective(o.objective, context);
+  if (!b.empty() && moment_objective(o.objective) && o.constraints.normalisation == Normalisation::unit_rms)
+    return family_scan(o, *f, b, options);
+  return multistart_evidence(o, context, *f, b, options);
 }
 
 }  // namespace quench

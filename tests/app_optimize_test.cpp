@@ -51,7 +51,7 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   CHECK(scene_error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
         file + ":3: key 'optimize.harmonic': unknown key 'harmonic', did you mean 'harmonics'? (valid: objective, "
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
-               "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, "
+               "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, evidence_starts, "
                "slew_rate, coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
                "window_nodes, verify)");
   const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
@@ -67,6 +67,29 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   const std::string mma = scene_error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
   CHECK_THAT(mma, Catch::StartsWith(file + ":3: key 'optimize.algorithm': "));
   CHECK_THAT(mma, Catch::Contains("mma cannot solve unit-peak problems"));
+}
+
+TEST_CASE("app: unit-rms moment optima carry a family-scan bound, others multistart evidence", "[app][optimize]") {
+  TempDir dir;
+  // unit rms g2: the sine is the whole class's optimum (bound 1, attained) at every K
+  const SceneResults rms = run_scene(parse_scene_file(write_file(dir / "rms.toml",
+      "[optimize]\nobjective = \"g2\"\nharmonics = [3]\nnormalisation = \"unit_rms\"\ncompare_solver = true\n")));
+  const nlohmann::json jr = results_json(rms)["outputs"]["optimize"]["runs"][0];
+  CHECK(jr["result"]["certificate"] == "family scan");
+  CHECK(jr["result"]["bound"].get<double>() == Approx(1.0).epsilon(1e-12));
+  CHECK(jr["result"]["certificate_detail"]["attained"] == true);
+  CHECK(jr["compare"]["certificate"] == "family scan");
+  CHECK_THAT(console_summary(rms), Catch::Contains("certificate (family scan): no waveform of the class does better than 1, gap"));
+  // unit peak g2: no bound; evidence_starts solves from random starts, reported with their spread
+  const SceneResults peak = run_scene(parse_scene_file(write_file(dir / "peak.toml",
+      "[optimize]\nobjective = \"g2\"\nharmonics = [3]\nnormalisation = \"unit_peak\"\nevidence_starts = 3\n")));
+  const nlohmann::json jp = results_json(peak)["outputs"]["optimize"]["runs"][0]["result"];
+  CHECK(jp["certificate"] == "local");
+  CHECK(jp["bound"].is_null());
+  CHECK(jp["certificate_detail"]["evidence_starts"] == 3);
+  CHECK(jp["certificate_detail"]["evidence_beats_optimum"] == false);
+  CHECK(results_json(peak)["inputs"]["optimize"]["evidence_starts"] == 3);
+  CHECK_THAT(scene_error(dir, "[optimize]\nevidence_starts = -2\n"), Catch::Contains("key 'optimize.evidence_starts': "));
 }
 
 TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {
@@ -95,7 +118,7 @@ TEST_CASE("app: run_scene optimises each K and reports coefficients, termination
     CHECK(run["result"]["gap"].get<double>() <= 1e-8);
   }
   CHECK(runs[1]["result"]["bound"].get<double>() == Approx(std::sqrt(1.5)).epsilon(1e-9));
-  CHECK_THAT(console_summary(r), Catch::Contains("certificate (dual LP): no waveform of the class exceeds"));
+  CHECK_THAT(console_summary(r), Catch::Contains("certificate (dual LP): no waveform of the class does better than"));
   CHECK(j["inputs"]["optimize"]["x_tol_rel"] == 1e-12);
   const auto& comparison = j["outputs"]["optimize"]["comparison"];
   REQUIRE(comparison.size() == 2);

@@ -6,7 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include <random>
+
+#include "paper_params.hpp"
 #include "quench/certificate.hpp"
+#include "quench/error.hpp"
+#include "quench/moment_front.hpp"
 
 using namespace quench;
 using std::numbers::pi;
@@ -29,7 +34,7 @@ TEST_CASE("certificate: the dual-LP bound at K = 2 is the closed-form optimum sq
   const OptimizerOptions o = peak_gmax(2);
   const OptimizationResult r = optimize_waveform(o);
   REQUIRE(r.optimal());
-  const Certificate c = certify(o, r.b, r.objective);
+  const Certificate c = certify(o, {}, r.b, r.objective);
   REQUIRE(c.kind == CertificateKind::dual_lp);
   REQUIRE(c.bound);
   CHECK(*c.bound >= std::sqrt(1.5) - 1e-14);  // a bound on the true optimum, so not below it
@@ -42,7 +47,7 @@ TEST_CASE("certificate: the bound dominates feasible waveforms and is tight at t
     const OptimizerOptions o = peak_gmax(K);
     const OptimizationResult r = optimize_waveform(o);
     REQUIRE(r.optimal());
-    const Certificate c = certify(o, r.b, r.objective);
+    const Certificate c = certify(o, {}, r.b, r.objective);
     REQUIRE(c.bound);
     INFO("K " << K << ": " << c.message);
     CHECK(*c.gap >= -1e-12);  // the optimum does not beat the bound (up to rounding)
@@ -67,7 +72,7 @@ TEST_CASE("certificate: the gap closes as the feasibility tolerance tightens", "
   for (double tol : {1e-5, 1e-8, 1e-11}) {
     o.feasibility_tol = tol;
     const OptimizationResult r = optimize_waveform(o);
-    const Certificate c = certify(o, r.b, r.objective);
+    const Certificate c = certify(o, {}, r.b, r.objective);
     REQUIRE(c.gap);
     INFO("feasibility_tol " << tol << ": gap " << *c.gap);
     CHECK(*c.gap >= -1e-12);
@@ -77,17 +82,72 @@ TEST_CASE("certificate: the gap closes as the feasibility tolerance tightens", "
   CHECK(previous <= 1e-8);
 }
 
-TEST_CASE("certificate: objectives without a bound yet say local", "[certificate]") {
+TEST_CASE("certificate: the family scan's bound is never beaten by random waveforms and equals the multistart optimum",
+          "[certificate]") {
+  // Unit rms, K = 4, the four moment objectives: the bound is the best of the front family
+  // (moment_front.hpp). Independent checks: 20 000 random unit-rms waveforms (positivity not
+  // imposed, the bound is the relaxation's) never do better, and NLopt's multistart (16 SLSQP
+  // solves from random starts, positivity imposed) lands on the bound to the solver's tolerance.
+  ObjectiveContext ctx;
+  ctx.law = &test::stribeck;
+  ctx.system = test::paper;
+  for (ObjectiveKind k : {ObjectiveKind::gmax, ObjectiveKind::g2, ObjectiveKind::stribeck_area, ObjectiveKind::full_quench}) {
+    OptimizerOptions o;
+    o.objective = k;
+    o.constraints.normalisation = Normalisation::unit_rms;
+    o.harmonics = 4;
+    o.algorithm = NloptAlgorithm::multistart;
+    const OptimizationResult r = optimize_waveform(o, ctx);
+    INFO(to_string(k) << ": " << r.summary.brief_report());
+    REQUIRE(r.optimal());
+    const Certificate c = certify(o, ctx, r.b, r.objective);
+    REQUIRE(c.kind == CertificateKind::family_scan);
+    REQUIRE(c.bound);
+    CHECK(c.attained);
+    // SLSQP's tolerances (x_tol_rel 1e-12) leave ~1e-13 relative in the objective
+    CHECK(std::abs(*c.gap) <= 1e-12 * (1.0 + std::abs(r.objective)));
+    CHECK(*c.gap >= -1e-14 * (1.0 + std::abs(r.objective)));
+    const auto f = make_objective(k, ctx);
+    const double bound_minimised = f->evaluate(rms_front_coefficients(4, *c.family_s), {});
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n01;
+    int better = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+      std::vector<double> b(4);
+      double ss = 0.0;
+      for (double& x : b) ss += 0.5 * (x = n01(rng)) * x;
+      for (double& x : b) x /= std::sqrt(ss);
+      if (f->evaluate(b, {}) < bound_minimised - 1e-14) ++better;
+    }
+    CHECK(better == 0);
+  }
+}
+
+TEST_CASE("certificate: without a bound, local with multistart evidence", "[certificate]") {
+  // g2 under unit peak (maximising a convex function over a polytope: no bound here). The
+  // evidence: 6 seeded random starts, all of which reach the optimum found from the sine.
   OptimizerOptions o;
   o.objective = ObjectiveKind::g2;
-  o.constraints.normalisation = Normalisation::unit_rms;
+  o.constraints.normalisation = Normalisation::unit_peak;
   o.harmonics = 4;
   const OptimizationResult r = optimize_waveform(o);
-  const Certificate c = certify(o, r.b, r.objective);
+  REQUIRE(r.optimal());
+  CertificateOptions opts;
+  opts.evidence_starts = 6;
+  const Certificate c = certify(o, {}, r.b, r.objective, opts);
   CHECK(c.kind == CertificateKind::local);
   CHECK_FALSE(c.bound);
   CHECK_FALSE(c.gap);
+  CHECK(c.starts == 6);
+  REQUIRE(c.starts_converged >= 1);
+  CHECK_FALSE(c.beaten);
+  CHECK(*c.best_start <= r.objective * (1 + 1e-9));  // maximised: no start above the optimum
   CHECK_THAT(c.message, Catch::Matchers::Contains("local"));
+  opts.evidence_starts = 0;
+  CHECK(certify(o, {}, r.b, r.objective, opts).starts == 0);
+  opts.evidence_starts = -1;
+  CHECK_THROWS_AS(certify(o, {}, r.b, r.objective, opts), InputError);
   CHECK(to_string(CertificateKind::dual_lp) == "dual LP");
+  CHECK(from_string<CertificateKind>("family scan") == CertificateKind::family_scan);
   CHECK(from_string<CertificateKind>("local") == CertificateKind::local);
 }

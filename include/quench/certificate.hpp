@@ -14,8 +14,15 @@
 // a poor fit only loosens it. No continuum check of dual feasibility is needed, since every
 // t_i is a constraint of the continuum problem.
 //
-// local: no bound yet for the objective and normalisation (issue 12 plans a family scan for
-// the unit-rms moment objectives); the optimum is reported as a local one.
+// family_scan (gmax, g2, stribeck_area, full_quench under unit rms): each is a function of
+// (G_max, ⟨G²⟩) that improves when either grows, so its optimum over the sphere ½Σb² = 1 lies
+// on the one-parameter front of moment_front.hpp; the bound is the objective's best over that
+// family (a scan of s ∈ [0, 1] refined by Brent). Dropping positivity, slew and coefficient
+// bounds makes this a relaxation, so the bound holds with them; it is `attained` when the
+// family's best member meets every constraint of the problem (then it is the class's optimum).
+//
+// local (every other objective or normalisation): no bound, but evidence: `evidence_starts`
+// further solves from seeded random starts, their spread, and whether any beat the optimum.
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,26 +32,45 @@
 
 namespace quench {
 
-enum class CertificateKind { dual_lp, local };
+enum class CertificateKind { dual_lp, family_scan, local };
 template <>
 struct EnumNames<CertificateKind> {
-  static constexpr std::array<std::pair<CertificateKind, std::string_view>, 2> table{
-      {{CertificateKind::dual_lp, "dual LP"}, {CertificateKind::local, "local"}}};
+  static constexpr std::array<std::pair<CertificateKind, std::string_view>, 3> table{
+      {{CertificateKind::dual_lp, "dual LP"}, {CertificateKind::family_scan, "family scan"}, {CertificateKind::local, "local"}}};
+};
+
+struct CertificateOptions {
+  /// local: solves from seeded random starts (seed = the optimisation's seed + 1000 + i) run as
+  /// evidence, 0…1000; each costs one optimisation (milliseconds for moment objectives, seconds
+  /// for required_strength).
+  int evidence_starts = 8;
+  /// family_scan: nodes of the scan of s ∈ [0, 1] before Brent refines the best, ≥ 3.
+  int scan_points = 2001;
+  void validate() const;  ///< throws InputError
 };
 
 struct Certificate {
   CertificateKind kind = CertificateKind::local;
-  /// In the objective's natural sign: for a maximised objective (gmax) no waveform of the class
-  /// exceeds it. Absent for `local`.
+  /// In the objective's natural sign: no waveform of the class does better (exceeds it for a
+  /// maximised objective such as gmax, falls below it for a minimised one). Absent for `local`.
   std::optional<double> bound;
-  /// bound − objective for maximised objectives (≥ 0 up to rounding); absent for `local`.
+  /// How far the optimum can be from the best of the class: |objective − bound| in the
+  /// objective's units, ≥ 0 up to rounding; absent for `local`.
   std::optional<double> gap;
   int points = 0;               ///< dual_lp: constraint points carrying multipliers
   double residual_term = 0.0;   ///< dual_lp: B Σ|ρ_k|, the part of the bound the fit leaves
+  std::optional<double> family_s;  ///< family_scan: the s of the family's best member
+  bool attained = false;        ///< family_scan: that member meets every constraint of the problem
+  int starts = 0;               ///< local: evidence solves run
+  int starts_converged = 0;     ///< local: of which converged to a feasible point
+  std::optional<double> best_start, worst_start;  ///< local: best and worst of those optima (natural sign)
+  bool beaten = false;          ///< local: an evidence start beat the optimum by more than 1e-9 relative
   std::string message;          ///< how the bound was obtained, or why there is none
 };
 
-/// The certificate of an optimum b (its reported objective `objective`) of the problem `o`.
-Certificate certify(const OptimizerOptions& o, const std::vector<double>& b, double objective);
+/// The certificate of an optimum b (its reported objective `objective`) of the problem `o`;
+/// `context` is the objective's (objectives.hpp). Throws InputError for bad options.
+Certificate certify(const OptimizerOptions& o, const ObjectiveContext& context, const std::vector<double>& b,
+                    double objective, const CertificateOptions& options = {});
 
 }  // namespace quench

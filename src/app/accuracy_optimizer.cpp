@@ -521,7 +521,7 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
       Certificate c;
       const Timing t = time_best([&] {
         r = optimize_waveform(o);
-        c = certify(o, r.b, r.objective);
+        c = certify(o, {}, r.b, r.objective);
       });
       AccuracyPoint p;
       p.setting = tol;

@@ -84,7 +84,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     o.harmonics = row.harmonics;
     row.primary = measure(o.solver, optimize_waveform(o, context), o.constraints);
     cross_check(row.primary, *objective, o);
-    row.primary.certificate = certify(o, row.primary.result.b, row.primary.result.objective);
+    row.primary.certificate = certify(o, context, row.primary.result.b, row.primary.result.objective, spec.certificate);
     if (!spec.compare_solver) {
       row.other_reason = "compare_solver = false";
     } else if (spec.compare_max_harmonics > 0 && row.harmonics > spec.compare_max_harmonics) {
@@ -93,7 +93,13 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
       o.solver = other_solver(o.solver);
       row.other = measure(o.solver, optimize_waveform(o, context), o.constraints);
       cross_check(*row.other, *objective, o);
-      row.other->certificate = certify(o, row.other->result.b, row.other->result.objective);
+      // a local certificate's multistart evidence is the primary's (the same starts again would only repeat it)
+      CertificateOptions without_evidence = spec.certificate;
+      without_evidence.evidence_starts = 0;
+      row.other->certificate = certify(o, context, row.other->result.b, row.other->result.objective, without_evidence);
+      if (row.other->certificate.kind == CertificateKind::local)
+        row.other->certificate.message = "local; see the " + std::string(to_string(spec.options.solver)) +
+                                         " run's multistart evidence";
       row.solver_difference = std::abs(row.primary.result.objective - row.other->result.objective);
     }
     out.rows.push_back(std::move(row));

@@ -69,8 +69,8 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
       os << "  " << pad("", 6) << to_string(row.other->solver) << " comparison " << run_status(*row.other) << "\n";
     const Certificate& c = p.certificate;
     if (c.bound)
-      os << "  " << pad("", 6) << "certificate (" << to_string(c.kind) << "): no waveform of the class exceeds "
-         << general(12, *c.bound) << ", gap " << sci(1, *c.gap) << "\n";
+      os << "  " << pad("", 6) << "certificate (" << to_string(c.kind) << "): no waveform of the class does better than "
+         << general(12, *c.bound) << ", gap " << sci(1, *c.gap) << (c.attained ? " (attained)" : "") << "\n";
     else
       os << "  " << pad("", 6) << "certificate: " << c.message << "\n";
   }

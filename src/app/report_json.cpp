@@ -163,6 +163,29 @@ json summary_json(const OptimizerSummary& s) {
           {"brief_report", s.brief_report(false)}};  // its times are "seconds", "objective_seconds"
 }
 
+json certificate_json(const Certificate& c) {
+  const auto maybe = [](const std::optional<double>& x) { return x ? json_number(*x) : json(nullptr); };
+  json j{{"message", c.message}};
+  switch (c.kind) {
+    case CertificateKind::dual_lp:
+      j["points"] = c.points;
+      j["residual_term"] = json_number(c.residual_term);
+      break;
+    case CertificateKind::family_scan:
+      j["family_s"] = maybe(c.family_s);
+      j["attained"] = c.attained;
+      break;
+    case CertificateKind::local:
+      j["evidence_starts"] = c.starts;
+      j["evidence_converged"] = c.starts_converged;
+      j["evidence_best"] = maybe(c.best_start);
+      j["evidence_worst"] = maybe(c.worst_start);
+      j["evidence_beats_optimum"] = c.beaten;
+      break;
+  }
+  return j;
+}
+
 json run_json(const OptimizeRun& run) {
   const OptimizationResult& r = run.result;
   return {{"solver", std::string(to_string(run.solver))},
@@ -178,9 +201,7 @@ json run_json(const OptimizeRun& run) {
           {"certificate", std::string(to_string(run.certificate.kind))},
           {"bound", run.certificate.bound ? json_number(*run.certificate.bound) : json(nullptr)},
           {"gap", run.certificate.gap ? json_number(*run.certificate.gap) : json(nullptr)},
-          {"certificate_detail", {{"points", run.certificate.points},
-                                  {"residual_term", json_number(run.certificate.residual_term)},
-                                  {"message", run.certificate.message}}},
+          {"certificate_detail", certificate_json(run.certificate)},
           {"summary", summary_json(r.summary)}};
 }
 
@@ -239,6 +260,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
          {"feasibility_tol", json_number(o.feasibility_tol)},
          {"max_exchange_rounds", o.max_exchange_rounds},
          {"max_seconds", o.max_seconds},
+         {"evidence_starts", spec.certificate.evidence_starts},
          {"initial_cuts", o.initial_cuts},
          {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
          {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)},

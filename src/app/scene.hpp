@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/scene_errors.hpp"
+#include "quench/certificate.hpp"
 #include "quench/floquet.hpp"
 #include "quench/averaging.hpp"
 #include "quench/basin.hpp"
@@ -162,6 +163,7 @@ struct ConvergenceSpec {
 struct OptimizeSpec {
   std::vector<int> harmonics{8};     ///< one optimisation per K, in scene order
   OptimizerOptions options;          ///< objective, constraints, solver, tolerances, ...
+  CertificateOptions certificate;    ///< evidence_starts of a `local` certificate
   bool compare_solver = false;       ///< also solve with the other backend
   int compare_max_harmonics = 0;     ///< skip the comparison above this K (0 = never skip)
   bool belt_speeds_from_range = false;  ///< the scene gave belt_speed_range + belt_speed_points

@@ -64,6 +64,7 @@ void validate_optimize(Scene& s) {
   }
   try {
     spec.options.constraints.validate();
+    spec.certificate.validate();
     for (int K : spec.harmonics) {
       OptimizerOptions o = spec.options;
       o.harmonics = K;

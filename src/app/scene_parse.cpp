@@ -353,7 +353,7 @@ ConvergenceSpec read_convergence(const Section& s, Scene& scene, bool top_level)
 void read_optimize(const Section& s, Scene& scene) {
   s.allow({"objective", "harmonics", "normalisation", "solver", "algorithm", "compare_solver", "compare_max_harmonics",
            "start", "seed", "starts", "x_tol_rel", "f_tol_rel", "max_evaluations", "feasibility_tol",
-           "max_exchange_rounds", "initial_cuts", "max_seconds", "slew_rate", "coefficient_bound", "belt_speeds", "belt_speed_range",
+           "max_exchange_rounds", "initial_cuts", "max_seconds", "evidence_starts", "slew_rate", "coefficient_bound", "belt_speeds", "belt_speed_range",
            "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes", "verify"});
   OptimizeSpec spec;
   OptimizerOptions& o = spec.options;
@@ -380,6 +380,7 @@ void read_optimize(const Section& s, Scene& scene) {
   if (auto v = s.integer("max_exchange_rounds")) o.max_exchange_rounds = *v;
   if (auto v = s.number("max_seconds")) o.max_seconds = *v;
   if (auto v = s.integer("initial_cuts")) o.initial_cuts = *v;
+  if (auto v = s.integer("evidence_starts")) spec.certificate.evidence_starts = *v;
   if (auto v = s.number("slew_rate")) o.constraints.slew_rate = *v;
   if (auto v = s.number("coefficient_bound")) o.constraints.coefficient_bound = *v;
   if (s.has("belt_speeds") && s.has("belt_speed_range"))
