@@ -40,9 +40,10 @@ class MomentObjective : public Objective {
     }
     return value;
   }
-  double reported_for(const Waveform& w) const final {
+  double reported_for(const Waveform& w) const final { return *reported_for_moments(w.G_max(), w.mean_G2()); }
+  std::optional<double> reported_for_moments(double G_max, double mean_G2) const final {
     double dG = 0.0, dm = 0.0;
-    return reported(phi(w.G_max(), w.mean_G2(), dG, dm));
+    return reported(phi(G_max, mean_G2, dG, dm));
   }
 
  protected:

@@ -64,6 +64,10 @@ void OptimizerOptions::validate() const {
           "algorithm",
           "mma cannot solve unit-peak problems (it converges linearly to their vertex of many active peak cuts, "
           "solving a dual over every cut each iteration); use slsqp, cobyla, multistart or solver = \"ipopt\"");
+  if (min_G_max) {
+    require(std::isfinite(*min_G_max), "min_G_max", "must be finite");
+    require(solver == SolverKind::nlopt, "min_G_max", "the G_max floor (a Pareto front's ε-constraint) needs solver = \"nlopt\"");
+  }
   if (!start_coefficients.empty()) {
     require(static_cast<int>(start_coefficients.size()) == harmonics, "start_coefficients",
             "needs exactly `harmonics` values");
@@ -137,6 +141,11 @@ detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& o
     p.rhs.push_back(scaled_row(cuts[subset[i]], o.constraints, std::span<double>(p.rows.data() + i * K, K)));
   p.cut_index = subset;
   p.all_cuts = cuts.size();
+  if (o.min_G_max) {  // −Σ b_k/k ≤ −floor: already unit max-norm (c_1 = 1); no cut, so no cut index
+    for (std::size_t j = 0; j < K; ++j) p.rows.push_back(-1.0 / static_cast<double>(2 * j + 1));
+    p.rhs.push_back(-*o.min_G_max);
+    p.cut_index.push_back(static_cast<std::size_t>(-1));
+  }
   return p;
 }
 

@@ -17,7 +17,8 @@ struct LocalProblem {
   std::vector<double> rows;  ///< cuts × K, row-major: rows·b ≤ rhs
   std::vector<double> rhs;
   /// Per row, its index in the exchange loop's list of all cuts (the rows may be a working set
-  /// of them), and that list's length: warm starts carry multipliers by cut, not by row.
+  /// of them), and that list's length: warm starts carry multipliers by cut, not by row. The
+  /// G_max floor (OptimizerOptions::min_G_max, NLopt only) is the last row, index SIZE_MAX.
   std::vector<std::size_t> cut_index;
   std::size_t all_cuts = 0;
   int* evaluations = nullptr;          ///< incremented per objective evaluation

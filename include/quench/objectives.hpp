@@ -15,6 +15,7 @@
 // the implicit function theorem with ∂D/∂b and ∂D/∂a_T from central differences of D; tested
 // against finite differences of the objective (tests/objectives_test.cpp).
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ class Objective {
   virtual bool monotone_in_scale() const { return true; }
   /// The reported value for any waveform (exact shapes included), for comparison tables.
   virtual double reported_for(const Waveform& w) const = 0;
+  /// The reported value as a function of (G_max, ⟨G²⟩) alone, for the moment objectives (gmax,
+  /// g2, stribeck_area, full_quench); empty for the others.
+  virtual std::optional<double> reported_for_moments(double G_max, double mean_G2) const {
+    (void)G_max, (void)mean_G2;
+    return std::nullopt;
+  }
 };
 
 /// rms distance over a period between the series b and the exact unit square wave,

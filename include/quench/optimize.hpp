@@ -12,6 +12,7 @@
 // Backends: NLopt (SLSQP, MMA, COBYLA, or multistart = SLSQP from `starts` random points with a
 // fixed seed) and Ipopt (TNLP, exact first derivatives, limited-memory Hessian). A run that did
 // not converge says so in `termination` and is never reported as optimal.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,9 @@ struct OptimizerOptions {
   /// every local solve gets what is left (NLopt maxtime, Ipopt max_cpu_time), and a run that
   /// uses it up ends with Termination::time_limit and the best point found so far.
   double max_seconds = 300.0;
+  /// ε-constraint of a Pareto front (pareto.hpp): also require G_max = Σ b_k/k ≥ this. A finite
+  /// linear constraint; NLopt only (Ipopt's warm start carries multipliers by cut). None by default.
+  std::optional<double> min_G_max;
   void validate() const;                   ///< throws InputError
 };
 

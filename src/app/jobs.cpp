@@ -219,6 +219,8 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
         r.scene.waveforms.push_back(std::move(*w));
       }
   }
+  if (scene.pareto)
+    r.pareto = in_section(scene, "pareto", [&] { return run_pareto(scene, *scene.pareto, *built.law, progress); });
   if (scene.simulate)
     r.simulate = in_section(scene, "simulate", [&] { return run_simulate(scene, *scene.simulate, *built.law, progress); });
   if (scene.verify)

@@ -339,6 +339,33 @@ struct BasinOutput {
   std::optional<BasinMapOutput> map;  ///< [basin.map]
 };
 
+// ---- [pareto] ----------------------------------------------------------------------------------
+
+/// A moment objective's optimum at one K, marked on that K's front.
+struct ParetoOptimum {
+  ObjectiveKind objective = ObjectiveKind::gmax;
+  int harmonics = 0;
+  OptimizeRun run;  ///< the optimisation (same normalisation and constraints), measured and certified
+  double at_gmax_end = 0.0;  ///< the objective at the front's G_max end (the gmax optimum)
+  double at_g2_end = 0.0;    ///< the objective at the front's <G^2> end (the g2 optimum)
+};
+/// An exact shape, or the K -> infinity limit of an objective's optimum.
+struct ParetoMark {
+  std::string label;     ///< "sine", "triangle", "square", or the objective's name (limits)
+  MomentPair moments;
+  std::vector<std::pair<ObjectiveKind, double>> values;  ///< the moment objectives' values there
+};
+struct ParetoOutput {
+  std::vector<ParetoFront> fronts;           ///< one per K, scene order
+  std::vector<ObjectiveKind> objectives;     ///< the moment objectives marked (stribeck_area, full_quench need a Stribeck law)
+  std::vector<ParetoOptimum> optima;         ///< objective-major, then K (when [pareto] optima = true)
+  std::vector<ParetoMark> shapes;            ///< sine, triangle, square under the normalisation
+  /// K -> infinity: unit rms (family method) the front's closed-form limit; unit peak the
+  /// square wave, where both G_max and <G^2> peak (empty for other constraints).
+  std::vector<MomentPair> limit_front;
+  std::vector<ParetoMark> limits;            ///< per objective: its optimum's K -> infinity limit
+};
+
 struct SceneResults {
   Scene scene;
   std::vector<WaveformInfo> waveforms;
@@ -349,6 +376,7 @@ struct SceneResults {
   std::optional<PointsOutput> points;
   std::optional<MapOutput> map;
   std::optional<OptimizeOutput> optimize;
+  std::optional<ParetoOutput> pareto;
   std::optional<SimulateOutput> simulate;
   std::optional<ConvergenceOutput> verify;
   std::optional<BasinOutput> basin;
@@ -363,6 +391,15 @@ using ProgressFactory = std::function<ProgressCallback(const std::string& label)
 /// Computes every output section of a validated scene. Library InputErrors are re-thrown as
 /// SceneErrors pointing at the section (and key) of the scene they came from.
 SceneResults run_scene(const Scene& scene, const ProgressFactory& progress = {});
+
+/// An optimisation's result with what the app measures independently (continuum recheck, L2
+/// distance to the square wave, below-unit-peak flag); the certificate is left to the caller.
+OptimizeRun measure_run(SolverKind solver, OptimizationResult result, const WaveformConstraints& c);
+
+/// The [pareto] job (pareto_job.cpp): the front at each K, the shapes, the moment objectives'
+/// optima (certified) and the K -> infinity limits; progress bar "pareto K=…".
+ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const FrictionLaw& law,
+                        const ProgressFactory& progress = {});
 
 /// The [optimize] job (optimize_job.cpp): one optimisation per K, the comparison backend, the
 /// exact shapes' objectives.

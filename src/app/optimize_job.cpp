@@ -8,9 +8,7 @@
 
 namespace quench::app {
 
-namespace {
-
-OptimizeRun measure(SolverKind solver, OptimizationResult result, const WaveformConstraints& c) {
+OptimizeRun measure_run(SolverKind solver, OptimizationResult result, const WaveformConstraints& c) {
   OptimizeRun run;
   run.solver = solver;
   if (result.b.empty()) {
@@ -26,6 +24,8 @@ OptimizeRun measure(SolverKind solver, OptimizationResult result, const Waveform
   run.result = std::move(result);
   return run;
 }
+
+namespace {
 
 /// Flags a result that is worse than the (feasible) sine of the constraint's normalisation.
 void cross_check(OptimizeRun& run, const Objective& objective, const OptimizerOptions& o) {
@@ -82,7 +82,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     row.harmonics = spec.harmonics[i];
     OptimizerOptions o = spec.options;
     o.harmonics = row.harmonics;
-    row.primary = measure(o.solver, optimize_waveform(o, context), o.constraints);
+    row.primary = measure_run(o.solver, optimize_waveform(o, context), o.constraints);
     cross_check(row.primary, *objective, o);
     row.primary.certificate = certify(o, context, row.primary.result.b, row.primary.result.objective, spec.certificate);
     if (!spec.compare_solver) {
@@ -91,7 +91,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
       row.other_reason = "K > compare_max_harmonics = " + std::to_string(spec.compare_max_harmonics);
     } else {
       o.solver = other_solver(o.solver);
-      row.other = measure(o.solver, optimize_waveform(o, context), o.constraints);
+      row.other = measure_run(o.solver, optimize_waveform(o, context), o.constraints);
       cross_check(*row.other, *objective, o);
       // a local certificate's multistart evidence is the primary's (the same starts again would only repeat it)
       CertificateOptions without_evidence = spec.certificate;

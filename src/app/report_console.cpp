@@ -185,6 +185,7 @@ std::string console_summary(const SceneResults& r) {
   if (r.optimize) optimize_summary(os, r);
   if (r.simulate) os << simulate_console(r);
   if (r.verify) os << convergence_console(*r.verify, "stability boundary in a_T by simulation against averaging");
+  if (r.pareto) os << pareto_console(r);
   if (r.basin) os << basin_console(r);
   os << notices_console(r.notices);
   return os.str();

@@ -137,6 +137,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
   if (r.optimize && r.optimize->verify) files.push_back(convergence_csv(*r.optimize->verify, "optimize_verify.csv"));
   if (r.simulate) simulate_csv_files(r, files);
   if (r.verify) files.push_back(convergence_csv(*r.verify, "verify.csv"));
+  if (r.pareto) pareto_csv_files(*r.pareto, files);
   if (r.basin) basin_csv_files(r, files);
   return files;
 }

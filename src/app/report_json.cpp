@@ -329,6 +329,7 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
   if (s.optimize) j["optimize"] = optimize_inputs_json(*s.optimize);
   if (s.simulate) j["simulate"] = simulate_inputs_json(*s.simulate);
   if (s.verify) j["verify"] = convergence_inputs_json(*s.verify, true);
+  if (s.pareto) j["pareto"] = pareto_inputs_json(*s.pareto);
   if (s.basin) j["basin"] = basin_inputs_json(*s.basin);
   return j;
 }
@@ -356,6 +357,7 @@ json results_json(const SceneResults& r) {
   if (r.optimize) out["optimize"] = optimize_json(*r.optimize);
   if (r.simulate) out["simulate"] = simulate_json(r);
   if (r.verify) out["verify"] = convergence_json(*r.verify, "verify.csv");
+  if (r.pareto) out["pareto"] = pareto_json(*r.pareto);
   if (r.basin) out["basin"] = basin_json(r);
   j["outputs"] = out;
   j["warnings"] = notices_json(r.notices.warnings);

@@ -255,6 +255,7 @@ std::vector<PlotScript> plot_scripts(const SceneResults& r) {
   if (r.optimize && r.optimize->verify)
     convergence_plot(r, *r.optimize->verify, "optimize_verify", "simulated boundary vs averaging", out);
   if (r.verify) convergence_plot(r, *r.verify, "verify", "", out);
+  if (r.pareto) pareto_plot_scripts(r, out);
   if (r.basin) basin_plot_scripts(r, out);
   return out;
 }

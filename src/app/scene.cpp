@@ -64,6 +64,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (points) out.emplace_back("points");
   if (map) out.emplace_back("map");
   if (optimize) out.emplace_back("optimize");
+  if (pareto) out.emplace_back("pareto");
   if (simulate) out.emplace_back("simulate");
   if (verify) out.emplace_back("verify");
   if (basin) out.emplace_back("basin");
@@ -169,9 +170,9 @@ void validate_friction(Scene& s) {
 }
 
 void validate_waveforms(Scene& s) {
-  if (s.waveforms.empty() && !s.optimize && !s.simulate && !s.basin)
+  if (s.waveforms.empty() && !s.optimize && !s.pareto && !s.simulate && !s.basin)
     fail(s, "waveform",
-         "the scene needs at least one [[waveform]] (only an [optimize], [simulate] or [basin] scene may have none)");
+         "the scene needs at least one [[waveform]] (only an [optimize], [pareto], [simulate] or [basin] scene may have none)");
   std::map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < s.waveforms.size(); ++i) {
     WaveformSpec& w = s.waveforms[i];
@@ -307,6 +308,7 @@ void validate_scene(Scene& scene) {
   validate_options(scene);
   validate_outputs(scene);
   validate_optimize(scene);
+  validate_pareto(scene);
   validate_simulate(scene);
   if (scene.verify) validate_convergence(scene, *scene.verify, "verify");
   validate_basin(scene);

@@ -16,6 +16,7 @@
 #include "quench/basin.hpp"
 #include "quench/friction.hpp"
 #include "quench/optimize.hpp"
+#include "quench/pareto.hpp"
 #include "quench/simulate.hpp"
 #include "quench/growth_rate.hpp"
 #include "quench/long_run.hpp"
@@ -177,6 +178,14 @@ struct OptimizeSpec {
   std::optional<ConvergenceSpec> verify;  ///< [optimize.verify]: the optimum checked by simulation
 };
 
+/// [pareto]: the (G_max, <G^2>) front per K (pareto.hpp), with the exact shapes and the moment
+/// objectives' optima marked on it.
+struct ParetoSpec {
+  std::vector<int> harmonics{2, 4, 8, 16};  ///< one front per K, in scene order
+  ParetoOptions options;  ///< points, starts; options.optimizer: normalisation, constraints, seed, tolerances
+  bool optima = true;     ///< also optimise each moment objective at each K and mark it
+};
+
 /// [simulate.tangential]: one run per waveform label and D_T (D_T = 0 is one undithered run).
 struct SimTangentialSpec {
   std::vector<std::string> waveforms;  ///< labels of the scene's [[waveform]] list
@@ -288,6 +297,7 @@ struct Scene {
   std::optional<PointsSpec> points;
   std::optional<MapSpec> map;
   std::optional<OptimizeSpec> optimize;
+  std::optional<ParetoSpec> pareto;        ///< [pareto]
   std::optional<SimulateSpec> simulate;
   std::optional<ConvergenceSpec> verify;  ///< [verify]
   std::optional<BasinSpec> basin;         ///< [basin]
@@ -315,6 +325,8 @@ void validate_scene(Scene& scene);
 /// Checks and resolves the [optimize] section (belt speeds from a range, library option checks,
 /// the objective built once for the scene's law). Part of validate_scene.
 void validate_optimize(Scene& scene);
+/// Checks the [pareto] section (scene_pareto.cpp).
+void validate_pareto(Scene& scene);
 /// Checks and resolves the [simulate] section (effects, waveform labels, D_T range, library
 /// option checks). Part of validate_scene.
 void validate_simulate(Scene& scene);

@@ -401,6 +401,29 @@ void read_optimize(const Section& s, Scene& scene) {
   scene.optimize = spec;
 }
 
+void read_pareto(const Section& s, Scene& scene) {
+  s.allow({"normalisation", "harmonics", "points", "starts", "seed", "optima", "slew_rate", "coefficient_bound",
+           "max_seconds"});
+  ParetoSpec spec;
+  OptimizerOptions& o = spec.options.optimizer;
+  if (auto n = s.enumeration<Normalisation>("normalisation")) o.constraints.normalisation = *n;
+  if (const toml::node* n = s.node("harmonics")) {
+    if (n->is_integer()) spec.harmonics = {*s.integer("harmonics")};
+    else spec.harmonics = *s.integers("harmonics");
+  }
+  if (auto v = s.integer("points")) spec.options.points = *v;
+  if (auto v = s.integer("starts")) spec.options.starts = *v;
+  if (auto v = s.integer("seed")) {
+    if (*v < 0) s.fail("seed", "must be >= 0, got " + std::to_string(*v));
+    o.seed = static_cast<unsigned>(*v);
+  }
+  if (auto v = s.boolean("optima")) spec.optima = *v;
+  if (auto v = s.number("slew_rate")) o.constraints.slew_rate = *v;
+  if (auto v = s.number("coefficient_bound")) o.constraints.coefficient_bound = *v;
+  if (auto v = s.number("max_seconds")) o.max_seconds = *v;
+  scene.pareto = spec;
+}
+
 void read_simulate(const Section& s, Scene& scene) {
   s.allow({"effects", "t_end", "initial", "initial_x", "initial_v", "v0", "tangential", "normal", "outputs",
            "verdict", "floquet", "integrator"});
@@ -612,7 +635,7 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
 
   const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
                                           "table",  "friction_curves", "thresholds", "intervals", "points", "map",
-                                          "optimize", "simulate", "verify", "basin"};
+                                          "optimize", "pareto", "simulate", "verify", "basin"};
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     scene.lines[name] = line_of(k.source());
@@ -739,13 +762,14 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     scene.map = spec;
   }
   if (auto t = sub_table(root, "optimize", scene)) read_optimize(Section(*t, "optimize", scene), scene);
+  if (auto t = sub_table(root, "pareto", scene)) read_pareto(Section(*t, "pareto", scene), scene);
   if (auto t = sub_table(root, "simulate", scene)) read_simulate(Section(*t, "simulate", scene), scene);
   if (auto t = sub_table(root, "verify", scene)) scene.verify = read_convergence(Section(*t, "verify", scene), scene, true);
   if (auto t = sub_table(root, "basin", scene)) read_basin(Section(*t, "basin", scene), scene);
   if (scene.output_sections().empty())
     throw SceneError({scene.file, 0}, "",
                      "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
-                     "[intervals], [points], [map], [optimize], [simulate], [verify], [basin]");
+                     "[intervals], [points], [map], [optimize], [pareto], [simulate], [verify], [basin]");
 
   validate_scene(scene);
   return scene;
