@@ -239,8 +239,14 @@ std::vector<double> start_coefficients(StartKind kind, int K, Normalisation norm
 
 OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveContext& context) {
   o.validate();
-  const auto t0 = Clock::now();
   const auto objective = make_objective(o.objective, context);
+  return optimize_waveform(o, *objective);
+}
+
+OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective& objective_ref) {
+  o.validate();
+  const auto t0 = Clock::now();
+  const Objective* objective = &objective_ref;
   OptimizationResult result;
   OptimizerSummary& s = result.summary;
   s.solver = o.solver == SolverKind::ipopt ? "ipopt" : "nlopt " + std::string(to_string(o.algorithm));

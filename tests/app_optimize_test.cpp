@@ -53,7 +53,7 @@ TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
                "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, evidence_starts, "
                "slew_rate, coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
-               "window_nodes, verify)");
+               "window_nodes, verify, robust)");
   const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
   CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
   CHECK_THAT(area, Catch::Contains("Stribeck"));

@@ -123,6 +123,9 @@ struct OptimizationResult {
 /// Runs the optimisation. Throws InputError only for misuse (bad options, missing context);
 /// numerical outcomes are in the summary.
 OptimizationResult optimize_waveform(const OptimizerOptions& options, const ObjectiveContext& context = {});
+/// The same for an objective built by the caller (a robust worst case, robust.hpp); options.objective
+/// is then only a label.
+OptimizationResult optimize_waveform(const OptimizerOptions& options, const Objective& objective);
 
 /// Coefficients of a named starting waveform with K harmonics, normalised to the constraint.
 std::vector<double> start_coefficients(StartKind kind, int K, Normalisation normalisation, unsigned seed);

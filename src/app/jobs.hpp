@@ -194,12 +194,30 @@ struct ReferenceValue {
   double objective = 0.0;
   WaveformMoments moments;
 };
+/// [optimize.robust] at one K: the worst-case optimum against the nominal one (the row's primary).
+struct RobustRow {
+  int harmonics = 0;
+  RobustResult robust;                 ///< result.objective = its worst case over the scenarios
+  std::vector<double> nominal_values;  ///< each scenario's objective at the nominal optimum
+  std::size_t nominal_worst = 0;       ///< the nominal optimum's worst scenario
+  double nominal_worst_value = 0.0;
+  double nominal_optimum = 0.0;        ///< the nominal objective at the nominal optimum
+  double robust_at_nominal = 0.0;      ///< the nominal (scene's) objective at the robust optimum
+  /// The price of robustness at the nominal point: robust_at_nominal − the nominal optimum.
+  double price() const;
+};
+/// A scenario in words: "decreasing v_m=0.15 mu_s=0.4 mu_m=0.29 zeta=0.005".
+std::string scenario_label(const Scenario& s);
+
 struct OptimizeOutput {
   std::vector<OptimizeRow> rows;            ///< one per K, scene order
   std::vector<ReferenceValue> references;   ///< sine, triangle, square
   std::string map_waveform;                 ///< label of the optimum added to the map ("" = none)
   std::optional<ConvergenceOutput> verify;  ///< [optimize.verify]: the optimum (and references) by simulation
   std::string verify_reason;                ///< why there is no verification when asked ("" otherwise)
+  std::vector<Scenario> scenarios;          ///< [optimize.robust]
+  std::vector<RobustRow> robust;            ///< one per K with [optimize.robust]
+  std::string verify_scenario;              ///< robust: the scenario [optimize.verify] simulated ("" = the scene's)
 };
 
 // ---- [simulate] ----------------------------------------------------------------------------------

@@ -48,6 +48,13 @@ std::vector<LabelledWaveform> reference_shapes(Normalisation n) {
           {"square", Waveform::square().normalised(n)}};
 }
 
+/// The waveforms [optimize.verify] simulates: `first` (and the references when asked).
+std::vector<LabelledWaveform> verified_waveforms(const OptimizeSpec& spec, std::vector<LabelledWaveform> first) {
+  if (spec.verify->references)
+    for (auto& r : reference_shapes(spec.options.constraints.normalisation)) first.push_back(std::move(r));
+  return first;
+}
+
 /// [optimize.verify]: the optimum of the largest K (and the references) by simulation.
 void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const ProgressFactory& progress,
                     OptimizeOutput& out) {
@@ -57,14 +64,63 @@ void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const Friction
     return;
   }
   try {
-    std::vector<LabelledWaveform> waveforms{{optimum->label, build_waveform(*optimum)}};
-    if (spec.verify->references)
-      for (auto& r : reference_shapes(spec.options.constraints.normalisation)) waveforms.push_back(std::move(r));
-    out.verify = run_convergence(scene, *spec.verify, law, waveforms,
+    out.verify = run_convergence(scene, *spec.verify, law, verified_waveforms(spec, {{optimum->label, build_waveform(*optimum)}}),
                                  progress ? progress("optimize verify") : ProgressCallback{});
   } catch (const InputError& e) {
     rethrow_in_scene(scene, "optimize.verify", e);
   }
+}
+
+/// [optimize.verify] with [optimize.robust]: the robust optimum of the largest K, the nominal
+/// optimum of that K and the references, simulated at the robust optimum's worst scenario.
+void verify_robust(const Scene& scene, const OptimizeSpec& spec, const ScenarioSet& set, const ProgressFactory& progress,
+                   OptimizeOutput& out) {
+  const RobustRow* best = nullptr;
+  for (const auto& r : out.robust)
+    if (!r.robust.result.b.empty() && (best == nullptr || r.harmonics > best->harmonics)) best = &r;
+  if (best == nullptr) {
+    out.verify_reason = "no K produced a robust optimum to verify";
+    return;
+  }
+  const std::string K = std::to_string(best->harmonics);
+  std::vector<LabelledWaveform> waveforms{{"robust K=" + K, Waveform::fourier(best->robust.result.b)}};
+  for (const auto& row : out.rows)
+    if (row.harmonics == best->harmonics && !row.primary.result.b.empty())
+      waveforms.push_back({"nominal K=" + K, Waveform::fourier(row.primary.result.b)});
+  // Scenarios tied for the worst case (within 1e-9) are all worst; of them, the one where the
+  // nominal optimum does worst shows the two optima's difference best.
+  const std::vector<double>& v = best->robust.scenario_values;
+  std::size_t at = best->robust.worst;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i] >= v[best->robust.worst] - 1e-9 * std::abs(v[best->robust.worst]) && i < best->nominal_values.size() &&
+        best->nominal_values[i] > best->nominal_values[at])
+      at = i;
+  Scene worst = scene;
+  worst.system = set.system(at);
+  out.verify_scenario = scenario_label(out.scenarios[at]);
+  try {
+    out.verify = run_convergence(worst, *spec.verify, set.law(at), verified_waveforms(spec, std::move(waveforms)),
+                                 progress ? progress("optimize verify") : ProgressCallback{});
+  } catch (const InputError& e) {
+    rethrow_in_scene(scene, "optimize.verify", e);
+  }
+}
+
+/// [optimize.robust] at the K of `row`: the worst-case optimum and both optima's scenario values.
+RobustRow robust_row(const OptimizerOptions& o, const ScenarioSet& set, const RobustSpec& spec, const OptimizeRow& row,
+                     const Objective& nominal) {
+  RobustRow r;
+  r.harmonics = row.harmonics;
+  r.robust = optimize_robust(o, set, spec.options);
+  if (!row.primary.result.b.empty()) {
+    r.nominal_values = set.values(row.primary.result.b);
+    r.nominal_worst = static_cast<std::size_t>(std::max_element(r.nominal_values.begin(), r.nominal_values.end()) -
+                                               r.nominal_values.begin());
+    r.nominal_worst_value = r.nominal_values[r.nominal_worst];
+  }
+  r.nominal_optimum = row.primary.result.b.empty() ? std::nan("") : row.primary.result.objective;
+  r.robust_at_nominal = r.robust.result.b.empty() ? std::nan("") : nominal.reported(nominal.evaluate(r.robust.result.b, {}));
+  return r;
 }
 
 }  // namespace
@@ -105,8 +161,31 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     out.rows.push_back(std::move(row));
     if (bar) bar(i + 1, spec.harmonics.size());
   }
-  if (spec.verify) verify_optimum(scene, spec, law, progress, out);
+  if (spec.robust) {
+    out.scenarios = spec.robust->options.scenarios;
+    const ScenarioSet set(spec.options.objective, context, out.scenarios);
+    ProgressCallback rbar = progress ? progress("optimize robust") : ProgressCallback{};
+    for (std::size_t i = 0; i < out.rows.size(); ++i) {
+      OptimizerOptions o = spec.options;
+      o.harmonics = out.rows[i].harmonics;
+      out.robust.push_back(robust_row(o, set, *spec.robust, out.rows[i], *objective));
+      if (rbar) rbar(i + 1, out.rows.size());
+    }
+    if (spec.verify) verify_robust(scene, spec, set, progress, out);
+  } else if (spec.verify) {
+    verify_optimum(scene, spec, law, progress, out);
+  }
   return out;
+}
+
+std::string scenario_label(const Scenario& s) {
+  std::string out = s.law;
+  for (const auto& [k, v] : s.parameters) out += " " + k + "=" + format_number(v, 6);
+  return out + " zeta=" + format_number(s.zeta, 6);
+}
+
+double RobustRow::price() const {
+  return robust_at_nominal - nominal_optimum;
 }
 
 std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out) {

@@ -85,7 +85,11 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
     os << (row.primary.optimal() ? "" : "(optimum NOT converged)") << "\n";
   }
   if (!out.map_waveform.empty()) os << "  the map includes '" << out.map_waveform << "'\n";
-  if (out.verify) os << convergence_console(*out.verify, "optimum verified by simulation");
+  if (!out.robust.empty()) os << robust_console(out);
+  if (out.verify)
+    os << convergence_console(*out.verify, out.verify_scenario.empty() ? "optimum verified by simulation"
+                                                                        : "robust and nominal optima verified by simulation at the "
+                                                                          "robust optimum's worst scenario, " + out.verify_scenario);
   else if (!out.verify_reason.empty()) os << "\n  optimum not verified: " << out.verify_reason << "\n";
 }
 

@@ -134,6 +134,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     }
   }
   if (r.optimize) optimize_files(*r.optimize, files);
+  if (r.optimize && !r.optimize->robust.empty()) robust_csv_file(*r.optimize, files);
   if (r.optimize && r.optimize->verify) files.push_back(convergence_csv(*r.optimize->verify, "optimize_verify.csv"));
   if (r.simulate) simulate_csv_files(r, files);
   if (r.verify) files.push_back(convergence_csv(*r.verify, "verify.csv"));

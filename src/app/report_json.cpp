@@ -230,6 +230,10 @@ json optimize_json(const OptimizeOutput& o) {
   json j{{"runs", rows}, {"references", refs}, {"comparison", comparison},
          {"files", {"optimize.csv", "coefficients.csv", "waveforms.csv", "comparison.csv"}}};
   j["map_waveform"] = o.map_waveform.empty() ? json(nullptr) : json(o.map_waveform);
+  if (!o.robust.empty()) {
+    j["robust"] = robust_json(o);
+    j["files"].push_back("robust.csv");
+  }
   if (o.verify) {
     j["verify"] = convergence_json(*o.verify, "optimize_verify.csv");
     j["files"].push_back("optimize_verify.csv");
@@ -274,6 +278,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
     j["belt_speed_points"] = spec.belt_speed_points;
   }
   if (spec.verify) j["verify"] = convergence_inputs_json(*spec.verify, false);
+  if (spec.robust) j["robust"] = robust_inputs_json(*spec.robust);
   return j;
 }
 

@@ -252,6 +252,7 @@ std::vector<PlotScript> plot_scripts(const SceneResults& r) {
     out.push_back(convergence_script(r));
   }
   if (r.simulate) simulate_plot_scripts(r, out);
+  if (r.optimize && !r.optimize->robust.empty()) out.push_back(robust_plot_script(r));
   if (r.optimize && r.optimize->verify)
     convergence_plot(r, *r.optimize->verify, "optimize_verify", "simulated boundary vs averaging", out);
   if (r.verify) convergence_plot(r, *r.verify, "verify", "", out);

@@ -108,6 +108,15 @@ void basin_csv_files(const SceneResults& results, std::vector<OutputFile>& files
 void basin_plot_scripts(const SceneResults& results, std::vector<PlotScript>& scripts);
 std::string basin_console(const SceneResults& results);
 
+// ---- [optimize.robust] pieces (report_robust.cpp) ----
+nlohmann::json robust_inputs_json(const RobustSpec& spec);
+nlohmann::json robust_json(const OptimizeOutput& output);
+/// robust.csv: every scenario's objective at the nominal and the robust optimum, per K.
+void robust_csv_file(const OptimizeOutput& output, std::vector<OutputFile>& files);
+/// robust.gp: both optima across the scenarios at the largest K (needs output.robust non-empty).
+PlotScript robust_plot_script(const SceneResults& results);
+std::string robust_console(const OptimizeOutput& output);
+
 // ---- [pareto] pieces (report_pareto.cpp) ----
 nlohmann::json pareto_inputs_json(const ParetoSpec& spec);
 nlohmann::json pareto_json(const ParetoOutput& output);

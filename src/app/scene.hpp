@@ -17,6 +17,7 @@
 #include "quench/friction.hpp"
 #include "quench/optimize.hpp"
 #include "quench/pareto.hpp"
+#include "quench/robust.hpp"
 #include "quench/simulate.hpp"
 #include "quench/growth_rate.hpp"
 #include "quench/long_run.hpp"
@@ -159,6 +160,16 @@ struct ConvergenceSpec {
   bool references = true;              ///< [optimize.verify]: also the exact sine, triangle and square
 };
 
+/// [optimize.robust]: the scenarios of a worst-case design, each list the values of one factor
+/// (empty = the scene's own value); the scenarios are their Cartesian product, law-major.
+struct RobustSpec {
+  std::vector<std::string> laws;   ///< law families (default: the scene's law)
+  std::vector<double> v_m;         ///< v_m values
+  std::vector<double> delta_mu;    ///< mu_s - mu_m values (mu_m stays the scene's)
+  std::vector<double> zeta;        ///< damping ratios
+  RobustOptions options;           ///< smoothing, stages; scenarios resolved by validate_optimize
+};
+
 /// [optimize]: one waveform optimisation per K. The library options are kept whole (harmonics is
 /// set per K); the objective context is built from these fields and the scene's law/system.
 struct OptimizeSpec {
@@ -176,6 +187,7 @@ struct OptimizeSpec {
   Range window_v0{0.0, 0.0};
   int window_nodes = 48;
   std::optional<ConvergenceSpec> verify;  ///< [optimize.verify]: the optimum checked by simulation
+  std::optional<RobustSpec> robust;       ///< [optimize.robust]: also minimise the worst case over scenarios
 };
 
 /// [pareto]: the (G_max, <G^2>) front per K (pareto.hpp), with the exact shapes and the moment

@@ -1,4 +1,5 @@
 // [optimize]: value checks, the objective context, and library errors mapped to scene keys.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -24,6 +25,42 @@ std::string scene_key(const Scene& s, const std::string& lib_key) {
   if (lib_key == "belt_speeds") return spec.belt_speeds_from_range ? "optimize.belt_speed_range" : "optimize.belt_speeds";
   if (lib_key.empty()) return "optimize";
   return "optimize." + lib_key;
+}
+
+/// The scenarios of [optimize.robust]: the product of its factors, each defaulting to the scene's
+/// value; a law takes the scene's value of every parameter it shares with the scene's law.
+void resolve_scenarios(Scene& s, RobustSpec& r) {
+  const std::map<std::string, double> nominal = s.friction.parameter_map();
+  const std::vector<std::string> laws = r.laws.empty() ? std::vector<std::string>{s.friction.law} : r.laws;
+  const auto has = [&](const FrictionLawInfo& info, const std::string& key) {
+    return std::any_of(info.defaults.begin(), info.defaults.end(), [&](const LawParameter& p) { return p.name == key; });
+  };
+  const std::vector<double> zetas = r.zeta.empty() ? std::vector<double>{s.system.zeta} : r.zeta;
+  std::vector<Scenario> out;
+  for (const std::string& law : laws) {
+    const FrictionLawInfo* info = nullptr;
+    try {
+      info = &friction_law_info(law);
+    } catch (const InputError& e) {
+      fail(s, "optimize.robust.laws", e.what());
+    }
+    std::map<std::string, double> base;
+    for (const LawParameter& p : info->defaults) base[p.name] = nominal.count(p.name) ? nominal.at(p.name) : p.value;
+    if (!r.v_m.empty() && !has(*info, "v_m")) fail(s, "optimize.robust.v_m", "law '" + law + "' has no parameter v_m");
+    if (!r.delta_mu.empty() && !(has(*info, "mu_s") && has(*info, "mu_m")))
+      fail(s, "optimize.robust.delta_mu", "law '" + law + "' has no mu_s and mu_m");
+    const std::vector<double> vms = r.v_m.empty() ? std::vector<double>{std::nan("")} : r.v_m;
+    const std::vector<double> dmus = r.delta_mu.empty() ? std::vector<double>{std::nan("")} : r.delta_mu;
+    for (double vm : vms)
+      for (double dmu : dmus)
+        for (double zeta : zetas) {
+          Scenario sc{law, base, zeta};
+          if (!std::isnan(vm)) sc.parameters["v_m"] = vm;
+          if (!std::isnan(dmu)) sc.parameters["mu_s"] = sc.parameters["mu_m"] + dmu;
+          out.push_back(std::move(sc));
+        }
+  }
+  r.options.scenarios = std::move(out);
 }
 
 }  // namespace
@@ -74,6 +111,16 @@ void validate_optimize(Scene& s) {
     (void)make_objective(spec.options.objective, objective_context(s, spec, *law));
   } catch (const InputError& e) {
     rethrow_in_optimize(s, e);
+  }
+  if (spec.robust) {
+    resolve_scenarios(s, *spec.robust);
+    try {
+      spec.robust->options.validate();
+      const auto law = make_friction_law(s.friction.law, s.friction.parameter_map());
+      (void)ScenarioSet(spec.options.objective, objective_context(s, spec, *law), spec.robust->options.scenarios);
+    } catch (const InputError& e) {
+      rethrow_in_scene(s, "optimize.robust", e);
+    }
   }
   if (spec.verify) validate_convergence(s, *spec.verify, "optimize.verify");
 }

@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "app/jobs.hpp"
 #include "app/sampled_data.hpp"
 #include "app/scene.hpp"
 
@@ -350,11 +351,38 @@ ConvergenceSpec read_convergence(const Section& s, Scene& scene, bool top_level)
   return spec;
 }
 
+/// One factor of [optimize.robust]: `name = [values]` or `name_range = [lo, hi]` + `name_points`.
+std::vector<double> robust_factor(const Section& s, const std::string& name) {
+  if (s.has(name) && s.has(name + "_range")) s.fail(name + "_range", "give exactly one of " + name + " and " + name + "_range");
+  if (s.has(name + "_points") && !s.has(name + "_range")) s.fail(name + "_points", "only applies with " + name + "_range = [lo, hi]");
+  if (auto v = s.number_list(name)) return *v;
+  if (auto r = s.range(name + "_range")) {
+    const int n = s.integer(name + "_points").value_or(3);
+    if (n < 2 || n > 1000) s.fail(name + "_points", "must be in 2..1000, got " + std::to_string(n));
+    if (!((*r)[0] < (*r)[1])) s.fail(name + "_range", "needs lo < hi");
+    return linspace((*r)[0], (*r)[1], n);
+  }
+  return {};
+}
+
+RobustSpec read_robust(const Section& s) {
+  s.allow({"laws", "v_m", "v_m_range", "v_m_points", "delta_mu", "delta_mu_range", "delta_mu_points", "zeta",
+           "zeta_range", "zeta_points", "smoothing", "stages"});
+  RobustSpec spec;
+  if (auto v = s.string_list("laws")) spec.laws = *v;
+  spec.v_m = robust_factor(s, "v_m");
+  spec.delta_mu = robust_factor(s, "delta_mu");
+  spec.zeta = robust_factor(s, "zeta");
+  if (auto v = s.number("smoothing")) spec.options.smoothing = *v;
+  if (auto v = s.integer("stages")) spec.options.stages = *v;
+  return spec;
+}
+
 void read_optimize(const Section& s, Scene& scene) {
   s.allow({"objective", "harmonics", "normalisation", "solver", "algorithm", "compare_solver", "compare_max_harmonics",
            "start", "seed", "starts", "x_tol_rel", "f_tol_rel", "max_evaluations", "feasibility_tol",
            "max_exchange_rounds", "initial_cuts", "max_seconds", "evidence_starts", "slew_rate", "coefficient_bound", "belt_speeds", "belt_speed_range",
-           "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes", "verify"});
+           "belt_speed_points", "a_T_max", "window_a_T", "window_v0", "window_nodes", "verify", "robust"});
   OptimizeSpec spec;
   OptimizerOptions& o = spec.options;
   if (auto k = s.enumeration<ObjectiveKind>("objective")) o.objective = *k;
@@ -398,6 +426,7 @@ void read_optimize(const Section& s, Scene& scene) {
   if (auto r = s.range("window_v0")) spec.window_v0 = *r;
   if (auto v = s.integer("window_nodes")) spec.window_nodes = *v;
   if (auto t = s.sub_table("verify")) spec.verify = read_convergence(Section(*t, s.key("verify"), scene), scene, false);
+  if (auto t = s.sub_table("robust")) spec.robust = read_robust(Section(*t, s.key("robust"), scene));
   scene.optimize = spec;
 }
 

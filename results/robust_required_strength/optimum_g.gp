@@ -1,0 +1,20 @@
+# Optimal waveforms g(t) over one period, one curve per K, against the exact square and sine of the same normalisation.
+# Scene: robust_required_strength - Robust least dither strength over Stribeck and decreasing laws, v_m 0.15-0.25
+# Data: waveforms.csv (K,t,g,G) (written by quench). Restyle freely, then rerun: gnuplot optimum_g.gp
+set terminal pngcairo size 900,600 enhanced font 'Sans,10'
+set output 'optimum_g.png'
+set datafile separator ','
+set datafile missing ''
+set grid
+set title 'Robust least dither strength over Stribeck and decreasing laws, v_m 0.15-0.25 (unit_rms)' noenhanced
+set xlabel '{/:Italic t}'
+set ylabel '{/:Italic g}({/:Italic t})'
+set xrange [0:2*pi]
+set samples 2001
+set key outside right noenhanced
+set palette defined (0 '#1f3b99', 0.5 '#2ca02c', 1 '#d62728')
+unset colorbox
+plot 1*sgn(sin(x)) with lines lw 1 lc rgb 'gray40' dt 2 title 'square', \
+     1.414213562373095*sin(x) with lines lw 1 lc rgb 'gray60' dt 3 title 'sine', \
+     'waveforms.csv' using 2:($1 == 4 ? $3 : NaN) with lines lw 1.5 lc palette frac 0 title 'optimum K = 4', \
+     'waveforms.csv' using 2:($1 == 8 ? $3 : NaN) with lines lw 1.5 lc palette frac 1 title 'optimum K = 8'
