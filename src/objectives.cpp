@@ -54,6 +54,7 @@ class GmaxObjective final : public MomentObjective {
  public:
   ObjectiveKind kind() const override { return ObjectiveKind::gmax; }
   double reported(double v) const override { return -v; }
+  bool linear() const override { return true; }
   double phi(double G, double, double& dG, double& dm) const override {
     dG = -1.0;
     dm = 0.0;

@@ -24,7 +24,9 @@ class WaveformTNLP final : public Ipopt::TNLP {
     n = p_.K;
     m = static_cast<Index>(p_.cuts()) + (rms() ? 1 : 0);
     nnz_jac_g = m * n;
-    nnz_h_lag = 0;  // limited-memory Hessian
+    // a linear objective: the Lagrangian's Hessian is the rms equality's λ·I (or zero), exactly;
+    // otherwise a limited-memory approximation (no entries)
+    nnz_h_lag = exact_hessian() && rms() ? n : 0;
     style = C_STYLE;
     return true;
   }
@@ -58,6 +60,20 @@ class WaveformTNLP final : public Ipopt::TNLP {
     }
     return true;
   }
+  bool eval_h(Index n, const Number*, bool, Number, Index m, const Number* lambda, bool, Index, Index* iRow, Index* jCol,
+              Number* values) override {
+    if (!(exact_hessian() && rms())) return true;  // zero Hessian: no entries
+    for (Index j = 0; j < n; ++j) {
+      if (values == nullptr) {
+        iRow[j] = j;
+        jCol[j] = j;
+      } else {
+        values[j] = lambda[m - 1];  // ∇²(½Σb² − 1) = I, times its multiplier; the objective adds 0
+      }
+    }
+    return true;
+  }
+  bool exact_hessian() const { return p_.objective->linear(); }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
     f = p_.objective_value(x, nullptr);
     return std::isfinite(f);
@@ -152,7 +168,18 @@ LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const Opt
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  if (nlp->exact_hessian()) {
+    // every constraint is linear (cuts) or the rms sphere, the objective linear: the exact
+    // Hessian is known, and Newton steps on it converge in a few iterations where L-BFGS took many
+    app->Options()->SetStringValue("hessian_approximation", "exact");
+    if (p.constraints->normalisation != Normalisation::unit_rms) {
+      app->Options()->SetStringValue("hessian_constant", "yes");
+      app->Options()->SetStringValue("jac_c_constant", "yes");
+    }
+    app->Options()->SetStringValue("jac_d_constant", "yes");
+  } else {
+    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  }
   app->Options()->SetNumericValue("tol", std::max(o.f_tol_rel, 1e-14) * 1e3);
   app->Options()->SetNumericValue("constr_viol_tol", o.feasibility_tol);
   app->Options()->SetIntegerValue("max_iter", o.max_evaluations);

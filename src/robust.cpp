@@ -24,9 +24,12 @@ class SmoothMaxObjective final : public Objective {
   double evaluate(std::span<const double> b, std::span<double> grad) const override {
     const std::size_t n = set_.size(), K = b.size();
     std::vector<double> f(n), g(grad.empty() ? 0 : n * K);
-    for (std::size_t i = 0; i < n; ++i)
-      f[i] = set_.objective(i).evaluate(b, grad.empty() ? std::span<double>() : std::span<double>(g.data() + i * K, K));
-    const double m = *std::max_element(f.begin(), f.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (grad.empty()) f[i] = set_.objective(i).evaluate(b, {});
+      else f[i] = set_.objective(i).evaluate(b, std::span<double>(&g[i * K], K));
+    }
+    double m = -HUGE_VAL;  // the scenario set is never empty (RobustOptions::validate)
+    for (double v : f) m = std::max(m, v);
     double sum = 0.0;
     std::vector<double> w(n);
     for (std::size_t i = 0; i < n; ++i) sum += (w[i] = std::exp((f[i] - m) / tau_));

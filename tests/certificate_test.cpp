@@ -115,7 +115,10 @@ TEST_CASE("certificate: the family scan's bound is never beaten by random wavefo
     for (int trial = 0; trial < 20000; ++trial) {
       std::vector<double> b(4);
       double ss = 0.0;
-      for (double& x : b) ss += 0.5 * (x = n01(rng)) * x;
+      for (double& x : b) {
+        x = n01(rng);
+        ss += 0.5 * x * x;
+      }
       for (double& x : b) x /= std::sqrt(ss);
       if (f->evaluate(b, {}) < bound_minimised - 1e-14) ++better;
     }

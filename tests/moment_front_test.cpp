@@ -99,7 +99,10 @@ TEST_CASE("front family: G_max falls and <G^2> rises along s, and no random unit
     for (int trial = 0; trial < 20000; ++trial) {
       std::vector<double> b(static_cast<std::size_t>(K));
       double ss = 0.0;
-      for (double& x : b) ss += 0.5 * (x = n01(rng)) * x;
+      for (double& x : b) {
+        x = n01(rng);
+        ss += 0.5 * x * x;
+      }
       double u = 0.0, m = 0.0;
       for (std::size_t j = 0; j < b.size(); ++j) {
         const double r = b[j] / std::sqrt(ss) / (2.0 * static_cast<double>(j) + 1);

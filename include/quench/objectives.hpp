@@ -59,6 +59,9 @@ class Objective {
   virtual const char* gradient_method() const { return "analytic"; }
   /// Whether the objective improves when b is scaled up (so a norm bound is active at the optimum).
   virtual bool monotone_in_scale() const { return true; }
+  /// Whether the objective is linear in b (gmax): its Hessian is zero, so Ipopt can use the exact
+  /// Hessian of the Lagrangian instead of a quasi-Newton one.
+  virtual bool linear() const { return false; }
   /// The reported value for any waveform (exact shapes included), for comparison tables.
   virtual double reported_for(const Waveform& w) const = 0;
   /// The reported value as a function of (G_max, ⟨G²⟩) alone, for the moment objectives (gmax,

@@ -10,8 +10,9 @@
 // other constraint is invariant or tightened by a factor ≤ 1) — the Summary says so.
 //
 // Backends: NLopt (SLSQP, MMA, COBYLA, or multistart = SLSQP from `starts` random points with a
-// fixed seed) and Ipopt (TNLP, exact first derivatives, limited-memory Hessian). A run that did
-// not converge says so in `termination` and is never reported as optimal.
+// fixed seed) and Ipopt (TNLP, exact first derivatives; the exact Hessian for a linear
+// objective, else limited-memory). A run that did not converge says so in `termination` and is
+// never reported as optimal.
 #include <optional>
 #include <string>
 #include <vector>
