@@ -173,6 +173,23 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
   REQUIRE(gaps.size() == 2);
   CHECK(gaps.back()->error <= gaps.front()->error);
   CHECK(gaps.back()->error <= 1e-8);
+  // Against the solver tolerance: the gap closes too; the family scan's is the solver's error
+  // alone (SLSQP to x_tol_rel 1e-12 leaves ~1e-15 in a_T^L).
+  const AccuracyStudy& st = study(all, "optimizer_certificate_gap_solver_tol");
+  for (const std::string series : {"(a) peak gmax", "(e) rms full_quench"}) {
+    const auto g = series_trend(st, series).points;
+    REQUIRE(g.size() == 2);
+    CHECK(g.back()->error <= g.front()->error);
+  }
+  CHECK(series_trend(st, "(e) rms full_quench").points.back()->error <= 1e-13);
+  // Against K: every point certified, the family scan's gap at rounding at every K.
+  const AccuracyStudy& sk = study(all, "optimizer_certificate_gap_harmonics");
+  REQUIRE(sk.points.size() == 4);
+  for (const auto& p : sk.points) {
+    CHECK(std::isfinite(p.error));
+    if (p.series == "(e) rms full_quench") CHECK(p.error <= 1e-13);
+    else CHECK(p.error <= 1e-8);
+  }
 }
 
 TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and keeps the other layers",

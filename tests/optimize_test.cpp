@@ -295,18 +295,21 @@ TEST_CASE("max_seconds ends a run with time_limit and its best point, for every 
   CHECK_THROWS_AS(bad.validate(), InputError);
 }
 
-TEST_CASE("Ipopt's warm-started exchange rounds on a working set reach NLopt's optimum to 1e-9 (K = 16)",
+TEST_CASE("Ipopt's warm-started exchange rounds on a working set reach NLopt's optimum to 1e-9 (K = 16, 32)",
           "[optimize]") {
   // From round 2 Ipopt starts at the last round's primal-dual point and sees only the cuts near
-  // activity (src/optimize.cpp, working_set); the loop still checks every cut on the continuum.
-  const auto a = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 16));
-  const auto b = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, 16, SolverKind::ipopt));
-  INFO(a.summary.brief_report() << " | " << b.summary.brief_report());
-  REQUIRE(a.optimal());
-  REQUIRE(b.optimal());
-  CHECK(b.summary.exchange_rounds > 2);  // the warm start and the working set were used
-  CHECK(std::abs(a.objective - b.objective) <= 1e-9);
-  const auto [gmax, qmin] = dense_scan(b.b);
-  CHECK(gmax <= 1.0 + 1e-9);
-  CHECK(qmin >= -1e-9);
+  // activity (src/optimize.cpp, working_set), with the exact (zero) Hessian of the linear gmax;
+  // the loop still checks every cut on the continuum. K = 32 is optimize_bench's study (a).
+  for (int K : {16, 32}) {
+    const auto a = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, K));
+    const auto b = optimize_waveform(options(ObjectiveKind::gmax, Normalisation::unit_peak, K, SolverKind::ipopt));
+    INFO("K = " << K << ": " << a.summary.brief_report() << " | " << b.summary.brief_report());
+    REQUIRE(a.optimal());
+    REQUIRE(b.optimal());
+    CHECK(b.summary.exchange_rounds > 2);  // the warm start and the working set were used
+    CHECK(std::abs(a.objective - b.objective) <= 1e-9);
+    const auto [gmax, qmin] = dense_scan(b.b);
+    CHECK(gmax <= 1.0 + 1e-9);
+    CHECK(qmin >= -1e-9);
+  }
 }

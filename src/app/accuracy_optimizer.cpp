@@ -495,8 +495,32 @@ AccuracyStudy solver_tol_study(bool quick, const AccuracyProgress& progress) {
 
 }  // namespace
 
-// The certificate's gap (certificate.hpp) against the exchange tolerance, one series per K: how
-// close to the class's best the optimum is proven to be, and what the proof costs.
+// One optimisation and its certificate, timed: the point of a certificate-gap study.
+AccuracyPoint certified_point(Problem problem, const OptimizerOptions& o, double setting, const std::string& series) {
+  OptimizationResult r;
+  Certificate c;
+  const ObjectiveContext context = problem_context(problem);
+  const Timing t = time_best([&] {
+    r = optimize_waveform(o, context);
+    c = certify(o, context, r.b, r.objective);
+  });
+  AccuracyPoint p;
+  p.setting = setting;
+  p.series = series;
+  p.value = c.bound.value_or(std::nan(""));
+  p.error = c.gap ? std::max(*c.gap, 0.0) : std::nan("");
+  p.seconds = t.seconds;
+  p.note = std::string(to_string(r.summary.termination)) + "; optimum " + short_number(r.objective, 12) + "; " + c.message;
+  return p;
+}
+
+const char* certificate_reference =
+    "none needed: the bound is a proof (include/quench/certificate.hpp: weak LP duality for unit-peak G_max, the "
+    "front-family scan for unit-rms moment objectives), so its gap is an upper bound on the optimum's distance to the "
+    "global optimum of its class. Time: optimisation plus certificate (NLopt SLSQP).";
+
+// The certificate's gap against the exchange tolerance, one series per K: how close to the
+// class's best the optimum is proven to be, and what the proof costs.
 AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
   const OptimizerOptions defaults{};
   AccuracyStudy s;
@@ -504,9 +528,7 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
   s.title = "Optimizer: certified gap of the unit-peak G_max optimum against the exchange tolerance";
   s.knob = "feasibility_tol (the exchange loop's target violation on the continuum)";
   s.quantity = "bound - G_max, the dual-LP bound on every K-harmonic unit-peak waveform minus the optimum (>= 0)";
-  s.reference = "none needed: the bound is a proof (weak LP duality, include/quench/certificate.hpp), so its gap is an "
-                "upper bound on the optimum's distance to the global optimum of its class. Time: optimisation plus "
-                "certificate (NLopt SLSQP).";
+  s.reference = certificate_reference;
   s.default_setting = defaults.feasibility_tol;
   s.tighter = -1;
   const std::vector<int> Ks = quick ? std::vector<int>{8} : std::vector<int>{8, 32};
@@ -517,24 +539,63 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
     for (double tol : tols) {
       OptimizerOptions o = problem_options(Problem::a_peak_gmax, K, SolverKind::nlopt);
       o.feasibility_tol = tol;
-      OptimizationResult r;
-      Certificate c;
-      const Timing t = time_best([&] {
-        r = optimize_waveform(o);
-        c = certify(o, {}, r.b, r.objective);
-      });
-      AccuracyPoint p;
-      p.setting = tol;
-      p.series = "K = " + std::to_string(K);
-      p.value = c.bound.value_or(std::nan(""));
-      p.error = c.gap ? std::max(*c.gap, 0.0) : std::nan("");
-      p.seconds = t.seconds;
-      p.note = std::string(to_string(r.summary.termination)) + "; G_max = " + short_number(r.objective, 12) + "; " + c.message;
-      s.points.push_back(p);
+      s.points.push_back(certified_point(Problem::a_peak_gmax, o, tol, "K = " + std::to_string(K)));
       report_progress(progress, s.name, ++done, Ks.size() * tols.size());
     }
   finish_study(s, {"The gap is what the optimum is proven to be within, not an estimate: below it no K-harmonic "
                    "unit-peak waveform can be better."});
+  return s;
+}
+
+// The certificate's gap against the solver tolerance x_tol_rel (the exchange tolerance at its
+// default), for the dual-LP and the family-scan certificates.
+AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& progress) {
+  const OptimizerOptions defaults{};
+  AccuracyStudy s;
+  s.name = "optimizer_certificate_gap_solver_tol";
+  s.title = "Optimizer: certified gap against the solver tolerance x_tol_rel (K = 8)";
+  s.knob = "x_tol_rel (NLopt SLSQP's relative tolerance on b; f_tol_rel at its default 1e-15)";
+  s.quantity = "|optimum - bound|, in the objective's units (>= 0)";
+  s.reference = certificate_reference;
+  s.default_setting = defaults.x_tol_rel;
+  s.tighter = -1;
+  const std::vector<double> tols = quick ? std::vector<double>{1e-4, 1e-12}
+                                         : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14};
+  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
+  std::size_t done = 0;
+  for (Problem pr : problems)
+    for (double tol : tols) {
+      OptimizerOptions o = problem_options(pr, 8, SolverKind::nlopt);
+      o.x_tol_rel = tol;
+      s.points.push_back(certified_point(pr, o, tol, problem_label(pr)));
+      report_progress(progress, s.name, ++done, problems.size() * tols.size());
+    }
+  finish_study(s, {"Unit-rms full_quench is certified by the front family (exact, attained), so its gap is the "
+                   "solver's own error; unit-peak G_max by the dual LP, which also carries the exchange tolerance."});
+  return s;
+}
+
+// The certificate's gap against the bandwidth K at default tolerances.
+AccuracyStudy certificate_harmonics_study(bool quick, const AccuracyProgress& progress) {
+  const OptimizerOptions defaults{};
+  AccuracyStudy s;
+  s.name = "optimizer_certificate_gap_harmonics";
+  s.title = "Optimizer: certified gap against the bandwidth K (default tolerances)";
+  s.knob = "harmonics K";
+  s.quantity = "|optimum - bound|, in the objective's units (>= 0)";
+  s.reference = certificate_reference;
+  s.default_setting = defaults.harmonics;
+  s.tighter = 0;
+  const std::vector<int> Ks = quick ? std::vector<int>{2, 8} : std::vector<int>{2, 4, 8, 16, 32, 64};
+  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
+  std::size_t done = 0;
+  for (Problem pr : problems)
+    for (int K : Ks) {
+      s.points.push_back(certified_point(pr, problem_options(pr, K, SolverKind::nlopt), K, problem_label(pr)));
+      report_progress(progress, s.name, ++done, problems.size() * Ks.size());
+    }
+  finish_study(s, {"The dual-LP gap grows with K (more nearly active touch points, each located to the exchange "
+                   "tolerance); the family-scan gap stays at rounding."});
   return s;
 }
 
@@ -545,6 +606,8 @@ std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const Accuracy
   for (auto& s : grid_studies(quick, progress)) out.push_back(std::move(s));
   out.push_back(solver_tol_study(quick, progress));
   out.push_back(certificate_study(quick, progress));
+  out.push_back(certificate_solver_tol_study(quick, progress));
+  out.push_back(certificate_harmonics_study(quick, progress));
   return out;
 }
 
