@@ -51,7 +51,14 @@ json robust_json(const OptimizeOutput& o) {
                     {"nominal_worst_scenario", r.nominal_worst},
                     {"nominal_scenario_values", json_numbers(r.nominal_values)},
                     {"robust_at_nominal", json_number(r.robust_at_nominal)},
-                    {"price_of_robustness", json_number(r.price())}});
+                    {"price_of_robustness", json_number(r.price())},
+                    // every optimisation result names its certificate: a worst case has no global bound
+                    {"certificate", std::string(to_string(CertificateKind::local))},
+                    {"bound", nullptr},
+                    {"gap", nullptr},
+                    {"certificate_detail",
+                     {{"message", "no global bound for a worst case; the smooth maximum puts the reported worst case "
+                                  "within smoothing_bound of the minimax optimum the local solve reaches"}}}});
   }
   json scenarios = json::array();
   for (const auto& s : o.scenarios) scenarios.push_back(scenario_json(s));
