@@ -66,6 +66,31 @@ TEST_CASE("certificate: the bound dominates feasible waveforms and is tight at t
   }
 }
 
+TEST_CASE("certificate: the bound and a dense-grid LP relaxation bracket the same optimum", "[certificate]") {
+  // Independent upper bound: the LP with the peak and positivity constraints imposed only on a
+  // grid of 4000 points per family (one solve, no exchange) is a relaxation, so its value is
+  // at least the true optimum. Its excess over the optimum is the grid's: a touch point is missed
+  // by at most h/2, costing ~ curvature x h^2, h = (pi/2)/3999, ~1e-7 here. The dual-LP bound is
+  // a proof too: both lie above the optimum, and within their resolutions of each other.
+  for (int K : {4, 8}) {
+    const OptimizerOptions o = peak_gmax(K);
+    const OptimizationResult r = optimize_waveform(o);
+    REQUIRE(r.optimal());
+    const Certificate c = certify(o, {}, r.b, r.objective);
+    OptimizerOptions grid = o;
+    grid.initial_cuts = 4000;
+    grid.max_exchange_rounds = 1;
+    const OptimizationResult g = optimize_waveform(grid);
+    // G_max of the relaxation's point before the final projection onto peak 1 (which divided it by
+    // its peak, a factor peak_rescale <= 1)
+    const double relaxation = g.moments.G_max / g.summary.peak_rescale;
+    INFO("K " << K << ": optimum " << r.objective << ", bound " << *c.bound << ", grid relaxation " << relaxation);
+    CHECK(relaxation >= r.objective - 1e-12);
+    CHECK(*c.bound >= r.objective - 1e-12);
+    CHECK(std::abs(*c.bound - relaxation) <= 2e-7);  // twice the grid's estimated excess (measured 5e-8, 8e-8)
+  }
+}
+
 TEST_CASE("certificate: the gap closes as the feasibility tolerance tightens", "[certificate]") {
   OptimizerOptions o = peak_gmax(8);
   double previous = HUGE_VAL;
