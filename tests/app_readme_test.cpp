@@ -3,6 +3,8 @@
 // error example is produced by running the CLI on the scene it shows.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -104,4 +106,85 @@ TEST_CASE("app: README's error example is what quench check prints for the scene
   CHECK(r.status == 2);
   CHECK(r.output == expected);
   CHECK_FALSE(fs::exists(dir / "results"));
+}
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `text` without its fenced ``` blocks (code, where "](" and backticks mean something else).
+std::string prose_of(const std::string& text) {
+  std::string out;
+  std::size_t at = 0;
+  for (auto open = text.find("```"); open != std::string::npos; open = text.find("```", at)) {
+    out += text.substr(at, open - at);
+    const auto close = text.find("```", open + 3);
+    if (close == std::string::npos) return out;
+    at = close + 3;
+  }
+  return out + text.substr(at);
+}
+
+// Every relative Markdown link or image target `](target)` of `text` (anchors and URLs skipped;
+// a "#fragment" is cut off).
+std::vector<std::string> relative_links(const std::string& text) {
+  std::vector<std::string> out;
+  for (auto p = text.find("]("); p != std::string::npos; p = text.find("](", p + 2)) {
+    const auto end = text.find(')', p + 2);
+    if (end == std::string::npos) break;
+    std::string target = text.substr(p + 2, end - p - 2);
+    if (target.empty() || target[0] == '#' || target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0)
+      continue;
+    if (const auto hash = target.find('#'); hash != std::string::npos) target.erase(hash);
+    out.push_back(target);
+  }
+  return out;
+}
+
+// Every `code span` that names a repository path (starts with a top-level folder of the project
+// and has no placeholder such as <scene> or X): the files the prose points the reader at.
+std::vector<std::string> path_spans(const std::string& text) {
+  static const std::vector<std::string> roots{"include/", "src/", "tests/", "bench/", "problems/", "docs/", "scripts/", ".ci/"};
+  std::vector<std::string> out;
+  for (auto p = text.find('`'); p != std::string::npos;) {
+    const auto end = text.find('`', p + 1);
+    if (end == std::string::npos) break;
+    const std::string span = text.substr(p + 1, end - p - 1);
+    p = text.find('`', end + 1);
+    if (span.find_first_of(" <>*…{}$X") != std::string::npos) continue;
+    if (std::any_of(roots.begin(), roots.end(), [&](const std::string& r) { return span.rfind(r, 0) == 0; }))
+      out.push_back(span);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("app: every relative link and every file path in README.md and docs/ resolves inside the repository",
+          "[app][readme]") {
+  std::vector<fs::path> pages{source / "README.md"};
+  for (const auto& e : fs::directory_iterator(source / "docs"))
+    if (e.path().extension() == ".md") pages.push_back(e.path());
+  // Paths the prose names that are not meant to exist here: the error example's scene (the test
+  // above writes it), the friction-law tutorial's new files, a path in another project.
+  const std::vector<std::string> illustrative{"problems/bad.toml", "include/quench/pad_law.hpp", "src/pad_law.cpp",
+                                              "tests/integration/friction"};
+  for (const auto& page : pages) {
+    const std::string text = prose_of(read_text(page));
+    REQUIRE_FALSE(text.empty());
+    for (const std::string& link : relative_links(text)) {
+      INFO(page.filename().string() << " links to " << link);
+      CHECK(fs::exists(page.parent_path() / link));
+    }
+    for (const std::string& path : path_spans(text)) {
+      if (std::find(illustrative.begin(), illustrative.end(), path) != illustrative.end()) continue;
+      INFO(page.filename().string() << " names " << path);
+      CHECK(fs::exists(source / path));
+    }
+  }
 }
