@@ -9,8 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(QUENCH_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(QUENCH_BUILD_BENCH "Build benchmarks and accuracy studies" ON)
+# As a subproject (add_subdirectory(quench)) only the library and the CLI are built by default.
+option(QUENCH_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(QUENCH_BUILD_BENCH "Build benchmarks and accuracy studies" ${PROJECT_IS_TOP_LEVEL})
 
 # --- dependencies: Debian packages only (scripts/setup.sh installs them) ---
 find_package(PkgConfig REQUIRED)
@@ -38,33 +39,55 @@ target_compile_options(quench_warnings INTERFACE
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 
-configure_file(include/quench/version.hpp.in ${CMAKE_BINARY_DIR}/generated/quench/version.hpp @ONLY)
+configure_file(include/quench/version.hpp.in ${PROJECT_BINARY_DIR}/generated/quench/version.hpp @ONLY)
 
-# --- the library: numerics only, no I/O ---
-file(GLOB QUENCH_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+# --- the library: numerics only, no I/O; installed and exported as quench::quench ---
+file(GLOB QUENCH_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(quench_lib STATIC ${QUENCH_LIB_SOURCES})
+add_library(quench::quench ALIAS quench_lib)
+set_target_properties(quench_lib PROPERTIES EXPORT_NAME quench OUTPUT_NAME quench POSITION_INDEPENDENT_CODE ON)
 target_include_directories(quench_lib PUBLIC
-  ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(quench_lib PUBLIC Eigen3::Eigen GSL::gsl NLopt::nlopt PkgConfig::IPOPT Threads::Threads
-  PRIVATE quench_warnings)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# No public header includes a third-party header, so every dependency is PRIVATE. A static
+# library still needs its dependencies at link time: CMake exports them as link-only, and
+# quenchConfig.cmake finds them again. Eigen is header-only and the warnings an interface of
+# this build, so neither is exported.
+target_link_libraries(quench_lib PRIVATE GSL::gsl NLopt::nlopt PkgConfig::IPOPT Threads::Threads
+  $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
 
 # --- the app layer: scenes, reports, plots (does I/O) ---
-file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 if(QUENCH_APP_SOURCES)
 add_library(quench_app STATIC ${QUENCH_APP_SOURCES})
-target_include_directories(quench_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(quench_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quench_app PUBLIC quench_lib tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json PRIVATE quench_warnings)
-target_compile_definitions(quench_app PUBLIC QUENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  nlohmann_json::nlohmann_json PRIVATE quench_warnings Eigen3::Eigen)
 if(QUENCH_WITH_MPI)
   target_link_libraries(quench_app PUBLIC MPI::MPI_CXX)
   target_compile_definitions(quench_app PRIVATE QUENCH_WITH_MPI=1)
 endif()
 
 # --- the command-line program ---
-file(GLOB QUENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+file(GLOB QUENCH_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(quench ${QUENCH_CLI_SOURCES})
 target_link_libraries(quench PRIVATE quench_app CLI11::CLI11 quench_warnings)
+endif()
+
+# --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS quench_lib EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/quench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/quench/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quench)
+install(EXPORT quenchTargets NAMESPACE quench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)
+configure_package_config_file(cmake/quenchConfig.cmake.in ${PROJECT_BINARY_DIR}/quenchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quenchConfig.cmake ${PROJECT_BINARY_DIR}/quenchConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)
+if(TARGET quench)
+  install(TARGETS quench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 if(QUENCH_BUILD_TESTS)

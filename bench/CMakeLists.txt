@@ -6,7 +6,7 @@ list(FILTER QUENCH_BENCHES EXCLUDE REGEX "/micro_[^/]*\\.cpp$")
 foreach(src ${QUENCH_BENCHES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE quench_lib quench_warnings)
+  target_link_libraries(${name} PRIVATE quench_lib quench_warnings GSL::gsl)
 endforeach()
 
 # Microbenchmarks (issue 5): one binary, build/bench/micro_bench, and `cmake --build build --target

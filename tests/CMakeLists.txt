@@ -5,9 +5,10 @@ include(Catch)
 file(GLOB QUENCH_LIB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER QUENCH_LIB_TESTS EXCLUDE REGEX "/app_[^/]*_test\\.cpp$")
 add_executable(quench_tests test_main.cpp ${QUENCH_LIB_TESTS})
-target_link_libraries(quench_tests PRIVATE quench_lib Catch2::Catch2 quench_warnings)
+# GSL and Eigen: some tests compute their references with them (brute force, matrix exponentials)
+target_link_libraries(quench_tests PRIVATE quench_lib Catch2::Catch2 quench_warnings Eigen3::Eigen GSL::gsl)
 # src/ for the private kernels the library tests check directly (law_kernel.hpp)
-target_include_directories(quench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(quench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 catch_discover_tests(quench_tests)
 
 file(GLOB QUENCH_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app_*_test.cpp)
@@ -15,7 +16,9 @@ if(QUENCH_APP_TESTS)
   add_executable(quench_app_tests test_main.cpp ${QUENCH_APP_TESTS})
   target_link_libraries(quench_app_tests PRIVATE quench_app Catch2::Catch2 quench_warnings)
   target_include_directories(quench_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(quench_app_tests PRIVATE QUENCH_BINARY="$<TARGET_FILE:quench>")
+  # the repository (README, problems/) the tests read; the program itself has no source path
+  target_compile_definitions(quench_app_tests PRIVATE QUENCH_BINARY="$<TARGET_FILE:quench>"
+                             QUENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(quench_app_tests quench)
   catch_discover_tests(quench_app_tests)
 endif()
@@ -26,3 +29,8 @@ if(QUENCH_WITH_MPI AND TARGET quench)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.sh $<TARGET_FILE:quench> ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi_sweep_matches_single_process PROPERTIES TIMEOUT 120)
 endif()
+
+# The installed package works for a program of one's own (examples/consumer/, find_package(quench)).
+add_test(NAME install_and_build_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_build_consumer PROPERTIES TIMEOUT 300)

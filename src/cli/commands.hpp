@@ -47,7 +47,9 @@ void add_yes_flag(CLI::App& app, bool& yes);
 /// The --quiet flag of the commands that run a scene (no progress lines).
 void add_quiet_flag(CLI::App& app, bool& quiet);
 
-/// The repository root for defaults: the current directory if it has problems/, else QUENCH_SOURCE_DIR.
+/// The project root for defaults (problems/default.toml, results/): the current directory if it
+/// has problems/, else $QUENCH_HOME, else the nearest directory above the executable with
+/// problems/, else the current directory.
 std::filesystem::path default_root();
 /// Default parent of results for a scene file: the results/ directory beside the nearest
 /// enclosing problems/ directory, else results/ beside the scene file.

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/cost_estimate.hpp"
@@ -63,10 +64,17 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
 }
 
 fs::path default_root() {
+  // No source path is compiled in: an installed or copied program finds the project from where
+  // it runs, from QUENCH_HOME, or from where it lies (build/quench sits one level below).
   std::error_code ec;
   const fs::path cwd = fs::current_path(ec);
   if (!ec && fs::is_directory(cwd / "problems", ec)) return cwd;
-  return fs::path(QUENCH_SOURCE_DIR);
+  if (const char* home = std::getenv("QUENCH_HOME"); home != nullptr && *home != '\0') return fs::path(home);
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (fs::path p = exe.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+      if (fs::is_directory(p / "problems", ec)) return p;
+  return cwd;
 }
 
 fs::path default_results_parent(const fs::path& scene_file) {
