@@ -149,7 +149,7 @@ std::vector<std::string> relative_links(const std::string& text) {
 // Every `code span` that names a repository path (starts with a top-level folder of the project
 // and has no placeholder such as <scene> or X): the files the prose points the reader at.
 std::vector<std::string> path_spans(const std::string& text) {
-  static const std::vector<std::string> roots{"include/", "src/", "tests/", "bench/", "problems/", "docs/", "scripts/", ".ci/"};
+  static const std::vector<std::string> roots{"include/", "src/", "tests/", "bench/", "problems/", "docs/", "scripts/", ".ci/", "examples/", "cmake/"};
   std::vector<std::string> out;
   for (auto p = text.find('`'); p != std::string::npos;) {
     const auto end = text.find('`', p + 1);
