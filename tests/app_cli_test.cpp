@@ -66,6 +66,23 @@ TEST_CASE("app: quench run on a good scene writes result.json with the resolved 
   CHECK_THAT(r.output, Catch::Contains("UNSTABLE"));
 }
 
+TEST_CASE("app: scenes of the same name in different folders under problems/ write different results", "[app][cli]") {
+  TempDir dir;
+  for (const char* sub : {"a", "b"}) {
+    fs::create_directories(dir / "problems" / sub);
+    const auto scene = write_file(dir / "problems" / sub / "same.toml", tiny_scene);
+    const auto r = run_quench("run -q " + shell_quote(scene.string()) + " --no-plots", dir.path());
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output, Catch::Contains(std::string("/results/") + sub + "/tiny/"));  // tiny_scene's [scene] name
+  }
+  const auto a = dir / "results" / "a" / "tiny" / "result.json", b = dir / "results" / "b" / "tiny" / "result.json";
+  REQUIRE(fs::exists(a));
+  REQUIRE(fs::exists(b));
+  CHECK(nlohmann::json::parse(read_file(a))["scene_file"] != nlohmann::json::parse(read_file(b))["scene_file"]);
+  CHECK_FALSE(fs::exists(dir / "results" / "tiny"));
+}
+
 TEST_CASE("app: without gnuplot on PATH the data and scripts are still written", "[app][cli]") {
   TempDir dir;
   const auto scene = write_file(dir / "tiny.toml", tiny_scene);

@@ -52,7 +52,8 @@ void add_quiet_flag(CLI::App& app, bool& quiet);
 /// problems/, else the current directory.
 std::filesystem::path default_root();
 /// Default parent of results for a scene file: the results/ directory beside the nearest
-/// enclosing problems/ directory, else results/ beside the scene file.
+/// enclosing problems/ directory, with the scene's subfolder below problems/ (so scenes of the
+/// same name in different subfolders do not collide), else results/ beside the scene file.
 std::filesystem::path default_results_parent(const std::filesystem::path& scene_file);
 
 /// Law options shared by subcommands: --law and repeated --param KEY=VALUE, plus --zeta and --F.

@@ -80,7 +80,12 @@ fs::path default_root() {
 fs::path default_results_parent(const fs::path& scene_file) {
   const fs::path abs = fs::absolute(scene_file).lexically_normal();
   for (fs::path p = abs.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
-    if (p.filename() == "problems") return p.parent_path() / "results";
+    // keyed by the scene's folder below problems/: problems/a/x.toml and problems/b/x.toml
+    // write results/a/x/ and results/b/x/, not both results/x/
+    if (p.filename() == "problems") {
+      const fs::path sub = abs.parent_path().lexically_relative(p);
+      return sub == "." ? p.parent_path() / "results" : p.parent_path() / "results" / sub;
+    }
   return abs.parent_path() / "results";
 }
 
