@@ -42,6 +42,19 @@ bool fit_map(const std::vector<PoincareObserver::Point>& p, std::size_t a, std::
 }
 }  // namespace
 
+void GrowthRateOptions::validate() const {
+  require(perturbation > 0.0 && std::isfinite(perturbation), "perturbation", "must be > 0, got " + format_number(perturbation));
+  require(duration > 0.0 && std::isfinite(duration), "duration", "must be > 0, got " + format_number(duration));
+  require(skip >= 0.0 && skip < duration, "skip", "must be in [0, duration), got " + format_number(skip));
+  try {
+    integrator.validate();
+  } catch (const InputError& e) {
+    std::string problem = e.what();
+    if (!e.key().empty() && problem.rfind(e.key() + ": ", 0) == 0) problem.erase(0, e.key().size() + 2);
+    throw InputError("integrator." + e.key(), problem);
+  }
+}
+
 GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equilibrium, const GrowthRateOptions& o) {
   require(model.tangential.has_value(), "tangential", "a growth rate on the Poincaré map needs a dither frequency");
   require_positive(o.duration, "duration");

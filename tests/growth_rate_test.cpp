@@ -60,3 +60,21 @@ TEST_CASE("a perturbation run that stops early gives no rate and says it stopped
   CHECK(full.valid);
   CHECK(full.status == SimStatus::completed);
 }
+
+TEST_CASE("growth rate options: validate names the field and the rule", "[growth_rate]") {
+  GrowthRateOptions o;
+  CHECK_NOTHROW(o.validate());
+  o.skip = o.duration;  // the fit needs time after the transient
+  CHECK_THROWS_WITH(o.validate(), Catch::Contains("skip") && Catch::Contains("[0, duration)"));
+  o = {};
+  o.perturbation = 0.0;
+  CHECK_THROWS_AS(o.validate(), InputError);
+  o = {};
+  o.integrator.rel_tol = 0.5;  // the integrator's own rule, under its field name
+  try {
+    o.validate();
+    FAIL("accepted rel_tol = 0.5");
+  } catch (const InputError& e) {
+    CHECK(e.key() == "integrator.rel_tol");
+  }
+}

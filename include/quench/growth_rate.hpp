@@ -18,10 +18,12 @@
 namespace quench {
 
 struct GrowthRateOptions {
-  double perturbation = 1e-3;  ///< initial displacement offset from the slow equilibrium (units of x)
+  double perturbation = 1e-3;  ///< initial displacement offset from the slow equilibrium (units of x), > 0
   double duration = 200.0;     ///< simulated time, > 0
-  double skip = 10.0;          ///< initial transient left out of the fit (shortened for fast growth, see above)
+  double skip = 10.0;          ///< initial transient left out of the fit, in [0, duration) (shortened for fast growth, see above)
   IntegratorOptions integrator{};
+  /// Throws InputError naming the field ("skip", or "integrator.rel_tol" for the integrator's).
+  void validate() const;
 };
 
 struct GrowthRate {

@@ -95,10 +95,11 @@ void validate_simulate(Scene& s) {
     fail(s, "simulate.outputs.series_interval", "would record more than " + num(max_samples) + " samples per run");
   const SimVerdictSpec& v = spec.verdict;
   validate_long_run(s, "simulate.verdict", v.long_run);
-  check_positive(s, "simulate.verdict.perturbation", v.growth.perturbation);
-  check_positive(s, "simulate.verdict.duration", v.growth.duration);
-  if (!(v.growth.skip >= 0.0 && v.growth.skip < v.growth.duration))
-    fail(s, "simulate.verdict.skip", "must be in [0, duration), got " + num(v.growth.skip));
+  try {
+    v.growth.validate();  // perturbation, duration, skip, by the library's rules
+  } catch (const InputError& e) {
+    rethrow_in_scene(s, "simulate.verdict", e);
+  }
   if (!(v.bisection_tol >= 0.0)) fail(s, "simulate.verdict.bisection_tol", "must be >= 0, got " + num(v.bisection_tol));
   try {
     spec.integrator.validate();

@@ -61,14 +61,10 @@ void validate_convergence(Scene& s, ConvergenceSpec& spec, const std::string& se
   check_positive(s, key("a_T_tol"), spec.a_T_tol);
   if (!(spec.a_T_tol < r[1] - r[0]))
     fail(s, key("a_T_tol"), "must be smaller than the a_T_range width " + num(r[1] - r[0]) + ", got " + num(spec.a_T_tol));
-  check_positive(s, key("perturbation"), spec.growth.perturbation);
-  check_positive(s, key("duration"), spec.growth.duration);
-  if (!(spec.growth.skip >= 0.0 && spec.growth.skip < spec.growth.duration))
-    fail(s, key("skip"), "must be in [0, duration), got " + num(spec.growth.skip));
   try {
-    spec.growth.integrator.validate();
+    spec.growth.validate();  // perturbation, duration, skip and the integrator, by the library's rules
   } catch (const InputError& e) {
-    rethrow_in_scene(s, key("integrator"), e);
+    rethrow_in_scene(s, section, e);
   }
 }
 
