@@ -5,6 +5,7 @@
 
 #include "paper_params.hpp"
 #include "quench/averaging.hpp"
+#include "quench/error.hpp"
 #include "quench/floquet.hpp"
 #include "quench/growth_rate.hpp"
 
