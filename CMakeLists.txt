@@ -39,6 +39,10 @@ target_compile_options(quench_warnings INTERFACE
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 
+# before any target: the install include path below needs CMAKE_INSTALL_INCLUDEDIR set on the
+# first configure too (it is a cache variable, so a second configure hid its absence)
+include(GNUInstallDirs)
+
 configure_file(include/quench/version.hpp.in ${PROJECT_BINARY_DIR}/generated/quench/version.hpp @ONLY)
 
 # --- the library: numerics only, no I/O; installed and exported as quench::quench ---
@@ -75,7 +79,6 @@ target_link_libraries(quench PRIVATE quench_app CLI11::CLI11 quench_warnings)
 endif()
 
 # --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS quench_lib EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/quench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
