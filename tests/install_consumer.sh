@@ -16,11 +16,12 @@ cmake -S "$source/examples/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$w
 cmake --build "$work/consumer" > "$work/build.log"
 out=$("$work/consumer/consumer")
 echo "$out"
-python3 - "$out" <<'PY'
-import math, sys
-words = sys.argv[1].split()
-gmax, aL, v2 = float(words[1]), float(words[3]), float(words[5])
-assert abs(gmax - math.pi / 2) < 1e-14, gmax
-# (37) for the square: G_max^2 + <G^2> = pi^2/4 + pi^2/12 = pi^2/3, so a_T^L = v2 sqrt(3)/pi
-assert v2 > 0 and abs(aL - v2 * math.sqrt(3) / math.pi) < 1e-12 * aL, (aL, v2)
-PY
+# awk (not python: a fresh machine has none) in double precision
+echo "$out" | awk '{
+  pi = atan2(0, -1); gmax = $2; aL = $4; v2 = $6
+  d = gmax - pi / 2; if (d < 0) d = -d
+  if (d > 1e-14) { print "G_max " gmax " is not pi/2"; exit 1 }
+  # (37) for the square: G_max^2 + <G^2> = pi^2/4 + pi^2/12 = pi^2/3, so a_T^L = v2 sqrt(3)/pi
+  e = aL - v2 * sqrt(3) / pi; if (e < 0) e = -e
+  if (!(v2 > 0) || e > 1e-12 * aL) { print "a_T^L " aL " is not v2 sqrt(3)/pi for v2 = " v2; exit 1 }
+}'
