@@ -11,7 +11,10 @@ std::string csv_number(double x) { return std::isfinite(x) ? format_number(x) : 
 
 namespace {
 
-constexpr int optimum_samples = 513;  ///< waveforms.csv: points over [0, 2 pi]
+/// waveforms.csv: points over [0, 2 pi]. The plot is 900 px wide; 257 points (~3 px apart) draw
+/// even the K = 64 optimum without visible corners (checked on opt_a_peak_gmax/optimum_g.png:
+/// its ripple is under a pixel), at half the file of 513
+constexpr int optimum_samples = 257;
 
 
 std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : std::string(); }
