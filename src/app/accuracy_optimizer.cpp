@@ -547,6 +547,19 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
   return s;
 }
 
+// Both certified problems, (a) dual LP and (e) family scan, at every setting of one knob: the
+// options of each point come from `at(problem, setting)`.
+template <class At>
+void certified_sweep(AccuracyStudy& s, const std::vector<double>& settings, const AccuracyProgress& progress, At at) {
+  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
+  std::size_t done = 0;
+  for (Problem pr : problems)
+    for (double setting : settings) {
+      s.points.push_back(certified_point(pr, at(pr, setting), setting, problem_label(pr)));
+      report_progress(progress, s.name, ++done, problems.size() * settings.size());
+    }
+}
+
 // The certificate's gap against the solver tolerance x_tol_rel (the exchange tolerance at its
 // default), for the dual-LP and the family-scan certificates.
 AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& progress) {
@@ -561,15 +574,11 @@ AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& p
   s.tighter = -1;
   const std::vector<double> tols = quick ? std::vector<double>{1e-4, 1e-12}
                                          : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14};
-  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
-  std::size_t done = 0;
-  for (Problem pr : problems)
-    for (double tol : tols) {
-      OptimizerOptions o = problem_options(pr, 8, SolverKind::nlopt);
-      o.x_tol_rel = tol;
-      s.points.push_back(certified_point(pr, o, tol, problem_label(pr)));
-      report_progress(progress, s.name, ++done, problems.size() * tols.size());
-    }
+  certified_sweep(s, tols, progress, [](Problem pr, double tol) {
+    OptimizerOptions o = problem_options(pr, 8, SolverKind::nlopt);
+    o.x_tol_rel = tol;
+    return o;
+  });
   finish_study(s, {"Unit-rms full_quench is certified by the front family (exact, attained), so its gap is the "
                    "solver's own error; unit-peak G_max by the dual LP, which also carries the exchange tolerance."});
   return s;
@@ -586,14 +595,9 @@ AccuracyStudy certificate_harmonics_study(bool quick, const AccuracyProgress& pr
   s.reference = certificate_reference;
   s.default_setting = defaults.harmonics;
   s.tighter = 0;
-  const std::vector<int> Ks = quick ? std::vector<int>{2, 8} : std::vector<int>{2, 4, 8, 16, 32, 64};
-  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
-  std::size_t done = 0;
-  for (Problem pr : problems)
-    for (int K : Ks) {
-      s.points.push_back(certified_point(pr, problem_options(pr, K, SolverKind::nlopt), K, problem_label(pr)));
-      report_progress(progress, s.name, ++done, problems.size() * Ks.size());
-    }
+  const std::vector<double> Ks = quick ? std::vector<double>{2, 8} : std::vector<double>{2, 4, 8, 16, 32, 64};
+  certified_sweep(s, Ks, progress,
+                  [](Problem pr, double K) { return problem_options(pr, static_cast<int>(K), SolverKind::nlopt); });
   finish_study(s, {"The dual-LP gap grows with K (more nearly active touch points, each located to the exchange "
                    "tolerance); the family-scan gap stays at rounding."});
   return s;
