@@ -60,12 +60,23 @@ target_include_directories(quench_lib PUBLIC
 target_link_libraries(quench_lib PRIVATE GSL::gsl NLopt::nlopt PkgConfig::IPOPT Threads::Threads
   $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
 
-# --- the app layer: scenes, reports, plots (does I/O) ---
+# --- the studies layer: the scene model and its validation, each output section's job, the
+# accuracy studies and the simulation observers; numerics only, no I/O (reachable by any program) ---
+file(GLOB QUENCH_STUDIES_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/studies/*.cpp)
+add_library(quench_studies STATIC ${QUENCH_STUDIES_SOURCES})
+add_library(quench::studies ALIAS quench_studies)
+set_target_properties(quench_studies PROPERTIES EXPORT_NAME studies OUTPUT_NAME quench_studies POSITION_INDEPENDENT_CODE ON)
+# src/ for the layer's private headers (studies/*.hpp); the public ones are include/quench/studies/
+target_include_directories(quench_studies PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_link_libraries(quench_studies PUBLIC quench_lib PRIVATE GSL::gsl Threads::Threads
+  $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
+
+# --- the app layer: scene files, reports, plots (does I/O) ---
 file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 if(QUENCH_APP_SOURCES)
 add_library(quench_app STATIC ${QUENCH_APP_SOURCES})
 target_include_directories(quench_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quench_app PUBLIC quench_lib tomlplusplus::tomlplusplus
+target_link_libraries(quench_app PUBLIC quench_studies tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json PRIVATE quench_warnings Eigen3::Eigen)
 if(QUENCH_WITH_MPI)
   target_link_libraries(quench_app PUBLIC MPI::MPI_CXX)
@@ -80,7 +91,7 @@ endif()
 
 # --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
 include(CMakePackageConfigHelpers)
-install(TARGETS quench_lib EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS quench_lib quench_studies EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/quench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/generated/quench/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quench)
 install(EXPORT quenchTargets NAMESPACE quench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)

@@ -8,9 +8,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "app/accuracy.hpp"
+#include "quench/studies/accuracy.hpp"
 
-namespace quench::app::test {
+namespace quench::studies::test {
 
 inline const AccuracyStudy& find_study(const std::vector<AccuracyStudy>& all, const std::string& name) {
   for (const auto& s : all)
@@ -36,4 +36,4 @@ inline std::vector<std::string> series_of(const AccuracyStudy& s) {
   return out;
 }
 
-}  // namespace quench::app::test
+}  // namespace quench::studies::test

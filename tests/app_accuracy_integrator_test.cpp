@@ -8,13 +8,13 @@
 #include <map>
 
 #include "accuracy_test_util.hpp"
-#include "app/accuracy.hpp"
-#include "app/accuracy_common.hpp"
+#include "quench/studies/accuracy.hpp"
+#include "studies/accuracy_common.hpp"
 #include "quench/simulate.hpp"
 #include "quench/smoothed_friction.hpp"
 
 using namespace quench;
-using namespace quench::app;
+using namespace quench::studies;
 
 using test::loose_to_tight;
 using test::series_of;
@@ -73,7 +73,7 @@ TEST_CASE("integrator accuracy studies: the tightest step tolerance beats the lo
     }
   }
   // The event tolerance is not the limit at the default rel_tol: every point within 10x.
-  const auto ev = loose_to_tight(study("integrator_event_tol"), "dop853_rel_tol_" + app::short_number(IntegratorOptions{}.rel_tol, 2));
+  const auto ev = loose_to_tight(study("integrator_event_tol"), "dop853_rel_tol_" + studies::short_number(IntegratorOptions{}.rel_tol, 2));
   REQUIRE(ev.size() >= 2);
   for (const auto& p : ev) CHECK(p.error <= 10.0 * ev.back().error);
 }

@@ -9,8 +9,8 @@
 #include <numbers>
 #include <set>
 
-#include "app/accuracy.hpp"
-#include "app/accuracy_common.hpp"
+#include "quench/studies/accuracy.hpp"
+#include "studies/accuracy_common.hpp"
 #include "app/report_accuracy.hpp"
 #include "app/reports.hpp"
 #include "app_test_util.hpp"
@@ -20,6 +20,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 namespace fs = std::filesystem;
 
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "accuracy_test_util.hpp"
-#include "app/accuracy.hpp"
+#include "quench/studies/accuracy.hpp"
 
 using namespace quench;
-using namespace quench::app;
+using namespace quench::studies;
 
 using test::loose_to_tight;
 using test::series_of;

@@ -7,6 +7,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 using namespace quench::app::test;
 
 namespace fs = std::filesystem;

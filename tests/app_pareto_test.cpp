@@ -11,6 +11,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;
 

@@ -14,6 +14,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 using quench::app::test::read_file;
 using quench::app::test::TempDir;
 

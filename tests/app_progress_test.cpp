@@ -5,6 +5,7 @@
 #include "app_test_util.hpp"
 
 using namespace quench::app;
+using namespace quench::studies;
 
 TEST_CASE("app progress: the line says done/total, the rate so far and the time left at that rate", "[app][progress]") {
   // 12 of 40 in 4.8 s: 2.5 items/s, 28 left -> 11.2 s.

@@ -11,6 +11,7 @@
 #include "app_test_util.hpp"
 
 using namespace quench::app;
+using namespace quench::studies;
 using namespace quench::app::test;
 namespace fs = std::filesystem;
 

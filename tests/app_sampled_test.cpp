@@ -13,6 +13,7 @@
 #include "app_test_util.hpp"
 
 using namespace quench::app;
+using namespace quench::studies;
 using quench::app::test::scene_parse_error;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;

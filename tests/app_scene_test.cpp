@@ -5,6 +5,7 @@
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;
 using quench::app::test::scene_parse_error;

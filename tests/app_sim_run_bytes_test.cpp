@@ -5,10 +5,11 @@
 
 #include "app/jobs.hpp"
 #include "app/scene.hpp"
-#include "app/sim_run_bytes.hpp"
+#include "studies/sim_run_bytes.hpp"
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 
 namespace {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }

@@ -5,11 +5,12 @@
 
 #include "app/reports.hpp"
 #include "app/scene.hpp"
-#include "app/sim_setup.hpp"
+#include "studies/sim_setup.hpp"
 #include "app_test_util.hpp"
 
 using namespace quench;
 using namespace quench::app;
+using namespace quench::studies;
 using quench::app::test::finite_everywhere;
 using quench::app::test::TempDir;
 using quench::app::test::write_file;

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstring>
 
-#include "app/sweep_bytes.hpp"
+#include "studies/sweep_bytes.hpp"
 #include "quench/error.hpp"
 
 using namespace quench;
-using namespace quench::app;
+using namespace quench::studies;
 
 namespace {
 

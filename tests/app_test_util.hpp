@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene.hpp"
-#include "app/scene_errors.hpp"
+#include "quench/studies/scene_errors.hpp"
 
 namespace quench::app::test {
 

@@ -5,6 +5,7 @@
 #include "vocabulary_check.hpp"
 
 using namespace quench::app;
+using namespace quench::studies;
 using quench::test::check_round_trip;
 
 TEST_CASE("app vocabulary: every scene enum round-trips through its names", "[app][vocabulary]") {

@@ -1,5 +1,7 @@
 #include "app/distributed.hpp"
 
+#include "quench/studies/sweep_parallel.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -218,6 +220,8 @@ void init(int& argc, char**& argv) {
   started = true;
   PMPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
   PMPI_Comm_size(MPI_COMM_WORLD, &world_size);
+  // every sweep of the studies layer from now on spreads over the ranks
+  studies::set_sweep_parallel_options(parallel_options());
 #else
   (void)argc;
   (void)argv;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/accuracy_common.hpp"
+#include "studies/accuracy_common.hpp"
 #include "app/atomic_output.hpp"
 #include "app/csv_builder.hpp"
 #include "app/reports.hpp"

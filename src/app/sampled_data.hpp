@@ -6,9 +6,13 @@
 #include <string>
 #include <vector>
 
+namespace quench::studies {
+struct WaveformSpec;  // quench/studies/scene.hpp
+}  // namespace quench::studies
+
 namespace quench::app {
 
-struct WaveformSpec;
+using studies::WaveformSpec;
 
 /// The samples of a data file and the columns they came from (1-based; time_column 0 = none).
 struct SampledFile {

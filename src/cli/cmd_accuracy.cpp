@@ -1,11 +1,11 @@
-// `quench accuracy`: the accuracy-vs-time studies of issue 5 (src/app/accuracy*.cpp), written to
+// `quench accuracy`: the accuracy-vs-time studies of issue 5 (src/studies/accuracy*.cpp), written to
 // results/accuracy/ by report_accuracy.cpp. With --only, the other layers' files stay as they are.
 #include <chrono>
 #include <iostream>
 #include <map>
 #include <memory>
 
-#include "app/accuracy.hpp"
+#include "quench/studies/accuracy.hpp"
 #include "app/distributed.hpp"
 #include "app/interrupt.hpp"
 #include "app/progress.hpp"
@@ -47,16 +47,16 @@ Command add_accuracy_command(CLI::App& parent) {
               if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
               bar->update(done, total);
             };
-            using Layer = std::vector<app::AccuracyStudy> (*)(bool, const app::AccuracyProgress&);
-            const std::vector<std::pair<std::string, Layer>> layers{{"evaluator", &app::evaluator_accuracy_studies},
-                                                                    {"optimizer", &app::optimizer_accuracy_studies},
-                                                                    {"integrator", &app::integrator_accuracy_studies},
-                                                                    {"verifier", &app::verifier_accuracy_studies}};
-            std::vector<app::AccuracyStudy> studies;
+            using Layer = std::vector<studies::AccuracyStudy> (*)(bool, const app::AccuracyProgress&);
+            const std::vector<std::pair<std::string, Layer>> layers{{"evaluator", &studies::evaluator_accuracy_studies},
+                                                                    {"optimizer", &studies::optimizer_accuracy_studies},
+                                                                    {"integrator", &studies::integrator_accuracy_studies},
+                                                                    {"verifier", &studies::verifier_accuracy_studies}};
+            std::vector<studies::AccuracyStudy> studies;
             for (const auto& [name, run] : layers) {
               if (!args->only.empty() && args->only != name) continue;
               const auto t0 = std::chrono::steady_clock::now();
-              std::vector<app::AccuracyStudy> part = run(args->quick, progress);
+              std::vector<studies::AccuracyStudy> part = run(args->quick, progress);
               const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
               std::cerr << name << ": " << part.size() << " stud" << (part.size() == 1 ? "y" : "ies") << " in "
                         << format_number(s, 3) << " s\n";

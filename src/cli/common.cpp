@@ -10,7 +10,7 @@
 #include "app/progress.hpp"
 #include "app/reports.hpp"
 #include "app/results_folder.hpp"
-#include "app/scene_errors.hpp"
+#include "quench/studies/scene_errors.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {

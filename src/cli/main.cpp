@@ -7,8 +7,8 @@
 
 #include "app/distributed.hpp"
 #include "app/interrupt.hpp"
-#include "app/notices.hpp"
-#include "app/scene_errors.hpp"
+#include "quench/studies/notices.hpp"
+#include "quench/studies/scene_errors.hpp"
 #include "commands.hpp"
 #include "quench/error.hpp"
 #include "quench/version.hpp"

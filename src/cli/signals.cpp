@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include "app/interrupt.hpp"
-#include "app/notices.hpp"
+#include "quench/studies/notices.hpp"
 
 namespace quench::cli {
 

@@ -1,0 +1,56 @@
+#pragma once
+// Accuracy-vs-time studies (issue 5): for each numerical knob of quench, the error of a quantity
+// against a reference computed at much higher accuracy, and the wall time, over a range of
+// settings. `quench accuracy` runs them and writes results/accuracy/ (one CSV and one log-log
+// plot per study, and summary.md). The studies are grouped by layer, one file each:
+//   accuracy_evaluator.cpp   averaging evaluator (panel nodes/resolution, quadrature tolerance,
+//                            closed form vs general quadrature)
+//   accuracy_optimizer.cpp   optimizer (harmonics K, exchange grid/tolerance, solver tolerance,
+//                            per solver)
+//   accuracy_integrator.cpp  integrator (step and event tolerances, R_T = 10/100/1000, smoothed
+//                            friction tanh(v/ε) against exact stick-slip)
+//   accuracy_verifier.cpp    verifier (Floquet multipliers against step and event tolerances,
+//                            basin fraction against N)
+// The library stays free of I/O: studies return data, report_accuracy.cpp writes it.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace quench::studies {
+
+/// One setting of a knob: the error it gives and what it costs.
+struct AccuracyPoint {
+  double setting = 0.0;  ///< the knob's value (tolerance, node count, K, ε, R_T, …)
+  double error = 0.0;    ///< |value − reference| (or the measure the study names), ≥ 0, finite
+  double seconds = 0.0;  ///< wall time of computing the value at this setting (best of repeats)
+  double value = 0.0;    ///< the computed quantity itself
+  std::string series;    ///< a curve within the study (e.g. "nlopt_slsqp", "ipopt", "exact")
+  std::string note;      ///< anything a reader needs for this point (status, counts)
+  std::string label;     ///< how the setting is shown in plot and table ("" = the number itself)
+};
+
+/// One knob and one quantity: a curve (or a few, one per `series`) of error against time.
+struct AccuracyStudy {
+  std::string name;         ///< file stem, e.g. "evaluator_panel_nodes"
+  std::string title;        ///< plot title / table heading
+  std::string knob;         ///< what `setting` is, with unit
+  std::string quantity;     ///< what `error` measures, with unit
+  std::string reference;    ///< where the reference value comes from, and its own accuracy
+  double default_setting = 0.0;  ///< quench's default for this knob (marked in plot and table)
+  std::string verdict;      ///< why the default sits where it does (where the curve bends)
+  std::vector<AccuracyPoint> points;
+  /// Which way the knob tightens: +1 when larger settings are more accurate (nodes, K), −1 when
+  /// smaller ones are (tolerances), 0 when the settings are not ordered (e.g. a choice of method).
+  int tighter = 0;
+};
+
+/// Reports progress of a long study run on stderr: (study name, done, total).
+using AccuracyProgress = std::function<void(const std::string& study, std::size_t done, std::size_t total)>;
+
+/// `quick` runs a reduced set of settings (for tests); the full set is what results/ holds.
+std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+
+}  // namespace quench::studies

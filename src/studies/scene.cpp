@@ -1,0 +1,317 @@
+#include "quench/studies/scene.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+namespace quench::studies {
+
+// ---- small pieces of the Scene API -----------------------------------------------------------
+
+std::map<std::string, double> FrictionSpec::parameter_map() const {
+  std::map<std::string, double> out;
+  for (const auto& p : parameters) out[p.name] = p.value;
+  return out;
+}
+
+double FrictionSpec::parameter(const std::string& name) const {
+  for (const auto& p : parameters)
+    if (p.name == name) return p.value;
+  throw std::out_of_range("friction law '" + law + "' has no parameter '" + name + "'");
+}
+
+std::string default_label(const WaveformSpec& spec) {
+  std::string out(to_string(spec.shape));
+  if (spec.shape == ShapeKeyword::square_series) out += " K=" + std::to_string(spec.harmonics);
+  return out;
+}
+
+Waveform build_waveform(const WaveformSpec& spec) {
+  auto make = [&]() -> Waveform {
+    switch (spec.shape) {
+      case ShapeKeyword::sine: return Waveform::sine();
+      case ShapeKeyword::triangle: return Waveform::triangle();
+      case ShapeKeyword::square: return Waveform::square();
+      case ShapeKeyword::fourier: return Waveform::fourier(spec.b);
+      case ShapeKeyword::square_series: return Waveform::square_series(spec.harmonics);
+      case ShapeKeyword::sampled:
+        return spec.span == SampleSpan::half ? Waveform::sampled(spec.samples, spec.symmetrize)
+                                             : Waveform::sampled_period(spec.samples, spec.symmetrize);
+    }
+    throw InputError("shape", "unhandled shape");
+  };
+  return make().normalised(spec.normalisation);
+}
+
+SourceRef Scene::where(const std::string& key) const {
+  std::string k = key;
+  while (true) {
+    if (auto it = lines.find(k); it != lines.end()) return {file, it->second};
+    const auto dot = k.rfind('.');
+    if (dot == std::string::npos) break;
+    k.resize(dot);
+  }
+  return {file, 0};
+}
+
+std::vector<std::string> Scene::output_sections() const {
+  std::vector<std::string> out;
+  if (table) out.emplace_back("table");
+  if (friction_curves) out.emplace_back("friction_curves");
+  if (thresholds) out.emplace_back("thresholds");
+  if (intervals) out.emplace_back("intervals");
+  if (points) out.emplace_back("points");
+  if (map) out.emplace_back("map");
+  if (optimize) out.emplace_back("optimize");
+  if (pareto) out.emplace_back("pareto");
+  if (simulate) out.emplace_back("simulate");
+  if (verify) out.emplace_back("verify");
+  if (basin) out.emplace_back("basin");
+  return out;
+}
+
+Scene default_scene(const std::string& name) {
+  Scene scene;
+  scene.name = name;
+  scene.friction.law = "stribeck";
+  scene.friction.parameters = friction_law_info("stribeck").defaults;
+  scene.stability.averaging = scene.averaging;
+  return scene;
+}
+
+[[noreturn]] void rethrow_in_scene(const Scene& scene, const std::string& section, const InputError& error) {
+  std::string key = section;
+  std::string problem = error.what();
+  const std::string& lib_key = error.key();
+  const auto strip = [&] {
+    if (problem.rfind(lib_key + ": ", 0) == 0) problem.erase(0, lib_key.size() + 2);
+  };
+  if (!lib_key.empty()) {
+    if (scene.lines.count(section + "." + lib_key) != 0) {
+      key = section + "." + lib_key;
+      strip();
+    } else if (lib_key.rfind(section, 0) == 0) {
+      key = lib_key;  // already a full scene key
+      strip();
+    }
+  }
+  throw SceneError(scene.where(key), key, problem);
+}
+
+// ---- validation (shared by parsed scenes and scenes built in code) ---------------------------
+
+[[noreturn]] void scene_fail(const Scene& scene, const std::string& key, const std::string& problem) {
+  throw SceneError(scene.where(key), key, problem);
+}
+
+std::string scene_number(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+namespace {
+
+constexpr int max_cells = 4000;
+constexpr int max_points = 100000;
+constexpr int max_harmonics = 100000;
+
+[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
+
+std::string num(double x) { return scene_number(x); }
+
+void check_finite(const Scene& s, const std::string& key, double x) {
+  if (!std::isfinite(x)) fail(s, key, "must be a finite number, got " + num(x));
+}
+
+void check_range(const Scene& s, const std::string& key, const Range& r, bool nonnegative) {
+  check_finite(s, key, r[0]);
+  check_finite(s, key, r[1]);
+  if (!(r[0] < r[1])) fail(s, key, "range needs lo < hi, got [" + num(r[0]) + ", " + num(r[1]) + "]");
+  if (nonnegative && r[0] < 0.0) fail(s, key, "dither strength a_T must be >= 0, got lo = " + num(r[0]));
+}
+
+void check_count(const Scene& s, const std::string& key, int n, int lo, int hi) {
+  if (n < lo || n > hi)
+    fail(s, key, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + std::to_string(n));
+}
+
+void check_a_T(const Scene& s, const std::string& key, double a) {
+  check_finite(s, key, a);
+  if (a < 0.0) fail(s, key, "dither strength a_T must be >= 0, got " + num(a));
+}
+
+void validate_friction(Scene& s) {
+  const FrictionLawInfo* info = nullptr;
+  std::vector<std::string> names;
+  for (const auto& l : friction_laws()) {
+    names.push_back(l.name);
+    if (l.name == s.friction.law) info = &l;
+  }
+  if (info == nullptr) fail(s, "friction.law", unknown_name_message("friction law", s.friction.law, names));
+  // Fill defaults, keep registry order, reject parameters the law does not have.
+  std::vector<LawParameter> full = info->defaults;
+  std::vector<std::string> valid;
+  for (const auto& d : full) valid.push_back(d.name);
+  for (const auto& p : s.friction.parameters) {
+    auto it = std::find_if(full.begin(), full.end(), [&](const LawParameter& d) { return d.name == p.name; });
+    if (it == full.end()) fail(s, "friction." + p.name, unknown_name_message("parameter", p.name, valid));
+    check_finite(s, "friction." + p.name, p.value);
+    it->value = p.value;
+  }
+  s.friction.parameters = full;
+  try {
+    (void)info->make(s.friction.parameter_map());
+  } catch (const InputError& e) {
+    rethrow_in_scene(s, "friction", e);
+  }
+}
+
+void validate_waveforms(Scene& s) {
+  if (s.waveforms.empty() && !s.optimize && !s.pareto && !s.simulate && !s.basin)
+    fail(s, "waveform",
+         "the scene needs at least one [[waveform]] (only an [optimize], [pareto], [simulate] or [basin] scene may have none)");
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < s.waveforms.size(); ++i) {
+    WaveformSpec& w = s.waveforms[i];
+    const std::string section = "waveform[" + std::to_string(i + 1) + "]";
+    if (w.label.empty()) w.label = default_label(w);
+    if (w.label.find_first_of(",\"'\n\\") != std::string::npos)
+      fail(s, section + ".label", "label must not contain commas, quotes, backslashes or newlines");
+    if (auto [it, fresh] = seen.emplace(w.label, i + 1); !fresh)
+      fail(s, section + ".label",
+           "duplicate label '" + w.label + "' (also waveform[" + std::to_string(it->second) +
+               "]); give each waveform a unique label");
+    std::string value_key = section + ".shape";
+    switch (w.shape) {
+      case ShapeKeyword::fourier:
+        value_key = section + ".b";
+        if (w.b.empty()) fail(s, value_key, "a fourier waveform needs b = [b_1, b_3, ...] (at least one)");
+        for (double b : w.b) check_finite(s, value_key, b);
+        break;
+      case ShapeKeyword::square_series:
+        value_key = section + ".harmonics";
+        check_count(s, value_key, w.harmonics, 1, max_harmonics);
+        break;
+      case ShapeKeyword::sampled:
+        value_key = section + (w.file.empty() ? ".samples" : ".file");
+        for (double x : w.samples) check_finite(s, value_key, x);
+        if (w.span == SampleSpan::half && w.samples.size() < 2)
+          fail(s, value_key, "a half-period sampled waveform needs at least 2 samples");
+        if (w.span == SampleSpan::period && (w.samples.size() < 4 || w.samples.size() % 2 != 0))
+          fail(s, value_key, "a full-period sampled waveform needs an even number >= 4 of samples, got " +
+                                 std::to_string(w.samples.size()));
+        break;
+      default: break;
+    }
+    // A square series meets the assumptions for every K (its partial sums are odd, antiperiodic
+    // and positive on (0, pi)) and building it costs minutes at K = 10^5: left to the run, after
+    // its cost estimate (cost_estimate.hpp).
+    if (w.shape == ShapeKeyword::square_series) continue;
+    try {
+      const Waveform wf = build_waveform(w);
+      wf.require_assumptions(value_key);
+      const WaveformMoments m = wf.moments();
+      if (m.peak == 0.0) fail(s, value_key, "the waveform is identically zero (every coefficient or sample is 0)");
+      if (!(std::isfinite(m.G_max) && std::isfinite(m.mean_G2) && m.G_max > 0.0))
+        fail(s, value_key, "waveform has no finite positive G_max");
+    } catch (const InputError& e) {
+      std::string problem = e.what();
+      if (!e.key().empty() && problem.rfind(e.key() + ": ", 0) == 0) problem.erase(0, e.key().size() + 2);
+      fail(s, value_key, problem);
+    }
+  }
+}
+
+void validate_options(Scene& s) {
+  check_finite(s, "averaging.rel_tol", s.averaging.quadrature.rel_tol);
+  if (s.averaging.quadrature.rel_tol < 0.0 || s.averaging.quadrature.rel_tol >= 1.0)
+    fail(s, "averaging.rel_tol", "must be in [0, 1), got " + num(s.averaging.quadrature.rel_tol));
+  check_count(s, "averaging.panel_nodes", s.averaging.panel_nodes, 2, 64);
+  check_count(s, "stability.scan_points", s.stability.scan_points, 8, max_points);
+  check_finite(s, "stability.area_rel_tol", s.stability.area_rel_tol);
+  if (!(s.stability.area_rel_tol > 0.0 && s.stability.area_rel_tol < 1.0))
+    fail(s, "stability.area_rel_tol", "must be in (0, 1), got " + num(s.stability.area_rel_tol));
+  s.stability.averaging = s.averaging;
+}
+
+void validate_outputs(Scene& s) {
+  if (s.table)
+    for (int K : s.table->series_harmonics) check_count(s, "table.series_harmonics", K, 1, max_harmonics);
+  if (auto& fc = s.friction_curves) {
+    const std::string key = fc->a_T_given_over_v_m ? "friction_curves.a_T_over_v_m" : "friction_curves.a_T";
+    if (fc->a_T_given_over_v_m) {
+      const double v_m = make_friction_law(s.friction.law, s.friction.parameter_map())->velocity_scale();
+      fc->a_T.clear();
+      for (double r : fc->a_T_over_v_m) fc->a_T.push_back(r * v_m);
+    }
+    if (fc->a_T.empty()) fail(s, key, "needs at least one dither strength");
+    for (double a : fc->a_T) check_a_T(s, key, a);
+    check_range(s, "friction_curves.v_range", fc->v_range, false);
+    check_count(s, "friction_curves.points", fc->points, 2, max_points);
+  }
+  if (auto& t = s.thresholds) {
+    check_range(s, "thresholds.v0_range", t->v0_range, false);
+    check_finite(s, "thresholds.a_T_max", t->a_T_max);
+    if (!(t->a_T_max > 0.0)) fail(s, "thresholds.a_T_max", "must be > 0, got " + num(t->a_T_max));
+  }
+  if (auto& iv = s.intervals) {
+    if (iv->a_T.empty() && iv->v0.empty()) fail(s, "intervals", "give a_T = [...] and/or v0 = [...]");
+    for (double a : iv->a_T) check_a_T(s, "intervals.a_T", a);
+    for (double v : iv->v0) check_finite(s, "intervals.v0", v);
+    check_range(s, "intervals.v0_range", iv->v0_range, false);
+    check_range(s, "intervals.a_T_range", iv->a_T_range, true);
+  }
+  if (auto& p = s.points) {
+    if (p->at.empty()) fail(s, "points.at", "needs at least one [a_T, v0] pair");
+    for (const auto& [a, v] : p->at) {
+      check_a_T(s, "points.at", a);
+      check_finite(s, "points.at", v);
+    }
+  }
+  if (auto& m = s.map) {
+    check_range(s, "map.a_T_range", m->a_T_range, true);
+    check_range(s, "map.v0_range", m->v0_range, false);
+    check_count(s, "map.cells", m->cells[0], 2, max_cells);
+    check_count(s, "map.cells", m->cells[1], 2, max_cells);
+    if (m->boundary_points != 0 && (m->boundary_points < 2 || m->boundary_points > max_points))
+      fail(s, "map.boundary_points", "must be 0 (no boundaries) or between 2 and " + std::to_string(max_points) + ", got " +
+                                         std::to_string(m->boundary_points));
+  }
+}
+
+void check_name(const Scene& s) {
+  if (s.name.empty()) fail(s, "scene.name", "must not be empty");
+  for (char c : s.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+      fail(s, "scene.name", "'" + s.name + "' is not a plain directory name (use letters, digits, - _ .)");
+  if (s.name.front() == '.') fail(s, "scene.name", "must not start with '.'");
+}
+
+}  // namespace
+
+void validate_scene(Scene& scene) {
+  check_name(scene);
+  try {
+    scene.system.validate();
+  } catch (const InputError& e) {
+    rethrow_in_scene(scene, "system", e);
+  }
+  check_finite(scene, "system.zeta", scene.system.zeta);
+  check_finite(scene, "system.F", scene.system.F);
+  if (scene.system.zeta < 0.0) fail(scene, "system.zeta", "damping ratio must be >= 0, got " + num(scene.system.zeta));
+  if (!(scene.system.F > 0.0)) fail(scene, "system.F", "normal force must be > 0, got " + num(scene.system.F));
+  validate_friction(scene);
+  validate_waveforms(scene);
+  validate_options(scene);
+  validate_outputs(scene);
+  validate_optimize(scene);
+  validate_pareto(scene);
+  validate_simulate(scene);
+  if (scene.verify) validate_convergence(scene, *scene.verify, "verify");
+  validate_basin(scene);
+}
+
+}  // namespace quench::studies
