@@ -72,7 +72,7 @@ target_link_libraries(quench_studies PUBLIC quench_lib PRIVATE GSL::gsl Threads:
   $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
 
 # --- the app layer: scene files, reports, plots (does I/O) ---
-file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
+file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp ${PROJECT_SOURCE_DIR}/src/app/sections/*.cpp)
 if(QUENCH_APP_SOURCES)
 add_library(quench_app STATIC ${QUENCH_APP_SOURCES})
 target_include_directories(quench_app PUBLIC ${PROJECT_SOURCE_DIR}/src)

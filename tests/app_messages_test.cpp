@@ -29,7 +29,7 @@ std::string check_scene(const std::string& body) {
 }  // namespace
 
 TEST_CASE("app: an unknown subcommand is named, with the valid ones", "[app][cli][messages]") {
-  check_refused("xyz", "error: unknown command 'xyz' (valid: run, check, table, friction, map, accuracy)");
+  check_refused("xyz", "error: unknown command 'xyz' (valid: run, check, table, friction, map, accuracy, scene-reference)");
   check_refused("rnu", "did you mean 'run'?");
 }
 

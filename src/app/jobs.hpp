@@ -2,6 +2,11 @@
 // run_scene: the one place that runs a scene. It computes exactly the output sections the scene has
 // through the studies layer's jobs (quench/studies/jobs.hpp) and returns everything the report
 // writers need (they never recompute).
+#include <any>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "app/scene.hpp"
 #include "quench/studies/jobs.hpp"
 
@@ -21,6 +26,8 @@ struct SceneResults {
   std::optional<SimulateOutput> simulate;
   std::optional<ConvergenceOutput> verify;
   std::optional<BasinOutput> basin;
+  /// The registered sections' outputs (scene_sections.hpp), in the order of scene.registered.
+  std::vector<std::pair<std::string, std::any>> registered;
   Notices notices;       ///< warnings and incomplete parts, collected by run_scene from the outputs
   double seconds = 0.0;  ///< wall time of run_scene
 };

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/scene_sections.hpp"
 #include "app/reports.hpp"
 
 namespace quench::app {
@@ -191,6 +192,8 @@ std::string console_summary(const SceneResults& r) {
   if (r.verify) os << convergence_console(*r.verify, "stability boundary in a_T by simulation against averaging");
   if (r.pareto) os << pareto_console(r);
   if (r.basin) os << basin_console(r);
+  for (const auto& [name, output] : r.registered)
+    if (const auto& f = find_section_module(name)->console) os << f(output);
   os << notices_console(r.notices);
   return os.str();
 }

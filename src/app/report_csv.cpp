@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "app/scene_sections.hpp"
 #include "app/boundary_branches.hpp"
 #include "app/csv_builder.hpp"
 #include "app/reports.hpp"
@@ -143,6 +144,8 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
   if (r.verify) files.push_back(convergence_csv(*r.verify, "verify.csv"));
   if (r.pareto) pareto_csv_files(*r.pareto, files);
   if (r.basin) basin_csv_files(r, files);
+  for (const auto& [name, output] : r.registered)
+    if (const auto& f = find_section_module(name)->csv_files) f(output, files);
   return files;
 }
 

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "app/scene_sections.hpp"
 #include "app/reports.hpp"
 #include "quench/version.hpp"
 
@@ -336,6 +337,7 @@ json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
   if (s.verify) j["verify"] = convergence_inputs_json(*s.verify, true);
   if (s.pareto) j["pareto"] = pareto_inputs_json(*s.pareto);
   if (s.basin) j["basin"] = basin_inputs_json(*s.basin);
+  for (const auto& [name, spec] : s.registered) j[name] = find_section_module(name)->inputs_json(spec);
   return j;
 }
 
@@ -364,6 +366,8 @@ json results_json(const SceneResults& r) {
   if (r.verify) out["verify"] = convergence_json(*r.verify, "verify.csv");
   if (r.pareto) out["pareto"] = pareto_json(*r.pareto);
   if (r.basin) out["basin"] = basin_json(r);
+  for (const auto& [name, output] : r.registered)
+    if (const auto& f = find_section_module(name)->outputs_json) out[name] = f(output);
   j["outputs"] = out;
   j["warnings"] = notices_json(r.notices.warnings);
   j["incomplete"] = notices_json(r.notices.incomplete);

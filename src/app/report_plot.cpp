@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "app/scene_sections.hpp"
 #include "app/boundary_branches.hpp"
 #include "app/interrupt.hpp"
 #include "app/reports.hpp"
@@ -258,6 +259,8 @@ std::vector<PlotScript> plot_scripts(const SceneResults& r) {
   if (r.verify) convergence_plot(r, *r.verify, "verify", "", out);
   if (r.pareto) pareto_plot_scripts(r, out);
   if (r.basin) basin_plot_scripts(r, out);
+  for (const auto& [name, output] : r.registered)
+    if (const auto& f = find_section_module(name)->plot_scripts) f(r, output, out);
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include "app/incomplete.hpp"
 #include "app/sampled_data.hpp"
+#include "app/scene_sections.hpp"
 
 namespace quench::app {
 
@@ -72,6 +73,10 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
     });
   if (scene.basin)
     r.basin = in_section(scene, "basin", [&] { return run_basin(scene, *scene.basin, *built.law, progress); });
+  for (const auto& [name, spec] : scene.registered)
+    r.registered.emplace_back(name, in_section(scene, name, [&, &name = name, &spec = spec] {
+                                return find_section_module(name)->run(scene, spec, built);
+                              }));
   if (r.scene.map) r.map = in_section(scene, "map", [&] { return run_map(r.scene, *r.scene.map, built, progress); });
   collect_incomplete(r, r.notices);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

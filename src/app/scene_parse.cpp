@@ -10,211 +10,12 @@
 #include "app/jobs.hpp"
 #include "app/sampled_data.hpp"
 #include "app/scene.hpp"
+#include "app/scene_section.hpp"
+#include "app/scene_sections.hpp"
 
 namespace quench::app {
 
 namespace {
-
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    case toml::node_type::array: return "array";
-    case toml::node_type::table: return "table";
-    case toml::node_type::date: return "date";
-    case toml::node_type::time: return "time";
-    case toml::node_type::date_time: return "date-time";
-    default: return "nothing";
-  }
-}
-
-int line_of(const toml::source_region& r) { return static_cast<int>(r.begin.line); }
-
-std::string value_text(const toml::node& n) {
-  std::ostringstream os;
-  n.visit([&](auto&& v) { os << v; });
-  return os.str();
-}
-
-/// One TOML table of the scene: typed getters that record lines and reject wrong types, NaN/Inf
-/// and unknown keys.
-class Section {
- public:
-  Section(const toml::table& table, std::string path, Scene& scene)
-      : table_(table), path_(std::move(path)), scene_(scene) {
-    scene_.lines[path_] = line_of(table.source());
-    for (auto&& [k, v] : table_) scene_.lines[key(std::string(k.str()))] = line_of(k.source());
-  }
-
-  std::string key(const std::string& k) const { return path_ + "." + k; }
-
-  [[noreturn]] void fail(const std::string& k, const std::string& problem) const {
-    throw SceneError(scene_.where(key(k)), key(k), problem);
-  }
-
-  void allow(const std::vector<std::string>& valid) const {
-    for (auto&& [k, v] : table_) {
-      const std::string name(k.str());
-      if (std::find(valid.begin(), valid.end(), name) == valid.end())
-        fail(name, unknown_name_message("key", name, valid));
-    }
-  }
-
-  bool has(const std::string& k) const { return table_.contains(k); }
-  const toml::node* node(const std::string& k) const { return table_.get(k); }
-
-  [[noreturn]] void wrong_type(const std::string& k, const std::string& expected, const toml::node& n) const {
-    fail(k, "expected " + expected + ", got " + type_name(n) + " (" + value_text(n) + ")");
-  }
-
-  double to_number(const std::string& k, const toml::node& n) const {
-    double x = 0.0;
-    if (auto i = n.as_integer()) x = static_cast<double>(i->get());
-    else if (auto f = n.as_floating_point()) x = f->get();
-    else wrong_type(k, "a number", n);
-    if (!std::isfinite(x)) fail(k, "must be a finite number, got " + value_text(n));
-    return x;
-  }
-
-  std::optional<double> number(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    return to_number(k, *n);
-  }
-
-  std::optional<int> integer(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    return to_int(k, *n);
-  }
-
-  int to_int(const std::string& k, const toml::node& n) const {
-    auto i = n.as_integer();
-    if (!i) wrong_type(k, "an integer", n);
-    const std::int64_t v = i->get();
-    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-      fail(k, "integer out of range: " + std::to_string(v));
-    return static_cast<int>(v);
-  }
-
-  std::optional<std::string> string(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    auto s = n->as_string();
-    if (!s) wrong_type(k, "a string", *n);
-    return s->get();
-  }
-
-  std::optional<bool> boolean(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    auto b = n->as_boolean();
-    if (!b) wrong_type(k, "a boolean (true or false)", *n);
-    return b->get();
-  }
-
-  const toml::array& array(const std::string& k, const toml::node& n) const {
-    auto a = n.as_array();
-    if (!a) wrong_type(k, "an array", n);
-    return *a;
-  }
-
-  std::optional<std::vector<double>> numbers(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    std::vector<double> out;
-    for (const auto& e : array(k, *n)) out.push_back(to_number(k, e));
-    return out;
-  }
-
-  std::optional<std::vector<int>> integers(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    std::vector<int> out;
-    for (const auto& e : array(k, *n)) out.push_back(to_int(k, e));
-    return out;
-  }
-
-  std::optional<Range> range(const std::string& k) const {
-    auto v = numbers(k);
-    if (!v) return std::nullopt;
-    if (v->size() != 2) fail(k, "expected [lo, hi] (2 numbers), got " + std::to_string(v->size()) + " numbers");
-    return Range{(*v)[0], (*v)[1]};
-  }
-
-  std::optional<std::vector<std::array<double, 2>>> pairs(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    std::vector<std::array<double, 2>> out;
-    for (const auto& e : array(k, *n)) {
-      const toml::array& p = array(k, e);
-      if (p.size() != 2) fail(k, "expected pairs [a_T, v0], got an array of " + std::to_string(p.size()));
-      out.push_back({to_number(k, *p.get(0)), to_number(k, *p.get(1))});
-    }
-    return out;
-  }
-
-  /// A number or an array of numbers (one run per value).
-  std::optional<std::vector<double>> number_list(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    if (n->is_array()) return numbers(k);
-    return std::vector<double>{to_number(k, *n)};
-  }
-
-  /// A string or an array of strings.
-  std::optional<std::vector<std::string>> string_list(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return std::nullopt;
-    if (!n->is_array()) return std::vector<std::string>{*string(k)};
-    std::vector<std::string> out;
-    for (const auto& e : array(k, *n)) {
-      auto str = e.as_string();
-      if (!str) wrong_type(k, "a string or an array of strings", e);
-      out.push_back(str->get());
-    }
-    return out;
-  }
-
-  /// A sub-table [path.k], or nullptr when absent.
-  const toml::table* sub_table(const std::string& k) const {
-    const toml::node* n = node(k);
-    if (!n) return nullptr;
-    auto t = n->as_table();
-    if (!t) fail(k, "expected a table [" + key(k) + "], got " + type_name(*n));
-    return t;
-  }
-
-  template <class E>
-  std::optional<E> enumeration(const std::string& k) const {
-    auto s = string(k);
-    if (!s) return std::nullopt;
-    for (const auto& [v, name] : EnumNames<E>::table)
-      if (name == *s) return v;
-    std::vector<std::string> names;
-    for (const auto& [v, name] : EnumNames<E>::table) names.emplace_back(name);
-    fail(k, unknown_name_message("value", *s, names));
-  }
-
-  const toml::table& table() const { return table_; }
-  const std::string& path() const { return path_; }
-
- private:
-  const toml::table& table_;
-  std::string path_;
-  Scene& scene_;
-};
-
-const toml::table* sub_table(const toml::table& root, const std::string& name, Scene& scene) {
-  const toml::node* n = root.get(name);
-  if (!n) return nullptr;
-  auto t = n->as_table();
-  if (!t)
-    throw SceneError(scene.where(name), name, "expected a table [" + name + "], got " + type_name(*n));
-  return t;
-}
 
 std::string leading_comments(const std::string& text) {
   std::istringstream in(text);
@@ -662,9 +463,10 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     throw SceneError({scene.file, line_of(e.source())}, "", "TOML syntax error: " + std::string(e.description()));
   }
 
-  const std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
-                                          "table",  "friction_curves", "thresholds", "intervals", "points", "map",
-                                          "optimize", "pareto", "simulate", "verify", "basin"};
+  std::vector<std::string> sections{"scene",  "system",    "friction",  "waveform", "averaging", "stability",
+                                    "table",  "friction_curves", "thresholds", "intervals", "points", "map",
+                                    "optimize", "pareto", "simulate", "verify", "basin"};
+  for (const auto& m : section_modules()) sections.push_back(m.name);
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     scene.lines[name] = line_of(k.source());
@@ -795,10 +597,14 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
   if (auto t = sub_table(root, "simulate", scene)) read_simulate(Section(*t, "simulate", scene), scene);
   if (auto t = sub_table(root, "verify", scene)) scene.verify = read_convergence(Section(*t, "verify", scene), scene, true);
   if (auto t = sub_table(root, "basin", scene)) read_basin(Section(*t, "basin", scene), scene);
-  if (scene.output_sections().empty())
-    throw SceneError({scene.file, 0}, "",
-                     "the scene asks for nothing: add at least one of [table], [friction_curves], [thresholds], "
-                     "[intervals], [points], [map], [optimize], [pareto], [simulate], [verify], [basin]");
+  for (const auto& m : section_modules())
+    if (auto t = sub_table(root, m.name, scene)) scene.registered.emplace_back(m.name, m.parse(Section(*t, m.name, scene), scene));
+  if (scene.output_sections().empty()) {
+    std::string names = "[table], [friction_curves], [thresholds], [intervals], [points], [map], [optimize], [pareto], "
+                        "[simulate], [verify], [basin]";
+    for (const auto& m : section_modules()) names += ", [" + m.name + "]";
+    throw SceneError({scene.file, 0}, "", "the scene asks for nothing: add at least one of " + names);
+  }
 
   validate_scene(scene);
   return scene;

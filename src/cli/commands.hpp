@@ -27,6 +27,7 @@ Command add_table_command(CLI::App& parent);
 Command add_friction_command(CLI::App& parent);
 Command add_map_command(CLI::App& parent);
 Command add_accuracy_command(CLI::App& parent);
+Command add_scene_reference_command(CLI::App& parent);
 
 /// How a scene's results are reported.
 struct ExecuteOptions {

@@ -49,7 +49,7 @@ int run(int argc, char** argv) {
   std::vector<quench::cli::Command> commands{
       quench::cli::add_run_command(app), quench::cli::add_check_command(app), quench::cli::add_table_command(app),
       quench::cli::add_friction_command(app), quench::cli::add_map_command(app),
-      quench::cli::add_accuracy_command(app)};
+      quench::cli::add_accuracy_command(app), quench::cli::add_scene_reference_command(app)};
   // CLI11 would answer an unknown first word with "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;

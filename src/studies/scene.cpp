@@ -68,6 +68,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (simulate) out.emplace_back("simulate");
   if (verify) out.emplace_back("verify");
   if (basin) out.emplace_back("basin");
+  for (const auto& [name, spec] : registered) out.push_back(name);
   return out;
 }
 

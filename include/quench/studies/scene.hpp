@@ -3,6 +3,7 @@
 // (validate_scene builds the friction law and every waveform once, so the library's own checks run
 // before anything is computed). The app parses scenes from TOML (app/scene.hpp, parse_scene_file);
 // a program can equally build one in code (default_scene, then validate_scene).
+#include <any>
 #include <array>
 #include <map>
 #include <optional>
@@ -313,6 +314,9 @@ struct Scene {
   std::optional<SimulateSpec> simulate;
   std::optional<ConvergenceSpec> verify;  ///< [verify]
   std::optional<BasinSpec> basin;         ///< [basin]
+  /// Sections added as modules through the app's registry (app/scene_sections.hpp), in registry
+  /// order: (name, spec), the spec of the module's own type (opaque here).
+  std::vector<std::pair<std::string, std::any>> registered;
   /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
   /// found later (while computing) point at the file position.
   std::map<std::string, int> lines;
