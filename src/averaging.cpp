@@ -8,6 +8,13 @@
 
 namespace quench {
 
+void AveragingOptions::validate() const {
+  quadrature.validate();
+  require(panel_nodes >= 2 && panel_nodes <= 64, "panel_nodes", "must be in [2, 64], got " + std::to_string(panel_nodes));
+  require(panel_resolution > 0.0 && panel_resolution <= 4.0, "panel_resolution",
+          "must be in (0, 4], got " + format_number(panel_resolution));
+}
+
 namespace detail {
 double jump_term(double static_level, double a_T, double g_at_tau1) {
   const double j = 2.0 * static_level / (std::numbers::pi * a_T * g_at_tau1);

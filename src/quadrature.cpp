@@ -44,6 +44,13 @@ double trampoline(double x, void* params) {
 
 }  // namespace
 
+void QuadratureOptions::validate() const {
+  require(std::isfinite(abs_tol) && abs_tol >= 0.0, "abs_tol", "must be a finite number >= 0, got " + format_number(abs_tol));
+  require(std::isfinite(rel_tol) && rel_tol >= 0.0 && rel_tol < 1.0, "rel_tol",
+          "must be in [0, 1), got " + format_number(rel_tol));
+  require(max_subintervals >= 1, "max_subintervals", "must be >= 1, got " + std::to_string(max_subintervals));
+}
+
 QuadratureResult integrate(const std::function<double(double)>& f, double a, double b,
                            const QuadratureOptions& options) {
   detail::disable_gsl_abort();

@@ -10,6 +10,13 @@
 
 namespace quench {
 
+void RootOptions::validate() const {
+  require(std::isfinite(x_abs_tol) && x_abs_tol >= 0.0, "x_abs_tol", "must be a finite number >= 0, got " + format_number(x_abs_tol));
+  require(std::isfinite(x_rel_tol) && x_rel_tol >= 0.0, "x_rel_tol", "must be a finite number >= 0, got " + format_number(x_rel_tol));
+  require(x_abs_tol > 0.0 || x_rel_tol > 0.0, "x_abs_tol", "x_abs_tol and x_rel_tol cannot both be 0");
+  require(max_iterations >= 1, "max_iterations", "must be >= 1, got " + std::to_string(max_iterations));
+}
+
 namespace {
 double trampoline(double x, void* params) { return (*static_cast<const std::function<double(double)>*>(params))(x); }
 }  // namespace

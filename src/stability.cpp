@@ -7,6 +7,13 @@
 
 namespace quench {
 
+void StabilityOptions::validate() const {
+  require(scan_points >= 8, "scan_points", "must be >= 8, got " + std::to_string(scan_points));
+  require(area_rel_tol > 0.0 && area_rel_tol < 1.0, "area_rel_tol", "must be in (0, 1), got " + format_number(area_rel_tol));
+  roots.validate();
+  averaging.validate();
+}
+
 void SystemParams::validate() const {
   require_nonnegative(zeta, "zeta");
   require_positive(F, "F");

@@ -59,6 +59,9 @@ struct AveragingOptions {
   /// relative in μ̄' and 3.0 ~ 2e-12 (`quench accuracy --only evaluator`: studies
   /// evaluator_panel_nodes and evaluator_panel_resolution; tested to 1e-10).
   double panel_resolution = 2.0;
+  /// InputError naming the field: panel_nodes outside 2…64, panel_resolution outside (0, 4], or
+  /// a quadrature option its own validate() rejects (keys "rel_tol", "abs_tol", ...).
+  void validate() const;
 };
 
 /// One evaluation of the effective friction at slow slip velocity v.

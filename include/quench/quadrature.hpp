@@ -25,6 +25,9 @@ struct QuadratureOptions {
   double abs_tol = 1e-15;      ///< absolute tolerance on the integral, ≥ 0
   double rel_tol = 1e-13;      ///< relative tolerance, ≥ 0 (GSL needs ≥ 50 eps unless abs_tol > 0)
   int max_subintervals = 400;  ///< bound on GSL's bisections (iteration bound), ≥ 1
+  /// InputError naming the field for a tolerance that is negative, not finite or (rel_tol) ≥ 1,
+  /// or max_subintervals < 1.
+  void validate() const;
 };
 
 struct QuadratureResult {

@@ -9,6 +9,9 @@ struct RootOptions {
   double x_abs_tol = 1e-14;  ///< stop when the bracket is narrower than abs + rel·|x|
   double x_rel_tol = 1e-13;
   int max_iterations = 200;  ///< iteration bound; Brent needs ~50 for 1e-13 from a unit bracket
+  /// InputError naming the field for a negative or non-finite tolerance, both tolerances 0
+  /// (the bracket could never be narrow enough) or max_iterations < 1.
+  void validate() const;
 };
 
 struct RootResult {

@@ -25,7 +25,10 @@ struct StabilityOptions {
   int scan_points = 200;  ///< scan nodes per continuous piece, ≥ 8
   RootOptions roots{};    ///< boundary refinement
   AveragingOptions averaging{};
-  double area_rel_tol = 1e-7;  ///< relative tolerance of the area quadrature over a_T
+  double area_rel_tol = 1e-7;  ///< relative tolerance of the area quadrature over a_T, in (0, 1)
+  /// InputError naming the field: scan_points < 8, area_rel_tol outside (0, 1), or a root or
+  /// averaging option their own validate() rejects.
+  void validate() const;
 };
 
 struct Interval {

@@ -68,7 +68,7 @@ std::vector<std::string> Scene::output_sections() const {
   if (simulate) out.emplace_back("simulate");
   if (verify) out.emplace_back("verify");
   if (basin) out.emplace_back("basin");
-  for (const auto& [name, spec] : registered) out.push_back(name);
+  for (const auto& entry : registered) out.push_back(entry.first);
   return out;
 }
 
@@ -227,15 +227,20 @@ void validate_waveforms(Scene& s) {
 }
 
 void validate_options(Scene& s) {
-  check_finite(s, "averaging.rel_tol", s.averaging.quadrature.rel_tol);
-  if (s.averaging.quadrature.rel_tol < 0.0 || s.averaging.quadrature.rel_tol >= 1.0)
-    fail(s, "averaging.rel_tol", "must be in [0, 1), got " + num(s.averaging.quadrature.rel_tol));
-  check_count(s, "averaging.panel_nodes", s.averaging.panel_nodes, 2, 64);
-  check_count(s, "stability.scan_points", s.stability.scan_points, 8, max_points);
-  check_finite(s, "stability.area_rel_tol", s.stability.area_rel_tol);
-  if (!(s.stability.area_rel_tol > 0.0 && s.stability.area_rel_tol < 1.0))
-    fail(s, "stability.area_rel_tol", "must be in (0, 1), got " + num(s.stability.area_rel_tol));
+  // The rules are the library's (AveragingOptions/StabilityOptions::validate); the scene adds only
+  // its cost guard on scan_points.
+  try {
+    s.averaging.validate();
+  } catch (const InputError& e) {
+    rethrow_in_scene(s, "averaging", e);
+  }
   s.stability.averaging = s.averaging;
+  try {
+    s.stability.validate();
+  } catch (const InputError& e) {
+    rethrow_in_scene(s, "stability", e);
+  }
+  check_count(s, "stability.scan_points", s.stability.scan_points, 8, max_points);
 }
 
 void validate_outputs(Scene& s) {
