@@ -78,6 +78,32 @@ add_executable(quench ${QUENCH_CLI_SOURCES})
 target_link_libraries(quench PRIVATE quench_app CLI11::CLI11 quench_warnings)
 endif()
 
+# --- the Python module (src/python/, pybind11): on when pybind11 and Python's headers are found ---
+# The interpreter: Debian's /usr/bin/python3 when it exists and none was named. It is the one
+# Debian's python3-numpy, -matplotlib, -pytest and -pybind11 install into; a pyenv or venv
+# python3 first in PATH (which FindPython would pick) lacks them, and the tests run on this one.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)  # after Python3: pybind11 then uses that interpreter
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(QUENCH_PYTHON_DEFAULT ON)
+else()
+  set(QUENCH_PYTHON_DEFAULT OFF)
+  message(STATUS "quench: Python module off (needs python3-dev and pybind11-dev; scripts/setup.sh installs them)")
+endif()
+option(QUENCH_BUILD_PYTHON "Build the Python module (pybind11) into build/python/" ${QUENCH_PYTHON_DEFAULT})
+if(QUENCH_BUILD_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "QUENCH_BUILD_PYTHON is ON but Python3 Development.Module or pybind11 was not found")
+  endif()
+  message(STATUS "quench: Python module with ${Python3_EXECUTABLE} (${Python3_VERSION})")
+  add_subdirectory(src/python)
+endif()
+
 # --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
 include(CMakePackageConfigHelpers)
 install(TARGETS quench_lib EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

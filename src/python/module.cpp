@@ -1,0 +1,107 @@
+// The Python module `quench`: bindings of the library (quench_lib) only; no scenes, no files.
+#include <algorithm>
+
+#include "bindings.hpp"
+#include "quench/error.hpp"
+#include "quench/version.hpp"
+
+namespace quench::python {
+
+std::vector<std::string> field_names(const py::handle& type) {
+  const py::object property = py::module_::import("builtins").attr("property");
+  std::vector<std::string> out;
+  for (const auto& item : py::dict(type.attr("__dict__"))) {
+    const auto name = item.first.cast<std::string>();
+    if (name.rfind("__", 0) != 0 && py::isinstance(item.second, property)) out.push_back(name);
+  }
+  return out;
+}
+
+std::string fields_repr(const py::handle& self) {
+  const py::handle type = py::type::of(self);
+  std::string out = type.attr("__name__").cast<std::string>() + "(";
+  bool first = true;
+  for (const auto& name : field_names(type)) {
+    out += (first ? "" : ", ") + name + "=" + py::repr(self.attr(name.c_str())).cast<std::string>();
+    first = false;
+  }
+  return out + ")";
+}
+
+void add_keyword_init(py::handle cls, const char* doc) {
+  const py::object base_init = cls.attr("__init__");
+  const auto name = cls.attr("__name__").cast<std::string>();
+  cls.attr("__init__") = py::cpp_function(
+      [base_init, name](const py::object& self, const py::args& args, const py::kwargs& kwargs) {
+        base_init(self);  // the C++ default constructor: every field at its documented default
+        const auto names = field_names(py::type::of(self));
+        if (args.size() > names.size())
+          throw py::type_error(name + "() takes at most " + std::to_string(names.size()) + " positional arguments");
+        for (std::size_t i = 0; i < args.size(); ++i) py::setattr(self, names[i].c_str(), args[i]);
+        for (const auto& [key, value] : kwargs) {
+          const auto k = key.cast<std::string>();
+          if (std::find(names.begin(), names.end(), k) == names.end()) {
+            std::string valid;
+            for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+            throw py::type_error(name + "(): unknown field '" + k + "' (valid: " + valid + ")");
+          }
+          py::setattr(self, key, value);
+        }
+      },
+      py::is_method(cls), py::name("__init__"), doc);
+}
+
+py::array_t<double> to_array(const std::vector<double>& v) {
+  return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+void bind_errors(py::module_& m) {
+  // Created once and never freed: the translator below may run until the interpreter exits.
+  static PyObject* input_error =
+      PyErr_NewExceptionWithDoc("quench.InputError",
+                                "A value given to the library that breaks a documented precondition "
+                                "(C++ quench::InputError). The message is the library's; `key` names "
+                                "the parameter it is about ('' when none).",
+                                PyExc_ValueError, nullptr);
+  m.add_object("InputError", py::handle(input_error));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object exc = py::reinterpret_steal<py::object>(PyObject_CallFunction(input_error, "s", e.what()));
+      if (!exc) return;  // the call failed and set its own Python error
+      py::setattr(exc, "key", py::str(e.key()));
+      PyErr_SetObject(input_error, exc.ptr());
+    }
+  });
+}
+
+}  // namespace quench::python
+
+PYBIND11_MODULE(quench, m) {
+  using namespace quench::python;
+  m.doc() =
+      "quench: dither waveforms that quench friction-induced vibration.\n\n"
+      "Bindings of the C++ library (same names as the C++ API, include/quench/*.hpp):\n"
+      "  waveforms      Waveform.sine/triangle/square/fourier/square_series/sampled/sampled_period\n"
+      "  friction       StribeckLaw, DecreasingLaw, make_friction_law, friction_laws\n"
+      "  averaging      EffectiveFriction (mu_bar, mu_bar'), decreasing_log_integral\n"
+      "  stability      SystemParams, StabilityProblem (damping D, unstable_v0/unstable_a_T, map,\n"
+      "                 unstable_area), stribeck_thresholds, decreasing_v2, numerical_thresholds\n"
+      "  optimisation   OptimizerOptions, optimize_waveform, certify\n"
+      "  simulation     SimulationModel, simulate, PoincareObserver, TimeSeriesObserver, EventRecorder\n"
+      "  verification   estimate_growth_rate, classify_long_run, floquet_stability\n\n"
+      "Time and speeds are the model's dimensionless units (time in 1/omega0, docs/model.md).\n"
+      "Enums are their vocabulary strings (\"unit_peak\", \"gmax\", \"converged\"); sampled values,\n"
+      "grids, maps and time series are NumPy float64 arrays. Bad input raises quench.InputError\n"
+      "(a ValueError) with the library's message.";
+  m.attr("__version__") = quench::version;
+  bind_errors(m);
+  bind_waveform(m);
+  bind_friction(m);
+  bind_averaging(m);
+  bind_stability(m);
+  bind_optimize(m);
+  bind_simulate(m);
+  bind_verify(m);
+}

@@ -1,0 +1,166 @@
+// Waveform optimisation (optimize.hpp), its constraints, objectives and certificates.
+#include "bindings.hpp"
+#include "quench/certificate.hpp"
+#include "quench/optimize.hpp"
+
+namespace quench::python {
+
+namespace {
+void bind_constraints(py::module_& m) {
+  using C = WaveformConstraints;
+  auto c = py::class_<C>(m, "WaveformConstraints", "Constraints of waveform design besides assumption 5.")
+               .def(py::init<>())
+               .def_readwrite("normalisation", &C::normalisation, "'unit_peak' or 'unit_rms'")
+               .def_readwrite("slew_rate", &C::slew_rate, "bound s on |g'(t)| (> 0), None by default")
+               .def_readwrite("coefficient_bound", &C::coefficient_bound, "bound c on |b_k| (> 0), None by default")
+               .def("validate", &C::validate, "Raises InputError.");
+  with_repr(c);
+  add_keyword_init(c, "WaveformConstraints(**fields): C++ defaults for the fields not given.");
+
+  auto cut = py::class_<ConstraintCut>(m, "ConstraintCut", "One linear constraint at a point t in [0, pi/2].")
+                 .def_readonly("family", &ConstraintCut::family, "'positivity', 'peak', 'slew_up' or 'slew_down'")
+                 .def_readonly("t", &ConstraintCut::t);
+  with_repr(cut);
+  auto cc = py::class_<ContinuumCheck>(m, "ContinuumCheck", "The worst violations on the continuum [0, pi/2].")
+                .def_readonly("worst", &ContinuumCheck::worst, "largest violation (<= 0 when feasible)")
+                .def_readonly("maxima", &ContinuumCheck::maxima, "local maxima, most violated first")
+                .def_property_readonly("maxima_violation", [](const ContinuumCheck& r) { return to_array(r.maxima_violation); });
+  with_repr(cc);
+  m.def(
+      "check_continuum", [](const std::vector<double>& b, const C& constraints) { return check_continuum(b, constraints); }, py::arg("b"),
+      py::arg("constraints"), "Every local maximum of every constraint family's violation for coefficients b.");
+  m.def("normalisation_contradiction", &normalisation_contradiction, py::arg("constraints"), py::arg("harmonics"),
+        "Why no K-harmonic series can meet the constraints with its normalisation ('' when none applies).");
+}
+
+void bind_objectives(py::module_& m) {
+  auto ctx = py::class_<ObjectiveContext>(m, "ObjectiveContext", "What the physical objectives need.");
+  ctx.def(py::init<>());
+  def_law_pointer(ctx, &ObjectiveContext::law,
+                  "required by stribeck_area/full_quench (a StribeckLaw) and the numerical objectives");
+  ctx.def_readwrite("system", &ObjectiveContext::system, "SystemParams")
+      .def_readwrite("belt_speeds", &ObjectiveContext::belt_speeds, "required_strength: the speeds v0 (>= 1 value, > 0)")
+      .def_readwrite("a_T_max", &ObjectiveContext::a_T_max, "required_strength: search range of a_T, (0, inf)")
+      .def_readwrite("window", &ObjectiveContext::window, "window_area: the (a_T, v0) Window")
+      .def_readwrite("window_nodes", &ObjectiveContext::window_nodes, "window_area: Gauss-Legendre nodes over a_T")
+      .def_readwrite("stability", &ObjectiveContext::stability, "StabilityOptions");
+  with_repr(ctx);
+  add_keyword_init(ctx, "ObjectiveContext(**fields): C++ defaults for the fields not given.");
+
+  py::class_<Objective>(m, "Objective", "An objective of the sine coefficients b (minimised; reported in its natural sign).")
+      .def("kind", &Objective::kind)
+      .def(
+          "evaluate",
+          [](const Objective& o, const std::vector<double>& b) {
+            std::vector<double> grad(b.size());
+            const double v = o.evaluate(b, grad);
+            return py::make_tuple(v, to_array(grad));
+          },
+          py::arg("b"), "(minimised value, gradient) at b.")
+      .def("reported", &Objective::reported, py::arg("minimised"), "The natural-sign value from the minimised one.")
+      .def("reported_for", &Objective::reported_for, py::arg("waveform"), "The reported value for any waveform.")
+      .def("gradient_method", &Objective::gradient_method)
+      .def("linear", &Objective::linear)
+      .def("monotone_in_scale", &Objective::monotone_in_scale);
+  m.def("make_objective", &make_objective, py::arg("kind"), py::arg("context") = ObjectiveContext{}, py::keep_alive<0, 2>(),
+        "Builds an objective ('gmax', 'g2', 'stribeck_area', 'full_quench', 'required_strength',\n"
+        "'window_area'); InputError when the context lacks what it needs.");
+  m.def(
+      "l2_distance_to_square", [](const std::vector<double>& b) { return l2_distance_to_square(b); }, py::arg("b"),
+      "rms distance over a period between the series b and the exact unit square wave.");
+}
+}  // namespace
+
+void bind_optimize(py::module_& m) {
+  bind_constraints(m);
+  bind_objectives(m);
+
+  using O = OptimizerOptions;
+  auto o = py::class_<O>(m, "OptimizerOptions", "Waveform optimisation settings (scene [optimize]).")
+               .def(py::init<>())
+               .def_readwrite("harmonics", &O::harmonics, "K, 1...256")
+               .def_readwrite("objective", &O::objective, "'gmax', 'g2', 'stribeck_area', 'full_quench', 'required_strength', 'window_area'")
+               .def_readwrite("constraints", &O::constraints, "WaveformConstraints")
+               .def_readwrite("solver", &O::solver, "'nlopt' or 'ipopt'")
+               .def_readwrite("algorithm", &O::algorithm, "NLopt: 'slsqp', 'mma', 'cobyla' or 'multistart'")
+               .def_readwrite("start", &O::start, "'sine', 'square_series', 'triangle_series' or 'random'")
+               .def_readwrite("start_coefficients", &O::start_coefficients, "when not empty, overrides `start`")
+               .def_readwrite("seed", &O::seed, "random start and multistart")
+               .def_readwrite("starts", &O::starts, "multistart: local solves from random points, >= 1")
+               .def_readwrite("x_tol_rel", &O::x_tol_rel, "solver tolerance on b (relative), > 0")
+               .def_readwrite("f_tol_rel", &O::f_tol_rel, "solver tolerance on the objective (relative), >= 0")
+               .def_readwrite("max_evaluations", &O::max_evaluations, "per local solve, >= 10")
+               .def_readwrite("feasibility_tol", &O::feasibility_tol, "target worst violation on the continuum, > 0")
+               .def_readwrite("max_exchange_rounds", &O::max_exchange_rounds, ">= 1")
+               .def_readwrite("initial_cuts", &O::initial_cuts, "grid cuts per family on [0, pi/2]; 0 = 4K + 16")
+               .def_readwrite("max_seconds", &O::max_seconds, "wall-time limit of the whole optimisation, seconds, (0, 1e6]")
+               .def_readwrite("min_G_max", &O::min_G_max, "epsilon-constraint G_max >= this (NLopt only), None by default")
+               .def("validate", &O::validate, "Raises InputError.");
+  with_repr(o);
+  add_keyword_init(o, "OptimizerOptions(**fields): C++ defaults for the fields not given.");
+
+  using Su = OptimizerSummary;
+  auto su = py::class_<Su>(m, "OptimizerSummary", "How an optimisation ended.")
+                .def_readonly("termination", &Su::termination,
+                              "'converged', 'roundoff_limited', 'max_iterations', 'time_limit', 'infeasible' or 'failed'")
+                .def_readonly("message", &Su::message)
+                .def_readonly("solver", &Su::solver)
+                .def_readonly("exchange_rounds", &Su::exchange_rounds)
+                .def_readonly("evaluations", &Su::evaluations)
+                .def_readonly("cuts", &Su::cuts)
+                .def_readonly("worst_violation", &Su::worst_violation, "on the continuum, <= feasibility_tol when converged")
+                .def_readonly("peak_rescale", &Su::peak_rescale, "factor of the final unit-peak projection (1 = none)")
+                .def_readonly("seconds", &Su::seconds, "wall time")
+                .def_readonly("objective_seconds", &Su::objective_seconds)
+                .def_readonly("gradient", &Su::gradient)
+                .def("brief_report", &Su::brief_report, py::arg("with_times") = true);
+  with_repr(su);
+
+  using R = OptimizationResult;
+  auto r = py::class_<R>(m, "OptimizationResult", "An optimum (or the best point of a run that did not converge).")
+               .def_property_readonly("b", [](const R& x) { return to_array(x.b); }, "b_1, b_3, ... (empty if no point)")
+               .def_readonly("objective", &R::objective, "reported (natural-sign) value at b")
+               .def_readonly("moments", &R::moments, "WaveformMoments of the waveform b describes")
+               .def_readonly("summary", &R::summary, "OptimizerSummary")
+               .def("optimal", &R::optimal, "summary.termination == 'converged'");
+  with_repr(r);
+
+  const auto release = py::call_guard<py::gil_scoped_release>();
+  m.def(
+      "optimize_waveform", [](const O& options, const ObjectiveContext& context) { return optimize_waveform(options, context); },
+      py::arg("options") = O{}, py::arg("context") = ObjectiveContext{}, release,
+      "Runs the optimisation. Raises InputError only for misuse; numerical outcomes are in the summary.");
+  m.def("start_coefficients", [](StartKind k, int K, Normalisation n, unsigned seed) { return to_array(start_coefficients(k, K, n, seed)); },
+        py::arg("kind"), py::arg("K"), py::arg("normalisation"), py::arg("seed") = 1u,
+        "Coefficients of a named starting waveform with K harmonics, normalised.");
+
+  auto co = py::class_<CertificateOptions>(m, "CertificateOptions", "Certificate settings.")
+                .def(py::init<>())
+                .def_readwrite("evidence_starts", &CertificateOptions::evidence_starts, "local: evidence solves, 0...1000")
+                .def_readwrite("scan_points", &CertificateOptions::scan_points, "family_scan: scan nodes of s in [0, 1], >= 3")
+                .def("validate", &CertificateOptions::validate);
+  with_repr(co);
+  add_keyword_init(co, "CertificateOptions(**fields): C++ defaults for the fields not given.");
+
+  using Ce = Certificate;
+  auto ce = py::class_<Ce>(m, "Certificate", "A bound on the best value of the optimum's class, and the gap to it.")
+                .def_readonly("kind", &Ce::kind, "'dual LP', 'family scan' or 'local'")
+                .def_readonly("bound", &Ce::bound, "no waveform of the class does better (None for 'local')")
+                .def_readonly("gap", &Ce::gap, "|objective - bound| (None for 'local')")
+                .def_readonly("points", &Ce::points, "dual LP: constraint points carrying multipliers")
+                .def_readonly("residual_term", &Ce::residual_term, "dual LP: B sum |rho_k|")
+                .def_readonly("family_s", &Ce::family_s, "family scan: s of the family's best member")
+                .def_readonly("attained", &Ce::attained, "family scan: that member meets every constraint")
+                .def_readonly("starts", &Ce::starts, "local: evidence solves run")
+                .def_readonly("starts_converged", &Ce::starts_converged)
+                .def_readonly("best_start", &Ce::best_start)
+                .def_readonly("worst_start", &Ce::worst_start)
+                .def_readonly("beaten", &Ce::beaten, "local: an evidence start beat the optimum by > 1e-9 relative")
+                .def_readonly("message", &Ce::message);
+  with_repr(ce);
+  m.def("certify", &certify, py::arg("options"), py::arg("context"), py::arg("b"), py::arg("objective"),
+        py::arg("certificate_options") = CertificateOptions{}, release,
+        "The certificate of an optimum b (reported objective `objective`) of the problem `options`.");
+}
+
+}  // namespace quench::python
