@@ -82,8 +82,9 @@ endif()
 # The interpreter: Debian's /usr/bin/python3 when it exists and none was named. It is the one
 # Debian's python3-numpy, -matplotlib, -pytest and -pybind11 install into; a pyenv or venv
 # python3 first in PATH (which FindPython would pick) lacks them, and the tests run on this one.
+# Cached, so scripts/setup.sh finds the same interpreter for its quench.pth.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the quench module and its tests")
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(Python3_FOUND)

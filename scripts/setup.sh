@@ -7,10 +7,12 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
           coinor-libipopt-dev catch2 libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin
+          python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
 # libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
 # Debian's reference BLAS made that 2-3x slower (README, "Optimisation"). Serial, so results do
-# not depend on a thread count.
+# not depend on a thread count. python3-* and pybind11-dev: the Python module (src/python/), its
+# tests and example; a fresh Debian 12 has no python3 at all.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -31,3 +33,15 @@ if ! cmake --build build -j"$jobs" >build/build.log 2>&1; then
   exit 1
 fi
 echo "setup: build ok (build/quench)" >&2
+
+# `import quench` without PYTHONPATH: a quench.pth in the user site-packages of the interpreter
+# the module was built for (CMake's Python3_EXECUTABLE, Debian's /usr/bin/python3 unless another
+# was named) lists build/python/. Rewritten on every run, so it follows the checkout; delete that
+# file to undo (README, "Python").
+py=$(sed -n 's/^_\{0,1\}Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt | head -n 1)
+if [ -n "$py" ] && [ -x "$py" ] && compgen -G "build/python/quench*.so" >/dev/null; then
+  site=$("$py" -m site --user-site)
+  mkdir -p "$site"
+  echo "$PWD/build/python" >"$site/quench.pth"
+  echo "setup: python module ok (build/python, listed in $site/quench.pth)" >&2
+fi

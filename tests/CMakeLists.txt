@@ -34,3 +34,19 @@ endif()
 add_test(NAME install_and_build_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_and_build_consumer PROPERTIES TIMEOUT 300)
+
+# The Python module's tests (tests/python/, pytest) and its example, on the module in
+# build/python/ and the interpreter it was built for. No bytecode or pytest cache is written into
+# the source tree.
+if(TARGET quench_python)
+  set(QUENCH_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+  add_test(NAME python_pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_example_fig9a_and_optimum
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                   -DSCRIPT=${PROJECT_SOURCE_DIR}/examples/python/fig9a_and_optimum.py
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/python_example_output
+                   -DFILES=fig9a_map.png,fig9a_D_triangle.png,optimum_gmax_K8.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/python/run_example.cmake)
+  set_tests_properties(python_pytest python_example_fig9a_and_optimum PROPERTIES ENVIRONMENT "${QUENCH_PY_ENV}" TIMEOUT 300)
+endif()
