@@ -17,7 +17,7 @@ void bind_averaging(py::module_& m) {
   auto roots = py::class_<RootOptions>(m, "RootOptions", "Bracketed Brent root finding settings.")
                    .def(py::init<>())
                    .def_readwrite("x_abs_tol", &RootOptions::x_abs_tol, "stop when the bracket is narrower than abs + rel |x|")
-                   .def_readwrite("x_rel_tol", &RootOptions::x_rel_tol)
+                   .def_readwrite("x_rel_tol", &RootOptions::x_rel_tol, "relative part of that bracket width")
                    .def_readwrite("max_iterations", &RootOptions::max_iterations, "iteration bound");
   with_repr(roots);
   add_keyword_init(roots, "RootOptions(**fields): C++ defaults for the fields not given.");
@@ -56,7 +56,7 @@ void bind_averaging(py::module_& m) {
       .def("evaluate", &E::evaluate, py::arg("v"), "Value, slope and diagnostics at v (EffectiveFrictionPoint).")
       .def("value", py::vectorize(&E::value), py::arg("v"), "mu_bar(v) (array or scalar).")
       .def("slope", py::vectorize(&E::slope), py::arg("v"), "mu_bar'(v) (array or scalar).")
-      .def("a_T", &E::a_T)
+      .def("a_T", &E::a_T, "the dither strength a_T >= 0 of this column")
       .def("kernel_name", &E::kernel_name,
            "'stribeck', 'decreasing_closed_form', 'decreasing_panels', 'quadrature', or 'law' for a_T = 0.");
 

@@ -11,8 +11,8 @@ namespace quench::python {
 
 void bind_friction(py::module_& m) {
   auto param = py::class_<LawParameter>(m, "LawParameter", "A named scalar parameter of a law.")
-                   .def_readonly("name", &LawParameter::name)
-                   .def_readonly("value", &LawParameter::value)
+                   .def_readonly("name", &LawParameter::name, "the scene key, e.g. 'mu_s'")
+                   .def_readonly("value", &LawParameter::value, "its value")
                    .def_readonly("doc", &LawParameter::doc, "meaning, unit and valid range");
   with_repr(param);
 
@@ -40,9 +40,9 @@ void bind_friction(py::module_& m) {
 
   py::class_<LevelsLaw, L, std::shared_ptr<LevelsLaw>>(
       m, "LevelsLaw", "Base of the built-in laws: static level mu_s, limiting level mu_m, velocity scale v_m.")
-      .def("mu_s", &LevelsLaw::mu_s)
-      .def("mu_m", &LevelsLaw::mu_m)
-      .def("v_m", &LevelsLaw::v_m);
+      .def("mu_s", &LevelsLaw::mu_s, "static level mu_s > 0")
+      .def("mu_m", &LevelsLaw::mu_m, "minimum (Stribeck) or large-slip limit (decreasing), 0 <= mu_m <= mu_s")
+      .def("v_m", &LevelsLaw::v_m, "velocity scale v_m > 0");
 
   py::class_<StribeckLaw, LevelsLaw, std::shared_ptr<StribeckLaw>>(
       m, "StribeckLaw",
@@ -59,8 +59,8 @@ void bind_friction(py::module_& m) {
       .def(py::init<double, double, double>(), py::arg("mu_s"), py::arg("mu_m"), py::arg("v_m"));
 
   auto info = py::class_<FrictionLawInfo>(m, "FrictionLawInfo", "Registry entry: a law's name, doc and scene keys with defaults.")
-                  .def_readonly("name", &FrictionLawInfo::name)
-                  .def_readonly("doc", &FrictionLawInfo::doc)
+                  .def_readonly("name", &FrictionLawInfo::name, "registry name (scene [friction] law)")
+                  .def_readonly("doc", &FrictionLawInfo::doc, "what the law is")
                   .def_readonly("defaults", &FrictionLawInfo::defaults, "every key the law accepts, with its default value");
   with_repr(info);
 

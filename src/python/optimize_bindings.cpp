@@ -19,12 +19,12 @@ void bind_constraints(py::module_& m) {
 
   auto cut = py::class_<ConstraintCut>(m, "ConstraintCut", "One linear constraint at a point t in [0, pi/2].")
                  .def_readonly("family", &ConstraintCut::family, "'positivity', 'peak', 'slew_up' or 'slew_down'")
-                 .def_readonly("t", &ConstraintCut::t);
+                 .def_readonly("t", &ConstraintCut::t, "where, in [0, pi/2]");
   with_repr(cut);
   auto cc = py::class_<ContinuumCheck>(m, "ContinuumCheck", "The worst violations on the continuum [0, pi/2].")
                 .def_readonly("worst", &ContinuumCheck::worst, "largest violation (<= 0 when feasible)")
                 .def_readonly("maxima", &ContinuumCheck::maxima, "local maxima, most violated first")
-                .def_property_readonly("maxima_violation", [](const ContinuumCheck& r) { return to_array(r.maxima_violation); });
+                .def_property_readonly("maxima_violation", [](const ContinuumCheck& r) { return to_array(r.maxima_violation); }, "their violations (array)");
   with_repr(cc);
   m.def(
       "check_continuum", [](const std::vector<double>& b, const C& constraints) { return check_continuum(b, constraints); }, py::arg("b"),
@@ -48,7 +48,7 @@ void bind_objectives(py::module_& m) {
   add_keyword_init(ctx, "ObjectiveContext(**fields): C++ defaults for the fields not given.");
 
   py::class_<Objective>(m, "Objective", "An objective of the sine coefficients b (minimised; reported in its natural sign).")
-      .def("kind", &Objective::kind)
+      .def("kind", &Objective::kind, "the ObjectiveKind name")
       .def(
           "evaluate",
           [](const Objective& o, const std::vector<double>& b) {
@@ -59,9 +59,9 @@ void bind_objectives(py::module_& m) {
           py::arg("b"), "(minimised value, gradient) at b.")
       .def("reported", &Objective::reported, py::arg("minimised"), "The natural-sign value from the minimised one.")
       .def("reported_for", &Objective::reported_for, py::arg("waveform"), "The reported value for any waveform.")
-      .def("gradient_method", &Objective::gradient_method)
-      .def("linear", &Objective::linear)
-      .def("monotone_in_scale", &Objective::monotone_in_scale);
+      .def("gradient_method", &Objective::gradient_method, "'analytic' or how the gradient is obtained")
+      .def("linear", &Objective::linear, "whether the objective is linear in b (gmax)")
+      .def("monotone_in_scale", &Objective::monotone_in_scale, "whether it improves when b is scaled up");
   m.def("make_objective", &make_objective, py::arg("kind"), py::arg("context") = ObjectiveContext{}, py::keep_alive<0, 2>(),
         "Builds an objective ('gmax', 'g2', 'stribeck_area', 'full_quench', 'required_strength',\n"
         "'window_area'); InputError when the context lacks what it needs.");
@@ -103,17 +103,18 @@ void bind_optimize(py::module_& m) {
   auto su = py::class_<Su>(m, "OptimizerSummary", "How an optimisation ended.")
                 .def_readonly("termination", &Su::termination,
                               "'converged', 'roundoff_limited', 'max_iterations', 'time_limit', 'infeasible' or 'failed'")
-                .def_readonly("message", &Su::message)
-                .def_readonly("solver", &Su::solver)
-                .def_readonly("exchange_rounds", &Su::exchange_rounds)
-                .def_readonly("evaluations", &Su::evaluations)
-                .def_readonly("cuts", &Su::cuts)
+                .def_readonly("message", &Su::message, "the solver's own code and what it means")
+                .def_readonly("solver", &Su::solver, "'nlopt slsqp', 'ipopt', ...")
+                .def_readonly("exchange_rounds", &Su::exchange_rounds, "rounds of the cut exchange")
+                .def_readonly("evaluations", &Su::evaluations, "objective evaluations, all rounds and starts")
+                .def_readonly("cuts", &Su::cuts, "constraint cuts in the final round")
                 .def_readonly("worst_violation", &Su::worst_violation, "on the continuum, <= feasibility_tol when converged")
                 .def_readonly("peak_rescale", &Su::peak_rescale, "factor of the final unit-peak projection (1 = none)")
                 .def_readonly("seconds", &Su::seconds, "wall time")
-                .def_readonly("objective_seconds", &Su::objective_seconds)
-                .def_readonly("gradient", &Su::gradient)
-                .def("brief_report", &Su::brief_report, py::arg("with_times") = true);
+                .def_readonly("objective_seconds", &Su::objective_seconds, "of which spent on the objective and its gradient")
+                .def_readonly("gradient", &Su::gradient, "how the objective's gradient was obtained")
+                .def("brief_report", &Su::brief_report, py::arg("with_times") = true,
+                     "One line: solver, termination, rounds, cuts, evaluations, violation and (with_times) wall time.");
   with_repr(su);
 
   using R = OptimizationResult;
@@ -138,7 +139,7 @@ void bind_optimize(py::module_& m) {
                 .def(py::init<>())
                 .def_readwrite("evidence_starts", &CertificateOptions::evidence_starts, "local: evidence solves, 0...1000")
                 .def_readwrite("scan_points", &CertificateOptions::scan_points, "family_scan: scan nodes of s in [0, 1], >= 3")
-                .def("validate", &CertificateOptions::validate);
+                .def("validate", &CertificateOptions::validate, "Raises InputError.");
   with_repr(co);
   add_keyword_init(co, "CertificateOptions(**fields): C++ defaults for the fields not given.");
 
@@ -152,11 +153,11 @@ void bind_optimize(py::module_& m) {
                 .def_readonly("family_s", &Ce::family_s, "family scan: s of the family's best member")
                 .def_readonly("attained", &Ce::attained, "family scan: that member meets every constraint")
                 .def_readonly("starts", &Ce::starts, "local: evidence solves run")
-                .def_readonly("starts_converged", &Ce::starts_converged)
-                .def_readonly("best_start", &Ce::best_start)
-                .def_readonly("worst_start", &Ce::worst_start)
+                .def_readonly("starts_converged", &Ce::starts_converged, "local: of which converged to a feasible point")
+                .def_readonly("best_start", &Ce::best_start, "local: best of those optima (natural sign)")
+                .def_readonly("worst_start", &Ce::worst_start, "local: worst of those optima (natural sign)")
                 .def_readonly("beaten", &Ce::beaten, "local: an evidence start beat the optimum by > 1e-9 relative")
-                .def_readonly("message", &Ce::message);
+                .def_readonly("message", &Ce::message, "how the bound was obtained, or why there is none");
   with_repr(ce);
   m.def("certify", &certify, py::arg("options"), py::arg("context"), py::arg("b"), py::arg("objective"),
         py::arg("certificate_options") = CertificateOptions{}, release,

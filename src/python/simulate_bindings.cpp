@@ -91,33 +91,33 @@ void bind_simulate(py::module_& m) {
                 .def_readwrite("event_tol", &I::event_tol, "event times located to event_tol max(1, |t|)")
                 .def_readwrite("h_max", &I::h_max, "step bound; 0 = a quarter of the fastest dither period, or 0.5")
                 .def_readwrite("max_steps", &I::max_steps, "iteration bound over the whole run")
-                .def_readwrite("max_events_at_instant", &I::max_events_at_instant)
-                .def("validate", &I::validate);
+                .def_readwrite("max_events_at_instant", &I::max_events_at_instant, "more events within 1e-12 of one time: error status")
+                .def("validate", &I::validate, "Raises InputError.");
   with_repr(io);
   add_keyword_init(io, "IntegratorOptions(**fields): C++ defaults for the fields not given.");
 
   auto state = py::class_<SimState>(m, "SimState", "Time, displacement, velocity x' and phase.")
                    .def(py::init<>())
-                   .def_readwrite("t", &SimState::t)
-                   .def_readwrite("x", &SimState::x)
+                   .def_readwrite("t", &SimState::t, "time (units of 1/omega0)")
+                   .def_readwrite("x", &SimState::x, "displacement")
                    .def_readwrite("y", &SimState::y, "velocity x'")
                    .def_readwrite("phase", &SimState::phase, "'slip_positive', 'slip_negative' or 'stick'");
   with_repr(state);
   add_keyword_init(state, "SimState(t=0, x=0, y=0, phase='stick')");
 
   auto ev = py::class_<SimEvent>(m, "SimEvent", "A stick, unstick or reversal event.")
-                .def_readonly("t", &SimEvent::t)
+                .def_readonly("t", &SimEvent::t, "time of the event")
                 .def_readonly("kind", &SimEvent::kind, "'stick', 'unstick' or 'reversal'")
-                .def_readonly("x", &SimEvent::x)
-                .def_readonly("y", &SimEvent::y);
+                .def_readonly("x", &SimEvent::x, "displacement there")
+                .def_readonly("y", &SimEvent::y, "velocity x' there");
   with_repr(ev);
 
   auto eb = py::class_<EnergyBalance>(m, "EnergyBalance", "Work done on the mass; E = (x'^2 + x^2)/2.")
-                .def_readonly("E0", &EnergyBalance::E0)
-                .def_readonly("E1", &EnergyBalance::E1)
-                .def_readonly("damping", &EnergyBalance::damping)
-                .def_readonly("friction", &EnergyBalance::friction)
-                .def_readonly("dither", &EnergyBalance::dither)
+                .def_readonly("E0", &EnergyBalance::E0, "energy at the start")
+                .def_readonly("E1", &EnergyBalance::E1, "energy at the end")
+                .def_readonly("damping", &EnergyBalance::damping, "work of the damper")
+                .def_readonly("friction", &EnergyBalance::friction, "work of friction")
+                .def_readonly("dither", &EnergyBalance::dither, "work of the tangential dither")
                 .def("residual", &EnergyBalance::residual, "E1 - E0 - (damping + friction + dither)")
                 .def("scale", &EnergyBalance::scale, "|E0| + |E1| + |damping| + |friction| + |dither|");
   with_repr(eb);
@@ -132,13 +132,13 @@ void bind_simulate(py::module_& m) {
   using Su = SimulationSummary;
   auto su = py::class_<Su>(m, "SimulationSummary", "How a run ended, with its counts.")
                 .def_readonly("status", &Su::status, "'completed', 'max_steps', 'zeno' or 'failed'")
-                .def_readonly("message", &Su::message)
-                .def_readonly("final_state", &Su::final_state)
-                .def_readonly("steps", &Su::steps)
-                .def_readonly("rejected", &Su::rejected)
-                .def_readonly("stick_events", &Su::stick_events)
-                .def_readonly("unstick_events", &Su::unstick_events)
-                .def_readonly("reversal_events", &Su::reversal_events)
+                .def_readonly("message", &Su::message, "why a run stopped early (empty when completed)")
+                .def_readonly("final_state", &Su::final_state, "SimState at the end")
+                .def_readonly("steps", &Su::steps, "accepted steps")
+                .def_readonly("rejected", &Su::rejected, "rejected steps")
+                .def_readonly("stick_events", &Su::stick_events, "slip -> stick events")
+                .def_readonly("unstick_events", &Su::unstick_events, "stick -> slip events")
+                .def_readonly("reversal_events", &Su::reversal_events, "slip direction reversals")
                 .def_readonly("stick_time", &Su::stick_time, "total time in stick")
                 .def_readonly("energy", &Su::energy, "EnergyBalance, only with energy_balance")
                 .def_readonly("variational", &Su::variational, "VariationalSummary, only with variational");

@@ -26,24 +26,24 @@ void bind_stability(py::module_& m) {
 
   auto iv = py::class_<Interval>(m, "Interval", "A closed interval [lo, hi].")
                 .def(py::init<>())
-                .def_readwrite("lo", &Interval::lo)
-                .def_readwrite("hi", &Interval::hi)
-                .def("length", &Interval::length);
+                .def_readwrite("lo", &Interval::lo, "lower end")
+                .def_readwrite("hi", &Interval::hi, "upper end")
+                .def("length", &Interval::length, "hi - lo");
   with_repr(iv);
   add_keyword_init(iv, "Interval(lo, hi)");
 
   auto win = py::class_<Window>(m, "Window", "The rectangle a_lo <= a_T <= a_hi, v_lo <= v0 <= v_hi.")
                  .def(py::init<>())
-                 .def_readwrite("a_lo", &Window::a_lo)
-                 .def_readwrite("a_hi", &Window::a_hi)
-                 .def_readwrite("v_lo", &Window::v_lo)
-                 .def_readwrite("v_hi", &Window::v_hi)
-                 .def("validate", &Window::validate);
+                 .def_readwrite("a_lo", &Window::a_lo, "least a_T, >= 0")
+                 .def_readwrite("a_hi", &Window::a_hi, "largest a_T, > a_lo")
+                 .def_readwrite("v_lo", &Window::v_lo, "least v0")
+                 .def_readwrite("v_hi", &Window::v_hi, "largest v0, > v_lo")
+                 .def("validate", &Window::validate, "Raises InputError for an empty or non-finite window.");
   with_repr(win);
   add_keyword_init(win, "Window(a_lo, a_hi, v_lo, v_hi)");
 
   auto area = py::class_<AreaResult>(m, "AreaResult", "Area of {D < 0} inside a window.")
-                  .def_readonly("area", &AreaResult::area)
+                  .def_readonly("area", &AreaResult::area, "area of {D < 0} in the window (units of a_T times v0)")
                   .def_readonly("abs_error", &AreaResult::abs_error, "estimate of the outer quadrature's error")
                   .def_readonly("evaluations", &AreaResult::evaluations, "unstable-length evaluations")
                   .def_readonly("status", &AreaResult::status, "'converged' or 'tolerance_not_reached'");
@@ -59,7 +59,7 @@ void bind_stability(py::module_& m) {
           },
           "D[i, j] at (a_T[i], v0[j]), shape (len(a_T), len(v0))")
       .def_readonly("unstable_fraction", &StabilityMap::unstable_fraction, "fraction of cells with D < 0")
-      .def("cell_area", &StabilityMap::cell_area);
+      .def("cell_area", &StabilityMap::cell_area, "area of one cell");
 
   m.def("cell_centres", [](double lo, double hi, int n) { return to_array(cell_centres(lo, hi, n)); }, py::arg("lo"),
         py::arg("hi"), py::arg("n"), "Cell centres of n equal cells spanning [lo, hi].");
@@ -81,10 +81,10 @@ void bind_stability(py::module_& m) {
       .def(
           "map", [](const S& s, const Window& w, int n_a, int n_v) { return s.map(w, n_a, n_v); }, py::arg("window"),
           py::arg("n_a"), py::arg("n_v"), release, "D on an n_a x n_v cell-centred grid (StabilityMap).")
-      .def("law", &S::law, py::return_value_policy::reference_internal)
-      .def("waveform", &S::waveform)
-      .def("system", &S::system)
-      .def("options", &S::options);
+      .def("law", &S::law, py::return_value_policy::reference_internal, "the friction law")
+      .def("waveform", &S::waveform, "the waveform (a copy)")
+      .def("system", &S::system, "SystemParams")
+      .def("options", &S::options, "StabilityOptions");
 
   // --- thresholds.hpp ---
   auto st = py::class_<StribeckThresholds>(m, "StribeckThresholds", "Closed forms of the Stribeck case (35)-(37).")
@@ -92,7 +92,8 @@ void bind_stability(py::module_& m) {
                 .def_readonly("aL", &StribeckThresholds::aL, "a_T^L (37): every belt speed stable for a_T > a_T^L")
                 .def_readonly("v1", &StribeckThresholds::v1, "v_1^S = a_T^L G_max");
   with_repr(st);
-  m.def("stribeck_thresholds", &stribeck_thresholds, py::arg("law"), py::arg("waveform"), py::arg("system"));
+  m.def("stribeck_thresholds", &stribeck_thresholds, py::arg("law"), py::arg("waveform"), py::arg("system"),
+        "v_2^S, a_T^L and v_1^S in closed form (35)-(37), valid when the band |v0| < a_T G_max is stable.");
   m.def("stribeck_upper_boundary", &stribeck_upper_boundary, py::arg("law"), py::arg("waveform"), py::arg("system"),
         py::arg("a_T"), "Upper boundary (35) of the Stribeck unstable band at a_T; None when there is no band.");
   m.def("decreasing_v2", &decreasing_v2, py::arg("law"), py::arg("system"),
@@ -109,7 +110,8 @@ void bind_stability(py::module_& m) {
                 .def_readonly("note", &NumericalThresholds::note, "why a_full_quench is absent ('' when found)");
   with_repr(nt);
   m.def("numerical_thresholds", &numerical_thresholds, py::arg("problem"), py::arg("v_lo"), py::arg("v_hi"),
-        py::arg("a_hi"), release);
+        py::arg("a_hi"), release,
+        "v_2, a_T^L and v_1 found from D on v0 in [v_lo, v_hi], a_T in [0, a_hi] (any law).");
 }
 
 }  // namespace quench::python

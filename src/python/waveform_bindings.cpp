@@ -16,7 +16,7 @@ void bind_waveform(py::module_& m) {
   auto violation = py::class_<AssumptionViolation>(m, "AssumptionViolation", "A violation of one of the assumptions 1-5.")
                        .def_readonly("assumption", &AssumptionViolation::assumption, "1 ... 5")
                        .def_readonly("t", &AssumptionViolation::t, "where (radians in [0, 2 pi)), or the sample time")
-                       .def_readonly("message", &AssumptionViolation::message);
+                       .def_readonly("message", &AssumptionViolation::message, "what is violated, readable");
   with_repr(violation);
 
   using W = Waveform;
