@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quench/friction.hpp"
+#include "quench/simulate.hpp"
 #include "quench/vocabulary.hpp"
 
 namespace quench::python {
@@ -46,6 +47,11 @@ void def_law_pointer(py::class_<T>& c, const FrictionLaw* T::*field, const char*
       py::cpp_function([field](T& t, const FrictionLaw* law) { t.*field = law; }, py::keep_alive<1, 2>()),
       py::return_value_policy::reference, doc);
 }
+
+/// `o` with a checkpoint that runs Python's signal handlers (every 1024 integrator iterations), so
+/// Ctrl-C (KeyboardInterrupt) or any exception a handler raises ends a long run. The run is
+/// abandoned by that exception, as the CLI abandons one on SIGINT.
+IntegratorOptions interruptible(IntegratorOptions o);
 
 /// std::vector<double> as a new 1-D float64 array.
 py::array_t<double> to_array(const std::vector<double>& v);

@@ -30,6 +30,11 @@ class FanOut final : public SimObserver {
   std::vector<SimObserver*> to_;
 };
 
+void check_signals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 /// (n, 3) array of t, x, x'.
 py::array_t<double> points_array(const std::vector<PoincareObserver::Point>& p) {
   py::array_t<double> out({static_cast<py::ssize_t>(p.size()), py::ssize_t{3}});
@@ -41,6 +46,11 @@ py::array_t<double> points_array(const std::vector<PoincareObserver::Point>& p) 
   return out;
 }
 }  // namespace
+
+IntegratorOptions interruptible(IntegratorOptions o) {
+  o.checkpoint = &check_signals;
+  return o;
+}
 
 void bind_simulate(py::module_& m) {
   auto td = py::class_<TangentialDither>(m, "TangentialDither", "Tangential dither D_T g(R_T t).")
@@ -81,7 +91,7 @@ void bind_simulate(py::module_& m) {
   add_keyword_init(model, "SimulationModel(**fields): C++ defaults for the fields not given.");
 
   using I = IntegratorOptions;
-  auto io = py::class_<I>(m, "IntegratorOptions", "Integrator settings (the checkpoint hook is not exposed).")
+  auto io = py::class_<I>(m, "IntegratorOptions", "Integrator settings. (The C++ checkpoint hook is not a field here: every run from Python\nchecks for Ctrl-C and other signals, so KeyboardInterrupt ends it.)")
                 .def(py::init<>())
                 .def_readwrite("method", &I::method, "'dop853' or 'dopri5'")
                 .def_readwrite("energy_balance", &I::energy_balance, "integrate the work of damping, friction and dither")
@@ -165,7 +175,7 @@ void bind_simulate(py::module_& m) {
       [](const M& sim, const SimState& initial, double t_end, const I& options, const std::vector<SimObserver*>& observers) {
         FanOut fan(observers);
         py::gil_scoped_release release;
-        return simulate(sim, initial, t_end, options, observers.empty() ? nullptr : &fan);
+        return simulate(sim, initial, t_end, interruptible(options), observers.empty() ? nullptr : &fan);
       },
       py::arg("model"), py::arg("initial"), py::arg("t_end"), py::arg("options") = I{},
       py::arg("observers") = std::vector<SimObserver*>{},

@@ -36,7 +36,13 @@ void bind_growth_rate(py::module_& m) {
                .def_readonly("status", &G::status, "of the perturbation run")
                .def_readonly("message", &G::message, "notes on the fit, or why there is none");
   with_repr(g);
-  m.def("estimate_growth_rate", &estimate_growth_rate, py::arg("model"), py::arg("slow_equilibrium"),
+  m.def(
+      "estimate_growth_rate",
+      [](const SimulationModel& model, double slow_equilibrium, O options) {
+        options.integrator = interruptible(options.integrator);
+        return estimate_growth_rate(model, slow_equilibrium, options);
+      },
+      py::arg("model"), py::arg("slow_equilibrium"),
         py::arg("options") = O{}, py::call_guard<py::gil_scoped_release>(),
         "`slow_equilibrium` is Z_bar = F mu_bar(v0) from averaging (15): it seeds the orbit's Newton search.");
 }
@@ -83,7 +89,12 @@ void bind_long_run(py::module_& m) {
            py::arg("t_end"), py::arg("options") = O{})
       .def("verdict", &LongRunObserver::verdict, py::arg("summary"),
            "The LongRun of the observed run; `summary` is what simulate() returned for it.");
-  m.def("classify_long_run", &classify_long_run, py::arg("model"), py::arg("initial"), py::arg("t_end"),
+  m.def(
+      "classify_long_run",
+      [](const SimulationModel& model, const SimState& initial, double t_end, const O& options, const IntegratorOptions& integrator) {
+        return classify_long_run(model, initial, t_end, options, interruptible(integrator));
+      },
+      py::arg("model"), py::arg("initial"), py::arg("t_end"),
         py::arg("options") = O{}, py::arg("integrator") = IntegratorOptions{}, py::call_guard<py::gil_scoped_release>(),
         "Simulates from `initial` to t_end and classifies the run.");
 }
@@ -132,11 +143,17 @@ void bind_floquet(py::module_& m) {
   m.def(
       "stroboscopic_map",
       [](const SimulationModel& model, double t0, const std::array<double, 2>& z, const IntegratorOptions& options) {
-        return stroboscopic_map(model, t0, z, options);
+        return stroboscopic_map(model, t0, z, interruptible(options));
       },
       py::arg("model"), py::arg("t0"), py::arg("z"), py::arg("options") = IntegratorOptions{},
       py::call_guard<py::gil_scoped_release>(), "P once from z = (x, x') at t0 (needs tangential dither).");
-  m.def("floquet_stability", &floquet_stability, py::arg("model"), py::arg("slow_equilibrium"), py::arg("options") = O{},
+  m.def(
+      "floquet_stability",
+      [](const SimulationModel& model, double slow_equilibrium, O options, const std::optional<std::array<double, 2>>& start) {
+        options.integrator = interruptible(options.integrator);
+        return floquet_stability(model, slow_equilibrium, options, start);
+      },
+      py::arg("model"), py::arg("slow_equilibrium"), py::arg("options") = O{},
         py::arg("start") = std::nullopt, py::call_guard<py::gil_scoped_release>(),
         "The forced periodic orbit and its Floquet multipliers; Newton from Z_bar = F mu_bar(v0) or `start`.");
 }
