@@ -89,6 +89,42 @@ add_executable(quench ${QUENCH_CLI_SOURCES})
 target_link_libraries(quench PRIVATE quench_app CLI11::CLI11 quench_warnings)
 endif()
 
+# --- the Python module (src/python/, pybind11): on when pybind11 and Python's headers are found ---
+# The interpreter: Debian's /usr/bin/python3 when it exists and none was named. It is the one
+# Debian's python3-numpy, -matplotlib, -pytest and -pybind11 install into; a pyenv or venv
+# python3 first in PATH (which FindPython would pick) lacks them, and the tests run on this one.
+# Cached, so scripts/setup.sh finds the same interpreter for its quench.pth.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the quench module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)  # after Python3: pybind11 then uses that interpreter
+endif()
+# AUTO (the default) is decided again at every configure, so installing pybind11 after a first
+# configure turns the module on; an option() would have cached that first OFF.
+set(QUENCH_BUILD_PYTHON AUTO CACHE STRING "Build the Python module into build/python/: AUTO (when pybind11 and Python3 headers are found), ON or OFF")
+set_property(CACHE QUENCH_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(QUENCH_BUILD_PYTHON STREQUAL "AUTO")
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(QUENCH_PYTHON ON)
+  else()
+    set(QUENCH_PYTHON OFF)
+    message(STATUS "quench: Python module off (needs python3-dev and pybind11-dev; scripts/setup.sh installs them)")
+  endif()
+elseif(QUENCH_BUILD_PYTHON)
+  set(QUENCH_PYTHON ON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "QUENCH_BUILD_PYTHON is ON but Python3 Development.Module or pybind11 was not found")
+  endif()
+else()
+  set(QUENCH_PYTHON OFF)
+endif()
+if(QUENCH_PYTHON)
+  message(STATUS "quench: Python module with ${Python3_EXECUTABLE} (${Python3_VERSION})")
+  add_subdirectory(src/python)
+endif()
+
 # --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
 include(CMakePackageConfigHelpers)
 install(TARGETS quench_lib quench_studies EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
