@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "averaging_kernels.hpp"
 #include "quench/error.hpp"
@@ -59,8 +60,7 @@ EffectiveFriction::EffectiveFriction(const FrictionLaw& law, const Waveform& wav
                                      const AveragingOptions& options)
     : law_(&law), a_T_(a_T) {
   require_nonnegative(a_T, "a_T");
-  require(options.panel_nodes >= 2 && options.panel_nodes <= 64, "panel_nodes", "must be in 2..64");
-  require(options.panel_resolution > 0.0 && options.panel_resolution <= 4.0, "panel_resolution", "must be in (0, 4]");
+  options.validate();
   if (a_T == 0.0) {
     kernel_ = std::make_unique<LawKernel>(law);
     return;
@@ -93,5 +93,12 @@ EffectiveFrictionPoint EffectiveFriction::evaluate(double v) const {
 }
 
 const char* EffectiveFriction::kernel_name() const { return kernel_->name(); }
+
+bool has_structured_kernel(const FrictionLaw& law) {
+  // the dispatcher's own choice for a representative column (the kernels depend on the law's
+  // family, not on the waveform or a_T)
+  const double a_T = law.velocity_scale();
+  return EffectiveFriction(law, Waveform::sine(), a_T).kernel_name() != std::string_view("quadrature");
+}
 
 }  // namespace quench

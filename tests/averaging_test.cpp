@@ -199,3 +199,18 @@ TEST_CASE("hard case: a_T/v_m up to 5000 (scaled e^-x I0(x), Dawson) is finite a
       }
     }
 }
+
+TEST_CASE("has_structured_kernel: the paper's two families have one, any other law uses quadrature", "[averaging]") {
+  CHECK(has_structured_kernel(stribeck));
+  CHECK(has_structured_kernel(decreasing));
+  // a law of neither family: only general quadrature averages it
+  struct Plateau final : FrictionLaw {
+    std::string name() const override { return "plateau"; }
+    double mu_plus(double w) const override { return 0.3 + 0.1 / (1.0 + w * w); }
+    double dmu_plus(double w) const override { return -0.2 * w / ((1.0 + w * w) * (1.0 + w * w)); }
+    double velocity_scale() const override { return 1.0; }
+    std::vector<LawParameter> parameters() const override { return {}; }
+  } plateau;
+  CHECK_FALSE(has_structured_kernel(plateau));
+  CHECK(std::string(EffectiveFriction(plateau, Waveform::sine(), 0.5).kernel_name()) == "quadrature");
+}

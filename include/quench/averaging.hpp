@@ -115,4 +115,8 @@ double decreasing_log_integral(const Waveform& waveform, double kappa, const Ave
 /// Sign change τ1 ∈ [0, π/2] of u = w + a_T G(τ) for 0 ≤ w < a_T G_max (H(τ1) = G_max − w/a_T).
 double sign_change_time(const Waveform& waveform, double a_T, double w);
 
+/// True when the averaging dispatcher has a structured kernel for the law's family (Stribeck,
+/// decreasing: fast enough for full maps), false when it falls back on general quadrature.
+bool has_structured_kernel(const FrictionLaw& law);
+
 }  // namespace quench

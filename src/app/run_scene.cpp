@@ -49,8 +49,7 @@ SceneResults run_scene(const Scene& scene, const ProgressFactory& progress) {
       rethrow_in_optimize(scene, e);
     }
     // The map draws the optimum of the largest K against the named waveforms (laws with a map).
-    const bool mapped_law = dynamic_cast<const StribeckLaw*>(built.law.get()) != nullptr ||
-                            dynamic_cast<const DecreasingLaw*>(built.law.get()) != nullptr;
+    const bool mapped_law = has_structured_kernel(*built.law);
     if (scene.map && mapped_law)
       if (auto w = optimum_waveform(r.scene, *r.optimize)) {
         r.optimize->map_waveform = w->label;
