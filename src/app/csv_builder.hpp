@@ -1,6 +1,7 @@
 #pragma once
 // The CSV text builder shared by every report: one row at a time, numbers in shortest
-// round-trip form, empty fields for values that do not exist (never nan/inf).
+// round-trip form (or `digits` significant digits, output_detail.hpp), empty fields for values
+// that do not exist (never nan/inf).
 #include <string>
 
 #include "app/reports.hpp"
@@ -9,14 +10,15 @@ namespace quench::app {
 
 class Csv {
  public:
-  explicit Csv(const std::string& header) { text_ = header + "\n"; }
+  explicit Csv(const std::string& header, int digits = 0) : digits_(digits) { text_ = header + "\n"; }
   Csv& field(const std::string& s) {
     if (!first_) text_ += ",";
     first_ = false;
     text_ += s;  // labels are validated free of commas and quotes
     return *this;
   }
-  Csv& num(double x) { return field(csv_number(x)); }
+  Csv& num(double x) { return field(csv_number(x, digits_)); }
+  Csv& num_if(bool defined, double x) { return defined ? num(x) : field(""); }
   Csv& integer(long long x) { return field(std::to_string(x)); }
   void end() {
     text_ += "\n";
@@ -26,6 +28,7 @@ class Csv {
 
  private:
   std::string text_;
+  int digits_;
   bool first_ = true;
 };
 

@@ -3,15 +3,18 @@
 #include <algorithm>
 
 #include "app/csv_builder.hpp"
+#include "app/output_detail.hpp"
 
 namespace quench::app {
 
 namespace {
 
 constexpr std::size_t max_panels = 6;
+static_assert(series_rows_per_run < plot_points_per_run, "the reduced series needs no plot copy");
 
 bool series_too_long(const SceneResults& r) {
-  if (!r.scene.simulate->outputs.series) return false;
+  // The reduced time_series.csv is already bounded (series_rows_per_run < plot_points_per_run).
+  if (!r.scene.simulate->outputs.series || !r.scene.full_data) return false;
   for (std::size_t i : simulate_panel_runs(*r.simulate, true, false))
     if (r.simulate->runs[i].series.size() > plot_points_per_run) return true;
   return false;
@@ -26,7 +29,7 @@ bool poincare_too_long(const SceneResults& r) {
 
 OutputFile points_csv(const SceneResults& r, const std::string& name, bool series) {
   const double from = poincare_plot_from(*r.scene.simulate);
-  Csv c("run,v0,waveform,D_T,t,x,v");
+  Csv c("run,v0,waveform,D_T,t,x,v", data_digits(r.scene));
   for (std::size_t i : simulate_panel_runs(*r.simulate, series, !series)) {
     const SimRun& run = r.simulate->runs[i];
     const auto points = series ? decimate_min_max(run.series, plot_points_per_run)

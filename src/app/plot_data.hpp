@@ -1,8 +1,9 @@
 #pragma once
 // What the [simulate] plots draw, kept small so gnuplot's time stays bounded however long the run:
 // the runs shown as panels, a min/max decimation of long histories, and the Poincaré section's
-// tail (the transient skipped, as the long-run classifier skips it). The full data stays in
-// time_series.csv and poincare.csv; the plots read *_plot.csv copies only when those are larger.
+// tail (the transient skipped, as the long-run classifier skips it). With full data
+// (output_detail.hpp) time_series.csv and poincare.csv hold every point and the plots read
+// *_plot.csv copies when those are larger; by default time_series.csv is itself bounded.
 #include <cstddef>
 #include <string>
 #include <vector>

@@ -1,13 +1,15 @@
+#include <algorithm>
 #include <cmath>
 
 #include "app/boundary_branches.hpp"
 #include "app/csv_builder.hpp"
+#include "app/output_detail.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
 
 namespace quench::app {
 
-std::string csv_number(double x) { return std::isfinite(x) ? format_number(x) : std::string(); }
+std::string csv_number(double x, int digits) { return std::isfinite(x) ? format_number(x, digits) : std::string(); }
 
 namespace {
 
@@ -16,8 +18,6 @@ namespace {
 /// its ripple is under a pixel), at half the file of 513
 constexpr int optimum_samples = 257;
 
-
-std::string empty_or(bool defined, double x) { return defined ? csv_number(x) : std::string(); }
 
 void optimize_row(Csv& c, int K, const OptimizeRun& run) {
   const OptimizationResult& r = run.result;
@@ -32,7 +32,7 @@ void optimize_row(Csv& c, int K, const OptimizeRun& run) {
   c.integer(s.evaluations).end();
 }
 
-void optimize_files(const OptimizeOutput& o, std::vector<OutputFile>& files) {
+void optimize_files(const OptimizeOutput& o, int digits, std::vector<OutputFile>& files) {
   Csv runs("K,solver,objective,G_max,mean_G2,peak,rms,l2_to_square,gap,worst_violation,termination,seconds,"
            "objective_seconds,rounds,evaluations");
   for (const auto& row : o.rows) {
@@ -45,7 +45,7 @@ void optimize_files(const OptimizeOutput& o, std::vector<OutputFile>& files) {
     for (std::size_t j = 0; j < row.primary.result.b.size(); ++j)
       coefficients.integer(row.harmonics).integer(static_cast<long long>(2 * j + 1)).num(row.primary.result.b[j]).end();
   files.push_back({"coefficients.csv", coefficients.take()});
-  Csv waves("K,t,g,G");
+  Csv waves("K,t,g,G", digits);  // drawn only: the exact optimum is in coefficients.csv
   const std::vector<double> t = linspace(0.0, 2.0 * M_PI, optimum_samples);
   for (const auto& row : o.rows) {
     if (row.primary.result.b.empty()) continue;
@@ -85,11 +85,11 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     }
   }
   if (r.friction_curves) {
-    Csv c("waveform,a_T,v,mu_bar,slope");
+    Csv c("waveform,a_T,v,mu_bar,slope", data_digits(r.scene));
     for (const auto& curve : r.friction_curves->curves)
       for (const auto& p : curve.points) {
         c.field(curve.waveform).num(curve.a_T).num(p.v);
-        c.field(empty_or(p.defined, p.mu_bar)).field(empty_or(p.defined && !p.singular, p.slope)).end();
+        c.num_if(p.defined, p.mu_bar).num_if(p.defined && !p.singular, p.slope).end();
       }
     files.push_back({"friction_curves.csv", c.take()});
   }
@@ -107,11 +107,14 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     files.push_back({"points.csv", c.take()});
   }
   if (r.map) {
-    Csv m("waveform,a_T,v0,D,unstable");
+    Csv m("waveform,a_T,v0,D,unstable", data_digits(r.scene));
     for (const auto& w : r.map->waveforms) {
       const std::size_t nv = w.map.v0.size();
-      for (std::size_t i = 0; i < w.map.a_T.size(); ++i)
-        for (std::size_t j = 0; j < nv; ++j) {
+      // Reduced: every s-th cell of each axis, computed values only (no resampling).
+      const std::size_t full = r.scene.full_data ? std::max(w.map.a_T.size(), nv) : map_cells_per_axis;
+      const std::size_t si = grid_stride(w.map.a_T.size(), full), sj = grid_stride(nv, full);
+      for (std::size_t i = 0; i < w.map.a_T.size(); i += si)
+        for (std::size_t j = 0; j < nv; j += sj) {
           const double D = w.map.D[i * nv + j];
           m.field(w.waveform).num(w.map.a_T[i]).num(w.map.v0[j]).num(D).integer(D < 0.0 ? 1 : 0).end();
         }
@@ -136,7 +139,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
       files.push_back({"boundaries.csv", b.take()});
     }
   }
-  if (r.optimize) optimize_files(*r.optimize, files);
+  if (r.optimize) optimize_files(*r.optimize, data_digits(r.scene), files);
   if (r.optimize && !r.optimize->robust.empty()) robust_csv_file(*r.optimize, files);
   if (r.optimize && r.optimize->verify) files.push_back(convergence_csv(*r.optimize->verify, "optimize_verify.csv"));
   if (r.simulate) simulate_csv_files(r, files);

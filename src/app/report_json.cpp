@@ -286,7 +286,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
 
 json inputs_json(const Scene& s, const std::vector<WaveformInfo>& infos) {
   json j;
-  j["scene"] = {{"name", s.name}, {"title", s.title}, {"description", s.description}};
+  j["scene"] = {{"name", s.name}, {"title", s.title}, {"description", s.description}, {"full_data", s.full_data}};
   j["system"] = {{"zeta", json_number(s.system.zeta)}, {"F", json_number(s.system.F)}};
   json friction{{"law", s.friction.law}};
   for (const auto& p : s.friction.parameters) friction[p.name] = json_number(p.value);

@@ -296,12 +296,15 @@ std::string first_error_line(const std::string& output, const std::string& scrip
   return !warning.empty() ? warning : first;
 }
 
-/// Runs `gnuplot script_name` in `directory`, output into `log`; returns its wait status, or -1
-/// if it could not start. On an interrupt, stops gnuplot and throws Interrupted.
-int spawn_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name, const fs::path& log) {
+/// Runs `program args...` in `directory`, output into `log`; returns its wait status, or -1
+/// if it could not start. On an interrupt, stops it and throws Interrupted (naming `what`).
+int spawn_in(const fs::path& executable, const std::vector<std::string>& args, const fs::path& directory, const fs::path& log,
+             const std::string& what) {
   // Everything the child needs is prepared before fork(): after it, only async-signal-safe calls.
-  const std::string program = gnuplot.string(), dir = directory.string(), log_path = log.string();
-  std::vector<char*> argv{const_cast<char*>("gnuplot"), const_cast<char*>(script_name.c_str()), nullptr};
+  const std::string program = executable.string(), dir = directory.string(), log_path = log.string();
+  std::vector<char*> argv{const_cast<char*>(program.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -325,7 +328,7 @@ int spawn_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std:
       kill(pid, SIGKILL);
       while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
       }
-      throw Interrupted{"plotting " + script_name};
+      throw Interrupted{what};
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -335,7 +338,7 @@ int spawn_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std:
 
 std::string run_gnuplot(const fs::path& gnuplot, const fs::path& directory, const std::string& script_name, std::string* log) {
   const fs::path log_file = directory / ".gnuplot.log";
-  const int status = spawn_gnuplot(gnuplot, directory, script_name, log_file);
+  const int status = spawn_in(gnuplot, {script_name}, directory, log_file, "plotting " + script_name);
   std::string output;
   {
     std::ifstream in(log_file);
@@ -364,7 +367,21 @@ std::string make_plot(const fs::path& gnuplot, const fs::path& directory, const 
   if (problem.empty() && !fs::exists(image, ec)) problem = "gnuplot wrote no " + image_name;
   if (problem.empty() && fs::file_size(image, ec) == 0) problem = "gnuplot wrote an empty " + image_name;
   if (!problem.empty()) fs::remove(image, ec);  // a broken image is not kept
+  else shrink_png(directory, image_name);
   return problem;
+}
+
+void shrink_png(const fs::path& directory, const std::string& image_name) {
+  static const fs::path pngquant = find_on_path("pngquant");
+  if (pngquant.empty()) return;
+  // 256 colours hold every shade an antialiased plot has (the image looks the same) at ~40% of
+  // cairo's truecolour file. pngquant is deterministic; on any failure (or a larger file, or
+  // quality below 80) it leaves the image as it is.
+  const fs::path log = directory / ".pngquant.log";
+  spawn_in(pngquant, {"--quality=80-100", "--strip", "--skip-if-larger", "--force", "--output", image_name, image_name}, directory,
+           log, "shrinking " + image_name);
+  std::error_code ec;
+  fs::remove(log, ec);
 }
 
 }  // namespace quench::app

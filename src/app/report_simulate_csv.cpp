@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/csv_builder.hpp"
+#include "app/output_detail.hpp"
 #include "app/plot_data.hpp"
 #include "app/reports.hpp"
 #include "quench/error.hpp"
@@ -21,11 +22,13 @@ void run_prefix(Csv& c, std::size_t i, const SimRun& r) {
   c.integer(static_cast<long long>(i)).num(r.v0).field(run_waveform(r)).num(r.D_T);
 }
 
+/// One file of points per run; `max_rows` > 0 decimates each run's points (min/max per bucket:
+/// the extremes, so the envelope of a fast oscillation, survive).
 void points_file(const SimulateOutput& out, std::vector<SimPoint> SimRun::*member, const std::string& name,
-                 const std::string& columns, bool with_y, std::vector<OutputFile>& files) {
-  Csv c("run,v0,waveform,D_T," + columns);
+                 const std::string& columns, bool with_y, int digits, std::size_t max_rows, std::vector<OutputFile>& files) {
+  Csv c("run,v0,waveform,D_T," + columns, digits);
   for (std::size_t i = 0; i < out.runs.size(); ++i)
-    for (const auto& p : out.runs[i].*member) {
+    for (const auto& p : max_rows ? decimate_min_max(out.runs[i].*member, max_rows) : out.runs[i].*member) {
       run_prefix(c, i, out.runs[i]);
       c.num(p.t).num(p.x);
       if (with_y) c.num(p.y);
@@ -69,9 +72,12 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   }
   files.push_back({"runs.csv", runs.take()});
   // time_series.csv, not series.csv: [table] already writes series.csv (band-limited square series).
-  if (o.series) points_file(out, &SimRun::series, "time_series.csv", "t,x,v", true, files);
-  if (o.poincare) points_file(out, &SimRun::poincare, "poincare.csv", "t,x,v", true, files);
-  if (o.envelope) points_file(out, &SimRun::envelope, "envelope.csv", "t,x_mean", false, files);
+  // Reduced by default (output_detail.hpp); Poincaré points are events, so only their digits are.
+  const int digits = data_digits(r.scene);
+  const std::size_t series_rows = r.scene.full_data ? 0 : series_rows_per_run;
+  if (o.series) points_file(out, &SimRun::series, "time_series.csv", "t,x,v", true, digits, series_rows, files);
+  if (o.poincare) points_file(out, &SimRun::poincare, "poincare.csv", "t,x,v", true, digits, 0, files);
+  if (o.envelope) points_file(out, &SimRun::envelope, "envelope.csv", "t,x_mean", false, digits, 0, files);
   if (!out.sweeps.empty()) {
     Csv c("v0,waveform,D_T,a_T,rate,rate_uncertainty,averaging_rate,long_run_state,oscillating,long_run_spread,run,"
           "sticks_per_period");

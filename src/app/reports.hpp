@@ -46,9 +46,13 @@ std::filesystem::path find_on_path(const std::string& name);
 std::string run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& directory,
                         const std::string& script_name, std::string* log = nullptr);
 /// run_gnuplot, then checks that IMAGE exists and is not empty; on any failure removes whatever
-/// image was written (a broken plot is never kept) and returns the one-line reason.
+/// image was written (a broken plot is never kept) and returns the one-line reason; else shrink_png.
 std::string make_plot(const std::filesystem::path& gnuplot, const std::filesystem::path& directory,
                       const std::string& script_name, const std::string& image_name, std::string* log = nullptr);
+
+/// Re-encodes IMAGE (in `directory`) with pngquant's 256-colour palette when pngquant is on PATH;
+/// leaves it untouched otherwise or when that fails.
+void shrink_png(const std::filesystem::path& directory, const std::string& image_name);
 
 // ---- console ----
 /// A short human-readable summary of what was computed and the key numbers.
@@ -156,8 +160,9 @@ std::string text_number(double x, int precision);
 std::string pad(const std::string& s, std::size_t width);
 /// "[lo, hi] U [lo, hi]" with text_number(·, precision), or "none".
 std::string intervals_text(const std::vector<Interval>& v, int precision);
-/// Shortest round-trip text of a double for CSV files ("" for a non-finite value).
-std::string csv_number(double x);
+/// Shortest round-trip text of a double for CSV files ("" for a non-finite value); with
+/// `digits` > 0, rounded to that many significant digits instead.
+std::string csv_number(double x, int digits = 0);
 /// A gnuplot single-quoted string literal ('' escapes a quote, newlines become spaces).
 std::string gnuplot_quote(const std::string& s);
 

@@ -297,6 +297,9 @@ struct Scene {
   std::string name;         ///< results go to <out>/<name>/
   std::string title;
   std::string description;  ///< the comment lines at the top of the file
+  /// [scene] full_data (or `run --full-data`): every row and digit in the data files; by default
+  /// long series and maps are written at the resolution their plot needs (output_detail.hpp).
+  bool full_data = false;
   SystemParams system;
   FrictionSpec friction;
   std::vector<WaveformSpec> waveforms;

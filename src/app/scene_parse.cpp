@@ -674,9 +674,10 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
 
   if (auto t = sub_table(root, "scene", scene)) {
     Section s(*t, "scene", scene);
-    s.allow({"name", "title"});
+    s.allow({"name", "title", "full_data"});
     if (auto n = s.string("name")) scene.name = *n;
     if (auto ti = s.string("title")) scene.title = *ti;
+    if (auto fd = s.boolean("full_data")) scene.full_data = *fd;
   }
   if (auto t = sub_table(root, "system", scene)) {
     Section s(*t, "system", scene);

@@ -1,0 +1,29 @@
+#pragma once
+// How much of the computed data the default results write. Long series and maps are written at
+// the resolution their plot needs and with plot_digits significant digits, which keeps results/
+// small (tests/results_size.sh); [scene] full_data = true or `run --full-data` writes every row
+// in shortest round-trip form. Summaries (result.json, runs, intervals, thresholds, boundaries)
+// are always complete.
+#include <cstddef>
+
+#include "app/scene.hpp"
+
+namespace quench::app {
+
+/// Significant digits of the reduced files: a plot resolves ~1e-3 of its axis, and no quantity in
+/// them is read back at more than 6 digits (tests and README numbers read the summaries).
+constexpr int plot_digits = 6;
+/// Rows per run of the reduced time_series.csv (min/max decimation: the envelope a ~1000-px panel draws).
+constexpr std::size_t series_rows_per_run = 800;
+/// Cells per axis of the reduced map.csv (the plot draws the traced boundaries, not the cells).
+constexpr std::size_t map_cells_per_axis = 25;
+
+/// Digits for Csv: 0 = shortest round-trip (full data), else plot_digits.
+inline int data_digits(const Scene& scene) { return scene.full_data ? 0 : plot_digits; }
+
+/// The stride that keeps at most `max_count` of `count` grid points (1 when they fit).
+inline std::size_t grid_stride(std::size_t count, std::size_t max_count) {
+  return count <= max_count ? 1 : (count + max_count - 1) / max_count;
+}
+
+}  // namespace quench::app
