@@ -7,10 +7,12 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
           coinor-libipopt-dev catch2 libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox pngquant libopenmpi-dev openmpi-bin)
 # libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
 # Debian's reference BLAS made that 2-3x slower (README, "Optimisation"). Serial, so results do
 # not depend on a thread count.
+# pngquant: plots are re-encoded with a 256-colour palette (same look, ~40% of the file), which
+# keeps the committed results/ under 5 MB (tests/results_size.sh).
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

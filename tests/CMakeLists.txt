@@ -34,3 +34,6 @@ endif()
 add_test(NAME install_and_build_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_and_build_consumer PROPERTIES TIMEOUT 300)
+
+# The committed results/ stay under 5 MB (reduced output by default, README "Results").
+add_test(NAME results_size COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results_size.sh ${PROJECT_SOURCE_DIR})

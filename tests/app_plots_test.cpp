@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/boundary_branches.hpp"
+#include "app/output_detail.hpp"
 #include "app/plot_data.hpp"
 #include "app/reports.hpp"
 #include "app_test_util.hpp"
@@ -196,12 +197,19 @@ TEST_CASE("app plots: min/max decimation is bounded and keeps the extremes, ends
 
 TEST_CASE("app plots: a long simulation's plots read bounded data; Poincare skips the transient; one x scale",
           "[app][plots]") {
-  const SceneResults r = run(long_simulation);
+  Scene scene = parse_scene_string(long_simulation, "plots.toml");
+  scene.full_data = true;
+  SceneResults r = run_scene(scene);
   REQUIRE(r.simulate->runs.size() == 2);
   REQUIRE(r.simulate->runs[0].series.size() > 20000);  // 600 / 0.02
+  // By default time_series.csv is itself bounded and the plot reads it.
+  r.scene.full_data = false;
+  CHECK(rows(csv(csv_files(r), "time_series.csv").content).size() <= 2 * series_rows_per_run);
+  CHECK_THAT(script(plot_scripts(r), "displacement.gp").content, Catch::Contains("plot 'time_series.csv'"));
+  r.scene.full_data = true;
   const auto files = csv_files(r);
   const auto scripts = plot_scripts(r);
-  // The plot reads the reduced copy: at most plot_points_per_run rows per run; the full file stays.
+  // Full data: the plot reads the reduced copy, at most plot_points_per_run rows per run.
   const auto full = rows(csv(files, "time_series.csv").content);
   const auto reduced = rows(csv(files, "time_series_plot.csv").content);
   CHECK(full.size() == r.simulate->runs[0].series.size() + r.simulate->runs[1].series.size());
