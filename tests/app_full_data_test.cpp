@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One run (D_T = 0), 3001 series points (t = 0 .. 300 every 0.1) and a 40 x 40 map.
+// One run (D_T = 0), 3001 series points (t = 0 .. 300 every 0.1), a 40 x 40 map and a
+// friction curve of 401 points.
 const std::string scene_text = R"(
 [friction]
 law = "stribeck"
@@ -24,6 +25,10 @@ mu_m = 0.29
 v_m = 0.2
 [[waveform]]
 shape = "sine"
+[friction_curves]
+a_T_over_v_m = [0.5]
+v_range = [-0.6, 0.6]
+points = 401
 [map]
 a_T_range = [0.0, 0.25]
 v0_range = [0.0, 0.25]
@@ -82,13 +87,15 @@ TEST_CASE("app: results are reduced by default and complete with --full-data or 
                               "key");
 
   CHECK(data_rows(reduced / "time_series.csv") <= series_rows_per_run);
-  CHECK(data_rows(reduced / "map.csv") == 20 * 20);  // every other cell of 40 (at most 25 a side)
+  CHECK(data_rows(reduced / "map.csv") == 20 * 20);  // every other cell of 40 (at most 20 a side)
+  CHECK(data_rows(reduced / "friction_curves.csv") == curve_points);  // every other point, both ends
   CHECK(most_digits(reduced / "map.csv") <= static_cast<std::size_t>(plot_digits));
   CHECK(!fs::exists(reduced / "time_series_plot.csv"));  // the plot reads the bounded file itself
   for (const fs::path& full : {flag, key}) {
     INFO(full.string());
     CHECK(data_rows(full / "time_series.csv") == 3001);
     CHECK(data_rows(full / "map.csv") == 40 * 40);
+    CHECK(data_rows(full / "friction_curves.csv") == 401);
     CHECK(most_digits(full / "map.csv") > static_cast<std::size_t>(plot_digits));  // shortest round-trip
     CHECK(read_file(full / "time_series.csv") == read_file(flag / "time_series.csv"));
   }

@@ -13,10 +13,13 @@ namespace quench::app {
 /// Significant digits of the reduced files: a plot resolves ~1e-3 of its axis, and no quantity in
 /// them is read back at more than 6 digits (tests and README numbers read the summaries).
 constexpr int plot_digits = 6;
-/// Rows per run of the reduced time_series.csv (min/max decimation: the envelope a ~1000-px panel draws).
-constexpr std::size_t series_rows_per_run = 800;
+/// Rows per run of the reduced time_series.csv (min/max decimation: the envelope that a ~1000-px
+/// panel draws of a run sampled every period or so); only the runs drawn as panels are written.
+constexpr std::size_t series_rows_per_run = 500;
+/// Points per curve of the reduced friction_curves.csv (the panels are ~360 px wide).
+constexpr std::size_t curve_points = 201;
 /// Cells per axis of the reduced map.csv (the plot draws the traced boundaries, not the cells).
-constexpr std::size_t map_cells_per_axis = 25;
+constexpr std::size_t map_cells_per_axis = 20;
 
 /// Digits for Csv: 0 = shortest round-trip (full data), else plot_digits.
 inline int data_digits(const Scene& scene) { return scene.full_data ? 0 : plot_digits; }
@@ -25,5 +28,8 @@ inline int data_digits(const Scene& scene) { return scene.full_data ? 0 : plot_d
 inline std::size_t grid_stride(std::size_t count, std::size_t max_count) {
   return count <= max_count ? 1 : (count + max_count - 1) / max_count;
 }
+
+/// Whether point `i` of `count` is written at `stride`: every stride-th and the last (a curve's end).
+inline bool keep_point(std::size_t i, std::size_t count, std::size_t stride) { return i % stride == 0 || i + 1 == count; }
 
 }  // namespace quench::app

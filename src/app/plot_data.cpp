@@ -21,7 +21,8 @@ bool series_too_long(const SceneResults& r) {
 }
 
 bool poincare_too_long(const SceneResults& r) {
-  if (!r.scene.simulate->outputs.poincare) return false;
+  // The reduced poincare.csv is already the bounded tail.
+  if (!r.scene.simulate->outputs.poincare || !r.scene.full_data) return false;
   for (std::size_t i : simulate_panel_runs(*r.simulate, false, true))
     if (r.simulate->runs[i].poincare.size() > plot_points_per_run) return true;
   return false;

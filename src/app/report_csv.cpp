@@ -86,11 +86,15 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
   }
   if (r.friction_curves) {
     Csv c("waveform,a_T,v,mu_bar,slope", data_digits(r.scene));
-    for (const auto& curve : r.friction_curves->curves)
-      for (const auto& p : curve.points) {
+    for (const auto& curve : r.friction_curves->curves) {
+      const std::size_t n = curve.points.size(), stride = r.scene.full_data || n < 2 ? 1 : grid_stride(n - 1, curve_points - 1);  // intervals
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!keep_point(k, n, stride)) continue;
+        const auto& p = curve.points[k];
         c.field(curve.waveform).num(curve.a_T).num(p.v);
         c.num_if(p.defined, p.mu_bar).num_if(p.defined && !p.singular, p.slope).end();
       }
+    }
     files.push_back({"friction_curves.csv", c.take()});
   }
   if (r.intervals) {

@@ -1,5 +1,6 @@
 // CSV files of [simulate]: runs.csv (one row per run), time_series.csv, poincare.csv,
 // envelope.csv (requested outputs only) and sweep.csv (D_T sweeps).
+#include <algorithm>
 #include <cmath>
 
 #include "app/csv_builder.hpp"
@@ -22,18 +23,21 @@ void run_prefix(Csv& c, std::size_t i, const SimRun& r) {
   c.integer(static_cast<long long>(i)).num(r.v0).field(run_waveform(r)).num(r.D_T);
 }
 
-/// One file of points per run; `max_rows` > 0 decimates each run's points (min/max per bucket:
-/// the extremes, so the envelope of a fast oscillation, survive).
-void points_file(const SimulateOutput& out, std::vector<SimPoint> SimRun::*member, const std::string& name,
-                 const std::string& columns, bool with_y, int digits, std::size_t max_rows, std::vector<OutputFile>& files) {
+/// One file of points, all runs or `panels` only; `reduce` maps a run's points to those written.
+template <class Reduce>
+void points_file(const SimulateOutput& out, const std::vector<std::size_t>& panels, std::vector<SimPoint> SimRun::*member,
+                 const std::string& name, const std::string& columns, bool with_y, int digits, Reduce reduce,
+                 std::vector<OutputFile>& files) {
   Csv c("run,v0,waveform,D_T," + columns, digits);
-  for (std::size_t i = 0; i < out.runs.size(); ++i)
-    for (const auto& p : max_rows ? decimate_min_max(out.runs[i].*member, max_rows) : out.runs[i].*member) {
+  for (std::size_t i = 0; i < out.runs.size(); ++i) {
+    if (!panels.empty() && std::find(panels.begin(), panels.end(), i) == panels.end()) continue;
+    for (const auto& p : reduce(out.runs[i].*member)) {
       run_prefix(c, i, out.runs[i]);
       c.num(p.t).num(p.x);
       if (with_y) c.num(p.y);
       c.end();
     }
+  }
   files.push_back({name, c.take()});
 }
 
@@ -72,12 +76,24 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   }
   files.push_back({"runs.csv", runs.take()});
   // time_series.csv, not series.csv: [table] already writes series.csv (band-limited square series).
-  // Reduced by default (output_detail.hpp); Poincaré points are events, so only their digits are.
+  // Reduced by default (output_detail.hpp): the series of the runs drawn as panels, min/max
+  // decimated (extremes kept); the Poincare tail the plot and the long-run verdict use.
   const int digits = data_digits(r.scene);
-  const std::size_t series_rows = r.scene.full_data ? 0 : series_rows_per_run;
-  if (o.series) points_file(out, &SimRun::series, "time_series.csv", "t,x,v", true, digits, series_rows, files);
-  if (o.poincare) points_file(out, &SimRun::poincare, "poincare.csv", "t,x,v", true, digits, 0, files);
-  if (o.envelope) points_file(out, &SimRun::envelope, "envelope.csv", "t,x_mean", false, digits, 0, files);
+  const bool full = r.scene.full_data;
+  const auto all = [](const std::vector<SimPoint>& p) { return p; };
+  const auto series = [](const std::vector<SimPoint>& p) { return decimate_min_max(p, series_rows_per_run); };
+  const double from = poincare_plot_from(*r.scene.simulate);
+  const auto tail = [from](const std::vector<SimPoint>& p) { return tail_points(p, from, plot_points_per_run); };
+  const std::vector<std::size_t> every, panels = full ? every : simulate_panel_runs(out, true, false);
+  if (o.series) {
+    if (full) points_file(out, every, &SimRun::series, "time_series.csv", "t,x,v", true, 0, all, files);
+    else points_file(out, panels, &SimRun::series, "time_series.csv", "t,x,v", true, digits, series, files);
+  }
+  if (o.poincare) {
+    if (full) points_file(out, every, &SimRun::poincare, "poincare.csv", "t,x,v", true, 0, all, files);
+    else points_file(out, every, &SimRun::poincare, "poincare.csv", "t,x,v", true, digits, tail, files);
+  }
+  if (o.envelope) points_file(out, every, &SimRun::envelope, "envelope.csv", "t,x_mean", false, digits, all, files);
   if (!out.sweeps.empty()) {
     Csv c("v0,waveform,D_T,a_T,rate,rate_uncertainty,averaging_rate,long_run_state,oscillating,long_run_spread,run,"
           "sticks_per_period");
