@@ -11,7 +11,7 @@ packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlo
 # libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
 # Debian's reference BLAS made that 2-3x slower (README, "Optimisation"). Serial, so results do
 # not depend on a thread count.
-# pngquant: plots are re-encoded with a 256-colour palette (same look, ~40% of the file), which
+# pngquant: plots are re-encoded with a 256-colour palette (same look, ~35% of the file), which
 # keeps the committed results/ under 5 MB (tests/results_size.sh).
 missing=()
 for p in "${packages[@]}"; do

@@ -13,9 +13,10 @@ namespace quench::app {
 /// Significant digits of the reduced files: a plot resolves ~1e-3 of its axis, and no quantity in
 /// them is read back at more than 6 digits (tests and README numbers read the summaries).
 constexpr int plot_digits = 6;
-/// Rows per run of the reduced time_series.csv (min/max decimation: the envelope that a ~1000-px
-/// panel draws of a run sampled every period or so); only the runs drawn as panels are written.
-constexpr std::size_t series_rows_per_run = 500;
+/// Rows per run of the reduced time_series.csv: a min and a max per pixel column of a ~500-px
+/// panel (fewer visibly thin out the solid band a fast oscillation draws); only the runs drawn as
+/// panels are written.
+constexpr std::size_t series_rows_per_run = 1000;
 /// Points per curve of the reduced friction_curves.csv (the panels are ~360 px wide).
 constexpr std::size_t curve_points = 201;
 /// Cells per axis of the reduced map.csv (the plot draws the traced boundaries, not the cells).

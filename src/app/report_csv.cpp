@@ -1,5 +1,5 @@
-#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/boundary_branches.hpp"
 #include "app/csv_builder.hpp"
@@ -87,7 +87,9 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
   if (r.friction_curves) {
     Csv c("waveform,a_T,v,mu_bar,slope", data_digits(r.scene));
     for (const auto& curve : r.friction_curves->curves) {
-      const std::size_t n = curve.points.size(), stride = r.scene.full_data || n < 2 ? 1 : grid_stride(n - 1, curve_points - 1);  // intervals
+      // Reduced: every s-th point (s counts the intervals between points), both ends kept.
+      const std::size_t n = curve.points.size();
+      const std::size_t stride = r.scene.full_data || n < 2 ? 1 : grid_stride(n - 1, curve_points - 1);
       for (std::size_t k = 0; k < n; ++k) {
         if (!keep_point(k, n, stride)) continue;
         const auto& p = curve.points[k];
@@ -115,8 +117,8 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
     for (const auto& w : r.map->waveforms) {
       const std::size_t nv = w.map.v0.size();
       // Reduced: every s-th cell of each axis, computed values only (no resampling).
-      const std::size_t full = r.scene.full_data ? std::max(w.map.a_T.size(), nv) : map_cells_per_axis;
-      const std::size_t si = grid_stride(w.map.a_T.size(), full), sj = grid_stride(nv, full);
+      const std::size_t cap = r.scene.full_data ? std::numeric_limits<std::size_t>::max() : map_cells_per_axis;
+      const std::size_t si = grid_stride(w.map.a_T.size(), cap), sj = grid_stride(nv, cap);
       for (std::size_t i = 0; i < w.map.a_T.size(); i += si)
         for (std::size_t j = 0; j < nv; j += sj) {
           const double D = w.map.D[i * nv + j];

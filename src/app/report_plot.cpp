@@ -372,13 +372,14 @@ std::string make_plot(const fs::path& gnuplot, const fs::path& directory, const 
 }
 
 void shrink_png(const fs::path& directory, const std::string& image_name) {
-  static const fs::path pngquant = find_on_path("pngquant");
+  const fs::path pngquant = find_on_path("pngquant");
   if (pngquant.empty()) return;
-  // 256 colours hold every shade an antialiased plot has (the image looks the same) at ~40% of
-  // cairo's truecolour file. pngquant is deterministic; on any failure (or a larger file, or
-  // quality below 80) it leaves the image as it is.
+  // A palette of at most 256 colours holds the shades an antialiased plot has (the image looks the
+  // same; checked on the heatmaps and the dense series) at ~35% of cairo's truecolour file.
+  // pngquant is deterministic; on any failure (or a larger file, or quality below 70) it leaves
+  // the image as it is.
   const fs::path log = directory / ".pngquant.log";
-  spawn_in(pngquant, {"--quality=80-100", "--strip", "--skip-if-larger", "--force", "--output", image_name, image_name}, directory,
+  spawn_in(pngquant, {"--quality=70-95", "--strip", "--skip-if-larger", "--force", "--output", image_name, image_name}, directory,
            log, "shrinking " + image_name);
   std::error_code ec;
   fs::remove(log, ec);
