@@ -13,8 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string map_scene(int cells) {
-  return "[scene]\nname = \"costly\"\n[[waveform]]\nshape = \"sine\"\n[map]\na_T_range = [0.0, 0.25]\n"
+std::string map_scene(int cells, bool full_data = false) {
+  return "[scene]\nname = \"costly\"\nfull_data = " + std::string(full_data ? "true" : "false") + "\n[[waveform]]\nshape = \"sine\"\n[map]\na_T_range = [0.0, 0.25]\n"
          "v0_range = [0.0, 0.25]\ncells = [" + std::to_string(cells) + ", " + std::to_string(cells) +
          "]\nboundary_points = 0\narea = false\n";
 }
@@ -34,28 +34,33 @@ CostEstimate estimate(const std::string& toml) { return estimate_cost(parse_scen
 
 TEST_CASE("app cost: the estimate grows with cells, simulated time and harmonics", "[app][cost]") {
   CHECK(estimate(map_scene(200)).seconds() < estimate(map_scene(400)).seconds());
-  CHECK(estimate(map_scene(200)).bytes() < estimate(map_scene(400)).bytes());
+  CHECK(estimate(map_scene(200, true)).bytes() < estimate(map_scene(400, true)).bytes());
   CHECK(estimate(simulate_scene(1e3)).seconds() < estimate(simulate_scene(1e4)).seconds());
   CHECK(estimate(series_scene(100)).seconds() < estimate(series_scene(1000)).seconds());
   // The issue's cases are all above the thresholds: K = 10^5, t_end = 1e12 over a Fig. 11 sweep,
   // a 4000 x 4000 map. (One run to 1e12 is not: max_steps stops it after ~1 min.)
   CHECK(estimate(series_scene(100000)).above({}));
   CHECK(estimate(simulate_scene(1e12, "D_T_range = [0.0, 16.0]\nD_T_points = 33")).above({}));
-  CHECK(estimate(map_scene(4000)).above({}));
+  CHECK(estimate(map_scene(4000, true)).above({}));
   CHECK_FALSE(estimate(map_scene(100)).above({}));
-  // A 4000 x 4000 map: 16e6 rows of about 48 bytes, the ~773 MB the issue measured.
-  CHECK(estimate(map_scene(4000)).bytes() == Approx(773e6).epsilon(0.25));
-  CHECK_THAT(cost_text(estimate(map_scene(4000))), Catch::Contains("map.csv ~"));
+  // A 4000 x 4000 map with full data: 16e6 rows of about 48 bytes, the ~773 MB the issue
+  // measured; by default map.csv holds 20 x 20 of its cells.
+  CHECK(estimate(map_scene(4000, true)).bytes() == Approx(773e6).epsilon(0.25));
+  CHECK(estimate(map_scene(4000)).bytes() < 1e5);
+  CHECK_THAT(cost_text(estimate(map_scene(4000, true))), Catch::Contains("map.csv ~"));
 }
 
 TEST_CASE("app cost: the estimate is within a small factor of what a run takes and writes", "[app][cost]") {
-  const Scene map = parse_scene_string(map_scene(300), "cost.toml");
-  const SceneResults m = run_scene(map);
-  double written = 0.0;
-  for (const auto& f : csv_files(m))
-    if (f.name == "map.csv") written = static_cast<double>(f.content.size());
-  const double estimated = estimate_cost(map).bytes();
-  CHECK(estimated / written == Approx(1.0).margin(0.5));
+  for (bool full_data : {false, true}) {
+    INFO("full_data = " << full_data);
+    const Scene map = parse_scene_string(map_scene(300, full_data), "cost.toml");
+    const SceneResults m = run_scene(map);
+    double written = 0.0;
+    for (const auto& f : csv_files(m))
+      if (f.name == "map.csv") written = static_cast<double>(f.content.size());
+    const double estimated = estimate_cost(map).bytes();
+    CHECK(estimated / written == Approx(1.0).margin(0.5));
+  }
   // A simulated run of 3000 time units: CPU time within a factor of 8 of the estimate (one thread,
   // so the comparison is fair on a loaded machine as well as an idle one, up to the factor).
   const Scene sim = parse_scene_string(simulate_scene(3000.0), "cost.toml");
@@ -71,7 +76,7 @@ TEST_CASE("app cost: quench run refuses a costly scene without --yes, runs it wi
   TempDir dir;
   const auto out = dir / "out";
   SECTION("a 4000 x 4000 map is refused: exit 2, the estimate and --yes named, nothing written") {
-    const auto scene = write_file(dir / "costly.toml", map_scene(4000));
+    const auto scene = write_file(dir / "costly.toml", map_scene(4000, true));
     const auto r = run_quench("run " + shell_quote(scene.string()) + " --out " + shell_quote(out.string()), dir.path());
     CHECK(r.status == 2);
     CHECK_THAT(r.output, Catch::Contains("costly.toml: this scene is estimated at"));
@@ -79,7 +84,7 @@ TEST_CASE("app cost: quench run refuses a costly scene without --yes, runs it wi
     CHECK_FALSE(fs::exists(out));
   }
   SECTION("under a lowered limit (QUENCH_MAX_MB) a small map is refused, and runs with --yes") {
-    const auto scene = write_file(dir / "costly.toml", map_scene(300));  // ~4 MB of map.csv
+    const auto scene = write_file(dir / "costly.toml", map_scene(300, true));  // ~4 MB of map.csv
     const std::string args = "run " + shell_quote(scene.string()) + " --no-plots --out " + shell_quote(out.string());
     auto r = run_quench(args, dir.path(), "env QUENCH_MAX_MB=1");
     CHECK(r.status == 2);
@@ -91,7 +96,7 @@ TEST_CASE("app cost: quench run refuses a costly scene without --yes, runs it wi
     CHECK(fs::exists(out / "costly" / "map.csv"));
   }
   SECTION("quench map and quench table refuse too") {
-    auto r = run_quench("map --cells 4000 4000 --out " + shell_quote(out.string()), dir.path());
+    auto r = run_quench("map --cells 4000 4000 --full-data --out " + shell_quote(out.string()), dir.path());
     CHECK(r.status == 2);
     CHECK_THAT(r.output, Catch::Contains("--yes"));
     r = run_quench("table --harmonics 100000", dir.path());

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "app/output_detail.hpp"
 #include "quench/error.hpp"
 
 namespace quench::app {
@@ -23,6 +24,7 @@ constexpr double steps_per_time_dithered = 5.5;      // per unit time and unit R
 constexpr double steps_per_time_undithered = 5.5;    // per unit time
 constexpr double bytes_per_number = 13.0;            // shortest round-trip text and its comma
 constexpr double bytes_per_label = 10.0;
+constexpr double bytes_per_reduced_number = 9.0;  // plot_digits and its sign, point and comma
 
 unsigned worker_threads(unsigned threads) {
   if (threads > 0) return threads;
@@ -67,9 +69,16 @@ void add_map(const Scene& scene, unsigned threads, CostEstimate& out) {
   const MapSpec& m = *scene.map;
   const double waveforms = static_cast<double>(scene.waveforms.size() + (scene.optimize ? 1 : 0));
   const double cells = waveforms * m.cells[0] * m.cells[1];
-  const double row = bytes_per_label + 3 * bytes_per_number + 2;
+  // Rows written: every cell with full data, else the reduced grid (output_detail.hpp).
+  const auto written = [&](int n) {
+    const auto count = static_cast<std::size_t>(n);
+    const std::size_t stride = scene.full_data ? 1 : grid_stride(count, map_cells_per_axis);
+    return static_cast<double>((count + stride - 1) / stride);
+  };
+  const double rows = waveforms * written(m.cells[0]) * written(m.cells[1]);
+  const double row = bytes_per_label + 3 * (scene.full_data ? bytes_per_number : bytes_per_reduced_number) + 2;
   out.parts.push_back({"map: " + count_text(waveforms) + " waveform(s) x " + count_text(1.0 * m.cells[0] * m.cells[1]) + " cells",
-                       cells * seconds_per_map_cell / threads, cells * row, "map.csv"});
+                       cells * seconds_per_map_cell / threads, rows * row, "map.csv"});
   if (m.boundary_points > 0)
     out.parts.push_back({"map boundaries: " + count_text(waveforms * m.boundary_points) + " a_T values",
                          waveforms * m.boundary_points * seconds_per_boundary, 0.0, ""});
@@ -92,7 +101,10 @@ void add_simulate(const Scene& scene, unsigned threads, CostEstimate& out) {
   const double row = bytes_per_label + 6 * bytes_per_number + 2;
   const double t_reached = reached_time(s.t_end, R_T, s.integrator);
   if (s.outputs.series) {
-    const double points = runs * std::max(0.0, t_reached - s.outputs.series_from) / s.outputs.series_interval;
+    const double per_run = std::max(0.0, t_reached - s.outputs.series_from) / s.outputs.series_interval;
+    // reduced: the (at most 6) panel runs, each decimated (output_detail.hpp)
+    const double points = scene.full_data ? runs * per_run
+                                          : std::min(runs, 6.0) * std::min(per_run, static_cast<double>(series_rows_per_run));
     out.parts.push_back({"simulate series: " + count_text(points) + " points", 0.0, points * row, "time_series.csv"});
   }
   // one section point per dither period (or per unit of 2π without dither) of the recorded time

@@ -17,6 +17,7 @@ struct MapArgs {
   std::string name;
   std::string out;
   bool no_plots = false;
+  bool full_data = false;
   bool yes = false;
   bool quiet = false;
 };
@@ -39,6 +40,7 @@ Command add_map_command(CLI::App& parent) {
   sub->add_option("--name", args->name, "scene name, i.e. results sub-directory (default map-<law>)");
   sub->add_option("--out", args->out, "write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/");
   sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
+  sub->add_flag("--full-data", args->full_data, "with --out: write every cell of map.csv in round-trip form (as run --full-data)");
   add_yes_flag(*sub, args->yes);
   add_quiet_flag(*sub, args->quiet);
   FlagKeys flags = law_and_waveform_flags();
@@ -59,6 +61,7 @@ Command add_map_command(CLI::App& parent) {
             spec.boundary_points = args->boundary_points;
             spec.area = !args->no_area;
             scene.map = spec;
+            scene.full_data = args->full_data;
             app::validate_scene(scene);
             ExecuteOptions options;
             options.plots = !args->no_plots;
