@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/scene.hpp"
+#include "quench/studies/accuracy.hpp"
 #include "vocabulary_check.hpp"
 
 using namespace quench::app;
@@ -14,4 +15,5 @@ TEST_CASE("app vocabulary: every scene enum round-trips through its names", "[ap
   check_round_trip<ShapeKeyword>("ShapeKeyword");
   check_round_trip<SimEffect>("SimEffect");
   check_round_trip<SimInitial>("SimInitial");
+  check_round_trip<AccuracyLayer>("AccuracyLayer");
 }

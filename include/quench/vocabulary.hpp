@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 #include <utility>
 
 #include "quench/error.hpp"
@@ -28,6 +29,14 @@ std::string enum_choices() {
     if (!out.empty()) out += ", ";
     out += name;
   }
+  return out;
+}
+
+/// All valid names of E, in table order (for CLI choice checks).
+template <class E>
+std::vector<std::string> enum_names() {
+  std::vector<std::string> out;
+  for (const auto& [v, name] : EnumNames<E>::table) out.emplace_back(name);
   return out;
 }
 

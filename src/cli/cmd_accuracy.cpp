@@ -31,7 +31,7 @@ Command add_accuracy_command(CLI::App& parent) {
       "accurate reference and wall time per setting. Writes <study>.csv, <study>.gp, <study>.png and summary.md.");
   sub->add_option("--out", args->out, "output directory (default: results/accuracy/ of the repository)");
   sub->add_option("--only", args->only, "run one layer only; the other layers' files in the directory are kept")
-      ->check(CLI::IsMember({"evaluator", "optimizer", "integrator", "verifier"}));
+      ->check(CLI::IsMember(enum_names<studies::AccuracyLayer>()));
   sub->add_flag("--quick", args->quick, "a reduced set of settings (seconds instead of minutes)");
   sub->add_flag("--no-plots", args->no_plots, "write the data and .gp scripts but do not run gnuplot");
   return {sub, [args] {
@@ -47,16 +47,11 @@ Command add_accuracy_command(CLI::App& parent) {
               if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
               bar->update(done, total);
             };
-            using Layer = std::vector<studies::AccuracyStudy> (*)(bool, const app::AccuracyProgress&);
-            const std::vector<std::pair<std::string, Layer>> layers{{"evaluator", &studies::evaluator_accuracy_studies},
-                                                                    {"optimizer", &studies::optimizer_accuracy_studies},
-                                                                    {"integrator", &studies::integrator_accuracy_studies},
-                                                                    {"verifier", &studies::verifier_accuracy_studies}};
             std::vector<studies::AccuracyStudy> studies;
-            for (const auto& [name, run] : layers) {
+            for (const auto& [layer, name] : EnumNames<studies::AccuracyLayer>::table) {
               if (!args->only.empty() && args->only != name) continue;
               const auto t0 = std::chrono::steady_clock::now();
-              std::vector<studies::AccuracyStudy> part = run(args->quick, progress);
+              std::vector<studies::AccuracyStudy> part = studies::accuracy_studies(layer, args->quick, progress);
               const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
               std::cerr << name << ": " << part.size() << " stud" << (part.size() == 1 ? "y" : "ies") << " in "
                         << format_number(s, 3) << " s\n";

@@ -120,14 +120,26 @@ void apply_law_options(app::Scene& scene, const LawOptions& o) {
 }
 
 namespace {
-// The shapes a flag can describe: fourier and sampled need coefficient or sample lists.
-const std::vector<std::string> cli_shapes{"sine", "triangle", "square", "square_series"};
-const std::string cli_shape_list = "sine, triangle, square, square_series";
+// The shapes a flag can describe (the scene's shape keywords but fourier and sampled, which need
+// coefficient or sample lists).
+const std::vector<std::string> cli_shapes = [] {
+  std::vector<std::string> out;
+  for (const auto& [shape, name] : EnumNames<app::ShapeKeyword>::table)
+    if (shape != app::ShapeKeyword::fourier && shape != app::ShapeKeyword::sampled) out.emplace_back(name);
+  return out;
+}();
+const std::string cli_shape_list = [] {
+  std::string out;
+  for (const auto& s : cli_shapes) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}();
 }  // namespace
 
 void add_waveform_options(CLI::App& app, WaveformOptions& o) {
   app.add_option("--waveform", o.shapes, "waveform shape(s): " + cli_shape_list)->capture_default_str();
-  app.add_option("--normalisation", o.normalisation, "as_given, unit_peak or unit_rms")->capture_default_str();
+  app.add_option("--normalisation", o.normalisation, "waveform normalisation: " + enum_choices<Normalisation>())
+      ->capture_default_str()
+      ->check(CLI::IsMember(enum_names<Normalisation>()));
   app.add_option("--harmonics", o.harmonics, "K for --waveform square_series")
       ->capture_default_str()
       ->check(integer_option());

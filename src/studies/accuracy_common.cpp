@@ -200,4 +200,14 @@ std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(
   return distributed_map<StudyItem>(n, f, encode_study_item, decode_study_item, one, report);
 }
 
+std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const AccuracyProgress& progress) {
+  switch (layer) {
+    case AccuracyLayer::evaluator: return evaluator_accuracy_studies(quick, progress);
+    case AccuracyLayer::optimizer: return optimizer_accuracy_studies(quick, progress);
+    case AccuracyLayer::integrator: return integrator_accuracy_studies(quick, progress);
+    case AccuracyLayer::verifier: return verifier_accuracy_studies(quick, progress);
+  }
+  throw InputError("layer", "unknown accuracy layer");
+}
+
 }  // namespace quench::studies

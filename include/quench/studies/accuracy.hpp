@@ -12,9 +12,14 @@
 //   accuracy_verifier.cpp    verifier (Floquet multipliers against step and event tolerances,
 //                            basin fraction against N)
 // The library stays free of I/O: studies return data, report_accuracy.cpp writes it.
+#include <array>
 #include <functional>
+#include <string_view>
+#include <utility>
 #include <string>
 #include <vector>
+
+#include "quench/vocabulary.hpp"
 
 namespace quench::studies {
 
@@ -47,10 +52,30 @@ struct AccuracyStudy {
 /// Reports progress of a long study run on stderr: (study name, done, total).
 using AccuracyProgress = std::function<void(const std::string& study, std::size_t done, std::size_t total)>;
 
+/// The layers the studies are grouped by (one source file each; `quench accuracy --only`).
+enum class AccuracyLayer { evaluator, optimizer, integrator, verifier };
+
 /// `quick` runs a reduced set of settings (for tests); the full set is what results/ holds.
 std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
 std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
 std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
 std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+/// The studies of one layer (one of the four functions above).
+std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const AccuracyProgress& progress = {});
+
+}  // namespace quench::studies
+
+namespace quench {
+template <>
+struct EnumNames<studies::AccuracyLayer> {
+  static constexpr std::array<std::pair<studies::AccuracyLayer, std::string_view>, 4> table{
+      {{studies::AccuracyLayer::evaluator, "evaluator"},
+       {studies::AccuracyLayer::optimizer, "optimizer"},
+       {studies::AccuracyLayer::integrator, "integrator"},
+       {studies::AccuracyLayer::verifier, "verifier"}}};
+};
+}  // namespace quench
+
+namespace quench::studies {
 
 }  // namespace quench::studies
