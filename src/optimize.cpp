@@ -158,6 +158,12 @@ detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& o
 // keeps 251 (the near-square optimum has a long flat top of nearly active peak cuts); 1e-3 was
 // the fastest of 1e-2 … 0.
 constexpr double kWorkingSlack = 1e-3, kWorkingMultiplier = 1e-6;
+// Violation levels of the verdicts below, each raised to feasibility_tol when that is looser:
+// a multistart candidate is usable when it meets the sampled constraints to kUsableViolation; a
+// stalled exchange loop still counts as finished at kStalledViolation before the final projection;
+// above kInfeasibleViolation after it, the point breaks the constraints by more than rounding and
+// is no answer (Termination::infeasible), whatever the solver reported.
+constexpr double kUsableViolation = 1e-8, kStalledViolation = 1e-8, kInfeasibleViolation = 1e-6;
 std::vector<std::size_t> working_set(const std::vector<ConstraintCut>& cuts, const std::vector<double>& x,
                                      const WaveformConstraints& constraints, const detail::IpoptWarmStart& warm,
                                      std::size_t first_new) {
@@ -204,7 +210,7 @@ detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOp
     detail::LocalResult r = detail::solve_nlopt(q, NloptAlgorithm::slsqp, start, o);
     auto usable = [&](const detail::LocalResult& x) {
       return (x.termination == Termination::converged || x.termination == Termination::roundoff_limited) &&
-             p.violation(x.b) <= 1e-8;
+             p.violation(x.b) <= std::max(kUsableViolation, o.feasibility_tol);
     };
     const bool ok = usable(r), best_ok = usable(best);
     if (ok && (!best_ok || r.value < best.value)) best = r;
@@ -322,7 +328,8 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
   // Whether the exchange loop itself finished: the projection below makes any point feasible, so
   // feasibility after it says nothing about optimality.
   const double worst_before_projection = worst;
-  const bool exchange_done = reached || (stalled && worst_before_projection <= 1e-8);
+  const bool exchange_done =
+      reached || (stalled && worst_before_projection <= std::max(kStalledViolation, o.feasibility_tol));
   s.exchange_rounds = std::min(s.exchange_rounds, o.max_exchange_rounds);
 
   // Exact projection onto unit peak, or exact unit rms, when an objective improves with scale.
@@ -352,7 +359,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
       s.message = "time limit max_seconds = " + format_number(o.max_seconds, 3) + " s hit";
     s.message += " in exchange round " + std::to_string(s.exchange_rounds) + "; continuum violation " +
                  format_number(worst, 3) + " after the final projection";
-  } else if (local.termination != Termination::failed && worst > 1e-6) {
+  } else if (local.termination != Termination::failed && worst > std::max(kInfeasibleViolation, o.feasibility_tol)) {
     // A point that breaks the constraints by more than rounding is no answer, whatever the solver
     // reported (roundoff_limited, an unfinished exchange loop, a converged subproblem): one verdict
     // for one cause at every K (e.g. a slew bound too tight for the normalisation at this K, or a
@@ -369,7 +376,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
                  " round(s)) with continuum violation " + format_number(worst_before_projection, 3) +
                  " before the final projection, so optimality is not established";
   } else if (worst > o.feasibility_tol) {
-    // The solver converged but the continuum constraints still fail by more than asked (≤ 1e-6).
+    // The solver converged but the continuum constraints still fail by more than asked (≤ kInfeasibleViolation).
     s.termination = Termination::max_iterations;
     s.message += "; continuum violation " + format_number(worst, 3) + " exceeds feasibility_tol " +
                  format_number(o.feasibility_tol, 3);

@@ -51,7 +51,10 @@ struct EnumNames<AveragingMethod> {
 
 struct AveragingOptions {
   AveragingMethod method = AveragingMethod::automatic;
-  QuadratureOptions quadrature{};  ///< for the general kernel
+  /// For the general kernel. Its abs_tol is raised to rel_tol·|μ₊(0)| (value) and rel_tol·|μ₊'(0)|
+  /// (slope), the integrands' own scale, so a smaller abs_tol is inactive (study
+  /// evaluator_quadrature_abs_tol).
+  QuadratureOptions quadrature{};
   /// Gauss–Legendre nodes per panel of the structured decreasing-law kernel, 2…64.
   int panel_nodes = 10;
   /// Panel length bound: h ≤ panel_resolution / (rate + 1), where rate = a_T·peak/v_m + 2K − 1 is

@@ -157,7 +157,9 @@ struct ConvergenceSpec {
   Range a_T_range{0.0, 2.0};           ///< a_T searched (both methods)
   int scan_points = 16;                ///< simulated scan nodes on a_T_range, each sign change bisected
   double a_T_tol = 1e-5;               ///< bisection tolerance of the simulated ends
-  GrowthRateOptions growth{1e-3, 150.0, 10.0, IntegratorOptions{}};  ///< perturbation, duration, skip, integrator
+  /// perturbation, duration (shorter than the library default 200: a boundary search runs one
+  /// per probe), skip, integrator
+  GrowthRateOptions growth{.perturbation = 1e-3, .duration = 150.0, .skip = 10.0, .integrator = {}};
   bool references = true;              ///< [optimize.verify]: also the exact sine, triangle and square
 };
 
