@@ -21,18 +21,24 @@ namespace quench::app {
 struct KeyBounds {
   std::optional<double> lo, hi;
   bool lo_open = false, hi_open = false;
+  /// The allowed values in words when the rule is checked elsewhere (validate_scene or the
+  /// library's validate()): shown in the reference, not checked while reading.
+  std::string checked_elsewhere;
   /// "> 0", ">= 2", "in [2, 64]", "in (0, 1)", "" (any finite value)
   std::string text() const;
   bool contains(double x) const {
+    if (!checked_elsewhere.empty()) return true;
     if (lo && (lo_open ? !(x > *lo) : !(x >= *lo))) return false;
     if (hi && (hi_open ? !(x < *hi) : !(x <= *hi))) return false;
     return true;
   }
 };
-inline KeyBounds positive() { return {0.0, std::nullopt, true, false}; }
-inline KeyBounds at_least(double lo) { return {lo, std::nullopt, false, false}; }
-inline KeyBounds between(double lo, double hi) { return {lo, hi, false, false}; }
-inline KeyBounds open_between(double lo, double hi) { return {lo, hi, true, true}; }
+inline KeyBounds positive() { return {0.0, std::nullopt, true, false, {}}; }
+inline KeyBounds at_least(double lo) { return {lo, std::nullopt, false, false, {}}; }
+inline KeyBounds between(double lo, double hi) { return {lo, hi, false, false, {}}; }
+inline KeyBounds open_between(double lo, double hi) { return {lo, hi, true, true, {}}; }
+/// Documents a rule that validate_scene or a library validate() checks (with its own message).
+inline KeyBounds checked_by_validation(std::string text) { return {std::nullopt, std::nullopt, false, false, std::move(text)}; }
 
 /// A number as TOML text: integers without a point, others with 12 significant digits.
 inline std::string toml_number(double x) {
@@ -48,6 +54,7 @@ inline std::string KeyBounds::text() const {
     std::snprintf(buf, sizeof buf, "%.12g", x);
     return std::string(buf);
   };
+  if (!checked_elsewhere.empty()) return checked_elsewhere;
   if (lo && hi) return "in " + std::string(lo_open ? "(" : "[") + num(*lo) + ", " + num(*hi) + (hi_open ? ")" : "]");
   if (lo) return std::string(lo_open ? "> " : ">= ") + num(*lo);
   if (hi) return std::string(hi_open ? "< " : "<= ") + num(*hi);
@@ -112,6 +119,16 @@ struct KeyCodec<std::vector<double>> {
   static std::string text(const std::vector<double>& v) {
     std::string out = "[";
     for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + toml_number(v[i]);
+    return out + "]";
+  }
+};
+template <>
+struct KeyCodec<std::vector<int>> {
+  static constexpr const char* type = "array of integers";
+  static std::optional<std::vector<int>> read(const Section& s, const std::string& k) { return s.integers(k); }
+  static std::string text(const std::vector<int>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
     return out + "]";
   }
 };

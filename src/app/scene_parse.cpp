@@ -10,6 +10,7 @@
 #include "app/jobs.hpp"
 #include "app/sampled_data.hpp"
 #include "app/scene.hpp"
+#include "app/builtin_section_keys.hpp"
 #include "app/scene_section.hpp"
 #include "app/scene_sections.hpp"
 
@@ -482,10 +483,7 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     if (auto fd = s.boolean("full_data")) scene.full_data = *fd;
   }
   if (auto t = sub_table(root, "system", scene)) {
-    Section s(*t, "system", scene);
-    s.allow({"zeta", "F"});
-    if (auto z = s.number("zeta")) scene.system.zeta = *z;
-    if (auto F = s.number("F")) scene.system.F = *F;
+    read_keys(Section(*t, "system", scene), system_keys(), scene.system);
   }
   if (auto t = sub_table(root, "friction", scene)) {
     Section s(*t, "friction", scene);
@@ -515,24 +513,13 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     }
   }
   if (auto t = sub_table(root, "averaging", scene)) {
-    Section s(*t, "averaging", scene);
-    s.allow({"method", "rel_tol", "panel_nodes"});
-    if (auto m = s.enumeration<AveragingMethod>("method")) scene.averaging.method = *m;
-    if (auto r = s.number("rel_tol")) scene.averaging.quadrature.rel_tol = *r;
-    if (auto p = s.integer("panel_nodes")) scene.averaging.panel_nodes = *p;
+    read_keys(Section(*t, "averaging", scene), averaging_keys(), scene.averaging);
   }
   if (auto t = sub_table(root, "stability", scene)) {
-    Section s(*t, "stability", scene);
-    s.allow({"scan_points", "area_rel_tol"});
-    if (auto p = s.integer("scan_points")) scene.stability.scan_points = *p;
-    if (auto r = s.number("area_rel_tol")) scene.stability.area_rel_tol = *r;
+    read_keys(Section(*t, "stability", scene), stability_keys(), scene.stability);
   }
   if (auto t = sub_table(root, "table", scene)) {
-    Section s(*t, "table", scene);
-    s.allow({"series_harmonics"});
-    TableSpec spec;
-    if (auto h = s.integers("series_harmonics")) spec.series_harmonics = *h;
-    scene.table = spec;
+    read_keys(Section(*t, "table", scene), table_keys(), scene.table.emplace());
   }
   if (auto t = sub_table(root, "friction_curves", scene)) {
     Section s(*t, "friction_curves", scene);
@@ -551,29 +538,13 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
     scene.friction_curves = spec;
   }
   if (auto t = sub_table(root, "thresholds", scene)) {
-    Section s(*t, "thresholds", scene);
-    s.allow({"v0_range", "a_T_max"});
-    ThresholdsSpec spec;
-    if (auto r = s.range("v0_range")) spec.v0_range = *r;
-    if (auto a = s.number("a_T_max")) spec.a_T_max = *a;
-    scene.thresholds = spec;
+    read_keys(Section(*t, "thresholds", scene), thresholds_keys(), scene.thresholds.emplace());
   }
   if (auto t = sub_table(root, "intervals", scene)) {
-    Section s(*t, "intervals", scene);
-    s.allow({"a_T", "v0", "v0_range", "a_T_range"});
-    IntervalsSpec spec;
-    if (auto a = s.numbers("a_T")) spec.a_T = *a;
-    if (auto v = s.numbers("v0")) spec.v0 = *v;
-    if (auto r = s.range("v0_range")) spec.v0_range = *r;
-    if (auto r = s.range("a_T_range")) spec.a_T_range = *r;
-    scene.intervals = spec;
+    read_keys(Section(*t, "intervals", scene), intervals_keys(), scene.intervals.emplace());
   }
   if (auto t = sub_table(root, "points", scene)) {
-    Section s(*t, "points", scene);
-    s.allow({"at"});
-    PointsSpec spec;
-    if (auto at = s.pairs("at")) spec.at = *at;
-    scene.points = spec;
+    read_keys(Section(*t, "points", scene), points_keys(), scene.points.emplace());
   }
   if (auto t = sub_table(root, "map", scene)) {
     Section s(*t, "map", scene);
