@@ -65,6 +65,7 @@ void bind_stability(py::module_& m);
 void bind_optimize(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_verify(py::module_& m);
+void bind_studies(py::module_& m);  // the studies layer (quench_studies)
 
 }  // namespace quench::python
 

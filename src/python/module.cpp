@@ -90,7 +90,8 @@ PYBIND11_MODULE(quench, m) {
       "                 unstable_area), stribeck_thresholds, decreasing_v2, numerical_thresholds\n"
       "  optimisation   OptimizerOptions, optimize_waveform, certify\n"
       "  simulation     SimulationModel, simulate, PoincareObserver, TimeSeriesObserver, EventRecorder\n"
-      "  verification   estimate_growth_rate, classify_long_run, floquet_stability\n\n"
+      "  verification   estimate_growth_rate, classify_long_run, floquet_stability,\n"
+      "                 run_convergence (the [verify] study of the studies layer)\n\n"
       "Time and speeds are the model's dimensionless units (time in 1/omega0, docs/model.md).\n"
       "Enums are their vocabulary strings (\"unit_peak\", \"gmax\", \"converged\"); sampled values,\n"
       "grids, maps and time series are NumPy float64 arrays. Bad input raises quench.InputError\n"
@@ -104,4 +105,5 @@ PYBIND11_MODULE(quench, m) {
   bind_optimize(m);
   bind_simulate(m);
   bind_verify(m);
+  bind_studies(m);
 }

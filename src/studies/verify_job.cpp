@@ -11,6 +11,7 @@
 #include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
 #include "studies/sweep_bytes.hpp"
+#include "quench/error.hpp"
 #include "quench/parallel.hpp"
 #include "quench/simulated_map.hpp"
 
@@ -73,14 +74,26 @@ double end_uncertainty(const FrictionLaw& law, const Waveform& waveform, const S
 
 }  // namespace
 
-ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spec, const FrictionLaw& law,
-                                  const std::vector<LabelledWaveform>& waveforms, const ProgressCallback& progress) {
+ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOptions& stability, const ConvergenceSpec& spec,
+                                  const FrictionLaw& law, const std::vector<LabelledWaveform>& waveforms,
+                                  const ProgressCallback& progress) {
+  // The scene checks these with file:line:key (validate_convergence); a program calling the study
+  // directly gets the same rules as InputErrors.
+  require(!spec.v0.empty() && !spec.R_T.empty(), "v0", "needs at least one belt speed v0 and one R_T");
+  for (double v : spec.v0) require(v > 0.0 && std::isfinite(v), "v0", "must be > 0, got " + format_number(v));
+  for (double R : spec.R_T) require(R > 0.0 && std::isfinite(R), "R_T", "must be > 0, got " + format_number(R));
+  require(spec.a_T_range[0] >= 0.0 && spec.a_T_range[0] < spec.a_T_range[1] && std::isfinite(spec.a_T_range[1]),
+          "a_T_range", "needs 0 <= lo < hi");
+  require(spec.scan_points >= 2, "scan_points", "must be >= 2");
+  require(spec.a_T_tol > 0.0 && spec.a_T_tol < spec.a_T_range[1] - spec.a_T_range[0], "a_T_tol",
+          "must be > 0 and smaller than the a_T_range width");
+  spec.growth.validate();
   ConvergenceOutput out;
   out.resolution = spec.a_T_tol;
   const double lo = spec.a_T_range[0], hi = spec.a_T_range[1];
   std::vector<const Waveform*> waveform_of;  // per point
   for (const auto& w : waveforms) {
-    const StabilityProblem averaging(law, w.waveform, scene.system, scene.stability);
+    const StabilityProblem averaging(law, w.waveform, system, stability);
     for (double v0 : spec.v0) {
       const std::vector<Interval> unstable = averaging.unstable_a_T(v0, lo, hi);
       for (double R : spec.R_T) {
@@ -111,8 +124,8 @@ ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spe
         const auto start = std::chrono::steady_clock::now();
         const Waveform& w = *waveform_of[order[k]];
         p.simulated =
-            simulated_unstable_a_T(law, w, scene.system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol, &p.stopped_a_T);
-        const StabilityProblem averaging(law, w, scene.system, scene.stability);
+            simulated_unstable_a_T(law, w, system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol, &p.stopped_a_T);
+        const StabilityProblem averaging(law, w, system, stability);
         const auto uncertainty = [&](double a) {
           return a <= lo || a >= hi ? std::nan("") : end_uncertainty(law, w, averaging, p.v0, a, o);
         };

@@ -461,8 +461,14 @@ BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionL
 /// The convergence study of [verify] and [optimize.verify] (verify_job.cpp), the one function for
 /// both: for every waveform x v0 x R_T the simulated unstable a_T set against averaging's, the
 /// searches in parallel (bit-identical for any thread count), progress(done, total) on the caller.
-ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spec, const FrictionLaw& law,
-                                  const std::vector<LabelledWaveform>& waveforms, const ProgressCallback& progress = {});
+ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOptions& stability, const ConvergenceSpec& spec,
+                                  const FrictionLaw& law, const std::vector<LabelledWaveform>& waveforms,
+                                  const ProgressCallback& progress = {});
+/// The same with the scene's system and stability options.
+inline ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spec, const FrictionLaw& law,
+                                         const std::vector<LabelledWaveform>& waveforms, const ProgressCallback& progress = {}) {
+  return run_convergence(scene.system, scene.stability, spec, law, waveforms, progress);
+}
 
 /// n equally spaced values from lo to hi inclusive (n ≥ 2).
 std::vector<double> linspace(double lo, double hi, int n);
