@@ -1,6 +1,6 @@
 # Optimal waveforms g(t) over one period, one curve per K, against the exact square and sine of the same normalisation.
 # Scene: opt_c_rms_gmax - Optimal G_max with K harmonics, unit rms
-# Data: waveforms.csv (K,t,g,G) (written by quench). Restyle freely, then rerun: gnuplot optimum_g.gp
+# Data: waveforms.csv (K,t,g; G as well with full_data) (written by quench). Restyle freely, then rerun: gnuplot optimum_g.gp
 set terminal pngcairo size 900,600 enhanced font 'Sans,10'
 set output 'optimum_g.png'
 set datafile separator ','

@@ -46,12 +46,19 @@ void optimize_files(const OptimizeOutput& o, int digits, std::vector<OutputFile>
     for (std::size_t j = 0; j < row.primary.result.b.size(); ++j)
       coefficients.integer(row.harmonics).integer(static_cast<long long>(2 * j + 1)).num(row.primary.result.b[j]).end();
   files.push_back({"coefficients.csv", coefficients.take()});
-  Csv waves("K,t,g,G", digits);  // drawn only: the exact optimum is in coefficients.csv
+  // Drawn only (the exact optimum is in coefficients.csv); the plot draws g, so the reduced file
+  // leaves out G, which full_data (digits 0) keeps.
+  const bool with_G = digits == 0;
+  Csv waves(with_G ? "K,t,g,G" : "K,t,g", digits);
   const std::vector<double> t = linspace(0.0, 2.0 * M_PI, optimum_samples);
   for (const auto& row : o.rows) {
     if (row.primary.result.b.empty()) continue;
     const Waveform w = Waveform::fourier(row.primary.result.b);
-    for (double x : t) waves.integer(row.harmonics).num(x).num(w.g(x)).num(w.G(x)).end();
+    for (double x : t) {
+      waves.integer(row.harmonics).num(x).num(w.g(x));
+      if (with_G) waves.num(w.G(x));
+      waves.end();
+    }
   }
   files.push_back({"waveforms.csv", waves.take()});
   std::string header = "K,optimum";
@@ -151,7 +158,7 @@ std::vector<OutputFile> csv_files(const SceneResults& r) {
   if (r.optimize && r.optimize->verify) files.push_back(convergence_csv(*r.optimize->verify, "optimize_verify.csv"));
   if (r.simulate) simulate_csv_files(r, files);
   if (r.verify) files.push_back(convergence_csv(*r.verify, "verify.csv"));
-  if (r.pareto) pareto_csv_files(*r.pareto, files);
+  if (r.pareto) pareto_csv_files(*r.pareto, data_digits(r.scene), files);
   if (r.basin) basin_csv_files(r, files);
   for (const auto& [name, output] : r.registered)
     if (const auto& f = find_section_module(name)->csv_files) f(output, files);

@@ -107,10 +107,11 @@ json pareto_json(const ParetoOutput& o) {
           {"files", {"pareto.csv", "pareto_coefficients.csv", "pareto_marks.csv"}}};
 }
 
-void pareto_csv_files(const ParetoOutput& o, std::vector<OutputFile>& files) {
+void pareto_csv_files(const ParetoOutput& o, int digits, std::vector<OutputFile>& files) {
   // G_max_rel, mean_G2_rel: scaled by the front's own largest G_max and <G^2> (the trade-off plot)
   Csv front("K,point,parameter,G_max,mean_G2,G_max_rel,mean_G2_rel,worst_violation,termination,floor_active");
-  Csv coefficients("K,point,k,b_k");
+  // every front point's waveform, for a reader (no plot draws it): plot digits unless full_data
+  Csv coefficients("K,point,k,b_k", digits);
   for (const auto& f : o.fronts) {
     const double top = f.points.back().moments.G_max, left = f.points.front().moments.mean_G2;
     for (std::size_t i = 0; i < f.points.size(); ++i) {

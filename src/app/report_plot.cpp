@@ -185,7 +185,7 @@ PlotScript optimum_g_script(const SceneResults& r) {
   const Normalisation n = r.scene.optimize->options.constraints.normalisation;
   std::ostringstream os;
   os << header(r, "Optimal waveforms g(t) over one period, one curve per K, against the exact square and sine of the same normalisation.",
-               "waveforms.csv (K,t,g,G)", "optimum_g.png", 900, 600);
+               "waveforms.csv (K,t,g; G as well with full_data)", "optimum_g.png", 900, 600);
   os << "set title " << quote(scene_title(r) + " (" + std::string(to_string(n)) + ")") << " noenhanced\n"
      << "set xlabel '{/:Italic t}'\nset ylabel '{/:Italic g}({/:Italic t})'\nset xrange [0:2*pi]\nset samples 2001\n"
      << "set key outside right noenhanced\n"

@@ -126,7 +126,8 @@ nlohmann::json pareto_inputs_json(const ParetoSpec& spec);
 nlohmann::json pareto_json(const ParetoOutput& output);
 /// pareto.csv (one row per front point), pareto_coefficients.csv (each point's b), pareto_marks.csv
 /// (shapes, optima, limits) and pareto_limit.csv (the K -> infinity front, when it exists).
-void pareto_csv_files(const ParetoOutput& output, std::vector<OutputFile>& files);
+/// `digits`: data_digits(scene) for pareto_coefficients.csv (the front points stay exact in pareto.csv).
+void pareto_csv_files(const ParetoOutput& output, int digits, std::vector<OutputFile>& files);
 /// pareto_front.gp, pareto_tradeoff.gp and (with optima and limits) pareto_approach.gp.
 void pareto_plot_scripts(const SceneResults& results, std::vector<PlotScript>& scripts);
 std::string pareto_console(const SceneResults& results);

@@ -4,7 +4,6 @@
 // parser (read_keys), the section's settings in result.json (key_values) and the generated scene
 // reference (docs/scene-reference.md, `quench scene-reference`) all come from the same rows, so a
 // key cannot be parsed without being documented or documented with a stale default.
-#include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
@@ -40,20 +39,15 @@ inline KeyBounds open_between(double lo, double hi) { return {lo, hi, true, true
 /// Documents a rule that validate_scene or a library validate() checks (with its own message).
 inline KeyBounds checked_by_validation(std::string text) { return {std::nullopt, std::nullopt, false, false, std::move(text)}; }
 
-/// A number as TOML text: integers without a point, others with 12 significant digits.
+/// A number as TOML text: scene_number's 12 significant digits, with a point when it has none (so
+/// the text reads back as a TOML float).
 inline std::string toml_number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", x);
-  std::string s = buf;
+  std::string s = scene_number(x);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }
 inline std::string KeyBounds::text() const {
-  const auto num = [](double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", x);
-    return std::string(buf);
-  };
+  const auto num = scene_number;
   if (!checked_elsewhere.empty()) return checked_elsewhere;
   if (lo && hi) return "in " + std::string(lo_open ? "(" : "[") + num(*lo) + ", " + num(*hi) + (hi_open ? ")" : "]");
   if (lo) return std::string(lo_open ? "> " : ">= ") + num(*lo);

@@ -80,10 +80,12 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   nlohmann::json j = results_json(results);
   for (const auto& n : report.notices.incomplete) j["incomplete"].push_back({{"key", n.key}, {"message", n.message}});
   const nlohmann::json timings = take_timings(j);  // wall-clock times: never the same twice
-  out.write("result.json", j.dump(2) + "\n");
+  // dump(0): one value per line (readable, diffable) without indentation, which made up a third of
+  // the committed result.json bytes at dump(2)
+  out.write("result.json", j.dump(0) + "\n");
   report.files.insert(report.files.begin(), "result.json");
   if (!timings.is_null()) {
-    out.write("timings.json", timings.dump(2) + "\n");
+    out.write("timings.json", timings.dump(0) + "\n");
     report.files.insert(report.files.begin() + 1, "timings.json");
   }
   for (auto& note : folder_commit_notes(commit_results(out, report.files))) report.notes.push_back(std::move(note));

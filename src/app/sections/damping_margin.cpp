@@ -5,6 +5,7 @@
 //
 // The whole section is this file plus one line in scene_sections.cpp (docs/extending.md).
 #include <cmath>
+#include <cstdio>
 
 #include "app/csv_builder.hpp"
 #include "app/scene_sections.hpp"
@@ -56,7 +57,7 @@ SectionModule damping_margin_section() {
     if (spec.at.empty()) sec.fail("at", "missing: give at least one [a_T, v0] point");
     for (const auto& [a_T, v0] : spec.at)
       if (!(a_T >= 0.0) || !(v0 > 0.0))
-        sec.fail("at", "needs a_T >= 0 and v0 > 0, got [" + toml_number(a_T) + ", " + toml_number(v0) + "]");
+        sec.fail("at", "needs a_T >= 0 and v0 > 0, got [" + scene_number(a_T) + ", " + scene_number(v0) + "]");
   };
   s.run = run;
   s.outputs_json = [](const DampingMarginOutput& rows) {
