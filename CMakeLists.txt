@@ -43,39 +43,63 @@ target_compile_options(quench_warnings INTERFACE
 # first configure too (it is a cache variable, so a second configure hid its absence)
 include(GNUInstallDirs)
 
-configure_file(include/quench/version.hpp.in ${PROJECT_BINARY_DIR}/generated/quench/version.hpp @ONLY)
+configure_file(include/quench/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/quench/core/version.hpp @ONLY)
 
-# --- the library: numerics only, no I/O; installed and exported as quench::quench ---
-file(GLOB QUENCH_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(quench_lib STATIC ${QUENCH_LIB_SOURCES})
+# --- the library: one static library per layer, numerics only, no I/O ---
+# A layer's public headers are include/quench/<layer>/, its sources src/<layer>/, its tests
+# tests/<layer>/. A target's include root exposes its own layer's headers only
+# (build/layers/<layer>/quench/<layer> links to include/quench/<layer>); the root is PUBLIC, so it
+# reaches the layers that link this one and never those below. A lower layer that includes a
+# higher one's header therefore fails to compile: the link lines are the allowed arrows.
+# Third-party libraries are PRIVATE (no public header includes one); a static library still
+# needs them at link time, so CMake exports them as link-only and quenchConfig.cmake finds them.
+function(quench_layer layer)
+  cmake_parse_arguments(LAYER "" "" "USES;PRIVATE_LIBS" ${ARGN})
+  set(target quench_${layer})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  add_library(quench::${layer} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME quench_${layer}
+                        POSITION_INDEPENDENT_CODE ON)
+  set(root ${PROJECT_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${root}/quench)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/quench/${layer} ${root}/quench/${layer} SYMBOLIC)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${LAYER_USES} PRIVATE ${LAYER_PRIVATE_LIBS}
+                        $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
+endfunction()
+
+# core: quadrature, roots, parallel loops, errors, the enum vocabulary
+quench_layer(core PRIVATE_LIBS GSL::gsl Threads::Threads)
+target_include_directories(quench_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+# model: waveforms and friction laws
+quench_layer(model USES quench_core PRIVATE_LIBS GSL::gsl)
+# averaging: effective friction, stability of steady sliding, thresholds
+quench_layer(averaging USES quench_model PRIVATE_LIBS GSL::gsl)
+# simulate: the event-driven integrator, observers, Floquet, verdicts, basin sampling
+quench_layer(simulate USES quench_model PRIVATE_LIBS Threads::Threads)
+# optimize: objectives on averaging, the NLopt and Ipopt back-ends, certificates, Pareto, robust
+quench_layer(optimize USES quench_averaging PRIVATE_LIBS GSL::gsl NLopt::nlopt PkgConfig::IPOPT)
+# studies: compositions of the layers above (scenes as plain structs, each section's job,
+# averaging checked by simulation, accuracy studies); still no I/O
+quench_layer(studies USES quench_simulate quench_optimize PRIVATE_LIBS GSL::gsl Threads::Threads)
+
+# quench::quench: the numerical library as one target (every layer below studies)
+add_library(quench_lib INTERFACE)
 add_library(quench::quench ALIAS quench_lib)
-set_target_properties(quench_lib PROPERTIES EXPORT_NAME quench OUTPUT_NAME quench POSITION_INDEPENDENT_CODE ON)
-target_include_directories(quench_lib PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# No public header includes a third-party header, so every dependency is PRIVATE. A static
-# library still needs its dependencies at link time: CMake exports them as link-only, and
-# quenchConfig.cmake finds them again. Eigen is header-only and the warnings an interface of
-# this build, so neither is exported.
-target_link_libraries(quench_lib PRIVATE GSL::gsl NLopt::nlopt PkgConfig::IPOPT Threads::Threads
-  $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
-
-# --- the studies layer: the scene model and its validation, each output section's job, the
-# accuracy studies and the simulation observers; numerics only, no I/O (reachable by any program) ---
-file(GLOB QUENCH_STUDIES_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/studies/*.cpp)
-add_library(quench_studies STATIC ${QUENCH_STUDIES_SOURCES})
-add_library(quench::studies ALIAS quench_studies)
-set_target_properties(quench_studies PROPERTIES EXPORT_NAME studies OUTPUT_NAME quench_studies POSITION_INDEPENDENT_CODE ON)
-# src/ for the layer's private headers (studies/*.hpp); the public ones are include/quench/studies/
-target_include_directories(quench_studies PRIVATE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
-target_link_libraries(quench_studies PUBLIC quench_lib PRIVATE GSL::gsl Threads::Threads
-  $<BUILD_INTERFACE:Eigen3::Eigen> $<BUILD_INTERFACE:quench_warnings>)
+set_target_properties(quench_lib PROPERTIES EXPORT_NAME quench)
+target_link_libraries(quench_lib INTERFACE quench_core quench_model quench_averaging quench_simulate quench_optimize)
+set(QUENCH_LAYER_TARGETS quench_core quench_model quench_averaging quench_simulate quench_optimize quench_studies)
 
 # --- the app layer: scene files, reports, plots (does I/O) ---
 file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp ${PROJECT_SOURCE_DIR}/src/app/sections/*.cpp)
 if(QUENCH_APP_SOURCES)
 add_library(quench_app STATIC ${QUENCH_APP_SOURCES})
-target_include_directories(quench_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# app's headers are private to the program (src/app/, included as "app/x.hpp")
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/app)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/app ${PROJECT_BINARY_DIR}/layers/app/app SYMBOLIC)
+target_include_directories(quench_app PUBLIC ${PROJECT_BINARY_DIR}/layers/app)
 target_link_libraries(quench_app PUBLIC quench_studies tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json PRIVATE quench_warnings Eigen3::Eigen)
 if(QUENCH_WITH_MPI)
@@ -127,9 +151,9 @@ endif()
 
 # --- install: headers, the library, quenchConfig.cmake (find_package(quench) -> quench::quench) ---
 include(CMakePackageConfigHelpers)
-install(TARGETS quench_lib quench_studies EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS quench_lib ${QUENCH_LAYER_TARGETS} EXPORT quenchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/quench DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${PROJECT_BINARY_DIR}/generated/quench/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quench)
+install(FILES ${PROJECT_BINARY_DIR}/generated/quench/core/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quench/core)
 install(EXPORT quenchTargets NAMESPACE quench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)
 configure_package_config_file(cmake/quenchConfig.cmake.in ${PROJECT_BINARY_DIR}/quenchConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quench)

@@ -13,8 +13,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "quench/roots.hpp"
-#include "quench/simulate.hpp"
+#include "quench/core/gsl_errors.hpp"
+#include "quench/core/roots.hpp"
+#include "quench/simulate/simulate.hpp"
 
 using namespace quench;
 using Clock = std::chrono::steady_clock;
@@ -104,7 +105,7 @@ std::pair<double, double> reference_run(double tol, long& steps) {
 }  // namespace
 
 int main() {
-  gsl_set_error_handler_off();
+  quench::use_gsl_status_codes();
   const DecreasingLaw law(0.4, 0.29, 0.2);
   SimulationModel m;
   m.law = &law;

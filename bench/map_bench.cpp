@@ -9,12 +9,14 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "quench/stability.hpp"
+#include "quench/core/gsl_errors.hpp"
+#include "quench/averaging/stability.hpp"
 
 using namespace quench;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
+  quench::use_gsl_status_codes();
   const int n = argc > 1 ? std::atoi(argv[1]) : 1000;
   // The reference costs ~130 s for all 10⁶ points; by default it runs on every 10th row and
   // column (10⁴ points) and its time is extrapolated. Pass 1 for the full reference.

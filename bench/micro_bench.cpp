@@ -19,13 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "quench/averaging.hpp"
-#include "quench/objectives.hpp"
-#include "quench/optimize.hpp"
-#include "quench/polynomial_roots.hpp"
-#include "quench/simulate.hpp"
-#include "quench/stability.hpp"
-#include "quench/thresholds.hpp"
+#include "quench/core/gsl_errors.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/optimize/objectives.hpp"
+#include "quench/optimize/optimize.hpp"
+#include "quench/core/polynomial_roots.hpp"
+#include "quench/simulate/simulate.hpp"
+#include "quench/averaging/stability.hpp"
+#include "quench/averaging/thresholds.hpp"
 
 using namespace quench;
 using std::numbers::pi;
@@ -336,6 +337,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  quench::use_gsl_status_codes();
   register_evaluator();
   register_optimizer();
   register_integrator();

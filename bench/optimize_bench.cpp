@@ -7,11 +7,13 @@
 #include <cstdlib>
 #include <string>
 
-#include "quench/optimize.hpp"
+#include "quench/core/gsl_errors.hpp"
+#include "quench/optimize/optimize.hpp"
 
 using namespace quench;
 
 int main(int argc, char** argv) {
+  quench::use_gsl_status_codes();
   const int K = argc > 1 ? std::atoi(argv[1]) : 32;
   struct Study {
     const char* name;

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "quench/simulated_map.hpp"
+#include "quench/core/gsl_errors.hpp"
+#include "quench/studies/simulated_map.hpp"
 
 using namespace quench;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
+  quench::use_gsl_status_codes();
   const int n = argc > 1 ? std::atoi(argv[1]) : 200;
   const DecreasingLaw law(0.4, 0.29, 0.2);
   const Window win{0.05, 1.5, 0.2, 2.5};

@@ -1,26 +1,38 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# One executable for the library's tests, one for the app layer's (scenes, reports, CLI).
-file(GLOB QUENCH_LIB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER QUENCH_LIB_TESTS EXCLUDE REGEX "/app_[^/]*_test\\.cpp$")
-add_executable(quench_tests test_main.cpp ${QUENCH_LIB_TESTS})
-# GSL and Eigen: some tests compute their references with them (brute force, matrix exponentials)
-target_link_libraries(quench_tests PRIVATE quench_lib Catch2::Catch2 quench_warnings Eigen3::Eigen GSL::gsl)
-# src/ for the private kernels the library tests check directly (law_kernel.hpp)
-target_include_directories(quench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-catch_discover_tests(quench_tests)
+# One test program per layer, tests/<layer>/*_test.cpp, linked to that layer's target only: a test
+# sees what the layer and the ones below it offer. tests/support/ holds the shared helpers and
+# the main. The private headers of a layer (src/<layer>/*.hpp) are visible to its own tests.
+add_library(quench_test_main OBJECT support/test_main.cpp)
+target_link_libraries(quench_test_main PUBLIC Catch2::Catch2 quench_core)
 
-file(GLOB QUENCH_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app_*_test.cpp)
-if(QUENCH_APP_TESTS)
-  add_executable(quench_app_tests test_main.cpp ${QUENCH_APP_TESTS})
-  target_link_libraries(quench_app_tests PRIVATE quench_app Catch2::Catch2 quench_warnings)
-  target_include_directories(quench_app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+function(quench_layer_tests layer target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  set(exe quench_${layer}_tests)
+  add_executable(${exe} ${sources} $<TARGET_OBJECTS:quench_test_main>)
+  # GSL and Eigen: some tests compute their references with them (brute force, matrix exponentials)
+  target_link_libraries(${exe} PRIVATE ${target} Catch2::Catch2 quench_warnings Eigen3::Eigen GSL::gsl ${ARGN})
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/src/${layer})
+  catch_discover_tests(${exe})
+endfunction()
+
+quench_layer_tests(core quench_core)
+quench_layer_tests(model quench_model)
+quench_layer_tests(averaging quench_averaging)
+# The integrator's tests use averaging's limit (an independent method) as one of their references.
+quench_layer_tests(simulate quench_simulate quench_averaging)
+quench_layer_tests(optimize quench_optimize)
+quench_layer_tests(studies quench_studies)
+
+if(TARGET quench_app)
+  quench_layer_tests(app quench_app)
+  # the studies layer's private encoders, checked against what the app writes
+  target_include_directories(quench_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/studies)
   # the repository (README, problems/) the tests read; the program itself has no source path
   target_compile_definitions(quench_app_tests PRIVATE QUENCH_BINARY="$<TARGET_FILE:quench>"
                              QUENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(quench_app_tests quench)
-  catch_discover_tests(quench_app_tests)
 endif()
 
 # Sweeps under mpirun write byte for byte what one process writes (only with MPI built in).

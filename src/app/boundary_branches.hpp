@@ -4,7 +4,7 @@
 // otherwise it starts a new branch (so two bands at one a_T are never joined into a zigzag).
 #include <vector>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::app {
 

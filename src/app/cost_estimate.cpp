@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "app/output_detail.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scene.hpp"
+#include "app/scene_parse.hpp"
 
 namespace quench::app {
 

@@ -5,7 +5,7 @@
 // so all ranks go on through the same code with the same numbers; only rank 0 prints and
 // writes. Without MPI, or as a single process, everything runs in this process and nothing is
 // encoded: the results are the single-process ones bit for bit either way.
-#include "quench/parallel.hpp"
+#include "quench/core/parallel.hpp"
 
 namespace quench::app::distributed {
 

@@ -4,7 +4,7 @@
 // console, result.json and the CLI's exit code, and as the short texts the reports print.
 #include <string>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::app {
 

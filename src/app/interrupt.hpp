@@ -7,7 +7,7 @@
 // progress callback that throws is just a callback that throws.
 #include <string>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::app {
 

@@ -6,7 +6,7 @@
 // are always complete.
 #include <cstddef>
 
-#include "app/scene.hpp"
+#include "app/scene_parse.hpp"
 
 namespace quench::app {
 

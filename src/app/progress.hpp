@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::app {
 

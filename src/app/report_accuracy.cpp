@@ -7,11 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "studies/accuracy_common.hpp"
+#include "quench/studies/accuracy_common.hpp"
 #include "app/atomic_output.hpp"
 #include "app/csv_builder.hpp"
 #include "app/reports.hpp"
-#include "quench/version.hpp"
+#include "quench/core/version.hpp"
 
 namespace quench::app {
 

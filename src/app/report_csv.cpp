@@ -6,7 +6,7 @@
 #include "app/csv_builder.hpp"
 #include "app/output_detail.hpp"
 #include "app/reports.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

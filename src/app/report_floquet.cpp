@@ -7,7 +7,7 @@
 #include "app/csv_builder.hpp"
 #include "app/incomplete.hpp"
 #include "app/reports.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

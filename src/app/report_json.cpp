@@ -2,7 +2,7 @@
 
 #include "app/scene_sections.hpp"
 #include "app/reports.hpp"
-#include "quench/version.hpp"
+#include "quench/core/version.hpp"
 
 namespace quench::app {
 

@@ -19,7 +19,7 @@
 #include "app/boundary_branches.hpp"
 #include "app/interrupt.hpp"
 #include "app/reports.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

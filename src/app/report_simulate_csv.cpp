@@ -7,7 +7,7 @@
 #include "app/output_detail.hpp"
 #include "app/plot_data.hpp"
 #include "app/reports.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

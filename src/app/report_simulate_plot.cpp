@@ -6,7 +6,7 @@
 
 #include "app/plot_data.hpp"
 #include "app/reports.hpp"
-#include "quench/error.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::app {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::app {
 

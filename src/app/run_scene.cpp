@@ -1,5 +1,5 @@
 // run_scene: the one place that runs a scene's sections, in order, through the studies layer.
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 #include <chrono>
 

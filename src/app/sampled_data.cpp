@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/scene.hpp"
-#include "quench/waveform.hpp"
+#include "app/scene_parse.hpp"
+#include "quench/model/waveform.hpp"
 
 namespace quench::app {
 

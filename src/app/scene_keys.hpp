@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/scene_section.hpp"
-#include "quench/vocabulary.hpp"
+#include "quench/core/vocabulary.hpp"
 
 namespace quench::app {
 

@@ -7,9 +7,9 @@
 
 #include <toml++/toml.h>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 #include "app/sampled_data.hpp"
-#include "app/scene.hpp"
+#include "app/scene_parse.hpp"
 #include "app/builtin_section_keys.hpp"
 #include "app/scene_section.hpp"
 #include "app/scene_sections.hpp"

@@ -14,7 +14,7 @@
 
 #include <toml++/toml.h>
 
-#include "app/scene.hpp"
+#include "app/scene_parse.hpp"
 
 namespace quench::app {
 

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 #include "app/reports.hpp"
 #include "app/scene_keys.hpp"
 

@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/jobs.hpp"
+#include "app/run_scene.hpp"
 
 namespace quench::cli {
 

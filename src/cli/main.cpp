@@ -5,13 +5,14 @@
 #include <iostream>
 #include <string_view>
 
+#include "quench/core/gsl_errors.hpp"
 #include "app/distributed.hpp"
 #include "app/interrupt.hpp"
 #include "quench/studies/notices.hpp"
 #include "quench/studies/scene_errors.hpp"
 #include "commands.hpp"
-#include "quench/error.hpp"
-#include "quench/version.hpp"
+#include "quench/core/error.hpp"
+#include "quench/core/version.hpp"
 #include "signals.hpp"
 
 namespace {
@@ -22,6 +23,7 @@ int run(int argc, char** argv);
 // end with rank 0's status. An error or interrupt seen by some ranks only ends them all
 // (MPI_Abort) once the rank's own clean-up (staging folders) has run, so none waits forever.
 int main(int argc, char** argv) {
+  quench::use_gsl_status_codes();
   quench::app::distributed::init(argc, argv);
   if (!quench::app::distributed::root()) std::freopen("/dev/null", "w", stdout);
   int code = run(argc, argv);

@@ -1,7 +1,7 @@
 // Effective (averaged) friction (averaging.hpp), with the quadrature and root options it uses.
 #include "bindings.hpp"
-#include "quench/averaging.hpp"
-#include "quench/roots.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/core/roots.hpp"
 
 namespace quench::python {
 

@@ -9,9 +9,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "quench/friction.hpp"
-#include "quench/simulate.hpp"
-#include "quench/vocabulary.hpp"
+#include "quench/model/friction.hpp"
+#include "quench/simulate/simulate.hpp"
+#include "quench/core/vocabulary.hpp"
 
 namespace quench::python {
 namespace py = pybind11;

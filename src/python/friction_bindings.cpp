@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "bindings.hpp"
-#include "quench/friction.hpp"
+#include "quench/model/friction.hpp"
 
 namespace quench::python {
 

@@ -1,9 +1,10 @@
 // The Python module `quench`: bindings of the library (quench_lib) only; no scenes, no files.
 #include <algorithm>
 
+#include "quench/core/gsl_errors.hpp"
 #include "bindings.hpp"
-#include "quench/error.hpp"
-#include "quench/version.hpp"
+#include "quench/core/error.hpp"
+#include "quench/core/version.hpp"
 
 namespace quench::python {
 
@@ -79,6 +80,7 @@ void bind_errors(py::module_& m) {
 }  // namespace quench::python
 
 PYBIND11_MODULE(quench, m) {
+  quench::use_gsl_status_codes();
   using namespace quench::python;
   m.doc() =
       "quench: dither waveforms that quench friction-induced vibration.\n\n"

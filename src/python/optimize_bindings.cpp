@@ -1,7 +1,7 @@
 // Waveform optimisation (optimize.hpp), its constraints, objectives and certificates.
 #include "bindings.hpp"
-#include "quench/certificate.hpp"
-#include "quench/optimize.hpp"
+#include "quench/optimize/certificate.hpp"
+#include "quench/optimize/optimize.hpp"
 
 namespace quench::python {
 

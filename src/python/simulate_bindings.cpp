@@ -1,8 +1,8 @@
 // Event-driven simulation (simulate.hpp) and its observers (sim_observers.hpp); observer output
 // as NumPy arrays.
 #include "bindings.hpp"
-#include "quench/long_run.hpp"
-#include "quench/sim_observers.hpp"
+#include "quench/simulate/long_run.hpp"
+#include "quench/simulate/sim_observers.hpp"
 
 namespace quench::python {
 

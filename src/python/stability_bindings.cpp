@@ -2,7 +2,7 @@
 // where D < 0; and the named thresholds (thresholds.hpp).
 
 #include "bindings.hpp"
-#include "quench/thresholds.hpp"
+#include "quench/averaging/thresholds.hpp"
 
 namespace quench::python {
 

@@ -3,9 +3,9 @@
 #include <pybind11/complex.h>
 
 #include "bindings.hpp"
-#include "quench/floquet.hpp"
-#include "quench/growth_rate.hpp"
-#include "quench/long_run.hpp"
+#include "quench/simulate/floquet.hpp"
+#include "quench/simulate/growth_rate.hpp"
+#include "quench/simulate/long_run.hpp"
 
 namespace quench::python {
 

@@ -1,7 +1,7 @@
 // Waveforms (waveform.hpp): a shape on the half period times a scale; t in radians of the fast
 // dither phase R_T t, g dimensionless.
 #include "bindings.hpp"
-#include "quench/waveform.hpp"
+#include "quench/model/waveform.hpp"
 
 namespace quench::python {
 

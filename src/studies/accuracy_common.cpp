@@ -1,4 +1,4 @@
-#include "studies/accuracy_common.hpp"
+#include "quench/studies/accuracy_common.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "quench/studies/sweep_parallel.hpp"
-#include "quench/bytes.hpp"
-#include "quench/parallel.hpp"
+#include "quench/core/bytes.hpp"
+#include "quench/core/parallel.hpp"
 
 namespace quench::studies {
 

@@ -9,13 +9,13 @@
 #include <stdexcept>
 
 #include "quench/studies/accuracy.hpp"
-#include "studies/accuracy_common.hpp"
-#include "quench/averaging.hpp"
-#include "quench/friction.hpp"
-#include "quench/quadrature.hpp"
-#include "quench/roots.hpp"
-#include "quench/stability.hpp"
-#include "quench/waveform.hpp"
+#include "quench/studies/accuracy_common.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/model/friction.hpp"
+#include "quench/core/quadrature.hpp"
+#include "quench/core/roots.hpp"
+#include "quench/averaging/stability.hpp"
+#include "quench/model/waveform.hpp"
 
 namespace quench::studies {
 
@@ -23,7 +23,7 @@ namespace {
 
 using std::numbers::pi;
 
-// The paper's system and law (docs/model.md section 1; tests/paper_params.hpp).
+// The paper's system and law (docs/model.md section 1; tests/support/paper_params.hpp).
 const SystemParams kSystem{0.005, 1.0};
 const DecreasingLaw& decreasing_law() {
   static const DecreasingLaw law(0.4, 0.29, 0.2);

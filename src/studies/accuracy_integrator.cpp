@@ -16,19 +16,19 @@
 #include <vector>
 
 #include "quench/studies/accuracy.hpp"
-#include "studies/accuracy_common.hpp"
-#include "studies/accuracy_systems.hpp"
+#include "quench/studies/accuracy_common.hpp"
+#include "accuracy_systems.hpp"
 #include "quench/studies/scene.hpp"
-#include "quench/averaging.hpp"
-#include "quench/friction.hpp"
-#include "quench/growth_rate.hpp"
-#include "quench/roots.hpp"
-#include "quench/sim_observers.hpp"
-#include "quench/simulate.hpp"
-#include "quench/simulated_map.hpp"
-#include "quench/smoothed_friction.hpp"
-#include "quench/stability.hpp"
-#include "quench/waveform.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/model/friction.hpp"
+#include "quench/simulate/growth_rate.hpp"
+#include "quench/core/roots.hpp"
+#include "quench/simulate/sim_observers.hpp"
+#include "quench/simulate/simulate.hpp"
+#include "quench/studies/simulated_map.hpp"
+#include "quench/simulate/smoothed_friction.hpp"
+#include "quench/averaging/stability.hpp"
+#include "quench/model/waveform.hpp"
 
 namespace quench::studies {
 

@@ -4,7 +4,7 @@
 // solver tolerance against the optimum; each per solver (NLopt SLSQP, and Ipopt at small K — an
 // Ipopt solve costs ~0.2 s and the exchange loop needs up to 15 of them).
 //
-// Problems (README "Optimal waveforms"; tests/optimize_test.cpp):
+// Problems (README "Optimal waveforms"; tests/optimize/optimize_test.cpp):
 //   (a) unit peak, maximise G_max: the square wave's G_max = π/2 is the supremum (paper Table 1);
 //       at K = 2 the optimum is √(3/2) exactly;
 //   (c) unit rms, maximise G_max: b_k ∝ 1/k, G_max = √(2 Σ 1/k²) exactly (Lagrange), → π/2;
@@ -16,10 +16,10 @@
 #include <numbers>
 
 #include "quench/studies/accuracy.hpp"
-#include "studies/accuracy_common.hpp"
-#include "quench/certificate.hpp"
-#include "quench/friction.hpp"
-#include "quench/optimize.hpp"
+#include "quench/studies/accuracy_common.hpp"
+#include "quench/optimize/certificate.hpp"
+#include "quench/model/friction.hpp"
+#include "quench/optimize/optimize.hpp"
 
 namespace quench::studies {
 
@@ -28,7 +28,7 @@ namespace {
 using std::numbers::pi;
 
 const StribeckLaw& stribeck_law() {
-  static const StribeckLaw law(0.4, 0.29, 0.2);  // the paper's parameters (tests/paper_params.hpp)
+  static const StribeckLaw law(0.4, 0.29, 0.2);  // the paper's parameters (tests/support/paper_params.hpp)
   return law;
 }
 ObjectiveContext stribeck_context() {
@@ -515,7 +515,7 @@ AccuracyPoint certified_point(Problem problem, const OptimizerOptions& o, double
 }
 
 const char* certificate_reference =
-    "none needed: the bound is a proof (include/quench/certificate.hpp: weak LP duality for unit-peak G_max, the "
+    "none needed: the bound is a proof (include/quench/optimize/certificate.hpp: weak LP duality for unit-peak G_max, the "
     "front-family scan for unit-rms moment objectives), so its gap is an upper bound on the optimum's distance to the "
     "global optimum of its class. Time: optimisation plus certificate (NLopt SLSQP).";
 

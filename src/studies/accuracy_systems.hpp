@@ -1,9 +1,9 @@
 #pragma once
 // The paper's systems the integrator and verifier accuracy studies share (docs/model.md section 1:
 // ζ = 0.005, F = 1, μ_s = 0.4, μ_m = 0.29, v_m = 0.2), and their reference integrator settings.
-#include "quench/friction.hpp"
-#include "quench/simulate.hpp"
-#include "quench/stability.hpp"
+#include "quench/model/friction.hpp"
+#include "quench/simulate/simulate.hpp"
+#include "quench/averaging/stability.hpp"
 
 namespace quench::studies::accuracy {
 

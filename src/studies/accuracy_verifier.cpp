@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "quench/studies/accuracy.hpp"
-#include "studies/accuracy_common.hpp"
-#include "studies/accuracy_systems.hpp"
+#include "quench/studies/accuracy_common.hpp"
+#include "accuracy_systems.hpp"
 #include "quench/studies/sweep_parallel.hpp"
-#include "quench/averaging.hpp"
-#include "quench/basin.hpp"
-#include "quench/floquet.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/simulate/basin.hpp"
+#include "quench/simulate/floquet.hpp"
 
 namespace quench::studies {
 

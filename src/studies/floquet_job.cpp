@@ -6,11 +6,11 @@
 
 #include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
-#include "studies/sim_setup.hpp"
-#include "studies/sweep_bytes.hpp"
-#include "quench/averaging.hpp"
-#include "quench/parallel.hpp"
-#include "quench/stability.hpp"
+#include "sim_setup.hpp"
+#include "sweep_bytes.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/core/parallel.hpp"
+#include "quench/averaging/stability.hpp"
 
 namespace quench::studies {
 

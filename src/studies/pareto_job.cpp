@@ -4,8 +4,8 @@
 #include <numbers>
 
 #include "quench/studies/jobs.hpp"
-#include "quench/certificate.hpp"
-#include "quench/quadrature.hpp"
+#include "quench/optimize/certificate.hpp"
+#include "quench/core/quadrature.hpp"
 
 namespace quench::studies {
 

@@ -1,7 +1,7 @@
-#include "studies/sim_run_bytes.hpp"
+#include "sim_run_bytes.hpp"
 
-#include "quench/bytes.hpp"
-#include "quench/error.hpp"
+#include "quench/core/bytes.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::studies {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Lossless bytes of a SimRun and back (quench/bytes.hpp), so that the runs of [simulate] can
+// Lossless bytes of a SimRun and back (quench/core/bytes.hpp), so that the runs of [simulate] can
 // be computed on other MPI ranks (distributed.hpp) and come back bit for bit.
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "studies/sim_setup.hpp"
+#include "sim_setup.hpp"
 
 namespace quench::studies {
 

@@ -3,15 +3,15 @@
 // effects (no tangential term for an undithered run or D_T = 0, no normal term unless
 // "normal_dither" is asked for, ζ = 0 — no damping term at all — without "damping"), and only the
 // observers of the requested outputs are constructed and attached (none at all: simulate() gets
-// no observer and builds no segment for anyone). tests/app_simulate_test.cpp checks both.
+// no observer and builds no segment for anyone). tests/app/simulate_scene_test.cpp checks both.
 #include <map>
 #include <optional>
 #include <string>
 
 #include "quench/studies/observers.hpp"
 #include "quench/studies/scene.hpp"
-#include "quench/averaging.hpp"
-#include "quench/long_run.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/simulate/long_run.hpp"
 
 namespace quench::studies {
 

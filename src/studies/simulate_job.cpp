@@ -10,14 +10,14 @@
 
 #include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
-#include "studies/sim_run_bytes.hpp"
-#include "studies/sim_setup.hpp"
-#include "studies/sweep_bytes.hpp"
-#include "quench/averaging.hpp"
-#include "quench/growth_rate.hpp"
-#include "quench/parallel.hpp"
-#include "quench/sim_observers.hpp"
-#include "quench/stability.hpp"
+#include "sim_run_bytes.hpp"
+#include "sim_setup.hpp"
+#include "sweep_bytes.hpp"
+#include "quench/averaging/averaging.hpp"
+#include "quench/simulate/growth_rate.hpp"
+#include "quench/core/parallel.hpp"
+#include "quench/simulate/sim_observers.hpp"
+#include "quench/averaging/stability.hpp"
 
 namespace quench::studies {
 

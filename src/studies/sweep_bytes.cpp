@@ -1,7 +1,7 @@
-#include "studies/sweep_bytes.hpp"
+#include "sweep_bytes.hpp"
 
-#include "quench/bytes.hpp"
-#include "quench/error.hpp"
+#include "quench/core/bytes.hpp"
+#include "quench/core/error.hpp"
 
 namespace quench::studies {
 

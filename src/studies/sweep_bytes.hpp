@@ -1,5 +1,5 @@
 #pragma once
-// Lossless bytes of the results of the sweeps' other work items (quench/bytes.hpp), so that they
+// Lossless bytes of the results of the sweeps' other work items (quench/core/bytes.hpp), so that they
 // can be computed on other MPI ranks (distributed.hpp) and come back bit for bit: the Floquet
 // orbits of [simulate.floquet] and their bisections, the long-run/growth-rate bisections of a
 // [simulate] sweep, and the simulated boundary searches of [verify]. Each decoder throws

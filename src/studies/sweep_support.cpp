@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "quench/studies/jobs.hpp"
-#include "quench/stability.hpp"
+#include "quench/averaging/stability.hpp"
 
 namespace quench::studies {
 

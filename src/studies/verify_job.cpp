@@ -10,10 +10,10 @@
 
 #include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
-#include "studies/sweep_bytes.hpp"
-#include "quench/error.hpp"
-#include "quench/parallel.hpp"
-#include "quench/simulated_map.hpp"
+#include "sweep_bytes.hpp"
+#include "quench/core/error.hpp"
+#include "quench/core/parallel.hpp"
+#include "quench/studies/simulated_map.hpp"
 
 namespace quench::studies {
 

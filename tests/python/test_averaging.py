@@ -1,4 +1,4 @@
-"""Effective friction against closed forms and a numpy quadrature (tests/averaging_test.cpp)."""
+"""Effective friction against closed forms and a numpy quadrature (tests/averaging/averaging_test.cpp)."""
 import numpy as np
 import pytest
 

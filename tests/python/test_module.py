@@ -38,7 +38,7 @@ def test_everything_public_has_a_docstring():
 
 
 def test_options_start_from_the_cpp_defaults():
-    # defaults of include/quench/optimize.hpp, stability.hpp and simulate.hpp
+    # defaults of include/quench/optimize/optimize.hpp, stability.hpp and simulate.hpp
     o = quench.OptimizerOptions()
     assert (o.harmonics, o.objective, o.solver, o.algorithm, o.start) == (8, "gmax", "nlopt", "slsqp", "sine")
     assert o.constraints.normalisation == "unit_peak" and o.min_G_max is None

@@ -1,5 +1,5 @@
 """Optimisation: the unit-rms optima in closed form and the unit-peak K = 2 optimum with its
-dual-LP certificate (tests/optimize_test.cpp, tests/certificate_test.cpp)."""
+dual-LP certificate (tests/optimize/optimize_test.cpp, tests/optimize/certificate_test.cpp)."""
 import numpy as np
 import pytest
 

@@ -1,6 +1,6 @@
 """Simulation and verification: energy balance, the stick condition at every unstick, long-run
-states on either side of v_2^S, Floquet's Liouville identity (tests/simulate_test.cpp,
-tests/long_run_test.cpp, tests/floquet_test.cpp)."""
+states on either side of v_2^S, Floquet's Liouville identity (tests/simulate/simulate_test.cpp,
+tests/simulate/long_run_test.cpp, tests/simulate/floquet_test.cpp)."""
 import numpy as np
 import pytest
 

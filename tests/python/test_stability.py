@@ -1,5 +1,5 @@
-"""Stability of steady sliding: thresholds against closed forms (tests/stability_test.cpp,
-tests/thresholds_test.cpp) and the Fig. 9a interval's exact end."""
+"""Stability of steady sliding: thresholds against closed forms (tests/averaging/stability_test.cpp,
+tests/averaging/thresholds_test.cpp) and the Fig. 9a interval's exact end."""
 import numpy as np
 import pytest
 

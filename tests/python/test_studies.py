@@ -1,5 +1,5 @@
 """The studies layer's convergence study (run_convergence, a scene's [verify]) through Python: the
-same checks as tests/app_verify_test.cpp's convergence case, as mathematical facts."""
+same checks as tests/app/verify_scene_test.cpp's convergence case, as mathematical facts."""
 import numpy as np
 import pytest
 

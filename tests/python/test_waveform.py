@@ -1,5 +1,5 @@
 """Waveforms: moments against closed forms and numpy brute force, normalisation, the C++ errors
-(the same facts as tests/waveform_test.cpp)."""
+(the same facts as tests/model/waveform_test.cpp)."""
 import numpy as np
 import pytest
 
@@ -74,7 +74,7 @@ def test_sampled_sine_is_its_linear_interpolant():
 
 
 def test_bad_input_raises_the_library_message():
-    # messages of src/waveform_shapes.cpp and src/friction.cpp, with the key in front (error.hpp)
+    # messages of src/model/waveform_shapes.cpp and src/model/friction.cpp, with the key in front (error.hpp)
     with pytest.raises(quench.InputError, match="^b: a Fourier waveform needs at least one coefficient$") as e:
         quench.Waveform.fourier([])
     assert e.value.key == "b"

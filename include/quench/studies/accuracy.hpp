@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "quench/vocabulary.hpp"
+#include "quench/core/vocabulary.hpp"
 
 namespace quench::studies {
 

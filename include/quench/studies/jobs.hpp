@@ -11,10 +11,10 @@
 
 #include "quench/studies/notices.hpp"
 #include "quench/studies/scene.hpp"
-#include "quench/basin.hpp"
-#include "quench/certificate.hpp"
-#include "quench/long_run.hpp"
-#include "quench/thresholds.hpp"
+#include "quench/simulate/basin.hpp"
+#include "quench/optimize/certificate.hpp"
+#include "quench/simulate/long_run.hpp"
+#include "quench/averaging/thresholds.hpp"
 
 namespace quench::studies {
 

@@ -3,8 +3,8 @@
 // outputs the library's observers do not compute (slow envelope, unstick times).
 #include <vector>
 
-#include "quench/sim_observers.hpp"
-#include "quench/simulate.hpp"
+#include "quench/simulate/sim_observers.hpp"
+#include "quench/simulate/simulate.hpp"
 
 namespace quench::studies {
 

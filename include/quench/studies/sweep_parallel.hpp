@@ -3,7 +3,7 @@
 // distributor). The layer knows no MPI: a program that distributes work across processes (the
 // CLI under mpirun, app/distributed.hpp) installs its distributor once at start, before any study
 // runs; everyone else gets all cores of this process and no distributor.
-#include "quench/parallel.hpp"
+#include "quench/core/parallel.hpp"
 
 namespace quench::studies {
 

@@ -9,7 +9,7 @@
 
 #include "app/csv_builder.hpp"
 #include "app/scene_sections.hpp"
-#include "quench/averaging.hpp"
+#include "quench/averaging/averaging.hpp"
 
 namespace quench::app {
 

@@ -1,0 +1,92 @@
+#pragma once
+// Where a waveform's forcing is not smooth, and how the integrators evaluate it one smooth piece
+// at a time.
+//
+// phase_breaks: the phases in [0, 2π) at which g jumps or has a kink (0 and π when g_half(0) ≠ 0,
+// and the shape's inner breakpoints in each half period).
+//
+// PiecewiseWave: g(R·t) as the integrators see it. It carries the dither phase itself, reduced
+// to [0, 2π) and advanced by R·Δt with every accepted step, and is evaluated at offsets τ from
+// the current time, φ + R·τ. Two reasons:
+//   * at large t the rounding of an absolute stage time t + c·h (ulp(t) ≈ 1.5e-11 at t = 1e5)
+//     made g(R·t) noisy at the 1e-10 level from stage to stage; the error control of a tight
+//     tolerance mistook that noise for truncation error and shrank the steps as t grew. Offsets
+//     from the step start carry no such noise, and the phase stays accurate to rounding of 2π.
+//   * a waveform with jumps or kinks is evaluated one smooth piece at a time (the phase interval
+//     between two consecutive breaks): the integrator ends its steps on the piece's end, and
+//     inside a step every value comes from that piece's formula with the phase clamped into it.
+//     So which side of a jump a stage sees is decided in phase space, exactly — no time offsets.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "quench/model/waveform.hpp"
+
+namespace quench {
+
+/// Sorted break phases in [0, 2π); empty for a smooth waveform.
+std::vector<double> phase_breaks(const Waveform& w);
+
+class PiecewiseWave {
+ public:
+  PiecewiseWave() = default;  ///< no waveform: value() is 0, no breaks
+  PiecewiseWave(const Waveform& w, double R);
+
+  /// Places the phase at R·t, reduced to [0, 2π), and selects the piece just after it (a phase
+  /// within a few ulps below a break is on the break). Once per run; later moves use advance().
+  void start(double t);
+  /// Time from now to the end of the current piece, > 0; HUGE_VAL for a smooth waveform.
+  double to_piece_end() const { return breaks_.empty() ? HUGE_VAL : (hi_ - phase_) / R_; }
+  /// g at time offset τ ≥ 0 from now: the current piece's formula at the phase φ + R·τ clamped
+  /// into the piece (for a smooth waveform: anywhere).
+  [[gnu::always_inline]] double value(double tau) const {
+    if (!waveform_) return 0.0;
+    double r = phase_ + R_ * tau;
+    if (breaks_.empty()) return smooth_value(r);
+    r = std::clamp(r, lo_, hi_);
+    return first_half_ ? g_half(r) : -g_half(std::clamp(r - kPi, 0.0, kPi));
+  }
+  /// Moves now on by dt ≥ 0. `onto_end`: the move ends exactly on the current piece's end (dt is
+  /// to_piece_end()); the phase is set to the break and the next piece is selected.
+  void advance(double dt, bool onto_end);
+  /// The phase now, in [0, 2π].
+  double phase() const { return phase_; }
+  /// A bound on |d²/dτ² g(φ + R·τ)| inside any piece: R² times the shape's curvature bound.
+  double curvature_bound() const { return waveform_ ? R_ * R_ * waveform_->curvature_bound() : 0.0; }
+  double frequency() const { return R_; }
+  bool smooth() const { return breaks_.empty(); }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  double smooth_value(double r) const {
+    constexpr double two_pi = 2 * kPi;
+    if (r >= two_pi) r -= two_pi * std::floor(r / two_pi);
+    if (r == 0.0 || r == kPi) return 0.0;
+    return r < kPi ? g_half(r) : -g_half(r - kPi);
+  }
+  // The built-in shapes' formulas inlined (the same expressions as waveform_shapes.cpp, so the
+  // values are bit-identical): the integrators evaluate g at every stage, and a virtual call
+  // there cost more than the formula. Other shapes go through the virtual call.
+  enum class Shape { other, sine, triangle, square };
+  double g_half(double r) const {
+    switch (shape_) {
+      case Shape::sine: return scale_ * std::sin(r);
+      case Shape::triangle: return scale_ * (r <= 0.5 * kPi ? 2.0 * r / kPi : 2.0 * (kPi - r) / kPi);
+      case Shape::square: return scale_ * 1.0;
+      case Shape::other: break;
+    }
+    return waveform_->g_half(r);
+  }
+  void select_piece();  // the piece holding phase_ (forward side at a break)
+  const Waveform* waveform_ = nullptr;
+  Shape shape_ = Shape::other;
+  double scale_ = 1.0;  // the waveform's scale, for the inlined shapes
+  double R_ = 1.0;
+  std::vector<double> breaks_;
+  std::size_t piece_ = 0;
+  double phase_ = 0.0;                 // in [0, 2π)
+  double lo_ = 0.0, hi_ = 2 * kPi;     // the current piece
+  bool first_half_ = true;             // the piece lies in [0, π] (else in [π, 2π])
+};
+
+}  // namespace quench

@@ -1,0 +1,148 @@
+// The objectives that are functions of G_max and ⟨G²⟩ alone, with analytic gradients through
+//   ∂G_max/∂b_k = 1/k,   ∂⟨G²⟩/∂b_k = b_k/k²,
+// and the factory. The numerical objectives are in objective_numerical.cpp.
+#include "quench/optimize/objectives.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "objective_numerical.hpp"
+#include "quench/core/error.hpp"
+#include "quench/averaging/thresholds.hpp"
+
+namespace quench {
+
+namespace {
+
+struct Moments {
+  double G = 0.0, m = 0.0;
+};
+Moments moments_of(std::span<const double> b) {
+  Moments r;
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    const double k = static_cast<double>(2 * j + 1);
+    r.G += b[j] / k;
+    r.m += 0.5 * (b[j] / k) * (b[j] / k);
+  }
+  return r;
+}
+
+// φ(G, m) with its partial derivatives; the chain rule is shared.
+class MomentObjective : public Objective {
+ public:
+  double evaluate(std::span<const double> b, std::span<double> grad) const final {
+    const Moments mo = moments_of(b);
+    double dG = 0.0, dm = 0.0;
+    const double value = phi(mo.G, mo.m, dG, dm);
+    for (std::size_t j = 0; j < grad.size(); ++j) {
+      const double k = static_cast<double>(2 * j + 1);
+      grad[j] = dG / k + dm * b[j] / (k * k);
+    }
+    return value;
+  }
+  double reported_for(const Waveform& w) const final { return *reported_for_moments(w.G_max(), w.mean_G2()); }
+  std::optional<double> reported_for_moments(double G_max, double mean_G2) const final {
+    double dG = 0.0, dm = 0.0;
+    return reported(phi(G_max, mean_G2, dG, dm));
+  }
+
+ protected:
+  virtual double phi(double G, double m, double& dG, double& dm) const = 0;
+};
+
+class GmaxObjective final : public MomentObjective {
+ public:
+  ObjectiveKind kind() const override { return ObjectiveKind::gmax; }
+  double reported(double v) const override { return -v; }
+  bool linear() const override { return true; }
+  double phi(double G, double, double& dG, double& dm) const override {
+    dG = -1.0;
+    dm = 0.0;
+    return -G;
+  }
+};
+
+class G2Objective final : public MomentObjective {
+ public:
+  ObjectiveKind kind() const override { return ObjectiveKind::g2; }
+  double reported(double v) const override { return -v; }
+  double phi(double, double m, double& dG, double& dm) const override {
+    dG = 0.0;
+    dm = -1.0;
+    return -m;
+  }
+};
+
+// A = v2² atan(√m/G)/(2√m): ∂A/∂G = −v2²/(2(G² + m)),
+// ∂A/∂m = (v2²/(4m)) [ G/(G² + m) − atan(√m/G)/√m ].
+class StribeckAreaObjective final : public MomentObjective {
+ public:
+  explicit StribeckAreaObjective(double v2) : v2sq_(v2 * v2) {}
+  ObjectiveKind kind() const override { return ObjectiveKind::stribeck_area; }
+  double phi(double G, double m, double& dG, double& dm) const override {
+    const double s = std::sqrt(std::max(m, 1e-300));
+    const double at = std::atan2(s, G);  // atan(√m/G) for G > 0, continuous through G ≤ 0
+    const double r = G * G + m;
+    dG = -v2sq_ / (2.0 * r);
+    dm = v2sq_ / (4.0 * m) * (G / r - at / s);
+    return v2sq_ * at / (2.0 * s);
+  }
+
+ private:
+  double v2sq_;
+};
+
+// a_T^L = v2 / √(G² + m).
+class FullQuenchObjective final : public MomentObjective {
+ public:
+  explicit FullQuenchObjective(double v2) : v2_(v2) {}
+  ObjectiveKind kind() const override { return ObjectiveKind::full_quench; }
+  double phi(double G, double m, double& dG, double& dm) const override {
+    const double r = G * G + m;
+    const double p = v2_ / (r * std::sqrt(r));
+    dG = -p * G;
+    dm = -0.5 * p;
+    return v2_ / std::sqrt(r);
+  }
+
+ private:
+  double v2_;
+};
+
+double stribeck_v2(const ObjectiveContext& c, const char* objective) {
+  const auto* law = dynamic_cast<const StribeckLaw*>(c.law);
+  require(law != nullptr, "friction.law", std::string(objective) + " is defined for the Stribeck law (35)-(37)");
+  const double v2 = stribeck_thresholds(*law, Waveform::sine(), c.system).v2;  // v2 does not depend on g
+  require(v2 > 0.0, "system", "no unstable band: v_2^S = 0 for this damping");
+  return v2;
+}
+
+}  // namespace
+
+double l2_distance_to_square(std::span<const double> b) {
+  // Parseval over the odd harmonics; the square's energy beyond the series, ½Σ_{j≥K} 16/(π²k²),
+  // is 1 − (8/π²) Σ_{j<K} 1/(2j+1)² (since Σ_{all odd} 1/k² = π²/8).
+  double inside = 0.0, covered = 0.0;
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    const double k = static_cast<double>(2 * j + 1);
+    const double d = b[j] - 4.0 / (std::numbers::pi * k);
+    inside += 0.5 * d * d;
+    covered += 1.0 / (k * k);
+  }
+  const double tail = std::max(0.0, 1.0 - 8.0 / (std::numbers::pi * std::numbers::pi) * covered);
+  return std::sqrt(inside + tail);
+}
+
+std::unique_ptr<Objective> make_objective(ObjectiveKind kind, const ObjectiveContext& context) {
+  switch (kind) {
+    case ObjectiveKind::gmax: return std::make_unique<GmaxObjective>();
+    case ObjectiveKind::g2: return std::make_unique<G2Objective>();
+    case ObjectiveKind::stribeck_area: return std::make_unique<StribeckAreaObjective>(stribeck_v2(context, "stribeck_area"));
+    case ObjectiveKind::full_quench: return std::make_unique<FullQuenchObjective>(stribeck_v2(context, "full_quench"));
+    case ObjectiveKind::required_strength: return detail::make_required_strength(context);
+    case ObjectiveKind::window_area: return detail::make_window_area(context);
+  }
+  throw InputError("objective", "unknown objective");
+}
+
+}  // namespace quench

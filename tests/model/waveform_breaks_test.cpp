@@ -1,0 +1,90 @@
+// PiecewiseWave: the forcing as the integrators see it (phase carried with the run, values on the
+// step's smooth piece). Checked against the waveform's own g(t) and exact break phases.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "quench/model/waveform_breaks.hpp"
+#include "quench/model/waveform_shapes.hpp"
+
+using namespace quench;
+using std::numbers::pi;
+
+TEST_CASE("a piece that starts on a jump is evaluated on the side it integrates, at any t", "[waveform_breaks]") {
+  // Square wave at R = 10: g jumps from +1 to −1 at phase π. A run standing exactly on the jump
+  // (t = (2πk + π)/R as computed in floating point, k up to 1e5) must see the piece after it:
+  // −1 at offset 0, and the piece ends one half period later.
+  const Waveform sq = Waveform::square();
+  const double R = 10.0;
+  for (double k : {0.0, 1.0, 1e3, 1e5}) {
+    PiecewiseWave w(sq, R);
+    const double t = (2 * pi * k + pi) / R;
+    w.start(t);
+    INFO("k = " << k);
+    CHECK(w.value(0.0) == -1.0);
+    CHECK(w.value(1e-9) == -1.0);
+    CHECK(w.to_piece_end() == Approx(pi / R).epsilon(1e-9));
+    // landing on the piece's end selects the next piece exactly: +1 from its first instant
+    w.advance(w.to_piece_end(), true);
+    CHECK(w.phase() == 0.0);
+    CHECK(w.value(0.0) == 1.0);
+  }
+}
+
+TEST_CASE("offset evaluation matches g(R t) and the carried phase does not drift", "[waveform_breaks]") {
+  // Triangle (kinks at π/2, 3π/2, breaks also at 0 and π): advance through 1000 periods in
+  // irregular steps that stop on every break, compare with the exact triangle at the same times
+  // (time summed in long double: a double sum of 10⁵ steps drifts by ~1e-9 on its own).
+  const Waveform tri = Waveform::triangle();
+  const double R = 9.0;
+  PiecewiseWave w(tri, R);
+  const long double two_pi = 2 * std::numbers::pi_v<long double>;
+  auto exact = [&](long double phase) {
+    const long double r = phase - two_pi * std::floor(phase / two_pi), q = two_pi / 4;
+    return static_cast<double>(r < q ? r / q : (r < 3 * q ? 2 - r / q : r / q - 4));
+  };
+  long double t = 0.0L;
+  w.start(0.0);
+  double worst = 0.0;
+  int i = 0, steps = 0;
+  while (t < two_pi * 1000 / R) {
+    const double h = std::min(0.013 * (1.0 + (i++ % 7)), w.to_piece_end());
+    const bool on_end = h == w.to_piece_end();
+    for (double c : {0.0, 0.3, 1.0}) worst = std::max(worst, std::abs(w.value(c * h) - exact(R * (t + c * h))));
+    w.advance(h, on_end);
+    t += h;
+    ++steps;
+  }
+  INFO(steps << " steps");
+  CHECK(worst <= 1e-12);
+}
+
+TEST_CASE("curvature bounds bound the second derivative of every built-in shape", "[waveform_breaks]") {
+  // Second differences over a fine grid inside the smooth pieces never exceed the bound (for a
+  // piecewise-linear shape they vanish); the Fourier bound Σ k² |b_k| is attained by g'' at the
+  // point where every sin(kt) has the sign of b_k (t = π/2 for b_k ≥ 0 alternating as below).
+  const std::vector<double> b{1.0, -0.3, 0.2, -0.05};
+  const std::vector<Waveform> shapes{Waveform::sine(), Waveform::triangle(), Waveform::square(),
+                                     Waveform::fourier(b), Waveform::sampled({0.0, 0.7, 1.0, 0.7, 0.0})};
+  for (const Waveform& g : shapes) {
+    const auto breaks = phase_breaks(g);
+    const double bound = g.curvature_bound();
+    const double d = 1e-4;
+    double worst = 0.0;
+    for (double t = 2 * d; t < 2 * pi - 2 * d; t += 0.001) {
+      bool near_break = false;
+      for (double br : breaks) near_break = near_break || std::abs(t - br) < 2 * d;
+      if (near_break || std::abs(t - pi) < 2 * d) continue;
+      worst = std::max(worst, std::abs(g.g(t + d) - 2 * g.g(t) + g.g(t - d)) / (d * d));
+    }
+    INFO(to_string(g.kind()));
+    CHECK(worst <= bound * (1.0 + 1e-6) + 1e-5);
+  }
+  // Σ k²|b_k| = 1 + 9·0.3 + 25·0.2 + 49·0.05, reached by |g''(π/2)| (sin(kπ/2) = +1, −1, +1, −1)
+  const double sum = 1.0 + 9 * 0.3 + 25 * 0.2 + 49 * 0.05;
+  CHECK(Waveform::fourier(b).curvature_bound() == Approx(sum).epsilon(1e-15));
+  const double d = 1e-4, t = pi / 2;
+  const Waveform f = Waveform::fourier(b);
+  CHECK(std::abs(f.g(t + d) - 2 * f.g(t) + f.g(t - d)) / (d * d) == Approx(sum).epsilon(1e-6));
+}

@@ -1,0 +1,40 @@
+#pragma once
+// Friction laws used only by tests.
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "quench/model/friction.hpp"
+
+namespace quench::test {
+
+/// μ₊(w) = μ0 + c w: in pure slip the ODE is linear, with a closed-form (matrix-exponential)
+/// solution; its continuation past w = 0 is the same line.
+class LinearLaw final : public FrictionLaw {
+ public:
+  LinearLaw(double mu0, double c) : mu0_(mu0), c_(c) {}
+  std::string name() const override { return "linear"; }
+  double mu_plus(double w) const override { return mu0_ + c_ * w; }
+  double dmu_plus(double) const override { return c_; }
+  double velocity_scale() const override { return 1.0; }
+  std::vector<LawParameter> parameters() const override { return {}; }
+
+ private:
+  double mu0_, c_;
+};
+
+/// The exact state z = (x, x') at time t of a positive-slip phase under LinearLaw(mu0, c) from
+/// z0 at t = 0: z' = A z + b, A = [[0, 1], [−1, −2ζ − F c]], b = (0, F(μ0 + c v0)), by the
+/// matrix exponential around the equilibrium.
+inline Eigen::Vector2d linear_slip_solution(double zeta, double F, double mu0, double c, double v0,
+                                            const Eigen::Vector2d& z0, double t) {
+  Eigen::Matrix2d A;
+  A << 0, 1, -1, -2 * zeta - F * c;
+  const Eigen::Vector2d b(0, F * (mu0 + c * v0));
+  const Eigen::Vector2d z_star = -A.inverse() * b;
+  return z_star + (A * t).exp() * (z0 - z_star);
+}
+
+}  // namespace quench::test
