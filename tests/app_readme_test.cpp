@@ -1,6 +1,7 @@
-// README.md shows scene files and an error as they are (issue 10, item 8): every ```toml block
-// marked as an excerpt of problems/X.toml is checked line by line against that file, and the
-// error example is produced by running the CLI on the scene it shows.
+// README.md and every docs/**/*.md page show scene files and an error as they are: every ```toml
+// block marked as an excerpt of problems/X.toml is checked line by line against that file, the
+// error example is produced by running the CLI on the scene it shows, and every relative link
+// and file path the pages name resolves inside the repository.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -17,11 +18,29 @@ namespace fs = std::filesystem;
 namespace {
 const fs::path source = QUENCH_SOURCE_DIR;
 
+// README.md, then every Markdown page under docs/ (subfolders included), in a fixed order.
+std::vector<fs::path> pages() {
+  std::vector<fs::path> docs;
+  for (const auto& e : fs::recursive_directory_iterator(source / "docs"))
+    if (e.is_regular_file() && e.path().extension() == ".md") docs.push_back(e.path());
+  std::sort(docs.begin(), docs.end());
+  std::vector<fs::path> out{source / "README.md"};
+  out.insert(out.end(), docs.begin(), docs.end());
+  return out;
+}
+
+// A page's path relative to the repository, for messages.
+std::string name_of(const fs::path& page) { return page.lexically_relative(source).generic_string(); }
+
 // The text of the first ``` block after position `from` (its fence line excluded); `from` is moved
-// past the block.
+// past the block. The block must open on the first non-blank line after the line holding `from`
+// (a marker names the block right below it, not one further down).
 std::string next_block(const std::string& text, std::size_t& from) {
-  const auto open = text.find("```", from);
+  const auto line_end = text.find('\n', from);
+  REQUIRE(line_end != std::string::npos);
+  const auto open = text.find("```", line_end);
   REQUIRE(open != std::string::npos);
+  CHECK(text.find_first_not_of(" \t\r\n", line_end) == open);  // only blank lines in between
   const auto body = text.find('\n', open) + 1;
   const auto close = text.find("\n```", body - 1);
   REQUIRE(close != std::string::npos);
@@ -67,38 +86,59 @@ std::vector<std::size_t> markers(const std::string& text, const std::string& mar
 }
 }  // namespace
 
-TEST_CASE("app: README's scene excerpts are lines of the scene files they name, in order and section", "[app][readme]") {
-  const std::string readme = read_file(source / "README.md");
+TEST_CASE("app: the scene excerpts in README.md and docs/ are lines of the scene files they name, in order and section",
+          "[app][readme]") {
   const std::string marker = "<!-- excerpt of ";
-  const auto at = markers(readme, marker);
-  REQUIRE(at.size() >= 2);  // the fig9a and basin walk-throughs
-  for (std::size_t p : at) {
-    const auto name_begin = p + marker.size();
-    const std::string name = readme.substr(name_begin, readme.find(' ', name_begin) - name_begin);
-    INFO("README excerpt of " << name);
-    REQUIRE(fs::exists(source / name));
-    std::size_t from = p;
-    const auto excerpt = toml_lines(next_block(readme, from));
-    const auto file = toml_lines(read_file(source / name));
-    REQUIRE_FALSE(excerpt.empty());
-    std::size_t next = 0;
-    for (const auto& line : excerpt) {
-      INFO("README line: " << line.code << " (in " << line.section << ")");
-      while (next < file.size() && !(file[next].code == line.code && file[next].section == line.section)) ++next;
-      CHECK(next < file.size());  // not in the file, or not in this section, or out of order
-      if (next == file.size()) break;
-      ++next;
+  std::vector<std::string> excerpted;  // "page: scene" for every marker
+  for (const fs::path& page : pages()) {
+    const std::string text = read_file(page);
+    for (std::size_t p : markers(text, marker)) {
+      const auto name_begin = p + marker.size();
+      const std::string name = text.substr(name_begin, text.find(' ', name_begin) - name_begin);
+      INFO(name_of(page) << ": excerpt of " << name);
+      excerpted.push_back(name_of(page) + ": " + name);
+      REQUIRE(fs::exists(source / name));
+      std::size_t from = p;
+      const auto excerpt = toml_lines(next_block(text, from));
+      const auto file = toml_lines(read_file(source / name));
+      REQUIRE_FALSE(excerpt.empty());
+      std::size_t next = 0;
+      for (const auto& line : excerpt) {
+        INFO("excerpt line: " << line.code << " (in " << line.section << ")");
+        while (next < file.size() && !(file[next].code == line.code && file[next].section == line.section)) ++next;
+        CHECK(next < file.size());  // not in the file, or not in this section, or out of order
+        if (next == file.size()) break;
+        ++next;
+      }
     }
   }
+  // The README's walk-through and the basin guide's, wherever else excerpts are shown.
+  const auto shown = [&](const std::string& entry) {
+    return std::find(excerpted.begin(), excerpted.end(), entry) != excerpted.end();
+  };
+  CHECK(shown("README.md: problems/fig9a_decreasing_map.toml"));
+  CHECK(std::any_of(excerpted.begin(), excerpted.end(), [](const std::string& e) {
+    return e.ends_with(": problems/basin_friction_bstab.toml");
+  }));
+  CHECK(excerpted.size() >= 2);
 }
 
-TEST_CASE("app: README's error example is what quench check prints for the scene it shows", "[app][readme][cli]") {
-  const std::string readme = read_file(source / "README.md");
-  const auto at = markers(readme, "<!-- error example:");
-  REQUIRE(at.size() == 1);
-  std::size_t from = at[0];
-  const std::string scene = next_block(readme, from);
-  const std::string expected = next_block(readme, from);
+TEST_CASE("app: the error example in README.md or docs/ is what quench check prints for the scene it shows",
+          "[app][readme][cli]") {
+  const std::string marker = "<!-- error example:";
+  std::vector<std::pair<fs::path, std::size_t>> found;
+  for (const fs::path& page : pages())
+    for (std::size_t p : markers(read_file(page), marker)) found.emplace_back(page, p);
+  REQUIRE(found.size() == 1);
+  INFO(name_of(found[0].first) << ": error example");
+  const std::string text = read_file(found[0].first);
+  std::size_t from = found[0].second;
+  const std::string scene = next_block(text, from);
+  // The printed error is the next block, after one line of prose.
+  const auto open = text.find("```", from);
+  REQUIRE(open != std::string::npos);
+  from = text.rfind('\n', open);
+  const std::string expected = next_block(text, from);
   TempDir dir;
   fs::create_directories(dir / "problems");
   write_file(dir / "problems" / "bad.toml", scene);
@@ -109,13 +149,6 @@ TEST_CASE("app: README's error example is what quench check prints for the scene
 }
 
 namespace {
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // `text` without its fenced ``` blocks (code, where "](" and backticks mean something else).
 std::string prose_of(const std::string& text) {
@@ -163,29 +196,35 @@ std::vector<std::string> path_spans(const std::string& text) {
   return out;
 }
 
+// `p` exists and, with every "..", symlink and "." resolved, lies inside the repository.
+bool inside_repository(const fs::path& p) {
+  if (!fs::exists(p)) return false;
+  const fs::path root = fs::canonical(source), target = fs::canonical(p);
+  const auto rel = target.lexically_relative(root);
+  return !rel.empty() && *rel.begin() != "..";
+}
+
 }  // namespace
 
 TEST_CASE("app: every relative link and every file path in README.md and docs/ resolves inside the repository",
           "[app][readme]") {
-  std::vector<fs::path> pages{source / "README.md"};
-  for (const auto& e : fs::directory_iterator(source / "docs"))
-    if (e.path().extension() == ".md") pages.push_back(e.path());
+  const std::vector<fs::path> all = pages();
   // Paths the prose names that are not meant to exist here: the error example's scene (the test
   // above writes it), the friction-law tutorial's new files, a path in another project, the
   // example of a scene in a subfolder.
   const std::vector<std::string> illustrative{"problems/bad.toml", "include/quench/pad_law.hpp", "src/pad_law.cpp",
                                               "tests/integration/friction", "problems/pads/a.toml"};
-  for (const auto& page : pages) {
-    const std::string text = prose_of(read_text(page));
+  for (const auto& page : all) {
+    const std::string text = prose_of(read_file(page));
     REQUIRE_FALSE(text.empty());
     for (const std::string& link : relative_links(text)) {
-      INFO(page.filename().string() << " links to " << link);
-      CHECK(fs::exists(page.parent_path() / link));
+      INFO(name_of(page) << " links to " << link);
+      CHECK(inside_repository(page.parent_path() / link));
     }
     for (const std::string& path : path_spans(text)) {
       if (std::find(illustrative.begin(), illustrative.end(), path) != illustrative.end()) continue;
-      INFO(page.filename().string() << " names " << path);
-      CHECK(fs::exists(source / path));
+      INFO(name_of(page) << " names " << path);
+      CHECK(inside_repository(source / path));
     }
   }
 }
