@@ -209,6 +209,8 @@ bool inside_repository(const fs::path& p) {
 TEST_CASE("app: every relative link and every file path in README.md and docs/ resolves inside the repository",
           "[app][readme]") {
   const std::vector<fs::path> all = pages();
+  // The guides are pages too: a check that missed them would pass on any link they hold.
+  REQUIRE(std::any_of(all.begin(), all.end(), [](const fs::path& p) { return p.parent_path().filename() == "guide"; }));
   // Paths the prose names that are not meant to exist here: the error example's scene (the test
   // above writes it), the friction-law tutorial's new files, a path in another project, the
   // example of a scene in a subfolder.
