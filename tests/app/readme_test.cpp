@@ -214,7 +214,7 @@ TEST_CASE("app: every relative link and every file path in README.md and docs/ r
   // Paths the prose names that are not meant to exist here: the error example's scene (the test
   // above writes it), the friction-law tutorial's new files, a path in another project, the
   // example of a scene in a subfolder.
-  const std::vector<std::string> illustrative{"problems/bad.toml", "include/quench/pad_law.hpp", "src/pad_law.cpp",
+  const std::vector<std::string> illustrative{"problems/bad.toml", "include/quench/model/pad_law.hpp", "src/model/pad_law.cpp",
                                               "tests/integration/friction", "problems/pads/a.toml"};
   for (const auto& page : all) {
     const std::string text = prose_of(read_file(page));
