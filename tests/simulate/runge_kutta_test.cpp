@@ -11,6 +11,7 @@ using namespace quench;
 namespace {
 using T853 = rk::Dop853Tableau;
 using D5 = rk::Dopri5<2>;
+using T5 = rk::Dopri5Tableau;
 
 double pow_int(double x, int k) { return std::pow(x, k); }
 
@@ -78,7 +79,7 @@ TEST_CASE("DOP853 tableau satisfies the order conditions (Hairer, Norsett, Wanne
   // the 5th-order estimator is b − b̂ with b̂ of order 5: its weights annihilate c^k, k ≤ 4
   for (int k = 0; k < 5; ++k) {
     double q = 0.0;
-    for (int i = 0; i < 12; ++i) q += T853::e5[i] * pow_int(T853::c[i], k);
+    for (int i = 0; i < 12; ++i) q += T853::e[i] * pow_int(T853::c[i], k);
     CHECK(q == Approx(0.0).margin(1e-14));
   }
   // the dense output reproduces y' = const: each correction row sums to zero
@@ -93,15 +94,15 @@ TEST_CASE("DOPRI5 tableau satisfies the order conditions", "[runge_kutta]") {
   for (int k = 0; k < 5; ++k) {
     double q = 0.0, e = 0.0;
     for (int i = 0; i < 7; ++i) {
-      q += D5::b[i] * pow_int(D5::c[i], k);
-      e += D5::E[i] * pow_int(D5::c[i], k);
+      q += T5::a[6][i] * pow_int(T5::c[i], k);
+      e += T5::e[i] * pow_int(T5::c[i], k);
     }
     INFO("k = " << k);
     CHECK(q == Approx(1.0 / (k + 1)).margin(1e-15));
     if (k < 4) CHECK(e == Approx(0.0).margin(1e-15));  // b − b̂, b̂ of order 4
   }
   double d = 0.0;
-  for (double x : D5::D) d += x;
+  for (double x : T5::d[0]) d += x;
   CHECK(d == Approx(0.0).margin(1e-14));
 }
 

@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <tuple>
 #include <utility>
 
 #include "quench/core/vocabulary.hpp"
@@ -77,96 +78,54 @@ struct DensePolynomial {
   }
 };
 
-/// Dormand–Prince 5(4). Error norm: max over the first `Controlled` components of
-/// |err_i| / (atol + rtol·max(|y0_i|, |y1_i|)); a step is accepted when it is ≤ 1.
-template <std::size_t N, std::size_t Controlled = N>
-class Dopri5 {
- public:
-  using Vec = std::array<double, N>;
-  using Dense = DensePolynomial<N, 5>;
+/// How a pair's embedded error estimate becomes one number: the largest scaled component (DOPRI5,
+/// as dopri5.f's successors in most libraries), or the scaled RMS norm (DOP853, as dop853.f).
+enum class ErrorNorm { max, rms };
+
+/// Butcher tableau of Dormand–Prince 5(4): 7 stages, row 6 is the solution weights b (stage 6 =
+/// f(t + h, y1), first same as last); `e` are the weights of b − b̂ (b̂ of order 4) and `d` the
+/// weights of Shampine's 4th-order dense output, which needs no extra stages.
+struct Dopri5Tableau {
+  static constexpr std::size_t fsal = 6;          ///< the stage f(t + h, y1)
+  static constexpr std::size_t all_stages = 7;    ///< including the dense output's extra stages
+  static constexpr std::size_t error_stages = 7;  ///< stages the error weights run over
+  static constexpr ErrorNorm norm = ErrorNorm::max;
   static constexpr int order = 5;        ///< of the propagated solution
   static constexpr int error_order = 4;  ///< step-size exponent 1/(error_order + 1)
-
-  /// One trial step from (t, y) of size h; `first` says where k1 = f(t, y) comes from.
-  /// Returns the error norm.
-  template <class F>
-  double step(const F& f, double t, const Vec& y, double h, double rtol, double atol, FirstStage first, Vec& y1) {
-    if (first == FirstStage::evaluate) f(t, y, k_[0]);
-    else if (first == FirstStage::from_last) k_[0] = k_[6];
-    Vec z;
-    // the newest stage's term is added last, pre-scaled by h: one multiply-add between a stage
-    // and the next (the run is a chain of dependent stages; its latency is the run's time)
-    auto stage = [&](int s, double cs, std::initializer_list<double> a) {
-      const double h_last = h * *(a.end() - 1);
-      for (std::size_t i = 0; i < N; ++i) {
-        double acc = 0.0;
-        int j = 0;
-        for (auto it = a.begin(); it + 1 != a.end(); ++it) acc += *it * k_[j++][i];
-        z[i] = (y[i] + h * acc) + h_last * k_[j][i];
-      }
-      f(cs == 1.0 ? t + h : t + cs * h, z, k_[s]);
-    };
-    stage(1, 1.0 / 5, {1.0 / 5});
-    stage(2, 3.0 / 10, {3.0 / 40, 9.0 / 40});
-    stage(3, 4.0 / 5, {44.0 / 45, -56.0 / 15, 32.0 / 9});
-    stage(4, 8.0 / 9, {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729});
-    stage(5, 1.0, {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656});
-    const double h_b5 = h * b[5];
-    for (std::size_t i = 0; i < N; ++i)
-      y1[i] = (y[i] + h * (b[0] * k_[0][i] + b[2] * k_[2][i] + b[3] * k_[3][i] + b[4] * k_[4][i])) + h_b5 * k_[5][i];
-    f(t + h, y1, k_[6]);
-    double err = 0.0;
-    for (std::size_t i = 0; i < Controlled; ++i) {
-      double e = 0.0;
-      for (int s = 0; s < 7; ++s) e += E[s] * k_[s][i];
-      const double sc = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
-      err = std::max(err, std::abs(h * e) / sc);
-    }
-    y0_ = y;
-    y1_ = y1;
-    h_ = h;
-    return err;
-  }
-  /// f at the end of the last step (the next step's k1).
-  const Vec& last_derivative() const { return k_[6]; }
-  static constexpr bool dense_needs_evaluations = false;
-
-  /// Dense output over the last step; no extra evaluations.
-  template <class F>
-  Dense dense(const F&) const {
-    Dense out;
-    auto& r = out.r;
-    for (std::size_t i = 0; i < N; ++i) {
-      const double diff = y1_[i] - y0_[i], bspl = h_ * k_[0][i] - diff;
-      r[0][i] = y0_[i];
-      r[1][i] = diff;
-      r[2][i] = bspl;
-      r[3][i] = diff - h_ * k_[6][i] - bspl;
-      double acc = 0.0;
-      for (int s = 0; s < 7; ++s) acc += D[s] * k_[s][i];
-      r[4][i] = h_ * acc;
-    }
-    return out;
-  }
-
-  // Tableau (public for the order-condition tests).
   static constexpr std::array<double, 7> c{0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-  static constexpr std::array<double, 7> b{35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0.0};
-  static constexpr std::array<double, 7> E{71.0 / 57600,  0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
+  static constexpr std::array<std::array<double, 7>, 7> a{{
+      {},
+      {1.0 / 5},
+      {3.0 / 40, 9.0 / 40},
+      {44.0 / 45, -56.0 / 15, 32.0 / 9},
+      {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+      {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+      {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84},
+  }};
+  static constexpr std::array<double, 7> e{71.0 / 57600,  0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
                                            22.0 / 525, -1.0 / 40};
-  static constexpr std::array<double, 7> D{-12715105075.0 / 11282082432, 0.0, 87487479700.0 / 32700410799,
-                                           -10690763975.0 / 1880347072, 701980252875.0 / 199316789632,
-                                           -1453857185.0 / 822651844, 69997945.0 / 29380423};
-
- private:
-  std::array<Vec, 7> k_{};
-  Vec y0_{}, y1_{};
-  double h_ = 0.0;
+  static constexpr std::array<std::array<double, 7>, 1> d{{{-12715105075.0 / 11282082432, 0.0,
+                                                            87487479700.0 / 32700410799, -10690763975.0 / 1880347072,
+                                                            701980252875.0 / 199316789632, -1453857185.0 / 822651844,
+                                                            69997945.0 / 29380423}}};
 };
 
 /// Butcher tableau of DOP853 including the 3 extra stages of its dense output (rows 13–15);
-/// row 12 is the solution weights b (stage 13 = f(t + h, y1)).
+/// row 12 is the solution weights b (stage 12 = f(t + h, y1)). The error norm is the 5th-order
+/// embedded estimate alone, err = h·‖e‖ in the scaled RMS norm. dop853.f combines it with the
+/// 3rd-order one, err = h·‖e5‖²/√(n(‖e5‖² + 0.01‖e3‖²)), which behaves like an 8th-order
+/// estimate but is not tolerance-proportional on friction runs: on the Fig. 11 run its final
+/// error jumped between 3e-11 and 2.4e-8 over rel_tol 1e-11 … 1e-9, while the 5th-order estimate
+/// alone falls steadily with rel_tol and reached a quarter of the error at the same cost
+/// (docs/guide/benchmarks.md). The 5th-order estimate bounds the propagated 8th-order solution's
+/// error from above, so rel_tol reads conservatively.
 struct Dop853Tableau {
+  static constexpr std::size_t fsal = 12;
+  static constexpr std::size_t all_stages = 16;
+  static constexpr std::size_t error_stages = 12;
+  static constexpr ErrorNorm norm = ErrorNorm::rms;
+  static constexpr int order = 8;
+  static constexpr int error_order = 5;  ///< of the 5th-order estimate: step-size exponent 1/6
   static constexpr std::array<double, 16> c{0.0,
                                             0.526001519587677318785587544488e-01,
                                             0.789002279381515978178381316732e-01,
@@ -270,7 +229,7 @@ struct Dop853Tableau {
     return A;
   }();
   /// 5th-order error estimator weights (over stages 0–11).
-  static constexpr std::array<double, 12> e5{0.1312004499419488073250102996e-1, 0.0, 0.0, 0.0, 0.0,
+  static constexpr std::array<double, 12> e{0.1312004499419488073250102996e-1, 0.0, 0.0, 0.0, 0.0,
                                              -0.1225156446376204440720569753e1, -0.4957589496572501915214079952,
                                              0.1664377182454986536961530415e1, -0.3503288487499736816886487290,
                                              0.3341791187130174790297318841, 0.8192320648511571246570742613e-1,
@@ -302,49 +261,43 @@ struct Dop853Tableau {
   }();
 };
 
-/// Dormand–Prince 8(5,3), error norm over the first `Controlled` components: the 5th-order
-/// embedded estimate alone, err = h·‖e5‖ in the scaled RMS norm. dop853.f combines it with the
-/// 3rd-order one, err = h·‖e5‖²/√(n(‖e5‖² + 0.01‖e3‖²)), which behaves like an 8th-order
-/// estimate but is not tolerance-proportional on friction runs: on the Fig. 11 run its final
-/// error jumped between 3e-11 and 2.4e-8 over rel_tol 1e-11 … 1e-9, while the 5th-order estimate
-/// alone falls steadily with rel_tol and reached a quarter of the error at the same cost
-/// (README, "Integrator benchmark"). The 5th-order estimate bounds the propagated 8th-order
-/// solution's error from above, so rel_tol reads conservatively.
-template <std::size_t N, std::size_t Controlled = N>
-class Dop853 {
+/// An embedded explicit Runge–Kutta pair with dense output, from its tableau `Tab` (Dopri5Tableau,
+/// Dop853Tableau): the error norm runs over the first `Controlled` components of y, and a step is
+/// accepted when it is ≤ 1. The stage sums are unrolled at compile time with the tableau's zero
+/// weights dropped, so one body serves every pair at the speed of a hand-written one.
+template <class Tab, std::size_t N, std::size_t Controlled = N>
+class ExplicitRk {
  public:
   using Vec = std::array<double, N>;
-  using Dense = DensePolynomial<N, 8>;
-  using T = Dop853Tableau;
-  static constexpr int order = 8;
-  static constexpr int error_order = 5;  ///< of the 5th-order estimate: step-size exponent 1/6
+  using T = Tab;
+  static constexpr std::size_t fsal = T::fsal;
+  using Dense = DensePolynomial<N, 4 + std::tuple_size_v<decltype(T::d)>>;
+  static constexpr int order = T::order;
+  static constexpr int error_order = T::error_order;
+  static constexpr bool dense_needs_evaluations = T::all_stages > fsal + 1;  ///< extra evaluations of f
 
+  /// One trial step from (t, y) of size h; `first` says where k1 = f(t, y) comes from.
+  /// Returns the error norm.
   template <class F>
   double step(const F& f, double t, const Vec& y, double h, double rtol, double atol, FirstStage first, Vec& y1) {
     if (first == FirstStage::evaluate) f(t, y, k_[0]);
-    else if (first == FirstStage::from_last) k_[0] = k_[12];
-    stages<1, 12>(f, t, y, h);
-    const double h_last = h * T::a[12][11];
+    else if (first == FirstStage::from_last) k_[0] = k_[fsal];
+    stages<1, fsal>(f, t, y, h);
+    const double h_last = h * T::a[fsal][fsal - 1];
     for (std::size_t i = 0; i < N; ++i)  // the newest stage last (see stage())
-      y1[i] = (y[i] + h * weighted<0, 12, 11>(i)) + h_last * k_[11][i];
-    f(t + h, y1, k_[12]);
-    double e5n = 0.0;
-    for (std::size_t i = 0; i < Controlled; ++i) {
-      const double sc = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
-      const double e5 = weighted<2, 0, 12>(i);
-      e5n += (e5 / sc) * (e5 / sc);
-    }
+      y1[i] = (y[i] + h * weighted<0, fsal, fsal - 1>(i)) + h_last * k_[fsal - 1][i];
+    f(t + h, y1, k_[fsal]);
     y0_ = y;
     y1_ = y1;
     t_ = t;
     h_ = h;
-    return std::abs(h) * std::sqrt(e5n / static_cast<double>(Controlled));
+    return error_norm(y, y1, h, rtol, atol);
   }
-  const Vec& last_derivative() const { return k_[12]; }
-  static constexpr bool dense_needs_evaluations = true;  ///< 3 more evaluations of f
+  /// f at the end of the last step (the next step's k1).
+  const Vec& last_derivative() const { return k_[fsal]; }
 
   /// The cubic Hermite interpolant of the last step (its ends and end slopes; no evaluations).
-  /// The dense output is this cubic plus θ²(1−θ)²·C(θ), C the cubic of r[4..7].
+  /// The dense output is this cubic plus θ²(1−θ)² times the polynomial of r[4…].
   DensePolynomial<N, 4> hermite() const {
     DensePolynomial<N, 4> out;
     for (std::size_t i = 0; i < N; ++i) {
@@ -352,37 +305,43 @@ class Dop853 {
       out.r[0][i] = y0_[i];
       out.r[1][i] = diff;
       out.r[2][i] = bspl;
-      out.r[3][i] = diff - h_ * k_[12][i] - bspl;
+      out.r[3][i] = diff - h_ * k_[fsal][i] - bspl;
     }
     return out;
   }
 
-  /// Dense output over the last step: 3 more evaluations of f.
+  /// Dense output over the last step (dense_needs_evaluations: the extra stages first).
   template <class F>
   Dense dense(const F& f) {
-    stages<13, 16>(f, t_, y0_, h_);
+    if constexpr (dense_needs_evaluations) stages<fsal + 1, T::all_stages>(f, t_, y0_, h_);
     Dense out;
-    auto& r = out.r;
-    for (std::size_t i = 0; i < N; ++i) {
-      const double diff = y1_[i] - y0_[i], bspl = h_ * k_[0][i] - diff;
-      r[0][i] = y0_[i];
-      r[1][i] = diff;
-      r[2][i] = bspl;
-      r[3][i] = diff - h_ * k_[12][i] - bspl;
-      r[4][i] = h_ * weighted<1, 0, 16>(i);
-      r[5][i] = h_ * weighted<1, 1, 16>(i);
-      r[6][i] = h_ * weighted<1, 2, 16>(i);
-      r[7][i] = h_ * weighted<1, 3, 16>(i);
-    }
+    const DensePolynomial<N, 4> cubic = hermite();
+    for (std::size_t level = 0; level < 4; ++level) out.r[level] = cubic.r[level];
+    fill_dense_rows(out, std::make_index_sequence<std::tuple_size_v<decltype(T::d)>>{});
     return out;
   }
 
  private:
-  // Σ_j w_j k_j[i] over the first Count stages for one row of a table (0: a, 1: d, 2: e5),
+  template <std::size_t... Row>
+  [[gnu::always_inline]] void fill_dense_rows(Dense& out, std::index_sequence<Row...>) const {
+    for (std::size_t i = 0; i < N; ++i) ((out.r[4 + Row][i] = h_ * weighted<1, Row, T::all_stages>(i)), ...);
+  }
+  double error_norm(const Vec& y, const Vec& y1, double h, double rtol, double atol) const {
+    double acc = 0.0;
+    for (std::size_t i = 0; i < Controlled; ++i) {
+      const double sc = atol + rtol * std::max(std::abs(y[i]), std::abs(y1[i]));
+      const double e = weighted<2, 0, T::error_stages>(i);
+      if constexpr (T::norm == ErrorNorm::max) acc = std::max(acc, std::abs(h * e) / sc);
+      else acc += (e / sc) * (e / sc);
+    }
+    if constexpr (T::norm == ErrorNorm::max) return acc;
+    else return std::abs(h) * std::sqrt(acc / static_cast<double>(Controlled));
+  }
+  // Σ_j w_j k_j[i] over the first Count stages for one row of a table (0: a, 1: d, 2: e),
   // unrolled at compile time with the zero weights of the sparse tableau dropped (IEEE rules
   // forbid the compiler to drop 0·k itself).
   static constexpr double weight(int table, std::size_t row, std::size_t j) {
-    return table == 0 ? T::a[row][j] : table == 1 ? T::d[row][j] : T::e5[j];
+    return table == 0 ? T::a[row][j] : table == 1 ? T::d[row][j] : T::e[j];
   }
   template <int Table, std::size_t Row, std::size_t J>
   [[gnu::always_inline]] void add(double& acc, std::size_t i) const {
@@ -413,14 +372,20 @@ class Dop853 {
   void stages(const F& f, double t, const Vec& y, double h) {
     [&]<std::size_t... S>(std::index_sequence<S...>) [[gnu::always_inline]] {
       (stage<First + S>(f, t, y, h), ...);
-    }(
-        std::make_index_sequence<Last - First>{});
+    }(std::make_index_sequence<Last - First>{});
   }
 
-  std::array<Vec, 16> k_{};
+  std::array<Vec, T::all_stages> k_{};
   Vec y0_{}, y1_{};
   double t_ = 0.0, h_ = 0.0;
 };
+
+/// Dormand–Prince 5(4), 7 stages (FSAL), max-norm error, 4th-order dense output.
+template <std::size_t N, std::size_t Controlled = N>
+using Dopri5 = ExplicitRk<Dopri5Tableau, N, Controlled>;
+/// Dormand–Prince 8(5,3), 12 stages (FSAL), RMS-norm 5th-order error, 7th-order dense output.
+template <std::size_t N, std::size_t Controlled = N>
+using Dop853 = ExplicitRk<Dop853Tableau, N, Controlled>;
 
 }  // namespace rk
 }  // namespace quench
