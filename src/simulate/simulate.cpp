@@ -5,17 +5,20 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
 
+#include "forcing.hpp"
 #include "law_kernel.hpp"
+#include "step_control.hpp"
 #include "quench/core/error.hpp"
-#include "quench/model/waveform_breaks.hpp"
 #include "quench/core/polynomial_roots.hpp"
 #include "quench/core/roots.hpp"
 #include "quench/simulate/runge_kutta.hpp"
 
 namespace quench {
 
-using std::numbers::pi;
 
 void SimulationModel::validate() const {
   require(law != nullptr, "friction.law", "the simulation needs a friction law");
@@ -64,51 +67,18 @@ struct Rhs {
   static constexpr std::size_t N = Work ? 5 : (Var ? 7 : 2);
   using Vec = std::array<double, N>;
   SlipFriction positive, negative;  // the friction force in each slip direction (law_kernel.hpp)
-  double zeta, F, v0, D = 0.0, aN = 0.0;
-  PiecewiseWave tangential, normal;
+  double zeta, F, v0;
+  detail::Forcing<Tangential, Normal> forcing;
   explicit Rhs(const SimulationModel& model)
       : positive(*model.law, 1.0, model.v0, model.F),
         negative(*model.law, -1.0, model.v0, model.F),
         zeta(model.zeta),
         F(model.F),
-        v0(model.v0) {
-    if constexpr (Tangential) {
-      D = model.tangential->amplitude;
-      tangential = PiecewiseWave(model.tangential->waveform, model.tangential->frequency);
-    }
-    if constexpr (Normal) {
-      aN = model.normal->amplitude;
-      normal = PiecewiseWave(model.normal->waveform, model.normal->frequency);
-    }
-  }
-  void start(double t) {
-    if constexpr (Tangential) tangential.start(t);
-    if constexpr (Normal) normal.start(t);
-  }
-  /// Time from now to the next break of either forcing (HUGE_VAL: none).
-  double to_break() const { return std::min(tangential.to_piece_end(), normal.to_piece_end()); }
-  /// Moves now on by dt; `limited`: dt is to_break(), so the forcing(s) whose break it is land on it.
-  void advance(double dt, bool limited) {
-    if constexpr (Tangential) tangential.advance(dt, limited && dt == tangential.to_piece_end());
-    if constexpr (Normal) normal.advance(dt, limited && dt == normal.to_piece_end());
-  }
+        v0(model.v0),
+        forcing(model) {}
   double normal_force(double tau) const {
-    if constexpr (Normal) return F * (1.0 + aN * normal.value(tau));
+    if constexpr (Normal) return F * (1.0 + forcing.load_modulation(tau));
     else return F;
-  }
-  double dither(double tau) const {
-    if constexpr (Tangential) return D * tangential.value(tau);
-    else return 0.0;
-  }
-  /// Bounds on |d²/dτ²| of the dither force and of the normal force inside a piece.
-  double dither_curvature() const { return D * tangential.curvature_bound(); }
-  double normal_curvature() const { return F * aN * normal.curvature_bound(); }
-  /// One period of the fastest forcing, or 2π without forcing: the stick search's longest chunk.
-  double period() const {
-    double R = 0.0;
-    if constexpr (Tangential) R = std::max(R, tangential.frequency());
-    if constexpr (Normal) R = std::max(R, normal.frequency());
-    return R > 0.0 ? 2 * pi / R : 2 * pi;
   }
   // Continued past w = 0: a step that holds an event sees a smooth right-hand side; the event is
   // then located on its dense output and only the part before it is kept. Written so that the
@@ -122,11 +92,11 @@ struct Rhs {
   [[gnu::always_inline]] void operator()(double tau, const Vec& s, const SlipFriction& friction, Vec& ds) const {
     const double x = s[0], y = s[1];
     double g = 0.0;
-    if constexpr (Tangential) g = dither(tau);
+    if constexpr (Tangential) g = forcing.dither(tau);
     double rest = g - x;  // x'' without friction
     if constexpr (Damping) rest -= 2.0 * zeta * y;
     double load = 1.0;  // F(t)/F
-    if constexpr (Normal) load = 1.0 + aN * normal.value(tau);
+    if constexpr (Normal) load = 1.0 + forcing.load_modulation(tau);
     double f = 0.0, slope = 0.0;
     if constexpr (Var) friction.force_and_slope(y, f, slope);
     else f = friction.force(y);
@@ -215,183 +185,203 @@ struct EventScreen {
   }
 };
 
+// The event-driven run: slip steps of an embedded pair under step-size control (step_control.hpp),
+// each accepted step searched for the slip velocity reaching zero on its dense output (the
+// event), and stick phases integrated exactly (the mass moves with the belt) until the required
+// force leaves the static band. One object per run: the run's state is its members.
 template <class F, class Stepper>
 class Integrator {
   using Vec = typename F::Vec;
   static constexpr bool kWork = F::Work, kVar = F::Var;
-  static constexpr double kExponent = 1.0 / (Stepper::error_order + 1);
-  // err^(−1/(q+1)), the step-size factor's core, once per step: for DOP853 (q + 1 = 6) a square
-  // and a cube root, several times cheaper than pow
-  static double inverse_root(double err) {
-    err = std::max(err, 1e-300);
-    if constexpr (Stepper::error_order == 5) return 1.0 / std::cbrt(std::sqrt(err));
-    else return std::pow(err, -kExponent);
-  }
 
  public:
   Integrator(const SimulationModel& m, const IntegratorOptions& o, SimObserver* obs)
-      : m_(m), o_(o), obs_(obs), f_(m) {
-    double fastest = 0.0;
-    if (m.tangential) fastest = std::max(fastest, m.tangential->frequency);
-    if (m.normal) fastest = std::max(fastest, m.normal->frequency);
-    h_max_ = o.h_max > 0.0 ? o.h_max : (fastest > 0.0 ? 0.25 * 2 * pi / fastest : 0.5);
-  }
+      : m_(m), o_(o), obs_(obs), f_(m), control_(detail::largest_step(m, o)) {}
 
   SimulationSummary run(SimState start, double t_end) {
-    SimulationSummary sum;
-    Vec s{};
-    s[0] = start.x;
-    s[1] = start.y;
-    if constexpr (kVar) {
-      s[2] = 1.0;  // Φ(t0) = I
-      s[5] = 1.0;
-    }
-    RunTime now;
-    now.set(start.t);
-    double& t = now.t;
-    f_.start(t);
-    Phase phase = initial_phase(s);
-    double h = std::min(h_max_, 1e-3);
-    auto k1 = rk::FirstStage::evaluate;  // how the next step gets f at its start
+    begin(start, t_end);
     unsigned long iterations = 0;
-    while (t < t_end) {
+    while (now_.t < t_end) {
       if (o_.checkpoint && (++iterations & 1023u) == 0) o_.checkpoint();
-      if (sum.steps + sum.rejected >= o_.max_steps) {
-        sum.status = SimStatus::max_steps;
-        sum.message = "max_steps reached at t = " + format_number(t, 10);
+      if (sum_.steps + sum_.rejected >= o_.max_steps) {
+        stop(SimStatus::max_steps, "max_steps reached at t = " + format_number(now_.t, 10));
         break;
       }
-      if (phase == Phase::stick) {
-        const double dither_phase0 = f_.tangential.phase();
-        const StickEnd end = stick_end(t, s[0], t_end);  // moves the forcing on to end.t
-        if (end.exhausted) {
-          sum.status = SimStatus::failed;
-          sum.message = "the stick-end search hit its evaluation bound at t = " + format_number(t, 12);
-          break;
-        }
-        stick_segment(t, end.t, dither_phase0, s, sum);
-        now.set(end.t);
-        if (t >= t_end) break;
-        phase = end.direction > 0 ? Phase::slip_positive : Phase::slip_negative;
-        ++sum.unstick_events;
-        if (!event(t, SimEventKind::unstick, s, sum)) break;
-        k1 = rk::FirstStage::evaluate;
-        continue;
-      }
-      const double sign = phase == Phase::slip_positive ? 1.0 : -1.0;
-      // the stepper works in the offset τ from t (see Rhs)
-      auto rhs = [this, &friction = f_.friction(sign)](double tau, const Vec& z, Vec& dz) { f_(tau, z, friction, dz); };
-      // the step lies on one smooth piece of the forcing and ends on its end at the latest
-      const double to_break = f_.to_break();
-      const double remaining = now.remaining(t_end);
-      const double hh = std::min({h, h_max_, remaining, to_break});
-      const bool on_break = hh == to_break;  // the step ends on a break: the forcing may jump
-      Vec out;
-      const double err = stepper_.step(rhs, 0.0, s, hh, o_.rel_tol, o_.abs_tol, k1, out);
-      if (!(err <= 1.0)) {
-        ++sum.rejected;
-        h = hh * std::max(0.2, 0.9 * inverse_root(err));
-        if (!std::isfinite(err)) h = 0.1 * hh;
-        k1 = rk::FirstStage::keep;  // same start: f(t, s) is still valid
-        continue;
-      }
-      // Event: the slip velocity w = sign·(v0 − y) reaching 0 inside the step. On the dense
-      // output w is a polynomial in θ; its first down-crossing is isolated by Bernstein bounds
-      // (polynomial_roots.hpp), so no event of the dense solution is missed, however short. A
-      // slip that starts at w = 0 must first rise before a return to zero counts.
-      std::optional<double> theta_event;
-      if (obs_ || !screen_.excludes_event(stepper_, sign, m_.v0, hh)) {
-        const auto dense = stepper_.dense(rhs);
-        screen_.learn(dense, hh);
-        const auto w = slip_velocity_polynomial(dense, sign, m_.v0);
-        const double scale = std::max(1.0, std::abs(t)) / std::max(hh, 1e-300);
-        const double theta_tol = std::min(0.5, o_.event_tol * scale);
-        // crossings are told apart down to the rounding of t, whatever event_tol asks for
-        const double isolation = std::max(1e-14, 16.0 * std::numeric_limits<double>::epsilon() * scale);
-        theta_event = first_down_crossing(w, theta_tol, isolation);
-        if (!theta_event) segment(t, t + hh, phase, dense);
-      }
-      if (!theta_event) {
-        s = out;
-        // the next step reuses f at this end unless the step ended on a waveform break, where
-        // the forcing may jump
-        k1 = on_break ? rk::FirstStage::evaluate : rk::FirstStage::from_last;
-        f_.advance(hh, on_break);
-        if (hh == remaining) now.set(t_end);
-        else now.advance(hh);
-        ++sum.steps;
-        h = hh * std::min(5.0, 0.9 * inverse_root(err));
-        continue;
-      }
-      // Reach the event by a real step, refined by Newton on real steps (w' = −sign·x''), so
-      // the slip velocity there is zero to rounding before it is projected.
-      double he = *theta_event * hh;
-      Vec at_event;
-      for (int it = 0; it < 4; ++it) {
-        stepper_.step(rhs, 0.0, s, he, o_.rel_tol, o_.abs_tol, rk::FirstStage::keep, at_event);
-        const double w_e = sign * (m_.v0 - at_event[1]);
-        Vec d;
-        f_(he, at_event, sign, d);
-        const double dw = -sign * d[1];
-        if (!(std::abs(dw) > 0.0) || std::abs(w_e) <= 1e-15 * std::max(1.0, std::abs(m_.v0))) break;
-        const double next = std::clamp(he - w_e / dw, 0.0, hh);
-        if (next == he) break;
-        he = next;
-      }
-      k1 = rk::FirstStage::evaluate;
-      if (obs_) segment(t, t + he, phase, stepper_.dense(rhs));
-      ++sum.steps;
-      s = at_event;
-      now.advance(he);
-      f_.advance(he, false);
-      s[1] = m_.v0;
-      const double req = required_force(0.0, s[0]);
-      if (std::abs(req) <= m_.law->static_level() * f_.normal_force(0.0)) {
-        phase = Phase::stick;
-        ++sum.stick_events;
-        // saltation slip → stick: S = [[1, 0], [0, 0]] (the stick absorbs a velocity perturbation)
-        if constexpr (kVar) s[4] = s[5] = 0.0;
-        if (!event(t, SimEventKind::stick, s, sum)) break;
-      } else {
-        const Phase next = req > 0.0 ? Phase::slip_positive : Phase::slip_negative;
-        if constexpr (kVar) {
-          // saltation at a reversal: S = I + (f₊ − f₋) nᵀ / (n·f₋) with n = ∇(x' − v0) = (0, 1),
-          // i.e. the velocity row scales by a₊/a₋, the accelerations after and before
-          Vec before, after;
-          f_(0.0, s, sign, before);
-          f_(0.0, s, next == Phase::slip_positive ? 1.0 : -1.0, after);
-          if (!(std::abs(before[1]) > 0.0)) {
-            sum.status = SimStatus::failed;
-            sum.message = "grazing reversal at t = " + format_number(t, 12) +
-                          " (zero acceleration on arrival): the saltation matrix is unbounded";
-            break;
-          }
-          const double ratio = after[1] / before[1];
-          s[4] *= ratio;
-          s[5] *= ratio;
-        }
-        phase = next;
-        ++sum.reversal_events;
-        if (!event(t, SimEventKind::reversal, s, sum)) break;
-      }
+      const bool go_on = phase_ == Phase::stick ? stick_phase() : slip_step();
+      if (!go_on) break;
     }
-    sum.final_state = {t, s[0], s[1], phase};
-    if constexpr (kVar) sum.variational = VariationalSummary{{s[2], s[3], s[4], s[5]}, s[6]};
-    if constexpr (kWork) {
-      EnergyBalance e;
-      e.E0 = 0.5 * (start.x * start.x + start.y * start.y);
-      e.E1 = 0.5 * (s[0] * s[0] + s[1] * s[1]);
-      e.damping = s[2];
-      e.friction = s[3];
-      e.dither = s[4];
-      sum.energy = e;
-    }
-    return sum;
+    return finish(start);
   }
 
  private:
+  void begin(const SimState& start, double t_end) {
+    s_[0] = start.x;
+    s_[1] = start.y;
+    if constexpr (kVar) {
+      s_[2] = 1.0;  // Φ(t0) = I
+      s_[5] = 1.0;
+    }
+    t_end_ = t_end;
+    now_.set(start.t);
+    f_.forcing.start(now_.t);
+    phase_ = initial_phase(s_);
+  }
+
+  SimulationSummary finish(const SimState& start) {
+    sum_.final_state = {now_.t, s_[0], s_[1], phase_};
+    if constexpr (kVar) sum_.variational = VariationalSummary{{s_[2], s_[3], s_[4], s_[5]}, s_[6]};
+    if constexpr (kWork) {
+      EnergyBalance e;
+      e.E0 = 0.5 * (start.x * start.x + start.y * start.y);
+      e.E1 = 0.5 * (s_[0] * s_[0] + s_[1] * s_[1]);
+      e.damping = s_[2];
+      e.friction = s_[3];
+      e.dither = s_[4];
+      sum_.energy = e;
+    }
+    return sum_;
+  }
+
+  void stop(SimStatus status, std::string message) {
+    sum_.status = status;
+    sum_.message = std::move(message);
+  }
+
+  // A stick phase, exact: the mass moves with the belt until the required force leaves the static
+  // band, then slips the way it pushes. False: the run ends (t_end reached, or a failure).
+  bool stick_phase() {
+    const double t = now_.t;
+    const double dither_phase0 = f_.forcing.tangential.phase();
+    const StickEnd end = stick_end(t, s_[0], t_end_);  // moves the forcing on to end.t
+    if (end.exhausted) {
+      stop(SimStatus::failed, "the stick-end search hit its evaluation bound at t = " + format_number(t, 12));
+      return false;
+    }
+    stick_segment(t, end.t, dither_phase0);
+    now_.set(end.t);
+    if (now_.t >= t_end_) return false;
+    phase_ = end.direction > 0 ? Phase::slip_positive : Phase::slip_negative;
+    ++sum_.unstick_events;
+    control_.restart();
+    return event(now_.t, SimEventKind::unstick);
+  }
+
+  // One trial step of the slip phase, accepted or rejected; an accepted step that holds an event
+  // ends on it. False: the run ends.
+  bool slip_step() {
+    const double sign = phase_ == Phase::slip_positive ? 1.0 : -1.0;
+    // the stepper works in the offset τ from t (see Rhs)
+    auto rhs = [this, &friction = f_.friction(sign)](double tau, const Vec& z, Vec& dz) { f_(tau, z, friction, dz); };
+    const double remaining = now_.remaining(t_end_);
+    const auto trial = control_.next(remaining, f_.forcing.to_break());
+    const double hh = trial.h;
+    Vec out;
+    const double err = stepper_.step(rhs, 0.0, s_, hh, o_.rel_tol, o_.abs_tol, control_.first_stage(), out);
+    if (!(err <= 1.0)) {
+      ++sum_.rejected;
+      control_.rejected(err, hh);
+      return true;
+    }
+    const std::optional<double> theta = locate_event(rhs, sign, hh);
+    if (!theta) {
+      s_ = out;
+      control_.accepted(err, hh, trial.on_break);
+      f_.forcing.advance(hh, trial.on_break);
+      if (hh == remaining) now_.set(t_end_);
+      else now_.advance(hh);
+      ++sum_.steps;
+      return true;
+    }
+    reach_event(rhs, sign, *theta * hh, hh);
+    return land_on_belt_speed(sign);
+  }
+
+  // Event location: the slip velocity w = sign·(v0 − y) reaching 0 inside the accepted step of
+  // size hh, as θ ∈ (0, 1]. On the dense output w is a polynomial in θ; its first down-crossing is
+  // isolated by Bernstein bounds (polynomial_roots.hpp), so no event of the dense solution is
+  // missed, however short. A slip that starts at w = 0 must first rise before a return to zero
+  // counts. A step without an event goes to the observer whole.
+  template <class StepRhs>
+  std::optional<double> locate_event(const StepRhs& rhs, double sign, double hh) {
+    if (!obs_ && screen_.excludes_event(stepper_, sign, m_.v0, hh)) return std::nullopt;
+    const auto dense = stepper_.dense(rhs);
+    screen_.learn(dense, hh);
+    const auto w = slip_velocity_polynomial(dense, sign, m_.v0);
+    const double t = now_.t;
+    const double scale = std::max(1.0, std::abs(t)) / std::max(hh, 1e-300);
+    const double theta_tol = std::min(0.5, o_.event_tol * scale);
+    // crossings are told apart down to the rounding of t, whatever event_tol asks for
+    const double isolation = std::max(1e-14, 16.0 * std::numeric_limits<double>::epsilon() * scale);
+    const std::optional<double> theta = first_down_crossing(w, theta_tol, isolation);
+    if (!theta) segment(t, t + hh, phase_, dense);
+    return theta;
+  }
+
+  // Reaches the event at he (≤ hh) by a real step, refined by Newton on real steps
+  // (w' = −sign·x''), so the slip velocity there is zero to rounding before it is projected.
+  template <class StepRhs>
+  void reach_event(const StepRhs& rhs, double sign, double he, double hh) {
+    Vec at_event;
+    for (int it = 0; it < 4; ++it) {
+      stepper_.step(rhs, 0.0, s_, he, o_.rel_tol, o_.abs_tol, rk::FirstStage::keep, at_event);
+      const double w_e = sign * (m_.v0 - at_event[1]);
+      Vec d;
+      f_(he, at_event, sign, d);
+      const double dw = -sign * d[1];
+      if (!(std::abs(dw) > 0.0) || std::abs(w_e) <= 1e-15 * std::max(1.0, std::abs(m_.v0))) break;
+      const double next = std::clamp(he - w_e / dw, 0.0, hh);
+      if (next == he) break;
+      he = next;
+    }
+    control_.restart();
+    if (obs_) segment(now_.t, now_.t + he, phase_, stepper_.dense(rhs));
+    ++sum_.steps;
+    s_ = at_event;
+    now_.advance(he);
+    f_.forcing.advance(he, false);
+    s_[1] = m_.v0;
+  }
+
+  // At x' = v0 after an event: a stick if the required force is inside the static band, else a
+  // reversal of the slip. False: the run ends (a Zeno pile-up or a grazing reversal).
+  bool land_on_belt_speed(double sign) {
+    const double t = now_.t;
+    const double req = required_force(0.0, s_[0]);
+    if (std::abs(req) <= m_.law->static_level() * f_.normal_force(0.0)) {
+      phase_ = Phase::stick;
+      ++sum_.stick_events;
+      // saltation slip → stick: S = [[1, 0], [0, 0]] (the stick absorbs a velocity perturbation)
+      if constexpr (kVar) s_[4] = s_[5] = 0.0;
+      return event(t, SimEventKind::stick);
+    }
+    const Phase next = req > 0.0 ? Phase::slip_positive : Phase::slip_negative;
+    if constexpr (kVar) {
+      if (!reversal_saltation(sign, next == Phase::slip_positive ? 1.0 : -1.0)) return false;
+    }
+    phase_ = next;
+    ++sum_.reversal_events;
+    return event(t, SimEventKind::reversal);
+  }
+
+  // The saltation at a reversal: S = I + (f₊ − f₋) nᵀ / (n·f₋) with n = ∇(x' − v0) = (0, 1), i.e.
+  // the velocity row scales by a₊/a₋, the accelerations after and before.
+  bool reversal_saltation(double sign_before, double sign_after) {
+    Vec before, after;
+    f_(0.0, s_, sign_before, before);
+    f_(0.0, s_, sign_after, after);
+    if (!(std::abs(before[1]) > 0.0)) {
+      stop(SimStatus::failed, "grazing reversal at t = " + format_number(now_.t, 12) +
+                                  " (zero acceleration on arrival): the saltation matrix is unbounded");
+      return false;
+    }
+    const double ratio = after[1] / before[1];
+    s_[4] *= ratio;
+    s_[5] *= ratio;
+    return true;
+  }
+
   // f_req at offset τ from now, with the mass at x
-  double required_force(double tau, double x) const { return 2.0 * m_.zeta * m_.v0 + x - f_.dither(tau); }
+  double required_force(double tau, double x) const { return 2.0 * m_.zeta * m_.v0 + x - f_.forcing.dither(tau); }
 
   // The phase at a state with x' = v0 exactly: stick where the required force is inside the static
   // band just after now, else slip in the direction it pushes.
@@ -415,8 +405,8 @@ class Integrator {
   // tolerance aside). Moves the forcing on to the returned time.
   StickEnd stick_end(double t0, double x0, double t_end) {
     const double mu_s = m_.law->static_level();
-    const double curvature = f_.dither_curvature() + mu_s * f_.normal_curvature();
-    const double chunk = f_.period();
+    const double curvature = f_.forcing.dither_curvature() + mu_s * f_.forcing.normal_curvature(f_.F);
+    const double chunk = f_.forcing.period();
     double a = t0;  // the forcing is at a; offsets σ are from a
     const auto plus = [&](double sigma) {
       return required_force(sigma, x0 + m_.v0 * (a - t0 + sigma)) - mu_s * f_.normal_force(sigma);
@@ -425,7 +415,7 @@ class Integrator {
       return -required_force(sigma, x0 + m_.v0 * (a - t0 + sigma)) - mu_s * f_.normal_force(sigma);
     };
     while (a < t_end) {
-      const double to_break = f_.to_break();
+      const double to_break = f_.forcing.to_break();
       const double span = std::min({t_end - a, to_break, chunk});
       // grazes narrower than event_tol are not resolved; a crossing is refined to rounding of t
       const double scale = std::max(1.0, std::abs(a));
@@ -435,34 +425,36 @@ class Integrator {
       if (up.exhausted || down.exhausted) return {a, 0, true};
       if (down.t || up.t) {
         const double sigma = down.t ? *down.t : *up.t;
-        f_.advance(sigma, false);
+        f_.forcing.advance(sigma, false);
         return {a + sigma, down.t ? -1 : +1, false};
       }
-      f_.advance(span, span == to_break);
+      f_.forcing.advance(span, span == to_break);
       a = span == t_end - a ? t_end : a + span;
     }
     return {t_end, 0, false};
   }
 
-  // dither_phase0: the tangential dither's phase at t0 (the forcing is already at t1)
-  void stick_segment(double t0, double t1, double dither_phase0, Vec& s, SimulationSummary& sum) {
-    const double v0 = m_.v0, dt = t1 - t0, x0 = s[0];
+  // The stick from t0 to t1 in closed form, with its exact work integrals. dither_phase0: the
+  // tangential dither's phase at t0 (the forcing is already at t1).
+  void stick_segment(double t0, double t1, double dither_phase0) {
+    const double v0 = m_.v0, dt = t1 - t0, x0 = s_[0];
     // exact works: damping −2ζ v0² Δt, dither D v0 ∫ g = (D v0 / R)(G(R t1) − G(R t0)),
     // friction v0 ∫ f_req dt with f_req = 2ζ v0 + x − D g.
     double dither_work = 0.0;
     if (m_.tangential) {
       const auto& d = *m_.tangential;
-      dither_work = d.amplitude * v0 / d.frequency * (d.waveform.G(f_.tangential.phase()) - d.waveform.G(dither_phase0));
+      dither_work =
+          d.amplitude * v0 / d.frequency * (d.waveform.G(f_.forcing.tangential.phase()) - d.waveform.G(dither_phase0));
     }
     const double x_integral = x0 * dt + 0.5 * v0 * dt * dt;
     if constexpr (kWork) {
-      s[2] += -2.0 * m_.zeta * v0 * v0 * dt;
-      s[4] += dither_work;
-      s[3] += v0 * (2.0 * m_.zeta * v0 * dt + x_integral) - dither_work;
+      s_[2] += -2.0 * m_.zeta * v0 * v0 * dt;
+      s_[4] += dither_work;
+      s_[3] += v0 * (2.0 * m_.zeta * v0 * dt + x_integral) - dither_work;
     }
-    s[0] = x0 + v0 * dt;
-    s[1] = v0;
-    sum.stick_time += dt;
+    s_[0] = x0 + v0 * dt;
+    s_[1] = v0;
+    sum_.stick_time += dt;
     if (obs_) {
       SimSegment seg{t0, t1, Phase::stick, [x0, t0, v0](double t, double& x, double& y) {
                        x = x0 + v0 * (t - t0);
@@ -485,15 +477,14 @@ class Integrator {
   }
 
   // Records an event; false (and a zeno status) when too many pile up at one instant.
-  bool event(double t, SimEventKind kind, const Vec& s, SimulationSummary& sum) {
+  bool event(double t, SimEventKind kind) {
     if (std::abs(t - last_event_t_) <= 1e-12 * std::max(1.0, std::abs(t))) ++events_here_;
     else events_here_ = 1;
     last_event_t_ = t;
-    if (obs_) obs_->on_event({t, kind, s[0], s[1]});
+    if (obs_) obs_->on_event({t, kind, s_[0], s_[1]});
     if (events_here_ > o_.max_events_at_instant) {
-      sum.status = SimStatus::zeno;
-      sum.message = std::to_string(events_here_) + " events within 1e-12 of t = " + format_number(t, 12) +
-                    " (a Zeno sequence): stopped";
+      stop(SimStatus::zeno, std::to_string(events_here_) + " events within 1e-12 of t = " + format_number(t, 12) +
+                                " (a Zeno sequence): stopped");
       return false;
     }
     return true;
@@ -504,8 +495,14 @@ class Integrator {
   SimObserver* obs_;
   F f_;
   Stepper stepper_;
+  detail::StepControl<Stepper> control_;
   EventScreen<Stepper> screen_;
-  double h_max_ = 0.5;
+  // the run's state
+  Vec s_{};
+  RunTime now_;
+  double t_end_ = 0.0;
+  Phase phase_ = Phase::slip_positive;
+  SimulationSummary sum_;
   double last_event_t_ = -HUGE_VAL;
   int events_here_ = 0;
 };
