@@ -9,7 +9,7 @@ foreach(src ${QUENCH_BENCHES})
   target_link_libraries(${name} PRIVATE quench_studies quench_warnings GSL::gsl)
 endforeach()
 
-# Microbenchmarks (issue 5): one binary, build/bench/micro_bench, and `cmake --build build --target
+# Microbenchmarks: one binary, build/bench/micro_bench, and `cmake --build build --target
 # micro` to run it. Built only when Google Benchmark (Debian: libbenchmark-dev) is found.
 if(benchmark_FOUND)
   add_executable(micro_bench micro_bench.cpp)

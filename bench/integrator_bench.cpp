@@ -1,10 +1,10 @@
-// Issue 4 benchmark: one Fig. 11 run (decreasing law, v0 = 1, R_T = 10, triangle, D_T = 8,
+// One Fig. 11 run (decreasing law, v0 = 1, R_T = 10, triangle, D_T = 8,
 // t from 0 to 2000) by quench's event-driven integrator, against a reference built from GSL's
 // odeiv2 rk8pd with the paper's switching method (integrate, and when the slip velocity changes
 // sign, back up and re-integrate with bisected steps until the switching time converges), in
 // the same process. Accuracy of each is the final-state error against quench (DOP853) at rel_tol
 // 1e-13 (good to ~2e-11 since the run's time is a compensated sum); quench's times are the best
-// of 10 runs. The last line is issue 11's target: the cheapest quench run within 2e-10.
+// of 10 runs. The last line is the cheapest quench run within 2e-10.
 //   build/bench/integrator_bench
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

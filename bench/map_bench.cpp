@@ -1,4 +1,4 @@
-// Issue 2 benchmark: a 1000 × 1000 (a_T, v0) stability map for the decreasing law with a
+// A 1000 × 1000 (a_T, v0) stability map for the decreasing law with a
 // 32-harmonic Fourier waveform, structured kernel vs per-point direct quadrature, same process.
 //   build/bench/map_bench [cells = 1000] [reference_stride = 10]
 // Prints both times, their ratio, and the accuracy of D against the per-point quadrature,

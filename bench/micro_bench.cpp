@@ -1,8 +1,8 @@
-// Issue 5 microbenchmarks (Google Benchmark): the evaluator, the optimizer and the integrator,
+// Microbenchmarks (Google Benchmark): the evaluator, the optimizer and the integrator,
 // each figure a ratio against a baseline measured in the same process. Every benchmark names its
 // baseline ("…/vs_<baseline>"); the baselines themselves are named "…/baseline_…" and run first
 // in their group. The reporter adds the ratio as a counter to the usual table and prints a
-// summary table at the end (pasted into the README):
+// summary table at the end (quoted in docs/guide/benchmarks.md):
 //   x_faster  = baseline time / time            (the baseline is the slow general method)
 //   x_cost    = time / baseline time            (the cost in units of the baseline operation)
 //   per step  = (time / steps) / baseline time  (integrator: one step in right-hand sides)

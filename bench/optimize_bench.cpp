@@ -1,4 +1,4 @@
-// Issue 3 benchmark: the optimality studies (a) unit peak gmax, (b) unit rms g2, (c) unit rms
+// The optimality studies (a) unit peak gmax, (b) unit rms g2, (c) unit rms
 // gmax at K = 32 with NLopt SLSQP (and Ipopt for comparison), each timed in this process, with
 // the time in the objective (the evaluator) against the rest (solver + exchange loop).
 //   build/bench/optimize_bench [K = 32]

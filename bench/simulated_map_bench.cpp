@@ -1,4 +1,4 @@
-// Issue 4: a simulated stability map (growth rate per cell, R_T = 10) of the decreasing law with
+// A simulated stability map (growth rate per cell, R_T = 10) of the decreasing law with
 // the triangle, on all cores, timed against the same map on one thread in this process.
 //   build/bench/simulated_map_bench [cells = 200]
 #include <chrono>

@@ -10,7 +10,7 @@ packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlo
           liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox pngquant libopenmpi-dev openmpi-bin
           python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
 # libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
-# Debian's reference BLAS made that 2-3x slower (README, "Optimisation"). Serial, so results do
+# Debian's reference BLAS made that 2-3x slower (docs/guide/optimal-waveforms.md). Serial, so results do
 # not depend on a thread count. python3-* and pybind11-dev: the Python module (src/python/), its
 # tests and example; a fresh Debian 12 has no python3 at all.
 # pngquant: plots are re-encoded with a 256-colour palette (same look, ~35% of the file), which
@@ -39,7 +39,7 @@ echo "setup: build ok (build/quench)" >&2
 # `import quench` without PYTHONPATH: a quench.pth in the user site-packages of the interpreter
 # the module was built for (CMake's Python3_EXECUTABLE, Debian's /usr/bin/python3 unless another
 # was named) lists build/python/. Rewritten on every run, so it follows the checkout; delete that
-# file to undo (README, "Python").
+# file to undo (docs/guide/python.md).
 py=$(sed -n 's/^_\{0,1\}Python3_EXECUTABLE:[A-Z]*=//p' build/CMakeCache.txt | head -n 1)
 if [ -n "$py" ] && [ -x "$py" ] && compgen -G "build/python/quench*.so" >/dev/null; then
   site=$("$py" -m site --user-site)

@@ -63,5 +63,5 @@ if(TARGET quench_python)
   set_tests_properties(python_pytest python_example_fig9a_and_optimum PROPERTIES ENVIRONMENT "${QUENCH_PY_ENV}" TIMEOUT 300)
 endif()
 
-# The committed results/ stay under 5 MB (reduced output by default, README "Results").
+# The committed results/ stay under 5 MB (reduced output by default, docs/guide/results.md).
 add_test(NAME results_size COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results_size.sh ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The installable package (issue 13): install the build tree to a fresh prefix, build
+# The installable package: install the build tree to a fresh prefix, build
 # examples/consumer against it with find_package(quench), run it, and check its numbers: the
 # square wave's G_max = pi/2 and a_T^L = v2/sqrt(G_max^2 + <G^2>) = v2/(pi/sqrt(3)) for the
 # square (pi^2/4 + pi^2/12 = pi^2/3), v2 = 0.198793... from the paper's Stribeck system.

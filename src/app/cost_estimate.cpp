@@ -13,7 +13,7 @@ namespace quench::app {
 
 namespace {
 
-// Measured on the development machine (Release build; README "Long runs"):
+// Measured on the development machine (Release build; docs/guide/scenes.md, "Long runs"):
 constexpr double seconds_per_map_cell = 1.2e-6;      // D at one (a_T, v0), closed-form kernels
 constexpr double seconds_per_boundary = 1.0e-4;      // unstable_v0 at one a_T
 constexpr double seconds_per_harmonic2 = 1.4e-7;     // a K-harmonic waveform's moments (time ∝ K²)

@@ -1,7 +1,7 @@
 #pragma once
 // What a scene will cost before it runs: computing time and bytes written, from the sizes the
 // scene asks for (map cells, simulated time, harmonics, series points) and constants measured on
-// the development machine (README, "Long runs"). Rough by design (a factor of a few): enough to
+// the development machine (docs/guide/scenes.md, "Long runs"). Rough by design (a factor of a few): enough to
 // warn before minutes of silence or a file of hundreds of megabytes.
 #include <string>
 #include <vector>

@@ -11,7 +11,7 @@
 namespace quench::app {
 
 /// Significant digits of the reduced files: a plot resolves ~1e-3 of its axis, and no quantity in
-/// them is read back at more than 6 digits (tests and README numbers read the summaries).
+/// them is read back at more than 6 digits (tests and the guides' numbers read the summaries).
 constexpr int plot_digits = 6;
 /// Rows per run of the reduced time_series.csv: a min and a max per pixel column of a ~500-px
 /// panel (fewer visibly thin out the solid band a fast oscillation draws); only the runs drawn as

@@ -150,7 +150,7 @@ std::string console_summary(const SceneResults& r) {
     os << "\nthresholds\n";
     for (const auto& t : r.thresholds->waveforms) {
       os << "  " << pad(t.waveform, lw);
-      // The paper's symbols on both lines (JSON keys: README "Results"): v_2 upper undithered
+      // The paper's symbols on both lines (JSON keys: docs/guide/results.md): v_2 upper undithered
       // boundary, a_T^L full-quench strength, v_1 belt speed at the nose of the unstable region.
       const std::string law = t.closed_form_law == "stribeck" ? "^S" : t.closed_form_law == "decreasing" ? "^D" : "";
       if (t.closed_form_law == "stribeck")

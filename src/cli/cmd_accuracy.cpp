@@ -1,4 +1,4 @@
-// `quench accuracy`: the accuracy-vs-time studies of issue 5 (src/studies/accuracy*.cpp), written to
+// `quench accuracy`: the accuracy-vs-time studies (src/studies/accuracy*.cpp), written to
 // results/accuracy/ by report_accuracy.cpp. With --only, the other layers' files stay as they are.
 #include <chrono>
 #include <iostream>

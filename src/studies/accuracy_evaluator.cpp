@@ -1,4 +1,4 @@
-// Accuracy-vs-time studies of the averaging evaluator (issue 5): the decreasing law with the
+// Accuracy-vs-time studies of the averaging evaluator: the decreasing law with the
 // paper's parameters, the 32-harmonic unit-peak square-wave series (served by the structured panel
 // kernel) and the exact sine, triangle and square (closed forms). Every error is measured against
 // an independent brute-force reference written here (see Reference), never against quench itself.

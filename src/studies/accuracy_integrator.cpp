@@ -1,4 +1,4 @@
-// Accuracy-vs-time studies of the time integrator (issue 5): the step tolerance and the event
+// Accuracy-vs-time studies of the time integrator: the step tolerance and the event
 // tolerance against switching times, limit-cycle amplitude and a simulated stability threshold;
 // the cost of resolving the dither as R_T grows at fixed a_T; and the smoothed-friction shortcut
 // sign(w) → tanh(w/ε) against exact stick-slip. Every error is measured against a run at much
@@ -171,10 +171,11 @@ std::string events_note(const SwitchingError& e, const SimulationSummary& s) {
   return n;
 }
 
-// The lower end of the simulated unstable a_T interval at v0 = 1 for the sine at R_T = 10 (the
-// README's 0.44263): the zero of the simulated growth rate (simulated_growth_rate, as every probe
-// of simulated_unstable_a_T) in [0.40, 0.50], located by Brent to 1e-13, so the value is a
-// continuous function of the integrator's error (bisection to a_tol would quantise it).
+// The lower end of the simulated unstable a_T interval at v0 = 1 for the sine at R_T = 10 (0.44263
+// in docs/guide/verifying-by-simulation.md): the zero of the simulated growth rate
+// (simulated_growth_rate, as every probe of simulated_unstable_a_T) in [0.40, 0.50], located by
+// Brent to 1e-13, so the value is a continuous function of the integrator's error (bisection to
+// a_tol would quantise it).
 constexpr double kThresholdLo = 0.40, kThresholdHi = 0.50;
 SimulatedMapOptions threshold_options(const IntegratorOptions& o) {
   SimulatedMapOptions so;

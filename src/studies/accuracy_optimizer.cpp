@@ -1,10 +1,10 @@
-// Accuracy-vs-time studies of the waveform optimizer (issue 5): the bandwidth K against the known
+// Accuracy-vs-time studies of the waveform optimizer: the bandwidth K against the known
 // limit π/2 of study (a); the initial constraint grid and the exchange tolerance against the
 // optimum at fixed K and against the constraint violation found by an independent dense scan; the
 // solver tolerance against the optimum; each per solver (NLopt SLSQP, and Ipopt at small K — an
 // Ipopt solve costs ~0.2 s and the exchange loop needs up to 15 of them).
 //
-// Problems (README "Optimal waveforms"; tests/optimize/optimize_test.cpp):
+// Problems (docs/guide/optimal-waveforms.md; tests/optimize/optimize_test.cpp):
 //   (a) unit peak, maximise G_max: the square wave's G_max = π/2 is the supremum (paper Table 1);
 //       at K = 2 the optimum is √(3/2) exactly;
 //   (c) unit rms, maximise G_max: b_k ∝ 1/k, G_max = √(2 Σ 1/k²) exactly (Lagrange), → π/2;

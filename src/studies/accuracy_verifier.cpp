@@ -1,4 +1,4 @@
-// Accuracy-vs-time studies of the verifier (issue 9): the Floquet multipliers of the forced
+// Accuracy-vs-time studies of the verifier: the Floquet multipliers of the forced
 // periodic orbit against the step tolerance and the event tolerance, and the basin-stability
 // fraction against the number of initial conditions (the 1/√N law of a binomial estimate).
 // References: the multipliers at the integrator's reference tolerances (accuracy_systems.hpp)

@@ -1,5 +1,5 @@
 // Default results are written at the resolution their plot needs, full data on request
-// ([scene] full_data = true or `run --full-data`): output_detail.hpp, README "Scenes".
+// ([scene] full_data = true or `run --full-data`): output_detail.hpp, docs/guide/results.md.
 #include <sstream>
 #include <string>
 

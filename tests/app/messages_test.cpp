@@ -1,4 +1,4 @@
-// Messages a user sees when something is refused or looks odd (issue 10, item 7): each names the
+// Messages a user sees when something is refused or looks odd: each names the
 // real cause, the flag or key the user wrote, and the value given.
 #include <catch2/catch.hpp>
 

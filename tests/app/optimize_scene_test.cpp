@@ -226,7 +226,7 @@ TEST_CASE("app: [optimize.verify] checks the optimum and the exact shapes by sim
   REQUIRE(out.points[0].simulated.size() == 1);
   REQUIRE(out.points[1].simulated.size() == 1);
   CHECK(out.points[0].simulated[0].lo == Approx(out.points[1].simulated[0].lo).margin(1e-3));
-  CHECK(out.points[1].simulated[0].lo == Approx(0.44263).margin(1e-3));  // tests/core/parallel_test.cpp, README
+  CHECK(out.points[1].simulated[0].lo == Approx(0.44263).margin(1e-3));  // tests/studies/simulated_map_test.cpp
   CHECK(out.points[1].averaging[0].lo == Approx(0.447121).margin(1e-6));
 
   const auto files = csv_files(r);

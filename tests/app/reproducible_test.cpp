@@ -1,4 +1,4 @@
-// A re-run of a committed scene reproduces its files byte for byte (issue 10, item 8): numbers are
+// A re-run of a committed scene reproduces its files byte for byte: numbers are
 // written in shortest round-trip form, which is exact and deterministic, and wall-clock times go
 // to timings.json, which is not committed.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Sampled waveforms from data files and inline samples (issue 10, item 6): the time column is used
+// Sampled waveforms from data files and inline samples: the time column is used
 // (checked for equal steps), the default value column is the values, and what symmetrize = true
 // changed is reported.
 #include <catch2/catch.hpp>

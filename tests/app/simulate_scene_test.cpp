@@ -354,7 +354,7 @@ TEST_CASE("app: the verdict classifies the reported run with the library's class
   CHECK(j["outputs"]["simulate"]["runs"][0]["verdict"]["long_run"]["state"] == "dither_locked_stick");
 }
 
-// ---- runs that stop before t_end (issue 10, item 1) -------------------------------------------
+// ---- runs that stop before t_end: never counted as answers -------------------------------------------
 
 namespace {
 

@@ -91,8 +91,9 @@ TEST_CASE("app: [verify] and [optimize.verify] errors name file, line and key", 
 TEST_CASE("app: [verify] finds the simulated boundary converging to averaging's like 1/R_T^2, with CSV, JSON and plot",
           "[app][verify]") {
   // Decreasing law, sine, v0 = 1: averaging's lower end 0.447121; simulation 0.44263 (R_T = 10)
-  // and 0.44600 (R_T = 20) (tests/core/parallel_test.cpp, README). Only the lower end lies inside the
-  // range; the bisection tolerance 1e-4 resolves errors of 4.5e-3 and 1.1e-3.
+  // and 0.44600 (R_T = 20) (tests/studies/simulated_map_test.cpp,
+  // docs/guide/verifying-by-simulation.md). Only the lower end lies inside the range; the
+  // bisection tolerance 1e-4 resolves errors of 4.5e-3 and 1.1e-3.
   TempDir dir;
   const Scene s = parse(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [20, 10]\na_T_range = [0.3, 0.6]\n"
                                                "scan_points = 4\na_T_tol = 1e-4\nduration = 80.0\n");

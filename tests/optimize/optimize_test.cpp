@@ -67,7 +67,7 @@ TEST_CASE("unit peak, gmax: NLopt and Ipopt agree, optimum feasible on the conti
     INFO("K " << K << ": " << a.summary.brief_report() << " | " << b.summary.brief_report());
     REQUIRE(a.optimal());
     REQUIRE(b.optimal());
-    CHECK(std::abs(a.objective - b.objective) <= 1e-9);  // issue 12: the two solvers agree to 1e-9
+    CHECK(std::abs(a.objective - b.objective) <= 1e-9);  // the two back-ends reach the same optimum to 1e-9
     CHECK(a.objective > previous);
     CHECK(a.objective < pi / 2);
     previous = a.objective;

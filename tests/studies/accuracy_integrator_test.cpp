@@ -1,4 +1,4 @@
-// The integrator's accuracy studies (issue 5) in their quick form: every point is a finite,
+// The integrator's accuracy studies in their quick form: every point is a finite,
 // non-negative error with a positive time, tightening the knob helps, and the smoothed-friction
 // error falls with eps until it saturates. No timing assertions.
 #include <catch2/catch.hpp>

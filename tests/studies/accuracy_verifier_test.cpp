@@ -1,4 +1,4 @@
-// The verifier's accuracy studies (issue 9) in their quick form: the Floquet multipliers against
+// The verifier's accuracy studies in their quick form: the Floquet multipliers against
 // the step and event tolerances, the basin fraction against N. No timing assertions.
 #include <catch2/catch.hpp>
 

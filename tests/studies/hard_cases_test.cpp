@@ -1,4 +1,4 @@
-// Hard cases (issue 5, point 2): where the mathematics gets nasty, each test asserts a finite,
+// Hard cases: where the mathematics gets nasty, each test asserts a finite,
 // accurate answer against an independent reference (closed form, brute-force quadrature, an
 // exact limit) or a clear InputError — never a silent NaN/Inf, never a hang. Every test here is
 // tagged [hard]; the hard cases covered in other files carry "hard case:" in their names too:

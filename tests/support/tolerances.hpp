@@ -2,7 +2,7 @@
 // Every tolerance the tests use, named once, with where it comes from.
 namespace quench::test {
 
-/// Closed forms and structured kernels vs the general adaptive quadrature (issue 2 acceptance).
+/// Closed forms and structured kernels vs the general adaptive quadrature: the evaluator's stated accuracy.
 inline constexpr double closed_form_rel = 1e-10;
 /// Exact identities evaluated in floating point (a few ulps of accumulated rounding).
 inline constexpr double exact_rel = 1e-13;

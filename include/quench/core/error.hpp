@@ -1,5 +1,5 @@
 #pragma once
-// Two error tiers (see README, "Errors"):
+// Two error tiers (see docs/guide/errors.md):
 //  * exceptions for misuse and bad input: InputError (a value that is not allowed, with the
 //    name of what was wrong) — the app layer adds file, line and key;
 //  * status values inside result structs for expected numerical outcomes (a quadrature that did

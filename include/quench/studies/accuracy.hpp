@@ -1,5 +1,5 @@
 #pragma once
-// Accuracy-vs-time studies (issue 5): for each numerical knob of quench, the error of a quantity
+// Accuracy-vs-time studies: for each numerical knob of quench, the error of a quantity
 // against a reference computed at much higher accuracy, and the wall time, over a range of
 // settings. `quench accuracy` runs them and writes results/accuracy/ (one CSV and one log-log
 // plot per study, and summary.md). The studies are grouped by layer, one file each:

@@ -24,7 +24,7 @@ struct Notices {
   bool complete() const { return incomplete.empty(); }
 };
 
-/// Process exit codes of the CLI (also in README "Exit codes").
+/// Process exit codes of the CLI (also in docs/guide/errors.md, "Exit codes").
 namespace exit_code {
 inline constexpr int ok = 0;
 inline constexpr int bad_input = 2;    ///< the scene or command line was refused; nothing written
