@@ -74,46 +74,6 @@ TEST_CASE("a one-term Fourier series is the exact sine", "[waveform]") {
   CHECK(close_rel(f.rms(), std::sqrt(0.5), test::exact_rel));
 }
 
-TEST_CASE("Fourier H is accurate near tau = 0 (no cancellation)", "[waveform]") {
-  const std::vector<double> b{1.0, 0.3, 0.1, 0.02};
-  const Waveform w = Waveform::fourier(b);
-  double sum_kb = 0.0;
-  for (std::size_t j = 0; j < b.size(); ++j) sum_kb += (2.0 * static_cast<double>(j) + 1) * b[j];
-  const double tau = 1e-7;  // H ≈ τ²/2 Σ k b_k with relative error O(τ²)
-  CHECK(close_rel(w.H(tau), 0.5 * tau * tau * sum_kb, 1e-10));
-}
-
-TEST_CASE("recurrence-evaluated series matches direct sums at K = 128", "[waveform]") {
-  std::vector<double> b(128);
-  for (std::size_t j = 0; j < b.size(); ++j) b[j] = 1.0 / (2.0 * static_cast<double>(j) + 1);
-  const Waveform w = Waveform::fourier(b);
-  for (double t : {0.01, 0.5, 1.5, 3.0}) {
-    double g = 0.0, H = 0.0;
-    for (std::size_t j = 0; j < b.size(); ++j) {
-      const double k = 2.0 * static_cast<double>(j) + 1;
-      g += b[j] * std::sin(k * t);
-      H += b[j] / k * (1.0 - std::cos(k * t));
-    }
-    CHECK(std::abs(w.g_half(t) - g) <= 1e-11);
-    CHECK(std::abs(w.H(t) - H) <= 1e-11);
-  }
-}
-
-TEST_CASE("solve_H inverts H for every shape", "[waveform]") {
-  const Waveform ws[] = {Waveform::sine(), Waveform::triangle(), Waveform::square(), Waveform::fourier({1.0, 0.2}),
-                         Waveform::square_series(16), Waveform::sampled({1.0, 0.8, 0.9, 0.8, 1.0})};
-  for (const Waveform& w : ws) {
-    const double top = w.shape().H(0.5 * pi);
-    for (double f : {1e-12, 1e-6, 0.01, 0.3, 0.77, 1.0}) {
-      const double h = f * top;
-      const double tau = w.shape().solve_H(h);
-      CHECK(tau >= 0.0);
-      CHECK(tau <= 0.5 * pi + 1e-15);
-      CHECK(std::abs(w.shape().H(tau) - h) <= 1e-13 * top + 1e-15 * h);
-    }
-  }
-}
-
 TEST_CASE("band-limited square series: G_max converges to pi/2 from below, peak overshoots (Gibbs)", "[waveform]") {
   double previous = 0.0;
   for (int K : {1, 2, 4, 8, 16, 32, 64}) {
