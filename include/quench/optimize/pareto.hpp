@@ -1,7 +1,8 @@
 #pragma once
 // The Pareto front of (G_max, ⟨G²⟩) at bandwidth K: the waveforms for which neither number can
-// grow without the other falling. Every Stribeck objective (the unstable area, a_T^L, v_1^S) is a
-// monotone function of the two, so the front holds the optimum of each of them at once.
+// grow without the other falling. The unstable area and a_T^L improve when either number grows,
+// so the front holds the optimum of each of them at once. v_1^S = a_T^L G_max does not: it rises
+// with G_max but falls with ⟨G²⟩, so its optimum need not lie on the front.
 //
 // Two methods, chosen by the constraints:
 //   family              unit rms without slew or coefficient bounds: the exact front, the
