@@ -1,6 +1,5 @@
 #include "app/distributed.hpp"
 
-#include "quench/studies/sweep_parallel.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -220,8 +219,6 @@ void init(int& argc, char**& argv) {
   started = true;
   PMPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
   PMPI_Comm_size(MPI_COMM_WORLD, &world_size);
-  // every sweep of the studies layer from now on spreads over the ranks
-  studies::set_sweep_parallel_options(parallel_options());
 #else
   (void)argc;
   (void)argv;

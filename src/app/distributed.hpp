@@ -10,8 +10,8 @@
 namespace quench::app::distributed {
 
 /// MPI_Init when built with MPI and started by an MPI launcher (mpirun, srun), else nothing:
-/// a plain `quench ...` is one rank and needs no MPI runtime. Call first thing in main(). Under MPI
-/// it also installs parallel_options() as the studies layer's sweep options (sweep_parallel.hpp).
+/// a plain `quench ...` is one rank and needs no MPI runtime. Call first thing in main(); a run's
+/// RunContext then takes parallel_options() as its sweeps' options.
 void init(int& argc, char**& argv);
 /// MPI_Finalize when init started MPI.
 void finalize();

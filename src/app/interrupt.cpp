@@ -1,17 +1,17 @@
 #include "app/interrupt.hpp"
 
-#include <atomic>
-
 namespace quench::app {
 
 namespace {
-std::atomic<bool> requested{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+// Namespace scope, not a function-local static: a signal handler must not run a guarded
+// initialisation; constinit makes sure there is none, and the flag is lock-free.
+constinit StopSource requested;
 }  // namespace
 
-void request_interrupt() noexcept { requested.store(true, std::memory_order_relaxed); }
-bool interrupt_requested() noexcept { return requested.load(std::memory_order_relaxed); }
-void clear_interrupt() noexcept { requested.store(false, std::memory_order_relaxed); }
+void request_interrupt() noexcept { requested.request_stop(); }
+bool interrupt_requested() noexcept { return requested.stop_requested(); }
+void clear_interrupt() noexcept { requested.reset(); }
+StopToken interrupt_token() noexcept { return requested.token(); }
 
 void throw_if_interrupted(const std::string& where) {
   if (interrupt_requested()) throw Interrupted{where};
@@ -25,19 +25,6 @@ ProgressFactory interruptible(ProgressFactory inner) {
       if (bar) bar(done, total);
     };
   };
-}
-
-namespace {
-void check_in_simulation() { throw_if_interrupted("simulation"); }
-}  // namespace
-
-Scene interruptible_scene(Scene scene) {
-  void (*const check)() = &check_in_simulation;
-  if (scene.simulate) scene.simulate->integrator.checkpoint = check;
-  if (scene.verify) scene.verify->growth.integrator.checkpoint = check;
-  if (scene.optimize && scene.optimize->verify) scene.optimize->verify->growth.integrator.checkpoint = check;
-  if (scene.basin) scene.basin->options.integrator.checkpoint = check;
-  return scene;
 }
 
 }  // namespace quench::app

@@ -29,12 +29,16 @@ struct SceneResults {
   /// The registered sections' outputs (scene_sections.hpp), in the order of scene.registered.
   std::vector<std::pair<std::string, std::any>> registered;
   Notices notices;       ///< warnings and incomplete parts, collected by run_scene from the outputs
-  double seconds = 0.0;  ///< wall time of run_scene
+  double seconds = 0.0;  ///< wall time of run_scene (the console's; files get it from timings)
+  /// Everything the run's RunStats sink holds at its end: each section's wall time under its
+  /// name ("map", "optimize", ...), the jobs' own (per K, per run, per search), and "scene".
+  /// Written to timings.json only, never into result.json or a CSV.
+  std::vector<WallTime> timings;
 };
 
-
-/// Computes every output section of a validated scene. Library InputErrors are re-thrown as
-/// SceneErrors pointing at the section (and key) of the scene they came from.
-SceneResults run_scene(const Scene& scene, const ProgressFactory& progress = {});
+/// Computes every output section of a validated scene in `ctx` (one context per run: the
+/// timings are everything its sink holds). Library InputErrors are re-thrown as SceneErrors
+/// pointing at the section (and key) of the scene they came from.
+SceneResults run_scene(const Scene& scene, const RunContext& ctx = {});
 
 }  // namespace quench::app

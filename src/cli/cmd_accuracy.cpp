@@ -37,21 +37,24 @@ Command add_accuracy_command(CLI::App& parent) {
   return {sub, [args] {
             const std::filesystem::path dir =
                 args->out.empty() ? default_root() / "results" / "accuracy" : std::filesystem::path(args->out);
-            // One progress bar per study on stderr.
+            // One progress bar per study on stderr (a study asks for its callback at every item,
+            // so the bars live here), drawn by rank 0.
             const bool tty = app::stderr_is_tty();
-            auto bars = std::make_shared<std::map<std::string, std::unique_ptr<app::ProgressBar>>>();
-            const app::AccuracyProgress progress = [bars, tty](const std::string& study, std::size_t done, std::size_t total) {
-              app::throw_if_interrupted(study);
-              if (!app::distributed::root()) return;
-              auto& bar = (*bars)[study];
-              if (!bar) bar = std::make_unique<app::ProgressBar>(study, tty);
-              bar->update(done, total);
-            };
+            auto bars = std::make_shared<std::map<std::string, std::shared_ptr<app::ProgressBar>>>();
+            studies::RunContext run;
+            run.parallel = app::distributed::parallel_options();
+            run.stop = app::interrupt_token();
+            if (app::distributed::root())
+              run.progress = [bars, tty](const std::string& study) -> ProgressCallback {
+                auto& bar = (*bars)[study];
+                if (!bar) bar = std::make_shared<app::ProgressBar>(study, tty);
+                return [bar](std::size_t done, std::size_t total) { bar->update(done, total); };
+              };
             std::vector<studies::AccuracyStudy> studies;
             for (const auto& [layer, name] : EnumNames<studies::AccuracyLayer>::table) {
               if (!args->only.empty() && args->only != name) continue;
               const auto t0 = std::chrono::steady_clock::now();
-              std::vector<studies::AccuracyStudy> part = studies::accuracy_studies(layer, args->quick, progress);
+              std::vector<studies::AccuracyStudy> part = studies::accuracy_studies(layer, args->quick, run);
               const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
               std::cerr << name << ": " << part.size() << " stud" << (part.size() == 1 ? "y" : "ies") << " in "
                         << format_number(s, 3) << " s\n";

@@ -43,8 +43,12 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
   if (options.out_parent) app::check_results_destination(*options.out_parent / scene.name);
   const bool root = app::distributed::root();
   const bool progress = !options.quiet && root;  // other ranks' work is counted by rank 0
-  const app::SceneResults results =
-      app::run_scene(app::interruptible_scene(scene), app::interruptible(app::stderr_progress(progress)));
+  // One context per run: the MPI distributor (if any), the signal handler's flag, the progress lines.
+  studies::RunContext run;
+  run.parallel = app::distributed::parallel_options();
+  run.stop = app::interrupt_token();
+  run.progress = app::stderr_progress(progress);
+  const app::SceneResults results = app::run_scene(scene, run);
   app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);

@@ -48,6 +48,10 @@ void def_law_pointer(py::class_<T>& c, const FrictionLaw* T::*field, const char*
       py::return_value_policy::reference, doc);
 }
 
+/// Runs Python's signal handlers (taking the GIL), throwing py::error_already_set when one raised
+/// (Ctrl-C: KeyboardInterrupt).
+void check_signals();
+
 /// `o` with a checkpoint that runs Python's signal handlers (every 1024 integrator iterations), so
 /// Ctrl-C (KeyboardInterrupt) or any exception a handler raises ends a long run. The run is
 /// abandoned by that exception, as the CLI abandons one on SIGINT.

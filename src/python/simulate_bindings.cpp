@@ -30,11 +30,6 @@ class FanOut final : public SimObserver {
   std::vector<SimObserver*> to_;
 };
 
-void check_signals() {
-  py::gil_scoped_acquire gil;
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-}
-
 /// (n, 3) array of t, x, x'.
 py::array_t<double> points_array(const std::vector<PoincareObserver::Point>& p) {
   py::array_t<double> out({static_cast<py::ssize_t>(p.size()), py::ssize_t{3}});
@@ -46,6 +41,11 @@ py::array_t<double> points_array(const std::vector<PoincareObserver::Point>& p) 
   return out;
 }
 }  // namespace
+
+void check_signals() {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
 
 IntegratorOptions interruptible(IntegratorOptions o) {
   o.checkpoint = &check_signals;

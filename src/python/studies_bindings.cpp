@@ -80,10 +80,12 @@ void bind_studies(py::module_& m) {
          const ConvergenceSpec& spec, const StabilityOptions& stability) {
         std::vector<studies::LabelledWaveform> labelled;
         for (const auto& [label, w] : waveforms) labelled.push_back({label, w});
-        ConvergenceSpec run_spec = spec;
-        run_spec.growth.integrator = interruptible(run_spec.growth.integrator);
+        // This call's run: all cores, and Ctrl-C through Python's signal check, which the
+        // context's progress callbacks and integrator checkpoints run.
+        studies::RunContext run;
+        run.stop = studies::StopToken::polling(&check_signals);
         py::gil_scoped_release release;
-        return studies::run_convergence(system, stability, run_spec, law, labelled);
+        return studies::run_convergence(system, stability, spec, law, labelled, run);
       },
       py::arg("law"), py::arg("waveforms"), py::arg("system"), py::arg("spec"), py::arg("stability") = StabilityOptions{},
       "The [verify] study (studies layer): for every (label, waveform) x v0 x R_T the unstable a_T set by simulation "

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "quench/studies/sweep_parallel.hpp"
 #include "quench/core/bytes.hpp"
 #include "quench/core/parallel.hpp"
 
@@ -193,19 +192,19 @@ StudyItem decode_study_item(const std::string& bytes) {
 }  // namespace
 
 std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(std::size_t)>& f,
-                                   const AccuracyProgress& progress, const std::string& study) {
-  ParallelOptions one = sweep_parallel_options();
+                                   const RunContext& ctx, const std::string& study) {
+  ParallelOptions one = ctx.parallel;
   one.threads = 1;  // the items time themselves: one at a time per process
-  const auto report = [&](std::size_t done, std::size_t total) { report_progress(progress, study, done, total); };
+  const auto report = [&](std::size_t done, std::size_t total) { report_progress(ctx, study, done, total); };
   return distributed_map<StudyItem>(n, f, encode_study_item, decode_study_item, one, report);
 }
 
-std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const RunContext& ctx) {
   switch (layer) {
-    case AccuracyLayer::evaluator: return evaluator_accuracy_studies(quick, progress);
-    case AccuracyLayer::optimizer: return optimizer_accuracy_studies(quick, progress);
-    case AccuracyLayer::integrator: return integrator_accuracy_studies(quick, progress);
-    case AccuracyLayer::verifier: return verifier_accuracy_studies(quick, progress);
+    case AccuracyLayer::evaluator: return evaluator_accuracy_studies(quick, ctx);
+    case AccuracyLayer::optimizer: return optimizer_accuracy_studies(quick, ctx);
+    case AccuracyLayer::integrator: return integrator_accuracy_studies(quick, ctx);
+    case AccuracyLayer::verifier: return verifier_accuracy_studies(quick, ctx);
   }
   throw InputError("layer", "unknown accuracy layer");
 }

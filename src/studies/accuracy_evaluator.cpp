@@ -321,10 +321,10 @@ using OwnErrors = std::vector<std::pair<std::string, double>>;
 
 AccuracyStudy sweep(AccuracyStudy study, const std::vector<SeriesSpec>& series, const std::vector<double>& settings,
                     const std::function<void(StabilityOptions&, double)>& apply, References& refs,
-                    const AccuracyProgress& progress, OwnErrors& own) {
+                    const RunContext& ctx, OwnErrors& own) {
   const std::size_t total = series.size() * settings.size();
   std::size_t done = 0;
-  report_progress(progress, study.name, 0, total);
+  report_progress(ctx, study.name, 0, total);
   for (const auto& s : series) {
     const ReferenceValue ref = refs.get(s.waveform, s.quantity);
     own.emplace_back(series_name(s), ref.own_error);
@@ -340,7 +340,7 @@ AccuracyStudy sweep(AccuracyStudy study, const std::vector<SeriesSpec>& series, 
       p.seconds = m.seconds;
       p.note = m.note;
       study.points.push_back(p);
-      report_progress(progress, study.name, ++done, total);
+      report_progress(ctx, study.name, ++done, total);
     }
   }
   return study;
@@ -363,7 +363,7 @@ std::string verdict_for(const AccuracyStudy& s, const OwnErrors& own, const std:
   return v;
 }
 
-AccuracyStudy panel_nodes_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy panel_nodes_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   OwnErrors own;
   AccuracyStudy s;
@@ -377,13 +377,13 @@ AccuracyStudy panel_nodes_study(bool quick, References& refs, const AccuracyProg
   std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low},  {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
                                  {sq32(), Quantity::boundary},   {sine(), Quantity::slope_low},  {sine(), Quantity::slope_strong}};
   s = sweep(s, series, nodes, [](StabilityOptions& o, double x) { o.averaging.panel_nodes = static_cast<int>(x); }, refs,
-            progress, own);
+            ctx, own);
   s.reference = reference_text(quick);
   s.verdict = verdict_for(s, own, "");
   return s;
 }
 
-AccuracyStudy panel_resolution_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy panel_resolution_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   OwnErrors own;
   AccuracyStudy s;
@@ -396,13 +396,13 @@ AccuracyStudy panel_resolution_study(bool quick, References& refs, const Accurac
   const std::vector<double> res = quick ? std::vector<double>{4.0, 2.0, 0.5} : std::vector<double>{4.0, 3.0, 2.5, 2.0, 1.5, 1.0, 0.5, 0.25};
   std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low},  {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
                                  {sq32(), Quantity::boundary},   {sine(), Quantity::slope_low},  {sine(), Quantity::slope_strong}};
-  s = sweep(s, series, res, [](StabilityOptions& o, double x) { o.averaging.panel_resolution = x; }, refs, progress, own);
+  s = sweep(s, series, res, [](StabilityOptions& o, double x) { o.averaging.panel_resolution = x; }, refs, ctx, own);
   s.reference = reference_text(quick);
   s.verdict = verdict_for(s, own, "");
   return s;
 }
 
-AccuracyStudy quadrature_rel_tol_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy quadrature_rel_tol_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   OwnErrors own;
   AccuracyStudy s;
@@ -423,13 +423,13 @@ AccuracyStudy quadrature_rel_tol_study(bool quick, References& refs, const Accur
               o.averaging.method = AveragingMethod::quadrature;
               o.averaging.quadrature.rel_tol = x;
             },
-            refs, progress, own);
+            refs, ctx, own);
   s.reference = reference_text(quick);
   s.verdict = verdict_for(s, own, "");
   return s;
 }
 
-AccuracyStudy quadrature_abs_tol_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy quadrature_abs_tol_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   const double law_floor = defaults.quadrature.rel_tol * decreasing_law().mu_s();
   OwnErrors own;
@@ -449,7 +449,7 @@ AccuracyStudy quadrature_abs_tol_study(bool quick, References& refs, const Accur
               o.averaging.method = AveragingMethod::quadrature;
               o.averaging.quadrature.abs_tol = x;
             },
-            refs, progress, own);
+            refs, ctx, own);
   s.reference = reference_text(quick);
   s.verdict = verdict_for(s, own,
                           "The kernel raises abs_tol to at least rel_tol x |mu(0+)| = " + short_number(law_floor) +
@@ -457,7 +457,7 @@ AccuracyStudy quadrature_abs_tol_study(bool quick, References& refs, const Accur
   return s;
 }
 
-AccuracyStudy closed_form_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy closed_form_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   OwnErrors own;
   AccuracyStudy s;
@@ -478,7 +478,7 @@ AccuracyStudy closed_form_study(bool quick, References& refs, const AccuracyProg
   const std::vector<double> methods{static_cast<double>(AveragingMethod::automatic), static_cast<double>(AveragingMethod::quadrature)};
   s = sweep(s, series, methods,
             [](StabilityOptions& o, double x) { o.averaging.method = static_cast<AveragingMethod>(static_cast<int>(x)); }, refs,
-            progress, own);
+            ctx, own);
   for (auto& p : s.points) {
     const bool automatic = p.setting == static_cast<double>(AveragingMethod::automatic);
     const bool closed = p.note.find("closed_form") != std::string::npos;
@@ -514,7 +514,7 @@ AccuracyStudy closed_form_study(bool quick, References& refs, const AccuracyProg
   return s;
 }
 
-AccuracyStudy area_tolerance_study(bool quick, References& refs, const AccuracyProgress& progress) {
+AccuracyStudy area_tolerance_study(bool quick, References& refs, const RunContext& ctx) {
   const StabilityOptions defaults{};
   OwnErrors own;
   AccuracyStudy s;
@@ -531,7 +531,7 @@ AccuracyStudy area_tolerance_study(bool quick, References& refs, const AccuracyP
     series.push_back({sine(), Quantity::area});
     series.push_back({square(), Quantity::area});
   }
-  s = sweep(s, series, tols, [](StabilityOptions& o, double x) { o.area_rel_tol = x; }, refs, progress, own);
+  s = sweep(s, series, tols, [](StabilityOptions& o, double x) { o.area_rel_tol = x; }, refs, ctx, own);
   s.reference = reference_text(quick);
   s.verdict = verdict_for(s, own, "");
   return s;
@@ -539,15 +539,15 @@ AccuracyStudy area_tolerance_study(bool quick, References& refs, const AccuracyP
 
 }  // namespace
 
-std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const RunContext& ctx) {
   References refs(quick);
   std::vector<AccuracyStudy> out;
-  out.push_back(panel_nodes_study(quick, refs, progress));
-  out.push_back(panel_resolution_study(quick, refs, progress));
-  out.push_back(quadrature_rel_tol_study(quick, refs, progress));
-  out.push_back(quadrature_abs_tol_study(quick, refs, progress));
-  out.push_back(closed_form_study(quick, refs, progress));
-  out.push_back(area_tolerance_study(quick, refs, progress));
+  out.push_back(panel_nodes_study(quick, refs, ctx));
+  out.push_back(panel_resolution_study(quick, refs, ctx));
+  out.push_back(quadrature_rel_tol_study(quick, refs, ctx));
+  out.push_back(quadrature_abs_tol_study(quick, refs, ctx));
+  out.push_back(closed_form_study(quick, refs, ctx));
+  out.push_back(area_tolerance_study(quick, refs, ctx));
   // Every study states the worst own accuracy of the references it used.
   for (auto& s : out) s.reference += "; own accuracy (difference to the coarser brute force) <= " + short_number(refs.worst_own_error(), 2);
   return out;

@@ -244,7 +244,7 @@ AccuracyPoint switching_point(double setting, std::string series, double seconds
 }
 
 // Study 1: rel_tol → switching times and amplitude (one set of Fig. 11 runs), and the threshold.
-void step_tolerance_studies(bool quick, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
+void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
   const IntegratorOptions defaults;
   const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
   const std::vector<double> tols =
@@ -323,7 +323,7 @@ void step_tolerance_studies(bool quick, const AccuracyProgress& progress, std::v
                      : t.message;
     item.points.push_back(p);
     return item;
-  }, progress, "integrator_rel_tol");
+  }, ctx, "integrator_rel_tol");
   for (const StudyItem& item : items) {
     sw.points.push_back(item.points.at(0));
     amp.points.push_back(item.points.at(1));
@@ -359,7 +359,7 @@ void step_tolerance_studies(bool quick, const AccuracyProgress& progress, std::v
 
 // ---------------------------------------------------------------------------------------------
 // Study 2: event_tol → switching times, at the default rel_tol and at the reference's.
-void event_tolerance_study(bool quick, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
+void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
   const IntegratorOptions defaults;
   const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
   const std::vector<double> tols = quick ? std::vector<double>{1e-6, 1e-10, 1e-14}
@@ -394,7 +394,7 @@ void event_tolerance_study(bool quick, const AccuracyProgress& progress, std::ve
                              short_number(run.summary.final_state.t, 4) + ")");
     item.points.push_back(p);
     return item;
-  }, progress, s.name);
+  }, ctx, s.name);
   std::vector<std::string> stalled;
   for (const StudyItem& item : items) {
     s.points.insert(s.points.end(), item.points.begin(), item.points.end());
@@ -456,7 +456,7 @@ class DenseRecord final : public SimObserver {
   std::vector<SimSegment> segments_;
 };
 
-void dither_cost_study(bool quick, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
+void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
   const double a_T = kFig11DT / kFig11RT, v0 = 1.0, offset = 0.05, t_end = 50.0;
   const Waveform wave = Waveform::triangle();
   const EffectiveFriction ef(decreasing_law(), wave, a_T);
@@ -522,7 +522,7 @@ void dither_cost_study(bool quick, const AccuracyProgress& progress, std::vector
              std::to_string(run.stick_events + run.reversal_events) + " switching events";
     if (run.status != SimStatus::completed) p.note += "; stopped: " + run.message;
     return StudyItem{{p}, {}};
-  }, progress, s.name);
+  }, ctx, s.name);
   for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
   for (const Series& se : series) {
     std::vector<const AccuracyPoint*> pts;
@@ -567,7 +567,7 @@ struct SmoothingCase {
   SimulationModel model;
   double t_end = 100.0, late_from = 50.0;
 };
-void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyProgress& progress,
+void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContext& ctx,
                              std::vector<AccuracyStudy>& out) {
   std::vector<double> eps;
   if (quick) {
@@ -625,7 +625,7 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyP
     p.error = std::abs(r.creep_time / c.t_end - stick_ref);
     item.points.push_back(p);
     return item;
-  }, progress, s.name);
+  }, ctx, s.name);
   for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
   // The verdict: how the error falls with ε (a power law, or a floor), what ε = the library's
   // default gives, what the smallest ε costs, and — extrapolated — what matching the exact model
@@ -671,21 +671,21 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyP
 
 }  // namespace
 
-std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
-  step_tolerance_studies(quick, progress, out);
-  event_tolerance_study(quick, progress, out);
-  dither_cost_study(quick, progress, out);
+  step_tolerance_studies(quick, ctx, out);
+  event_tolerance_study(quick, ctx, out);
+  dither_cost_study(quick, ctx, out);
   const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
   smoothed_friction_study({"integrator_smoothed_friction",
                            "Smoothed friction tanh(w/eps) vs exact stick-slip: undithered Stribeck cycle (v0 = 0.05)",
                            "undithered Stribeck law, v0 = 0.05 (long sticks)", stribeck_model(), 100.0, 50.0},
-                          quick, progress, out);
+                          quick, ctx, out);
   smoothed_friction_study({"integrator_smoothed_friction_dithered",
                            "Smoothed friction tanh(w/eps) vs exact stick-slip: Fig. 11 run (D_T = 8, R_T = 10)",
                            "Fig. 11 run: decreasing law, v0 = 1, triangle, R_T = 10, D_T = 8 (short sticks)", fig11_model(),
                            w.t_end, w.late_from},
-                          quick, progress, out);
+                          quick, ctx, out);
   return out;
 }
 

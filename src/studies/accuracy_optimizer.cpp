@@ -181,7 +181,7 @@ std::string join_sentences(const AccuracyStudy& s, double noise, const std::stri
 // ---------------------------------------------------------------------------------------------
 // (1) harmonics K against the limit π/2.
 
-AccuracyStudy harmonics_study(bool quick, const AccuracyProgress& progress) {
+AccuracyStudy harmonics_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   AccuracyStudy s;
   s.name = "optimizer_harmonics";
@@ -224,7 +224,7 @@ AccuracyStudy harmonics_study(bool quick, const AccuracyProgress& progress) {
       p.note += "; exact sqrt(2 sum 1/k^2) differs by " + short_number(dev, 2);
     }
     s.points.push_back(p);
-    report_progress(progress, s.name, ++done, jobs.size());
+    report_progress(ctx, s.name, ++done, jobs.size());
   }
   // Verdict from the data: the gap's decay, the default's gap and cost, the solvers' agreement.
   const std::string a_nlopt = "nlopt_slsqp " + problem_label(Problem::a_peak_gmax);
@@ -276,7 +276,7 @@ struct KnobRun {
 };
 
 std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy obj, AccuracyStudy vio, Problem problem, int K,
-                                                                const std::vector<KnobRun>& runs, const AccuracyProgress& progress) {
+                                                                const std::vector<KnobRun>& runs, const RunContext& ctx) {
   const FixedKReference ref = fixed_k_reference(problem, K);
   obj.reference = ref.text;
   vio.reference = "dense uniform scan of 200 001 points of [0, pi] (positivity of g/sin t and g <= 1), independent of the "
@@ -309,13 +309,13 @@ std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy ob
       q.error = q.value;
       vio.points.push_back(q);
     }
-    report_progress(progress, obj.name, ++done, runs.size());
+    report_progress(ctx, obj.name, ++done, runs.size());
   }
   (void)ref;
   return {obj, vio};
 }
 
-std::vector<AccuracyStudy> exchange_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   AccuracyStudy obj, vio;
@@ -344,7 +344,7 @@ std::vector<AccuracyStudy> exchange_studies(bool quick, const AccuracyProgress& 
     o.feasibility_tol = t;
     runs.push_back({"ipopt", t, o, ""});
   }
-  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, progress);
+  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx);
   const FixedKReference ref = fixed_k_reference(Problem::a_peak_gmax, K);
   // Verdicts: how the objective error scales with the tolerance, and whether the loop keeps its promise.
   double lo = HUGE_VAL, hi = 0.0;
@@ -365,7 +365,7 @@ std::vector<AccuracyStudy> exchange_studies(bool quick, const AccuracyProgress& 
   return {o2, v2};
 }
 
-std::vector<AccuracyStudy> grid_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   // initial_cuts = 0 means 4K + 16 per family (OptimizerOptions::initial_cuts; optimize.cpp).
@@ -398,7 +398,7 @@ std::vector<AccuracyStudy> grid_studies(bool quick, const AccuracyProgress& prog
     o.initial_cuts = n;
     runs.push_back({"nlopt_slsqp grid + exchange", static_cast<double>(n), o, ""});
   }
-  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, progress);
+  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx);
   const FixedKReference ref = fixed_k_reference(Problem::a_peak_gmax, K);
   // The grid a grid-only solve needs for 1e-6, and what the exchange loop makes of every grid.
   std::string need;
@@ -426,7 +426,7 @@ std::vector<AccuracyStudy> grid_studies(bool quick, const AccuracyProgress& prog
 // ---------------------------------------------------------------------------------------------
 // (4) solver tolerance.
 
-AccuracyStudy solver_tol_study(bool quick, const AccuracyProgress& progress) {
+AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   const double ratio = defaults.f_tol_rel / defaults.x_tol_rel;
@@ -469,7 +469,7 @@ AccuracyStudy solver_tol_study(bool quick, const AccuracyProgress& progress) {
       p.seconds = r.seconds;
       p.note = run_note(r, o.constraints.normalisation);
       s.points.push_back(p);
-      report_progress(progress, s.name, ++done, total);
+      report_progress(ctx, s.name, ++done, total);
     }
   }
   s.reference = refs;
@@ -521,7 +521,7 @@ const char* certificate_reference =
 
 // The certificate's gap against the exchange tolerance, one series per K: how close to the
 // class's best the optimum is proven to be, and what the proof costs.
-AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
+AccuracyStudy certificate_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   AccuracyStudy s;
   s.name = "optimizer_certificate_gap";
@@ -540,7 +540,7 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
       OptimizerOptions o = problem_options(Problem::a_peak_gmax, K, SolverKind::nlopt);
       o.feasibility_tol = tol;
       s.points.push_back(certified_point(Problem::a_peak_gmax, o, tol, "K = " + std::to_string(K)));
-      report_progress(progress, s.name, ++done, Ks.size() * tols.size());
+      report_progress(ctx, s.name, ++done, Ks.size() * tols.size());
     }
   finish_study(s, {"The gap is what the optimum is proven to be within, not an estimate: below it no K-harmonic "
                    "unit-peak waveform can be better."});
@@ -550,19 +550,19 @@ AccuracyStudy certificate_study(bool quick, const AccuracyProgress& progress) {
 // Both certified problems, (a) dual LP and (e) family scan, at every setting of one knob: the
 // options of each point come from `at(problem, setting)`.
 template <class At>
-void certified_sweep(AccuracyStudy& s, const std::vector<double>& settings, const AccuracyProgress& progress, At at) {
+void certified_sweep(AccuracyStudy& s, const std::vector<double>& settings, const RunContext& ctx, At at) {
   const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
   std::size_t done = 0;
   for (Problem pr : problems)
     for (double setting : settings) {
       s.points.push_back(certified_point(pr, at(pr, setting), setting, problem_label(pr)));
-      report_progress(progress, s.name, ++done, problems.size() * settings.size());
+      report_progress(ctx, s.name, ++done, problems.size() * settings.size());
     }
 }
 
 // The certificate's gap against the solver tolerance x_tol_rel (the exchange tolerance at its
 // default), for the dual-LP and the family-scan certificates.
-AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& progress) {
+AccuracyStudy certificate_solver_tol_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   AccuracyStudy s;
   s.name = "optimizer_certificate_gap_solver_tol";
@@ -574,7 +574,7 @@ AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& p
   s.tighter = -1;
   const std::vector<double> tols = quick ? std::vector<double>{1e-4, 1e-12}
                                          : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14};
-  certified_sweep(s, tols, progress, [](Problem pr, double tol) {
+  certified_sweep(s, tols, ctx, [](Problem pr, double tol) {
     OptimizerOptions o = problem_options(pr, 8, SolverKind::nlopt);
     o.x_tol_rel = tol;
     return o;
@@ -585,7 +585,7 @@ AccuracyStudy certificate_solver_tol_study(bool quick, const AccuracyProgress& p
 }
 
 // The certificate's gap against the bandwidth K at default tolerances.
-AccuracyStudy certificate_harmonics_study(bool quick, const AccuracyProgress& progress) {
+AccuracyStudy certificate_harmonics_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
   AccuracyStudy s;
   s.name = "optimizer_certificate_gap_harmonics";
@@ -596,22 +596,22 @@ AccuracyStudy certificate_harmonics_study(bool quick, const AccuracyProgress& pr
   s.default_setting = defaults.harmonics;
   s.tighter = 0;
   const std::vector<double> Ks = quick ? std::vector<double>{2, 8} : std::vector<double>{2, 4, 8, 16, 32, 64};
-  certified_sweep(s, Ks, progress,
+  certified_sweep(s, Ks, ctx,
                   [](Problem pr, double K) { return problem_options(pr, static_cast<int>(K), SolverKind::nlopt); });
   finish_study(s, {"The dual-LP gap grows with K (more nearly active touch points, each located to the exchange "
                    "tolerance); the family-scan gap stays at rounding."});
   return s;
 }
 
-std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
-  out.push_back(harmonics_study(quick, progress));
-  for (auto& s : exchange_studies(quick, progress)) out.push_back(std::move(s));
-  for (auto& s : grid_studies(quick, progress)) out.push_back(std::move(s));
-  out.push_back(solver_tol_study(quick, progress));
-  out.push_back(certificate_study(quick, progress));
-  out.push_back(certificate_solver_tol_study(quick, progress));
-  out.push_back(certificate_harmonics_study(quick, progress));
+  out.push_back(harmonics_study(quick, ctx));
+  for (auto& s : exchange_studies(quick, ctx)) out.push_back(std::move(s));
+  for (auto& s : grid_studies(quick, ctx)) out.push_back(std::move(s));
+  out.push_back(solver_tol_study(quick, ctx));
+  out.push_back(certificate_study(quick, ctx));
+  out.push_back(certificate_solver_tol_study(quick, ctx));
+  out.push_back(certificate_harmonics_study(quick, ctx));
   return out;
 }
 

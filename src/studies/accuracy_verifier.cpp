@@ -12,7 +12,6 @@
 #include "quench/studies/accuracy.hpp"
 #include "quench/studies/accuracy_common.hpp"
 #include "accuracy_systems.hpp"
-#include "quench/studies/sweep_parallel.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/simulate/basin.hpp"
 #include "quench/simulate/floquet.hpp"
@@ -48,7 +47,7 @@ struct FloquetKnob {
   IntegratorOptions (*options)(double setting);
 };
 
-void floquet_study(const FloquetKnob& k, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
+void floquet_study(const FloquetKnob& k, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
   AccuracyStudy s;
   s.name = k.name;
   s.title = k.title;
@@ -93,7 +92,7 @@ void floquet_study(const FloquetKnob& k, const AccuracyProgress& progress, std::
              sci(std::abs(r.det - ref.det)) + "; reference max |lambda| = " + short_number(ref.spectral_radius, 12);
     item.points.push_back(p);
     return item;
-  }, progress, s.name);
+  }, ctx, s.name);
   for (const StudyItem& item : items) {
     s.points.insert(s.points.end(), item.points.begin(), item.points.end());
     failed.insert(failed.end(), item.remarks.begin(), item.remarks.end());
@@ -117,7 +116,7 @@ IntegratorOptions by_event_tol(double event_tol) {
 
 // The basin fraction of bSTAB's friction oscillator (problems/basin_friction_bstab.toml) against
 // N: the rms over independent seeds of the fraction's deviation from a large reference sample.
-void basin_study(bool quick, const AccuracyProgress& progress, std::vector<AccuracyStudy>& out) {
+void basin_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
   static const DecreasingLaw law(1.0, 0.5, 0.5);
   SimulationModel m;
   m.law = &law;
@@ -135,7 +134,7 @@ void basin_study(bool quick, const AccuracyProgress& progress, std::vector<Accur
   BasinOptions ref_options = o;
   ref_options.points = n_ref;
   ref_options.seed = 1000003;  // not one of the study's seeds 1 … seeds
-  const BasinFraction ref = basin_stability(m, ref_options, sweep_parallel_options()).reached;
+  const BasinFraction ref = basin_stability(m, ref_options, ctx.parallel).reached;
 
   AccuracyStudy s;
   s.name = "verifier_basin_sample_size";
@@ -156,11 +155,11 @@ void basin_study(bool quick, const AccuracyProgress& progress, std::vector<Accur
       b.points = n;
       b.seed = static_cast<std::uint64_t>(seed);
       const auto start = std::chrono::steady_clock::now();
-      const BasinFraction f = basin_stability(m, b, sweep_parallel_options()).reached;
+      const BasinFraction f = basin_stability(m, b, ctx.parallel).reached;
       if (seed == 1) seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       sum2 += (f.fraction - ref.fraction) * (f.fraction - ref.fraction);
       mean += f.fraction / seeds;
-      report_progress(progress, s.name, ++done, sizes.size() * static_cast<std::size_t>(seeds));
+      report_progress(ctx, s.name, ++done, sizes.size() * static_cast<std::size_t>(seeds));
     }
     AccuracyPoint p;
     p.setting = static_cast<double>(n);
@@ -189,7 +188,7 @@ void basin_study(bool quick, const AccuracyProgress& progress, std::vector<Accur
 
 }  // namespace
 
-std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const AccuracyProgress& progress) {
+std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
   const IntegratorOptions defaults;
   const std::vector<Orbit> sliding_and_sticking{{"sliding orbit, D_T = 8", 8.0}, {"sticking orbit, D_T = 12.65", 12.65}};
@@ -197,15 +196,15 @@ std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const AccuracyP
                  "rel_tol (abs_tol = rel_tol/100)", sliding_and_sticking,
                  quick ? std::vector<double>{1e-7, 1e-10} : std::vector<double>{1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12},
                  defaults.rel_tol, &by_rel_tol},
-                progress, out);
+                ctx, out);
   floquet_study({"verifier_floquet_event_tol", "Floquet multipliers: event tolerance (Fig. 11 orbits with events)",
                  "event_tol (events located to event_tol max(1, |t|))",
                  {{"sticking orbit, D_T = 12.65", 12.65}, {"reversing orbit, D_T = 13", 13.0}},
                  quick ? std::vector<double>{1e-6, 1e-12}
                        : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14},
                  defaults.event_tol, &by_event_tol},
-                progress, out);
-  basin_study(quick, progress, out);
+                ctx, out);
+  basin_study(quick, ctx, out);
   return out;
 }
 

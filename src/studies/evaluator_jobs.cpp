@@ -36,12 +36,13 @@ WaveformInfo describe(const WaveformSpec& spec, const Waveform& wf) {
   return info;
 }
 
-TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vector<WaveformInfo>& infos) {
+TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vector<WaveformInfo>& infos, const RunContext& ctx) {
   TableOutput out;
   for (const auto& info : infos)
     out.rows.push_back({info.spec.label, std::string(to_string(info.spec.shape)), info.spec.normalisation, info.moments});
   (void)scene;
   for (int K : spec.series_harmonics) {
+    ctx.stop.throw_if_stopped("table");
     const Waveform series = Waveform::square_series(K);
     for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms})
       out.series.push_back({K, n, series.normalised(n).moments()});
@@ -53,10 +54,12 @@ TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vect
 // point meant to sit on it lands within a few ulps.
 constexpr double singular_tolerance = 1e-12;
 
-FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const BuiltScene& built) {
+FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const BuiltScene& built,
+                                const RunContext& ctx) {
   FrictionCurvesOutput out;
   const std::vector<double> v = linspace(spec.v_range[0], spec.v_range[1], spec.points);
   for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
+    ctx.stop.throw_if_stopped("friction curves");
     for (double a_T : spec.a_T) {
       const EffectiveFriction eff(*built.law, built.waveforms[w], a_T, scene.averaging);
       FrictionCurve curve;
@@ -86,9 +89,10 @@ FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& sp
   return out;
 }
 
-ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, const BuiltScene& built) {
+ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   ThresholdsOutput out;
   for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
+    ctx.stop.throw_if_stopped("thresholds");
     const Waveform& wf = built.waveforms[w];
     WaveformThresholds t;
     t.waveform = scene.waveforms[w].label;
@@ -114,9 +118,10 @@ ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, 
   return out;
 }
 
-IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, const BuiltScene& built) {
+IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   IntervalsOutput out;
   for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
+    ctx.stop.throw_if_stopped("intervals");
     const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
     const std::string& label = scene.waveforms[w].label;
     for (double a : spec.a_T)
@@ -127,9 +132,10 @@ IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, con
   return out;
 }
 
-PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltScene& built) {
+PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   PointsOutput out;
   for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
+    ctx.stop.throw_if_stopped("points");
     const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
     for (const auto& [a, v] : spec.at) {
       double D = 0.0;
@@ -144,7 +150,7 @@ PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltS
   return out;
 }
 
-MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& built, const ProgressFactory& progress) {
+MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   MapOutput out;
   const Window window{spec.a_T_range[0], spec.a_T_range[1], spec.v0_range[0], spec.v0_range[1]};
   for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
@@ -152,13 +158,13 @@ MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& bui
     const std::string& label = scene.waveforms[w].label;
     WaveformMap m;
     m.waveform = label;
-    m.map = problem.map(window, spec.cells[0], spec.cells[1], progress ? progress("map " + label) : ProgressCallback{});
+    m.map = problem.map(window, spec.cells[0], spec.cells[1], ctx.progress_for("map " + label));
     if (spec.boundary_points > 0) {
       const std::vector<double> a = linspace(spec.a_T_range[0], spec.a_T_range[1], spec.boundary_points);
-      ProgressCallback bar = progress ? progress("boundaries " + label) : ProgressCallback{};
+      const ProgressCallback bar = ctx.progress_for("boundaries " + label);
       for (std::size_t i = 0; i < a.size(); ++i) {
         m.boundaries.push_back({a[i], problem.unstable_v0(a[i], spec.v0_range[0], spec.v0_range[1])});
-        if (bar) bar(i + 1, a.size());
+        bar(i + 1, a.size());
       }
     }
     if (spec.area) m.area = problem.unstable_area(window);

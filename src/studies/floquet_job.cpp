@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
 #include "sim_setup.hpp"
 #include "sweep_bytes.hpp"
@@ -37,8 +36,9 @@ int sliding_flag(const FloquetResult& r) { return r.converged() ? (r.kind == Orb
 
 }  // namespace
 
-FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
-                          const std::vector<SimRun>& runs, const ProgressFactory& progress) {
+FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law,
+                          const std::vector<SimRun>& runs, const RunContext& ctx) {
+  const SimulateSpec spec = checked(given, ctx);
   FloquetOutput out;
   const SimModels models(scene, spec, law);
   std::vector<std::size_t> dithered;
@@ -58,8 +58,7 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
         }
         return fr;
       },
-      encode_floquet_run, decode_floquet_run, sweep_parallel_options(),
-      progress ? progress("floquet") : ProgressCallback{});
+      encode_floquet_run, decode_floquet_run, ctx.parallel, ctx.progress_for("floquet"));
 
   // Sweeps: every (v0, waveform) with at least 3 dithered D_T.
   struct Job {
@@ -116,8 +115,8 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
     edge.bracket = bracket.length();
     edge.stable_below = job.kind == FloquetEdge::Kind::stability && job.flag_lo == 1;
     return edge;
-  }, encode_floquet_edge, decode_floquet_edge, sweep_parallel_options(),
-     progress && !jobs.empty() ? progress("floquet bisection") : ProgressCallback{});
+  }, encode_floquet_edge, decode_floquet_edge, ctx.parallel,
+     jobs.empty() ? ProgressCallback{} : ctx.progress_for("floquet bisection"));
   for (std::size_t j = 0; j < jobs.size(); ++j) jobs[j].edge = edges[j];
 
   for (std::size_t s = 0; s < out.sweeps.size(); ++s) {

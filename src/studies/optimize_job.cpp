@@ -56,7 +56,7 @@ std::vector<LabelledWaveform> verified_waveforms(const OptimizeSpec& spec, std::
 }
 
 /// [optimize.verify]: the optimum of the largest K (and the references) by simulation.
-void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const ProgressFactory& progress,
+void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const RunContext& ctx,
                     OptimizeOutput& out) {
   const auto optimum = optimum_waveform(scene, out);
   if (!optimum) {
@@ -65,7 +65,7 @@ void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const Friction
   }
   try {
     out.verify = run_convergence(scene, *spec.verify, law, verified_waveforms(spec, {{optimum->label, build_waveform(*optimum)}}),
-                                 progress ? progress("optimize verify") : ProgressCallback{});
+                                 ctx, "optimize verify");
   } catch (const InputError& e) {
     rethrow_in_scene(scene, "optimize.verify", e);
   }
@@ -73,7 +73,7 @@ void verify_optimum(const Scene& scene, const OptimizeSpec& spec, const Friction
 
 /// [optimize.verify] with [optimize.robust]: the robust optimum of the largest K, the nominal
 /// optimum of that K and the references, simulated at the robust optimum's worst scenario.
-void verify_robust(const Scene& scene, const OptimizeSpec& spec, const ScenarioSet& set, const ProgressFactory& progress,
+void verify_robust(const Scene& scene, const OptimizeSpec& spec, const ScenarioSet& set, const RunContext& ctx,
                    OptimizeOutput& out) {
   const RobustRow* best = nullptr;
   for (const auto& r : out.robust)
@@ -99,10 +99,21 @@ void verify_robust(const Scene& scene, const OptimizeSpec& spec, const ScenarioS
   worst.system = set.system(at);
   out.verify_scenario = scenario_label(out.scenarios[at]);
   try {
-    out.verify = run_convergence(worst, *spec.verify, set.law(at), verified_waveforms(spec, std::move(waveforms)),
-                                 progress ? progress("optimize verify") : ProgressCallback{});
+    out.verify = run_convergence(worst, *spec.verify, set.law(at), verified_waveforms(spec, std::move(waveforms)), ctx,
+                                 "optimize verify");
   } catch (const InputError& e) {
     rethrow_in_scene(scene, "optimize.verify", e);
+  }
+}
+
+/// The wall times of a row's solves, "optimize K=8 nlopt" and "optimize K=8 nlopt objective" (the
+/// time in the objective).
+void record_solves(const OptimizeRow& row, const RunContext& ctx) {
+  for (const OptimizeRun* run : {&row.primary, row.other ? &*row.other : nullptr}) {
+    if (run == nullptr) continue;
+    const std::string name = "optimize K=" + std::to_string(row.harmonics) + " " + std::string(to_string(run->solver));
+    ctx.record(name, run->result.summary.seconds);
+    ctx.record(name + " objective", run->result.summary.objective_seconds);
   }
 }
 
@@ -125,14 +136,13 @@ RobustRow robust_row(const OptimizerOptions& o, const ScenarioSet& set, const Ro
 
 }  // namespace
 
-OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law,
-                            const ProgressFactory& progress) {
+OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const RunContext& ctx) {
   OptimizeOutput out;
   const ObjectiveContext context = objective_context(scene, spec, law);
   const Normalisation n = spec.options.constraints.normalisation;
   const auto objective = make_objective(spec.options.objective, context);
   for (const auto& [name, w] : reference_shapes(n)) out.references.push_back({name, objective->reported_for(w), w.moments()});
-  ProgressCallback bar = progress ? progress("optimize " + std::string(to_string(spec.options.objective))) : ProgressCallback{};
+  const ProgressCallback bar = ctx.progress_for("optimize " + std::string(to_string(spec.options.objective)));
   for (std::size_t i = 0; i < spec.harmonics.size(); ++i) {
     OptimizeRow row;
     row.harmonics = spec.harmonics[i];
@@ -158,22 +168,23 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
                                          " run's multistart evidence";
       row.solver_difference = std::abs(row.primary.result.objective - row.other->result.objective);
     }
-    out.rows.push_back(std::move(row));
-    if (bar) bar(i + 1, spec.harmonics.size());
+    record_solves(out.rows.emplace_back(std::move(row)), ctx);
+    bar(i + 1, spec.harmonics.size());
   }
   if (spec.robust) {
     out.scenarios = spec.robust->options.scenarios;
     const ScenarioSet set(spec.options.objective, context, out.scenarios);
-    ProgressCallback rbar = progress ? progress("optimize robust") : ProgressCallback{};
+    const ProgressCallback rbar = ctx.progress_for("optimize robust");
     for (std::size_t i = 0; i < out.rows.size(); ++i) {
       OptimizerOptions o = spec.options;
       o.harmonics = out.rows[i].harmonics;
+      const ScopedTiming timing(*ctx.stats, "optimize robust K=" + std::to_string(o.harmonics));
       out.robust.push_back(robust_row(o, set, *spec.robust, out.rows[i], *objective));
-      if (rbar) rbar(i + 1, out.rows.size());
+      rbar(i + 1, out.rows.size());
     }
-    if (spec.verify) verify_robust(scene, spec, set, progress, out);
+    if (spec.verify) verify_robust(scene, spec, set, ctx, out);
   } else if (spec.verify) {
-    verify_optimum(scene, spec, law, progress, out);
+    verify_optimum(scene, spec, law, ctx, out);
   }
   return out;
 }

@@ -21,7 +21,7 @@ std::vector<std::pair<ObjectiveKind, double>> values_at(const std::vector<std::u
 
 }  // namespace
 
-ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const FrictionLaw& law, const ProgressFactory& progress) {
+ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const FrictionLaw& law, const RunContext& ctx) {
   ParetoOutput out;
   const Normalisation n = spec.options.optimizer.constraints.normalisation;
   ObjectiveContext context;
@@ -43,8 +43,8 @@ ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const Fricti
   }
 
   for (int K : spec.harmonics) {
-    ProgressCallback bar = progress ? progress("pareto K=" + std::to_string(K)) : ProgressCallback{};
-    out.fronts.push_back(pareto_front(K, spec.options, bar));
+    const ScopedTiming timing(*ctx.stats, "pareto K=" + std::to_string(K));
+    out.fronts.push_back(pareto_front(K, spec.options, ctx.progress_for("pareto K=" + std::to_string(K))));
   }
 
   if (spec.optima)
@@ -52,6 +52,7 @@ ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const Fricti
       for (std::size_t iK = 0; iK < spec.harmonics.size(); ++iK) {
         const ObjectiveKind k = out.objectives[ik];
         const int K = spec.harmonics[iK];
+        ctx.stop.throw_if_stopped("pareto optima");
         OptimizerOptions o = spec.options.optimizer;
         o.objective = k;
         o.harmonics = K;

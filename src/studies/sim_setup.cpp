@@ -35,4 +35,11 @@ RunObservers::RunObservers(const SimOutputsSpec& o, const SimulationModel& model
   if (o.verdict) all_.add(&long_run.emplace(model, 0.0, t_end, long_run_options));
 }
 
+SimulateSpec checked(SimulateSpec spec, const RunContext& ctx) {
+  spec.integrator = ctx.checked(spec.integrator);
+  spec.verdict.growth.integrator = ctx.checked(spec.verdict.growth.integrator);
+  spec.floquet.options.integrator = ctx.checked(spec.floquet.options.integrator);
+  return spec;
+}
+
 }  // namespace quench::studies

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "quench/studies/observers.hpp"
+#include "quench/studies/run_context.hpp"
 #include "quench/studies/scene.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/simulate/long_run.hpp"
@@ -60,5 +61,9 @@ class RunObservers {
  private:
   MultiObserver all_;
 };
+
+/// `spec` with every integrator a [simulate] job runs (the runs', the growth rate's, Floquet's)
+/// stopping when ctx's stop is requested. Keep the copy alive while the job runs.
+SimulateSpec checked(SimulateSpec spec, const RunContext& ctx);
 
 }  // namespace quench::studies

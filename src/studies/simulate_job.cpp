@@ -8,7 +8,6 @@
 #include <map>
 #include <numbers>
 
-#include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
 #include "sim_run_bytes.hpp"
 #include "sim_setup.hpp"
@@ -228,16 +227,17 @@ std::vector<Interval> flag_intervals(const std::vector<double>& D, const std::ve
 
 }  // namespace
 
-SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
-                            const ProgressFactory& progress) {
+SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law, const RunContext& ctx) {
+  const SimulateSpec spec = checked(given, ctx);
   SimulateOutput out;
   const Simulator sim(scene, spec, law);
   const std::vector<RunKey> keys = enumerate_runs(spec);
   // The grid runs may go to other MPI ranks, and so may the bisections below.
   out.runs = distributed_map<SimRun>(
       keys.size(), [&](std::size_t i) { return sim.run(keys[i]); }, encode_sim_run, decode_sim_run,
-      sweep_parallel_options(), progress ? progress("simulate") : ProgressCallback{});
-  if (spec.outputs.floquet) out.floquet = run_floquet(scene, spec, law, out.runs, progress);
+      ctx.parallel, ctx.progress_for("simulate"));
+  for (std::size_t i = 0; i < out.runs.size(); ++i) ctx.record("simulate run " + std::to_string(i), out.runs[i].seconds);
+  if (spec.outputs.floquet) out.floquet = run_floquet(scene, spec, law, out.runs, ctx);
   if (!spec.outputs.verdict || !spec.tangential) return out;
 
   // Sweeps: every (v0, waveform) with at least 3 distinct D_T (the undithered run belongs to each).
@@ -287,7 +287,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
     out.sweeps.push_back(std::move(sw));
   }
   const double tol = spec.verdict.bisection_tol;
-  const ProgressCallback bbar = progress && !jobs.empty() ? progress("bisection") : ProgressCallback{};
+  const ProgressCallback bbar = jobs.empty() ? ProgressCallback{} : ctx.progress_for("bisection");
   // Each bisection is sequential (a step needs the last) but independent of the others: the
   // bisections go to the MPI ranks like the grid runs.
   const std::vector<BisectionOutcome> outcomes = distributed_map<BisectionOutcome>(jobs.size(), [&](std::size_t j) {
@@ -312,7 +312,7 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
     b.D_T = 0.5 * (bracket.lo + bracket.hi);
     if (b.stopped) b.stopped->bracket = bracket;
     return b;
-  }, encode_bisection_outcome, decode_bisection_outcome, sweep_parallel_options(), bbar);
+  }, encode_bisection_outcome, decode_bisection_outcome, ctx.parallel, bbar);
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     jobs[j].result = outcomes[j].D_T;
     jobs[j].evaluations = outcomes[j].evaluations;

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "quench/studies/sweep_parallel.hpp"
 #include "quench/studies/jobs.hpp"
 #include "sweep_bytes.hpp"
 #include "quench/core/error.hpp"
@@ -76,7 +75,7 @@ double end_uncertainty(const FrictionLaw& law, const Waveform& waveform, const S
 
 ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOptions& stability, const ConvergenceSpec& spec,
                                   const FrictionLaw& law, const std::vector<LabelledWaveform>& waveforms,
-                                  const ProgressCallback& progress) {
+                                  const RunContext& ctx, const std::string& label) {
   // The scene checks these with file:line:key (validate_convergence); a program calling the study
   // directly gets the same rules as InputErrors.
   require(!spec.v0.empty() && !spec.R_T.empty(), "v0", "needs at least one belt speed v0 and one R_T");
@@ -88,6 +87,8 @@ ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOpt
   require(spec.a_T_tol > 0.0 && spec.a_T_tol < spec.a_T_range[1] - spec.a_T_range[0], "a_T_tol",
           "must be > 0 and smaller than the a_T_range width");
   spec.growth.validate();
+  GrowthRateOptions growth = spec.growth;
+  growth.integrator = ctx.checked(growth.integrator);
   ConvergenceOutput out;
   out.resolution = spec.a_T_tol;
   const double lo = spec.a_T_range[0], hi = spec.a_T_range[1];
@@ -119,7 +120,7 @@ ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOpt
         ConvergencePoint p = out.points[order[k]];
         SimulatedMapOptions o;
         o.R_T = p.R_T;
-        o.growth = spec.growth;
+        o.growth = growth;
         o.parallel.threads = 1;
         const auto start = std::chrono::steady_clock::now();
         const Waveform& w = *waveform_of[order[k]];
@@ -134,8 +135,10 @@ ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOpt
         return encode_convergence_search(p);
       },
       [](std::string bytes) { return bytes; }, [](const std::string& bytes) { return bytes; },
-      sweep_parallel_options(), progress);
+      ctx.parallel, ctx.progress_for(label));
   for (std::size_t k = 0; k < order.size(); ++k) decode_convergence_search(searches[k], out.points[order[k]]);
+  for (const auto& p : out.points)
+    ctx.record(label + " " + p.waveform + " v0=" + format_number(p.v0) + " R_T=" + format_number(p.R_T), p.seconds);
   for (auto& p : out.points) p.match = match_intervals(p.averaging, p.simulated);
 
   // The ends: one series over R_T per averaging interval end inside the range.

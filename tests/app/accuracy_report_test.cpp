@@ -26,11 +26,11 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<AccuracyStudy>& evaluator_quick() {
-  static const std::vector<AccuracyStudy> s = evaluator_accuracy_studies(true);
+  static const std::vector<AccuracyStudy> s = evaluator_accuracy_studies(true, RunContext{});
   return s;
 }
 const std::vector<AccuracyStudy>& optimizer_quick() {
-  static const std::vector<AccuracyStudy> s = optimizer_accuracy_studies(true);
+  static const std::vector<AccuracyStudy> s = optimizer_accuracy_studies(true, RunContext{});
   return s;
 }
 

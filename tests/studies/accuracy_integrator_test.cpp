@@ -21,7 +21,7 @@ using test::series_of;
 
 namespace {
 const std::vector<AccuracyStudy>& quick_studies() {
-  static const std::vector<AccuracyStudy> studies = integrator_accuracy_studies(true);
+  static const std::vector<AccuracyStudy> studies = integrator_accuracy_studies(true, RunContext{});
   return studies;
 }
 const AccuracyStudy& study(const std::string& name) { return test::find_study(quick_studies(), name); }

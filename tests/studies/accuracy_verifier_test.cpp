@@ -16,7 +16,7 @@ using test::series_of;
 
 namespace {
 const std::vector<AccuracyStudy>& quick_studies() {
-  static const std::vector<AccuracyStudy> studies = verifier_accuracy_studies(true);
+  static const std::vector<AccuracyStudy> studies = verifier_accuracy_studies(true, RunContext{});
   return studies;
 }
 const AccuracyStudy& study(const std::string& name) { return test::find_study(quick_studies(), name); }

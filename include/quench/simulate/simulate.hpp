@@ -49,6 +49,28 @@ struct SimulationModel {
   void validate() const;             ///< throws InputError
 };
 
+/// A hook a run calls every 1024 iterations; it may throw to abandon the run (the CLI's does on
+/// Ctrl-C). It only reads: results are the same with or without it. A function pointer and a
+/// pointer to the state it reads (a studies RunContext's stop token), so that a caller can stop one
+/// run without a global, and IntegratorOptions stays trivially copyable.
+struct Checkpoint {
+  Checkpoint() = default;
+  Checkpoint(void (*check)(const void* state), const void* state) : with_state_(check), state_(state) {}
+  /// A check without state (Python's signal check, tests). Implicit, as the hook was a plain
+  /// function pointer before it had state.
+  Checkpoint(void (*check)()) : plain_(check) {}
+  explicit operator bool() const { return plain_ != nullptr || with_state_ != nullptr; }
+  void operator()() const {
+    if (with_state_) with_state_(state_);
+    if (plain_) plain_();
+  }
+
+ private:
+  void (*plain_)() = nullptr;
+  void (*with_state_)(const void*) = nullptr;
+  const void* state_ = nullptr;
+};
+
 struct IntegratorOptions {
   RkMethod method = RkMethod::dop853;  ///< embedded pair for slip phases
   /// Integrate the work of damping, friction and dither alongside the motion (3 more states);
@@ -64,10 +86,8 @@ struct IntegratorOptions {
   double h_max = 0.0;      ///< step bound; 0 = a quarter of the fastest dither period, or 0.5
   long max_steps = 200000000;  ///< iteration bound over the whole run
   int max_events_at_instant = 16;  ///< more events than this within 1e-12 of one time: error status
-  /// When set, called every 1024 iterations of a run; it may throw to abandon the run (the CLI
-  /// does on Ctrl-C). It only reads: results are the same with or without it. A plain function
-  /// pointer, so the options stay trivially copyable.
-  void (*checkpoint)() = nullptr;
+  /// When set, called every 1024 iterations of a run (see Checkpoint).
+  Checkpoint checkpoint{};
   void validate() const;
 };
 

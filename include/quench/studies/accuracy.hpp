@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "quench/core/vocabulary.hpp"
+#include "quench/studies/run_context.hpp"
 
 namespace quench::studies {
 
@@ -49,19 +50,18 @@ struct AccuracyStudy {
   int tighter = 0;
 };
 
-/// Reports progress of a long study run on stderr: (study name, done, total).
-using AccuracyProgress = std::function<void(const std::string& study, std::size_t done, std::size_t total)>;
 
 /// The layers the studies are grouped by (one source file each; `quench accuracy --only`).
 enum class AccuracyLayer { evaluator, optimizer, integrator, verifier };
 
-/// `quick` runs a reduced set of settings (for tests); the full set is what results/ holds.
-std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
-std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
-std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
-std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const AccuracyProgress& progress = {});
+/// `quick` runs a reduced set of settings (for tests); the full set is what results/ holds. Each
+/// study reports its progress under its name through ctx (progress_for), which also stops it.
+std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const RunContext& ctx);
+std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const RunContext& ctx);
+std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const RunContext& ctx);
+std::vector<AccuracyStudy> verifier_accuracy_studies(bool quick, const RunContext& ctx);
 /// The studies of one layer (one of the four functions above).
-std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const AccuracyProgress& progress = {});
+std::vector<AccuracyStudy> accuracy_studies(AccuracyLayer layer, bool quick, const RunContext& ctx);
 
 }  // namespace quench::studies
 

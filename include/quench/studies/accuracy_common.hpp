@@ -64,14 +64,13 @@ struct StudyItem {
 };
 /// Items 0 … n−1 of a study, item i from f(i), returned in item order: spread over the MPI ranks
 /// when quench runs under mpirun (distributed.hpp), else in this process; one item at a time per
-/// process either way, since the items time themselves. progress(study, done, n) as they finish.
+/// process either way, since the items time themselves. Progress bar `study` as they finish.
 std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(std::size_t)>& f,
-                                   const AccuracyProgress& progress, const std::string& study);
+                                   const RunContext& ctx, const std::string& study);
 
-/// Reports (study, done, total) if `progress` is set.
-inline void report_progress(const AccuracyProgress& progress, const std::string& study, std::size_t done,
-                            std::size_t total) {
-  if (progress) progress(study, done, total);
+/// Reports (done, total) of `study` to ctx's progress, after checking ctx's stop.
+inline void report_progress(const RunContext& ctx, const std::string& study, std::size_t done, std::size_t total) {
+  ctx.progress_for(study)(done, total);
 }
 
 }  // namespace quench::studies

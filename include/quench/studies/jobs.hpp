@@ -3,6 +3,7 @@
 // through the library, and the plain structs it returns (everything a report needs; reports never
 // recompute). No I/O: app/run_scene.cpp calls them in order and the app's reports write them.
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "quench/studies/notices.hpp"
+#include "quench/studies/run_context.hpp"
 #include "quench/studies/scene.hpp"
 #include "quench/simulate/basin.hpp"
 #include "quench/optimize/certificate.hpp"
@@ -350,6 +352,10 @@ double projected_seconds(double runs, double per_run_seconds, double cores);
 /// The publication-size map the summary projects to: 200 × 200 cells × 1000 initial conditions.
 constexpr int publication_map_cells = 200;
 constexpr int publication_map_points = 1000;
+/// publication_map_cells² × publication_map_points.
+constexpr double publication_map_runs = double{publication_map_cells} * publication_map_cells * publication_map_points;
+/// The core counts its wall time is projected to (console and timings.json).
+constexpr std::array<int, 3> publication_projected_cores{2, 64, 1024};
 
 struct BasinOutput {
   BasinStability basin;  ///< at the section's own v0 (and D_T), with every initial condition's outcome
@@ -386,10 +392,6 @@ struct ParetoOutput {
   std::vector<ParetoMark> limits;            ///< per objective: its optimum's K -> infinity limit
 };
 
-/// Makes a progress callback for a named long loop ("map sine", "boundaries sine"); may return
-/// an empty function (no progress wanted).
-using ProgressFactory = std::function<ProgressCallback(const std::string& label)>;
-
 /// The scene's friction law and waveforms, built once (build_waveform) for the evaluator's jobs.
 struct BuiltScene {
   std::unique_ptr<FrictionLaw> law;
@@ -400,13 +402,14 @@ WaveformInfo describe(const WaveformSpec& spec, const Waveform& wf);
 
 // The evaluator's jobs (evaluator_jobs.cpp), one per output section; `built` holds the scene's
 // law and waveforms.
-TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vector<WaveformInfo>& infos);
-FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const BuiltScene& built);
-ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, const BuiltScene& built);
-IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, const BuiltScene& built);
-PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltScene& built);
+// They check ctx's stop between waveforms.
+TableOutput run_table(const Scene& scene, const TableSpec& spec, const std::vector<WaveformInfo>& infos, const RunContext& ctx);
+FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& spec, const BuiltScene& built, const RunContext& ctx);
+ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, const BuiltScene& built, const RunContext& ctx);
+IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, const BuiltScene& built, const RunContext& ctx);
+PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltScene& built, const RunContext& ctx);
 /// Maps, traced boundaries and areas of every waveform; progress bars "map <label>", "boundaries <label>".
-MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& built, const ProgressFactory& progress);
+MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& built, const RunContext& ctx);
 
 /// An optimisation's result with what the app measures independently (continuum recheck, L2
 /// distance to the square wave, below-unit-peak flag); the certificate is left to the caller.
@@ -414,13 +417,11 @@ OptimizeRun measure_run(SolverKind solver, OptimizationResult result, const Wave
 
 /// The [pareto] job (pareto_job.cpp): the front at each K, the shapes, the moment objectives'
 /// optima (certified) and the K -> infinity limits; progress bar "pareto K=…".
-ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const FrictionLaw& law,
-                        const ProgressFactory& progress = {});
+ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const FrictionLaw& law, const RunContext& ctx);
 
 /// The [optimize] job (optimize_job.cpp): one optimisation per K, the comparison backend, the
 /// exact shapes' objectives.
-OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law,
-                            const ProgressFactory& progress = {});
+OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const FrictionLaw& law, const RunContext& ctx);
 /// The optimum of the largest K whose run is optimal, as a fourier waveform (as_given) with a label
 /// unique in the scene ("optimum K=64"); when no K is optimal, the largest K that produced
 /// coefficients, labelled with its termination ("best found K=64 (max_iterations)"); none when no
@@ -428,8 +429,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
 std::optional<WaveformSpec> optimum_waveform(const Scene& scene, const OptimizeOutput& out);
 
 /// The [simulate] job (simulate_job.cpp): every run, its requested outputs, sweeps.
-SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
-                            const ProgressFactory& progress = {});
+SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law, const RunContext& ctx);
 
 /// The runs of one D_T sweep of [simulate] (sweep_support.cpp): one v0 × tangential waveform.
 struct SweepRuns {
@@ -450,24 +450,26 @@ Interval bisect_flag(double lo, double hi, int flag_lo, double tol, const std::f
 /// The Floquet part of [simulate] (floquet_job.cpp): every dithered run's periodic orbit, then the
 /// sweeps' stability edges and grazing points by bisection, in parallel.
 FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
-                          const std::vector<SimRun>& runs, const ProgressFactory& progress = {});
+                          const std::vector<SimRun>& runs, const RunContext& ctx);
 
 /// The [basin] job (basin_job.cpp): the basin at the section's parameters, then its sweep; all
 /// runs in parallel (bit-identical for any thread count), progress bars "basin", "basin sweep" and
-/// "basin map".
-BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionLaw& law,
-                      const ProgressFactory& progress = {});
+/// "basin map". Records "basin", "basin sweep", "basin map", "basin map cpu", "basin map per run
+/// cpu" and the publication map's projections ("basin publication map on N cores").
+BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionLaw& law, const RunContext& ctx);
 
 /// The convergence study of [verify] and [optimize.verify] (verify_job.cpp), the one function for
 /// both: for every waveform x v0 x R_T the simulated unstable a_T set against averaging's, the
-/// searches in parallel (bit-identical for any thread count), progress(done, total) on the caller.
+/// searches in parallel (bit-identical for any thread count), progress bar `label` ("verify",
+/// "optimize verify").
 ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOptions& stability, const ConvergenceSpec& spec,
                                   const FrictionLaw& law, const std::vector<LabelledWaveform>& waveforms,
-                                  const ProgressCallback& progress = {});
+                                  const RunContext& ctx, const std::string& label = "verify");
 /// The same with the scene's system and stability options.
 inline ConvergenceOutput run_convergence(const Scene& scene, const ConvergenceSpec& spec, const FrictionLaw& law,
-                                         const std::vector<LabelledWaveform>& waveforms, const ProgressCallback& progress = {}) {
-  return run_convergence(scene.system, scene.stability, spec, law, waveforms, progress);
+                                         const std::vector<LabelledWaveform>& waveforms, const RunContext& ctx,
+                                         const std::string& label = "verify") {
+  return run_convergence(scene.system, scene.stability, spec, law, waveforms, ctx, label);
 }
 
 /// n equally spaced values from lo to hi inclusive (n ≥ 2).
