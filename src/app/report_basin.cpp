@@ -146,11 +146,7 @@ std::string duration_text(double s) {
   return text_number(s / 86400.0, 3) + " days";
 }
 
-constexpr std::array<int, 3> projected_cores{2, 64, 1024};
-
-double publication_runs() {
-  return static_cast<double>(publication_map_cells) * publication_map_cells * publication_map_points;
-}
+constexpr double publication_runs() { return publication_map_runs; }
 
 json map_json(const BasinMapOutput& map) {
   json cells = json::array();
@@ -165,19 +161,16 @@ json map_json(const BasinMapOutput& map) {
   const std::size_t nv = map.averaging_unstable_D_T.size();
   for (std::size_t j = 0; j < nv; ++j)
     averaging.push_back({{"v0", json_number(map.cells[j].v0)}, {"unstable_D_T", json_intervals(map.averaging_unstable_D_T[j])}});
+  // The measured times and the projected ones are wall times (the job records them for
+  // timings.json): here only what the projection is of.
   json on = json::array();
-  for (int n : projected_cores)
-    on.push_back({{"cores", n}, {"wall_seconds", json_number(projected_seconds(publication_runs(), map.per_run_seconds, n))}});
+  for (int n : publication_projected_cores) on.push_back({{"cores", n}});
   return {{"cells", cells},
           {"averaging_unstable_D_T", averaging},
-          {"seconds", json_number(map.seconds)},
-          {"cpu_seconds", json_number(map.cpu_seconds)},
-          {"per_run_seconds", json_number(map.per_run_seconds)},
           {"publication_map",
            {{"cells", json::array({publication_map_cells, publication_map_cells})},
             {"initial_conditions", publication_map_points},
             {"runs", publication_runs()},
-            {"core_seconds", json_number(projected_seconds(publication_runs(), map.per_run_seconds, 1))},
             {"on_cores", on}}}};
 }
 
@@ -210,9 +203,9 @@ std::string map_console(const SceneResults& r) {
      << publication_map_cells << " x " << publication_map_cells << " x " << publication_map_points << " map ("
      << std::to_string(static_cast<long long>(publication_runs())) << " runs) projects to "
      << text_number(projected_seconds(publication_runs(), map.per_run_seconds, 1) / 3600.0, 3) << " core-hours:";
-  for (int c : projected_cores)
+  for (int c : publication_projected_cores)
     os << " " << duration_text(projected_seconds(publication_runs(), map.per_run_seconds, c)) << " on " << c << " cores"
-       << (c == projected_cores.back() ? "\n" : ",");
+       << (c == publication_projected_cores.back() ? "\n" : ",");
   return os.str();
 }
 
@@ -259,8 +252,7 @@ json basin_inputs_json(const BasinSpec& spec) {
 json basin_json(const SceneResults& r) {
   const BasinOutput& out = *r.basin;
   json j = fractions_json(out.basin);
-  j["initial_conditions"] = out.basin.initial.size();
-  j["seconds"] = json_number(out.seconds);
+  j["initial_conditions"] = out.basin.initial.size();  // its wall time: timings.json
   json files = json::array({"basin.csv"});
   if (r.scene.basin->sweep) {
     json rows = json::array();
@@ -270,8 +262,7 @@ json basin_json(const SceneResults& r) {
       rows.push_back(row);
     }
     j["sweep"] = {{"parameter", std::string(to_string(r.scene.basin->sweep->parameter))},
-                  {"rows", rows},
-                  {"seconds", json_number(out.sweep_seconds)}};
+                  {"rows", rows}};
     files.push_back("basin_sweep.csv");
   }
   if (out.map) {

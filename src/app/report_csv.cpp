@@ -29,13 +29,12 @@ void optimize_row(Csv& c, int K, const OptimizeRun& run) {
   c.integer(K).field(std::string(to_string(run.solver))).num(has ? r.objective : none);
   c.num(has ? r.moments.G_max : none).num(has ? r.moments.mean_G2 : none);
   c.num(has ? r.moments.peak : none).num(has ? r.moments.rms : none).num(run.l2_to_square).num(run.gap).num(run.worst_violation);
-  c.field(std::string(to_string(s.termination))).num(s.seconds).num(s.objective_seconds).integer(s.exchange_rounds);
+  c.field(std::string(to_string(s.termination))).integer(s.exchange_rounds);  // the times: timings.json
   c.integer(s.evaluations).end();
 }
 
 void optimize_files(const OptimizeOutput& o, int digits, std::vector<OutputFile>& files) {
-  Csv runs("K,solver,objective,G_max,mean_G2,peak,rms,l2_to_square,gap,worst_violation,termination,seconds,"
-           "objective_seconds,rounds,evaluations");
+  Csv runs("K,solver,objective,G_max,mean_G2,peak,rms,l2_to_square,gap,worst_violation,termination,rounds,evaluations");
   for (const auto& row : o.rows) {
     optimize_row(runs, row.harmonics, row.primary);
     if (row.other) optimize_row(runs, row.harmonics, *row.other);

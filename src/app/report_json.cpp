@@ -158,10 +158,9 @@ json summary_json(const OptimizerSummary& s) {
           {"cuts", s.cuts},
           {"worst_violation", json_number(s.worst_violation)},
           {"peak_rescale", json_number(s.peak_rescale)},
-          {"seconds", json_number(s.seconds)},
-          {"objective_seconds", json_number(s.objective_seconds)},
           {"gradient", s.gradient},
-          {"brief_report", s.brief_report(false)}};  // its times are "seconds", "objective_seconds"
+          // no wall times (seconds, objective_seconds): they go to timings.json, through the run's sink
+          {"brief_report", s.brief_report(false)}};
 }
 
 json certificate_json(const Certificate& c) {
@@ -264,7 +263,7 @@ json optimize_inputs_json(const OptimizeSpec& spec) {
          {"max_evaluations", o.max_evaluations},
          {"feasibility_tol", json_number(o.feasibility_tol)},
          {"max_exchange_rounds", o.max_exchange_rounds},
-         {"max_seconds", o.max_seconds},
+         // not max_seconds: a time limit, kept out of result.json with the times it bounds
          {"evidence_starts", spec.certificate.evidence_starts},
          {"initial_cuts", o.initial_cuts},
          {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
@@ -371,8 +370,7 @@ json results_json(const SceneResults& r) {
   j["outputs"] = out;
   j["warnings"] = notices_json(r.notices.warnings);
   j["incomplete"] = notices_json(r.notices.incomplete);
-  j["seconds"] = json_number(r.seconds);
-  return j;
+  return j;  // the run's wall times are in timings.json (write_results), never here
 }
 
 }  // namespace quench::app

@@ -76,8 +76,8 @@ json pareto_inputs_json(const ParetoSpec& spec) {
           {"seed", o.seed},
           {"optima", spec.optima},
           {"slew_rate", o.constraints.slew_rate ? json_number(*o.constraints.slew_rate) : json(nullptr)},
-          {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)},
-          {"max_seconds", o.max_seconds}};
+          // not max_seconds: a time limit, kept out of result.json with the times it bounds
+          {"coefficient_bound", o.constraints.coefficient_bound ? json_number(*o.constraints.coefficient_bound) : json(nullptr)}};
 }
 
 json pareto_json(const ParetoOutput& o) {

@@ -49,7 +49,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   Csv runs("run,v0,waveform,D_T,a_T,status,steps,rejected,stick_events,unstick_events,reversal_events,stick_time,"
            "stick_fraction,frequency,frequency_unstick,dither_power,E0,E1,W_damping,W_friction,W_dither,energy_residual,"
            "energy_scale,rate,rate_uncertainty,averaging_rate,averaging_D,long_run_state,long_run_spread,long_run_threshold,"
-           "sticks_per_period,seconds");
+           "sticks_per_period");  // each run's time: timings.json
   for (std::size_t i = 0; i < out.runs.size(); ++i) {
     const SimRun& run = out.runs[i];
     const SimulationSummary& s = run.summary;
@@ -72,7 +72,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     } else {
       for (int k = 0; k < 8; ++k) runs.field("");
     }
-    runs.num(run.seconds).end();
+    runs.end();
   }
   files.push_back({"runs.csv", runs.take()});
   // time_series.csv, not series.csv: [table] already writes series.csv (band-limited square series).

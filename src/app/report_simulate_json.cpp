@@ -32,8 +32,7 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
          {"stick_events", s.stick_events},
          {"unstick_events", s.unstick_events},
          {"reversal_events", s.reversal_events},
-         {"stick_time", json_number(s.stick_time)},
-         {"seconds", json_number(r.seconds)}};
+         {"stick_time", json_number(s.stick_time)}};
   if (o.energy) {
     const EnergyBalance& e = s.energy.value();
     j["energy"] = {{"E0", json_number(e.E0)},           {"E1", json_number(e.E1)},

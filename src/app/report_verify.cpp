@@ -57,8 +57,7 @@ json convergence_json(const ConvergenceOutput& out, const std::string& csv_name)
                       {"simulated_end_uncertainty", json_intervals(p.uncertainty)},
                       {"averaging_unstable_a_T", json_intervals(p.averaging)},
                       {"simulated_interval_of_each_averaging_interval", match},
-                      {"stopped_a_T", json_numbers(p.stopped_a_T)},
-                      {"seconds", json_number(p.seconds)}});
+                      {"stopped_a_T", json_numbers(p.stopped_a_T)}});
   }
   json ends = json::array();
   for (const auto& e : out.ends) {
@@ -85,8 +84,7 @@ json convergence_json(const ConvergenceOutput& out, const std::string& csv_name)
 }
 
 OutputFile convergence_csv(const ConvergenceOutput& out, const std::string& csv_name) {
-  Csv c("waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,sim_hi_uncertainty,"
-        "seconds");
+  Csv c("waveform,v0,R_T,interval,sim_lo,sim_hi,avg_lo,avg_hi,error_lo,error_hi,sim_lo_uncertainty,sim_hi_uncertainty");
   const double none = std::nan("");  // an empty field
   for (const auto& p : out.points) {
     const auto row = [&](const std::string& interval, int sim_index, const Interval* avg) {
@@ -95,7 +93,7 @@ OutputFile convergence_csv(const ConvergenceOutput& out, const std::string& csv_
       c.field(p.waveform).num(p.v0).num(p.R_T).field(interval);
       c.num(sim ? sim->lo : none).num(sim ? sim->hi : none).num(avg ? avg->lo : none).num(avg ? avg->hi : none);
       c.num(sim && avg ? sim->lo - avg->lo : none).num(sim && avg ? sim->hi - avg->hi : none);
-      c.num(u ? u->lo : none).num(u ? u->hi : none).num(p.seconds).end();
+      c.num(u ? u->lo : none).num(u ? u->hi : none).end();  // each search's time: timings.json
     };
     std::set<int> matched;
     for (std::size_t i = 0; i < p.averaging.size(); ++i) {

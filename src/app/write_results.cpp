@@ -3,13 +3,24 @@
 #include "app/atomic_output.hpp"
 #include "app/reports.hpp"
 #include "app/results_folder.hpp"
-#include "app/timings.hpp"
 
 namespace quench::app {
 
 namespace {
 
 std::string stem(const std::string& name) { return name.substr(0, name.rfind('.')); }
+
+/// timings.json: the run's wall times as its RunStats sink recorded them, in that order. They
+/// differ on every run, so they have their own file (ignored by git) and the results stay the
+/// same bytes when a scene is re-run.
+std::string timings_json(const SceneResults& results) {
+  nlohmann::json times = nlohmann::json::array();
+  for (const auto& t : results.timings) times.push_back({{"name", t.name}, {"seconds", json_number(t.seconds)}});
+  const nlohmann::json j{{"scene", results.scene.name},
+                         {"about", "wall times of this run in seconds (\"cpu\": CPU time; \"projected\": estimates)"},
+                         {"times", times}};
+  return j.dump(0) + "\n";
+}
 
 /// Runs every script; a failed plot is a notice (incomplete) with gnuplot's full output kept
 /// beside its script as STEM.gnuplot.log, and no image.
@@ -66,7 +77,7 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   for (const auto& f : files) total += f.content.size();
   const ProgressCallback writing = bar("writing results");
   for (const auto& f : files) {
-    out.write(f.name, without_timing_columns(f.content));
+    out.write(f.name, f.content);
     report.files.push_back(f.name);
     if (writing) writing(done += f.content.size(), total);
   }
@@ -79,15 +90,12 @@ WriteReport write_results(const SceneResults& results, const std::filesystem::pa
   // Written last, so that it records the plots that failed.
   nlohmann::json j = results_json(results);
   for (const auto& n : report.notices.incomplete) j["incomplete"].push_back({{"key", n.key}, {"message", n.message}});
-  const nlohmann::json timings = take_timings(j);  // wall-clock times: never the same twice
   // dump(0): one value per line (readable, diffable) without indentation, which made up a third of
   // the committed result.json bytes at dump(2)
   out.write("result.json", j.dump(0) + "\n");
   report.files.insert(report.files.begin(), "result.json");
-  if (!timings.is_null()) {
-    out.write("timings.json", timings.dump(0) + "\n");
-    report.files.insert(report.files.begin() + 1, "timings.json");
-  }
+  out.write("timings.json", timings_json(results));
+  report.files.insert(report.files.begin() + 1, "timings.json");
   for (auto& note : folder_commit_notes(commit_results(out, report.files))) report.notes.push_back(std::move(note));
   return report;
 }

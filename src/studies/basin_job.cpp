@@ -19,9 +19,9 @@ void record_map_times(const BasinMapOutput& map, const RunContext& ctx) {
   ctx.record("basin map", map.seconds);
   ctx.record("basin map cpu", map.cpu_seconds);
   ctx.record("basin map per run cpu", map.per_run_seconds);
-  ctx.record("basin publication map on 1 core", projected_seconds(publication_map_runs, map.per_run_seconds, 1));
+  ctx.record("basin publication map on 1 core (projected)", projected_seconds(publication_map_runs, map.per_run_seconds, 1));
   for (int n : publication_projected_cores)
-    ctx.record("basin publication map on " + std::to_string(n) + " cores",
+    ctx.record("basin publication map on " + std::to_string(n) + " cores (projected)",
                projected_seconds(publication_map_runs, map.per_run_seconds, n));
 }
 

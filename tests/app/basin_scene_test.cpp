@@ -290,10 +290,23 @@ TEST_CASE("app: a [basin.map] writes basin_map.csv, the heat map, JSON and the p
   const nlohmann::json j = results_json(r);
   const nlohmann::json& p = j["outputs"]["basin"]["map"]["publication_map"];
   CHECK(p["runs"] == 200.0 * 200.0 * 1000.0);
-  CHECK(p["core_seconds"].get<double>() == Approx(4e7 * map.per_run_seconds).epsilon(1e-12));
   REQUIRE(p["on_cores"].size() == 3);
-  for (const auto& c : p["on_cores"])
-    CHECK(c["wall_seconds"].get<double>() == Approx(4e7 * map.per_run_seconds / c["cores"].get<double>()).epsilon(1e-12));
+  // the projected wall times are the run's timings (timings.json), not results
+  CHECK_FALSE(p.contains("core_seconds"));
+  const auto timing = [&](const std::string& name) {
+    for (const auto& t : r.timings)
+      if (t.name == name) return t.seconds;
+    FAIL("no timing " << name);
+    return 0.0;
+  };
+  CHECK(timing("basin publication map on 1 core (projected)") == Approx(4e7 * map.per_run_seconds).epsilon(1e-12));
+  for (const auto& c : p["on_cores"]) {
+    CHECK_FALSE(c.contains("wall_seconds"));
+    const int n = c["cores"].get<int>();
+    CHECK(timing("basin publication map on " + std::to_string(n) + " cores (projected)") ==
+          Approx(4e7 * map.per_run_seconds / n).epsilon(1e-12));
+  }
+  CHECK(timing("basin map cpu") == map.cpu_seconds);
   CHECK(j["outputs"]["basin"]["map"]["cells"].size() == 4);
   CHECK(finite_everywhere(j));
   CHECK_THAT(console_summary(r), Catch::Contains("time per run") && Catch::Contains("200 x 200 x 1000 map (40000000 runs)") &&

@@ -455,7 +455,7 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
 /// The [basin] job (basin_job.cpp): the basin at the section's parameters, then its sweep; all
 /// runs in parallel (bit-identical for any thread count), progress bars "basin", "basin sweep" and
 /// "basin map". Records "basin", "basin sweep", "basin map", "basin map cpu", "basin map per run
-/// cpu" and the publication map's projections ("basin publication map on N cores").
+/// cpu" and the publication map's projections ("basin publication map on N cores (projected)").
 BasinOutput run_basin(const Scene& scene, const BasinSpec& spec, const FrictionLaw& law, const RunContext& ctx);
 
 /// The convergence study of [verify] and [optimize.verify] (verify_job.cpp), the one function for
