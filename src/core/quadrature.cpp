@@ -17,7 +17,9 @@ struct WorkspaceDeleter {
   void operator()(gsl_integration_workspace* w) const { gsl_integration_workspace_free(w); }
 };
 
-// One workspace per thread, grown on demand: QAG is called in hot loops.
+// One workspace per thread, grown on demand: QAG is called in hot loops. A per-thread scratch
+// cache, not shared state: no two threads touch one workspace, every call overwrites what it
+// uses, and no result depends on what an earlier call left there.
 gsl_integration_workspace* workspace(std::size_t n) {
   thread_local std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws;
   thread_local std::size_t size = 0;

@@ -190,8 +190,6 @@ struct Measured {
   std::string note;
 };
 
-volatile double g_sink = 0.0;  // keeps timed calls from being optimised away
-
 Measured measure(Quantity q, const Waveform& w, const StabilityOptions& options) {
   const DecreasingLaw& law = decreasing_law();
   Measured m;
@@ -226,7 +224,10 @@ Measured measure(Quantity q, const Waveform& w, const StabilityOptions& options)
       };
       break;
   }
-  const Timing t = time_best([&] { m.value = run(); g_sink = g_sink + m.value; });
+  // A volatile sink keeps the timed calls from being optimised away; local, so that measurements
+  // on different threads share nothing.
+  volatile double sink = 0.0;
+  const Timing t = time_best([&] { m.value = run(); sink = sink + m.value; });
   m.seconds = t.seconds;
   if (q == Quantity::area) m.note = "unstable_area over a_T 0..1.5 and v0 0..1: " + std::to_string(area_evaluations) + " length evaluations";
   m.note += "; " + t.text();

@@ -108,13 +108,12 @@ struct Run {
   std::string timing;
 };
 
-volatile double g_sink = 0.0;
-
 Run timed_run(const OptimizerOptions& o, const ObjectiveContext& ctx) {
   Run r;
+  volatile double sink = 0.0;  // keeps the timed calls from being optimised away (local: shared by no thread)
   const Timing t = time_best([&] {
     r.result = optimize_waveform(o, ctx);
-    g_sink = g_sink + r.result.objective;
+    sink = sink + r.result.objective;
   });
   r.seconds = t.seconds;
   r.timing = t.text();
@@ -142,8 +141,12 @@ struct FixedKReference {
   std::string text;
 };
 
-FixedKReference fixed_k_reference(Problem p, int K) {
-  static std::map<std::pair<int, int>, FixedKReference> cache;
+/// The references one run of the optimizer studies has computed, by (problem, K): several studies
+/// compare against the same one, which costs seconds. Owned by that run
+/// (optimizer_accuracy_studies), so two runs share nothing.
+using FixedKReferences = std::map<std::pair<int, int>, FixedKReference>;
+
+FixedKReference fixed_k_reference(FixedKReferences& cache, Problem p, int K) {
   const auto key = std::make_pair(static_cast<int>(p), K);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   auto tight = [&](double feas) {
@@ -276,8 +279,9 @@ struct KnobRun {
 };
 
 std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy obj, AccuracyStudy vio, Problem problem, int K,
-                                                                const std::vector<KnobRun>& runs, const RunContext& ctx) {
-  const FixedKReference ref = fixed_k_reference(problem, K);
+                                                                const std::vector<KnobRun>& runs, const RunContext& ctx,
+                                                                FixedKReferences& references) {
+  const FixedKReference ref = fixed_k_reference(references, problem, K);
   obj.reference = ref.text;
   vio.reference = "dense uniform scan of 200 001 points of [0, pi] (positivity of g/sin t and g <= 1), independent of the "
                   "optimizer's own continuum search, applied to the coefficients before the final unit-peak projection "
@@ -315,7 +319,7 @@ std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy ob
   return {obj, vio};
 }
 
-std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx) {
+std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx, FixedKReferences& references) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   AccuracyStudy obj, vio;
@@ -344,8 +348,8 @@ std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx) {
     o.feasibility_tol = t;
     runs.push_back({"ipopt", t, o, ""});
   }
-  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx);
-  const FixedKReference ref = fixed_k_reference(Problem::a_peak_gmax, K);
+  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx, references);
+  const FixedKReference ref = fixed_k_reference(references, Problem::a_peak_gmax, K);
   // Verdicts: how the objective error scales with the tolerance, and whether the loop keeps its promise.
   double lo = HUGE_VAL, hi = 0.0;
   for (const auto& p : o2.points)
@@ -365,7 +369,7 @@ std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx) {
   return {o2, v2};
 }
 
-std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx) {
+std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx, FixedKReferences& references) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   // initial_cuts = 0 means 4K + 16 per family (OptimizerOptions::initial_cuts; optimize.cpp).
@@ -398,8 +402,8 @@ std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx) {
     o.initial_cuts = n;
     runs.push_back({"nlopt_slsqp grid + exchange", static_cast<double>(n), o, ""});
   }
-  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx);
-  const FixedKReference ref = fixed_k_reference(Problem::a_peak_gmax, K);
+  auto [o2, v2] = objective_and_violation(obj, vio, Problem::a_peak_gmax, K, runs, ctx, references);
+  const FixedKReference ref = fixed_k_reference(references, Problem::a_peak_gmax, K);
   // The grid a grid-only solve needs for 1e-6, and what the exchange loop makes of every grid.
   std::string need;
   const AccuracyPoint* best = nullptr;
@@ -426,7 +430,7 @@ std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx) {
 // ---------------------------------------------------------------------------------------------
 // (4) solver tolerance.
 
-AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx) {
+AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx, FixedKReferences& references) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   const double ratio = defaults.f_tol_rel / defaults.x_tol_rel;
@@ -453,7 +457,7 @@ AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx) {
   std::size_t done = 0;
   const std::size_t total = jobs.size() * taus.size();
   for (const Job& j : jobs) {
-    const FixedKReference ref = fixed_k_reference(j.p, K);
+    const FixedKReference ref = fixed_k_reference(references, j.p, K);
     if (refs.find(problem_label(j.p)) == std::string::npos) refs += (refs.empty() ? "" : "; ") + ref.text;
     worst_own = std::max(worst_own, ref.own_error);
     for (double tau : taus) {
@@ -605,10 +609,11 @@ AccuracyStudy certificate_harmonics_study(bool quick, const RunContext& ctx) {
 
 std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
+  FixedKReferences references;
   out.push_back(harmonics_study(quick, ctx));
-  for (auto& s : exchange_studies(quick, ctx)) out.push_back(std::move(s));
-  for (auto& s : grid_studies(quick, ctx)) out.push_back(std::move(s));
-  out.push_back(solver_tol_study(quick, ctx));
+  for (auto& s : exchange_studies(quick, ctx, references)) out.push_back(std::move(s));
+  for (auto& s : grid_studies(quick, ctx, references)) out.push_back(std::move(s));
+  out.push_back(solver_tol_study(quick, ctx, references));
   out.push_back(certificate_study(quick, ctx));
   out.push_back(certificate_solver_tol_study(quick, ctx));
   out.push_back(certificate_harmonics_study(quick, ctx));
