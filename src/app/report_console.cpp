@@ -183,7 +183,7 @@ std::string console_summary(const SceneResults& r) {
       os << "  " << pad(w.waveform, lw) << "unstable cells " << pad(fixed(2, 100.0 * w.map.unstable_fraction) + "%", 9);
       if (w.area)
         os << "area = " << g(w.area->area) << " (+- " << sci(1, w.area->abs_error) << ", "
-           << to_string(w.area->status) << ")";
+           << to_string(w.area->termination) << ")";
       os << "\n";
     }
   }

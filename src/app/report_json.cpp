@@ -139,7 +139,7 @@ json map_json(const MapOutput& m) {
     if (w.area) {
       entry["area"] = {{"value", json_number(w.area->area)}, {"abs_error", json_number(w.area->abs_error)},
                        {"evaluations", w.area->evaluations},
-                       {"status", std::string(to_string(w.area->status))}};
+                       {"status", std::string(to_string(w.area->termination))}};
     } else {
       entry["area"] = nullptr;
       entry["area_reason"] = "area = false";

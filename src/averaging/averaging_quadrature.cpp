@@ -43,7 +43,7 @@ class QuadratureKernel final : public AveragingKernel {
       p.value = val.value / pi;
       p.slope = slo.value / pi;
       p.abs_error = slo.abs_error / pi;
-      p.status = worst(val.status, slo.status);
+      p.termination = worst(val.termination, slo.termination);
       return p;
     }
     p.sign_change = true;
@@ -60,14 +60,14 @@ class QuadratureKernel final : public AveragingKernel {
     p.value = (vr.value - vl.value) / pi;
     p.slope = (sl.value + sr.value) / pi + p.jump_term;
     p.abs_error = (sl.abs_error + sr.abs_error) / pi;
-    p.status = worst(worst(vl.status, vr.status), worst(sl.status, sr.status));
+    p.termination = worst(worst(vl.termination, vr.termination), worst(sl.termination, sr.termination));
     return p;
   }
   const char* name() const override { return "quadrature"; }
 
  private:
-  static QuadratureStatus worst(QuadratureStatus a, QuadratureStatus b) {
-    return a == QuadratureStatus::converged ? b : a;
+  static QuadratureTermination worst(QuadratureTermination a, QuadratureTermination b) {
+    return a == QuadratureTermination::converged ? b : a;
   }
   std::vector<double> points(double lo, double hi, const std::vector<double>& extra) const {
     std::vector<double> pts{lo};

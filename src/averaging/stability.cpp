@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "quench/core/error.hpp"
+#include "quench/core/summary.hpp"
 
 namespace quench {
 
@@ -131,8 +132,15 @@ AreaResult StabilityProblem::unstable_area(const Window& window) const {
   const QuadratureResult res = integrate(length, window.a_lo, window.a_hi, q);
   r.area = res.value;
   r.abs_error = res.abs_error;
-  r.status = res.status;
+  r.termination = res.termination;
+  r.message = res.message;
   return r;
+}
+
+std::string AreaResult::brief_report() const {
+  return brief_line("unstable area", termination,
+                    message.empty() ? "area " + format_number(area, 10) + ", error estimate " + format_number(abs_error, 3)
+                                    : message);
 }
 
 StabilityMap StabilityProblem::map(const Window& window, int n_a, int n_v, const ProgressCallback& progress) const {

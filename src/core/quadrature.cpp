@@ -4,8 +4,10 @@
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_min.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "quench/core/error.hpp"
 
@@ -58,7 +60,15 @@ QuadratureResult integrate(const std::function<double(double)>& f, double a, dou
   const int status = gsl_integration_qag(&F, a, b, options.abs_tol, options.rel_tol, n, GSL_INTEG_GAUSS21,
                                          workspace(n), &result.value, &result.abs_error);
   result.evaluations = calls;
-  result.status = status == GSL_SUCCESS ? QuadratureStatus::converged : QuadratureStatus::tolerance_not_reached;
+  if (status != GSL_SUCCESS) {
+    result.termination = QuadratureTermination::tolerance_not_reached;
+    result.message = "GSL QAG stopped (" + std::string(gsl_strerror(status)) + ") with error estimate " +
+                     format_number(result.abs_error, 3) + " against the tolerance max(abs_tol " +
+                     format_number(options.abs_tol, 3) + ", rel_tol " + format_number(options.rel_tol, 3) +
+                     " x |value|) = " +
+                     format_number(std::max(options.abs_tol, options.rel_tol * std::abs(result.value)), 3) +
+                     ", max_subintervals " + std::to_string(options.max_subintervals);
+  }
   return result;
 }
 
@@ -71,9 +81,20 @@ QuadratureResult integrate_pieces(const std::function<double(double)>& f, std::s
     total.value += piece.value;
     total.abs_error += piece.abs_error;
     total.evaluations += piece.evaluations;
-    if (piece.status != QuadratureStatus::converged) total.status = piece.status;
+    if (piece.termination != QuadratureTermination::converged) {
+      total.termination = piece.termination;
+      total.message = "on [" + format_number(points[i], 12) + ", " + format_number(points[i + 1], 12) +
+                      "]: " + piece.message;
+    }
   }
   return total;
+}
+
+std::string QuadratureResult::brief_report() const {
+  return brief_line("quadrature", termination,
+                    message.empty() ? "error estimate " + format_number(abs_error, 3) + " after " +
+                                          std::to_string(evaluations) + " evaluations"
+                                    : message);
 }
 
 GaussLegendreRule gauss_legendre(int n) {

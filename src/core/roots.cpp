@@ -4,6 +4,7 @@
 #include <gsl/gsl_roots.h>
 
 #include <cmath>
+#include <string>
 
 #include "quench/core/error.hpp"
 
@@ -27,7 +28,6 @@ RootResult find_root(const std::function<double(double)>& f, double lo, double h
   RootResult result;
   if (f_lo == 0.0 || f_hi == 0.0) {
     result.root = f_lo == 0.0 ? lo : hi;
-    result.converged = true;
     return result;
   }
   require(std::signbit(f_lo) != std::signbit(f_hi), "find_root", "bracket does not contain a sign change");
@@ -35,17 +35,45 @@ RootResult find_root(const std::function<double(double)>& f, double lo, double h
   gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   gsl_root_fsolver_set(s, &F, lo, hi);
   result.root = 0.5 * (lo + hi);
+  result.termination = RootTermination::max_iterations;
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
-    if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
+    if (const int code = gsl_root_fsolver_iterate(s); code != GSL_SUCCESS) {
+      result.termination = RootTermination::failed;
+      result.message = "Brent step " + std::to_string(result.iterations) + " failed (" + gsl_strerror(code) +
+                       ") in the bracket [" + format_number(gsl_root_fsolver_x_lower(s), 17) + ", " +
+                       format_number(gsl_root_fsolver_x_upper(s), 17) + "]";
+      break;
+    }
     result.root = gsl_root_fsolver_root(s);
     const double a = gsl_root_fsolver_x_lower(s), b = gsl_root_fsolver_x_upper(s);
     if (gsl_root_test_interval(a, b, options.x_abs_tol, options.x_rel_tol) == GSL_SUCCESS) {
-      result.converged = true;
+      result.termination = RootTermination::converged;
       break;
     }
   }
+  if (result.termination == RootTermination::max_iterations) {
+    result.iterations = options.max_iterations;
+    result.message = "max_iterations (" + std::to_string(options.max_iterations) + ") reached with the bracket [" +
+                     format_number(gsl_root_fsolver_x_lower(s), 17) + ", " +
+                     format_number(gsl_root_fsolver_x_upper(s), 17) + "] still wider than the tolerance";
+  }
   gsl_root_fsolver_free(s);
   return result;
+}
+
+std::string RootResult::brief_report() const {
+  return brief_line("brent", termination,
+                    message.empty() ? "root " + format_number(root, 17) + " after " + std::to_string(iterations) +
+                                          " iterations"
+                                    : message);
+}
+
+std::string FirstCrossing::brief_report() const {
+  std::string what = message;
+  if (what.empty())
+    what = (t ? "t = " + format_number(*t, 17) : std::string("f <= 0 throughout")) + " after " +
+           std::to_string(evaluations) + " evaluations";
+  return brief_line("first crossing", termination, what);
 }
 
 FirstCrossing first_positive(const std::function<double(double)>& f, double a, double b, double curvature,
@@ -64,6 +92,7 @@ FirstCrossing first_positive(const std::function<double(double)>& f, double a, d
   double fa = eval(a);
   if (fa > 0.0) {
     out.t = a;
+    out.termination = CrossingTermination::found;
     return out;
   }
   // the largest step the bulge bound can clear from a (f falling), at least x_tol
@@ -73,7 +102,9 @@ FirstCrossing first_positive(const std::function<double(double)>& f, double a, d
   double h = std::min(b - a, reach(fa));
   while (a < b) {
     if (out.evaluations >= max_evaluations) {
-      out.exhausted = true;
+      out.termination = CrossingTermination::max_evaluations;
+      out.message = "max_evaluations (" + std::to_string(max_evaluations) + ") reached with [" +
+                    format_number(a, 17) + ", " + format_number(b, 17) + "] still to clear";
       return out;
     }
     const double c = h >= b - a ? b : a + h;
@@ -87,6 +118,7 @@ FirstCrossing first_positive(const std::function<double(double)>& f, double a, d
         ro.x_abs_tol = root_tol > 0.0 ? root_tol : x_tol;
         ro.x_rel_tol = 0.0;
         out.t = find_root(f, a, c, ro).root;
+        out.termination = CrossingTermination::found;
         return out;
       }
       h = 0.5 * w;

@@ -42,7 +42,8 @@ void bind_averaging(py::module_& m) {
                    .def_readonly("tau1", &P::tau1, "sign change tau1 in [0, pi] (0 when u keeps one sign)")
                    .def_readonly("sign_change", &P::sign_change, "|v| < a_T G_max")
                    .def_readonly("abs_error", &P::abs_error, "quadrature error estimate of the slope (0 for closed forms)")
-                   .def_readonly("status", &P::status, "'converged' or 'tolerance_not_reached'");
+                   .def_readonly("termination", &P::termination,
+                                 "of its quadratures: 'converged' or 'tolerance_not_reached'");
   with_repr(point);
 
   using E = EffectiveFriction;

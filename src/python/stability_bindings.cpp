@@ -46,7 +46,10 @@ void bind_stability(py::module_& m) {
                   .def_readonly("area", &AreaResult::area, "area of {D < 0} in the window (units of a_T times v0)")
                   .def_readonly("abs_error", &AreaResult::abs_error, "estimate of the outer quadrature's error")
                   .def_readonly("evaluations", &AreaResult::evaluations, "unstable-length evaluations")
-                  .def_readonly("status", &AreaResult::status, "'converged' or 'tolerance_not_reached'");
+                  .def_readonly("termination", &AreaResult::termination,
+                                "of the outer quadrature: 'converged' or 'tolerance_not_reached'")
+                  .def_readonly("message", &AreaResult::message, "empty when converged, else why the quadrature stopped")
+                  .def("brief_report", &AreaResult::brief_report, "One line: termination and message (or the error estimate).");
   with_repr(area);
 
   py::class_<StabilityMap>(m, "StabilityMap", "D on a cell-centred grid (no cell sits on a_T = 0 or v0 = 0).")

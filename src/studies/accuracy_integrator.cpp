@@ -211,7 +211,7 @@ Threshold sine_threshold(const IntegratorOptions& o) {
   ro.x_rel_tol = 0.0;
   const RootResult r = find_root(rate, kThresholdLo, kThresholdHi, ro);
   t.value = r.root;
-  t.found = r.converged && valid;
+  t.found = r.converged() && valid;
   if (!t.found) t.message = valid ? "Brent did not converge" : "a growth-rate fit failed";
   return t;
 }

@@ -68,7 +68,7 @@ TEST_CASE("closed forms and structured kernels agree with the general quadrature
           const auto p = fast.evaluate(v), q = slow.evaluate(v);
           INFO(law->name() << " " << to_string(w.kind()) << " scale " << w.scale() << " a_T " << a << " v " << v
                            << " kernel " << fast.kernel_name());
-          REQUIRE(q.status == QuadratureStatus::converged);
+          REQUIRE(q.termination == QuadratureTermination::converged);
           CHECK(std::abs(p.value - q.value) <= test::closed_form_rel * value_scale(*law, q));
           CHECK(std::abs(p.slope - q.slope) <= test::closed_form_rel * slope_scale(*law, q));
           CHECK(std::abs(p.jump_term - q.jump_term) <= test::closed_form_rel * slope_scale(*law, q));

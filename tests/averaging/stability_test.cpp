@@ -101,7 +101,7 @@ TEST_CASE("unstable area by quadrature matches the exact Stribeck area", "[stabi
     const StabilityProblem problem(stribeck, w, paper, o);
     const AreaResult r = problem.unstable_area({0.0, 0.3, 0.0, 0.3});
     INFO(to_string(w.kind()));
-    CHECK(r.status == QuadratureStatus::converged);
+    CHECK(r.termination == QuadratureTermination::converged);
     CHECK(r.area == Approx(stribeck_area_exact(w)).epsilon(test::area_rel));
   }
 }

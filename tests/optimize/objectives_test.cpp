@@ -69,7 +69,7 @@ TEST_CASE("exact Stribeck area formula vs the evaluator's numerical area", "[obj
   o.area_rel_tol = 1e-9;
   const StabilityProblem problem(test::stribeck, Waveform::fourier(b_test), test::paper, o);
   const AreaResult numeric = problem.unstable_area({0.0, 0.4, 0.0, 0.3});
-  CHECK(numeric.status == QuadratureStatus::converged);
+  CHECK(numeric.termination == QuadratureTermination::converged);
   CHECK(exact == Approx(numeric.area).epsilon(test::area_rel));
 }
 

@@ -75,7 +75,9 @@ struct EffectiveFrictionPoint {
   double tau1 = 0.0;           ///< sign change τ1 in [0, π] (0 when u keeps one sign)
   bool sign_change = false;    ///< |v| < a_T G_max
   double abs_error = 0.0;      ///< quadrature error estimate of the slope (0 for closed forms)
-  QuadratureStatus status = QuadratureStatus::converged;
+  /// Of its quadratures (converged for closed forms). A point of a function evaluated in hot
+  /// loops, not a solver run: it carries no message (integrate() has the details).
+  QuadratureTermination termination = QuadratureTermination::converged;
 };
 
 /// Kernel interface: one (law, waveform, a_T) column, evaluated at w = |v| ≥ 0.

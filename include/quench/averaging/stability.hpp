@@ -7,6 +7,7 @@
 // spacing is reported with every result.
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "quench/averaging/averaging.hpp"
@@ -47,7 +48,12 @@ struct AreaResult {
   double area = 0.0;
   double abs_error = 0.0;  ///< estimate of the outer quadrature's error
   int evaluations = 0;     ///< unstable-length evaluations (each one interval scan)
-  QuadratureStatus status = QuadratureStatus::converged;
+  /// Of the outer quadrature (the Summary contract of summary.hpp); the message is empty when
+  /// converged, else the quadrature's.
+  QuadratureTermination termination = QuadratureTermination::converged;
+  std::string message;
+  /// "unstable area: <termination> — <message, or the error estimate>".
+  std::string brief_report() const;
 };
 
 /// D on a cell-centred grid (cells never sit on a_T = 0 or v0 = 0 edges).

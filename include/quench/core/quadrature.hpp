@@ -4,21 +4,26 @@
 // instead of calling GSL's abort-on-error handler.
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "quench/core/summary.hpp"
 #include "quench/core/vocabulary.hpp"
 
 namespace quench {
 
-enum class QuadratureStatus {
+/// How QAG ended (QuadratureResult::termination).
+enum class QuadratureTermination {
   converged,              ///< error estimate within the tolerance
-  tolerance_not_reached,  ///< GSL stopped (round-off or subdivision limit); value is its best
+  /// GSL stopped before the tolerance (round-off detected, subdivision limit, a non-integrable
+  /// singularity); the value is its best and the message says which
+  tolerance_not_reached,
 };
 template <>
-struct EnumNames<QuadratureStatus> {
-  static constexpr std::array<std::pair<QuadratureStatus, std::string_view>, 2> table{
-      {{QuadratureStatus::converged, "converged"},
-       {QuadratureStatus::tolerance_not_reached, "tolerance_not_reached"}}};
+struct EnumNames<QuadratureTermination> {
+  static constexpr std::array<std::pair<QuadratureTermination, std::string_view>, 2> table{
+      {{QuadratureTermination::converged, "converged"},
+       {QuadratureTermination::tolerance_not_reached, "tolerance_not_reached"}}};
 };
 
 struct QuadratureOptions {
@@ -30,11 +35,17 @@ struct QuadratureOptions {
   void validate() const;
 };
 
+/// A quadrature's answer and how it ended (the Summary contract of summary.hpp).
 struct QuadratureResult {
   double value = 0.0;
   double abs_error = 0.0;  ///< GSL's error estimate
   int evaluations = 0;     ///< integrand calls
-  QuadratureStatus status = QuadratureStatus::converged;
+  QuadratureTermination termination = QuadratureTermination::converged;
+  /// Empty when converged (integrate runs in hot loops); otherwise GSL's reason, the error
+  /// estimate against the tolerance asked, and for integrate_pieces the piece it happened on.
+  std::string message;
+  /// "quadrature: <termination> — <message, or the error estimate and evaluations>".
+  std::string brief_report() const;
 };
 
 /// ∫_a^b f with GSL QAG (21-point Gauss–Kronrod). a ≤ b; a == b gives 0.
