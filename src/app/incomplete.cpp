@@ -16,17 +16,17 @@ std::string g(double x) { return text_number(x, 5); }
 template <class Range, class Status>
 std::string statuses_text(const Range& items, Status status_of) {
   std::string out;
-  for (SimStatus s : {SimStatus::max_steps, SimStatus::zeno, SimStatus::failed})
+  for (SimTermination s : {SimTermination::max_steps, SimTermination::zeno, SimTermination::failed})
     if (std::any_of(items.begin(), items.end(), [&](const auto& i) { return status_of(i) == s; }))
       out.append(out.empty() ? "" : "/").append(to_string(s));
   return out;
 }
 
 /// The scene key a stop points at: the integrator bound it hit, else the section.
-std::string stop_key(SimStatus s) {
+std::string stop_key(SimTermination s) {
   switch (s) {
-    case SimStatus::max_steps: return "simulate.integrator.max_steps";
-    case SimStatus::zeno: return "simulate.integrator.max_events_at_instant";
+    case SimTermination::max_steps: return "simulate.integrator.max_steps";
+    case SimTermination::zeno: return "simulate.integrator.max_events_at_instant";
     default: return "simulate";
   }
 }
@@ -34,9 +34,9 @@ std::string stop_key(SimStatus s) {
 void simulate_notices(const SceneResults& r, Notices& notices) {
   const SimulateOutput& out = *r.simulate;
   // the runs themselves, one notice per status
-  std::map<SimStatus, std::vector<const SimRun*>> by_status;
+  std::map<SimTermination, std::vector<const SimRun*>> by_status;
   for (const auto& run : out.runs)
-    if (run.summary.status != SimStatus::completed) by_status[run.summary.status].push_back(&run);
+    if (run.summary.termination != SimTermination::completed) by_status[run.summary.termination].push_back(&run);
   for (const auto& [status, runs] : by_status) {
     std::vector<double> t, v0, D_T;
     for (const SimRun* run : runs) {
@@ -70,15 +70,15 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
   if (!out.floquet) return;
   const FloquetOutput& f = *out.floquet;
   std::vector<double> D;
-  std::vector<FloquetStatus> statuses;
+  std::vector<FloquetTermination> statuses;
   for (const auto& run : f.runs)
     if (!run.result.converged()) {
       D.push_back(out.runs[run.run].D_T);
-      statuses.push_back(run.result.status);
+      statuses.push_back(run.result.termination);
     }
   if (!D.empty()) {
     std::string why;
-    for (FloquetStatus s : {FloquetStatus::no_convergence, FloquetStatus::integration_failed})
+    for (FloquetTermination s : {FloquetTermination::no_convergence, FloquetTermination::integration_failed})
       if (std::find(statuses.begin(), statuses.end(), s) != statuses.end()) why.append(why.empty() ? "" : "/").append(to_string(s));
     notices.mark_incomplete("simulate.floquet", std::to_string(D.size()) + " of " + std::to_string(f.runs.size()) +
                                                     " periodic orbits not found (" + why + ") at D_T = " + value_list_text(D) +
@@ -89,7 +89,7 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
       if (e.undecided_at)
         notices.mark_incomplete("simulate.floquet.bisection_tol",
                                 "v0 = " + g(sw.v0) + ", " + sw.waveform + ": the bisection of the edge near D_T = " + g(e.D_T) +
-                                    " met an orbit not found (" + std::string(to_string(e.undecided_status)) + ") at D_T = " +
+                                    " met an orbit not found (" + std::string(to_string(e.undecided_termination)) + ") at D_T = " +
                                     g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
 }
 
@@ -180,7 +180,7 @@ std::string stopped_grid_text(const SimSweep& sweep, bool growth) {
   std::vector<double> D;
   for (const auto& s : grid) D.push_back(s.D_T);
   return std::to_string(grid.size()) + " of " + std::to_string(sweep.runs.size()) + (growth ? " growth-rate runs" : " runs") +
-         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.status; }) + ") at D_T = " + value_list_text(D);
+         " stopped early (" + statuses_text(grid, [](const StoppedRun& s) { return s.termination; }) + ") at D_T = " + value_list_text(D);
 }
 
 std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
@@ -188,7 +188,7 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
   for (const auto& s : sweep.stopped)
     if (s.bisection)
       out.push_back(std::string(s.growth ? "growth-rate" : "long-run") + " bisection met a run stopped early (" +
-                    std::string(to_string(s.status)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
+                    std::string(to_string(s.termination)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
                     intervals_text({s.bracket}, 5));
   return out;
 }

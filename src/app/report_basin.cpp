@@ -290,7 +290,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     const LongRun& o = b.outcomes[i];
     c.integer(static_cast<long long>(i)).field(short_number(b.initial[i].x, 7)).field(short_number(b.initial[i].v, 7));
     c.field(std::string(to_string(o.state)));
-    if (o.status != SimStatus::completed) c.field("");  // stopped early: neither reached nor not
+    if (o.run_termination != SimTermination::completed) c.field("");  // stopped early: neither reached nor not
     else c.integer(b.counts_as_reached(o.state) ? 1 : 0);
     c.field(short_number(o.spread, 3)).field(short_number(o.sticks_per_period, 4)).end();
   }

@@ -40,7 +40,7 @@ void floquet_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     const SimRun& run = out.runs[f.run];
     const FloquetResult& q = f.result;
     c.integer(static_cast<long long>(f.run)).num(run.v0).field(run.waveform).num(run.D_T).num(run.a_T);
-    c.field(std::string(to_string(q.status)));
+    c.field(std::string(to_string(q.termination)));
     if (q.converged()) {
       c.field(std::string(to_string(q.kind))).integer(q.sticks).integer(q.reversals).num(q.spectral_radius);
       c.num(q.multipliers[0].real()).num(q.multipliers[0].imag()).num(q.multipliers[1].real()).num(q.multipliers[1].imag());
@@ -64,7 +64,7 @@ nlohmann::json floquet_json(const SceneResults& r) {
   for (const FloquetRun& f : out.floquet->runs) {
     const FloquetResult& q = f.result;
     json j{{"run", f.run},
-           {"status", std::string(to_string(q.status))},
+           {"status", std::string(to_string(q.termination))},
            {"message", q.message},
            {"averaging_rate", json_number(f.averaging_rate)},
            {"fit_rate", f.fit_valid ? json_number(f.fit_rate) : json(nullptr)}};

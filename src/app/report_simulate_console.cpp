@@ -50,7 +50,7 @@ std::string simulate_console(const SceneResults& r) {
   if (o.verdict) os << pad("rate", 11) << pad("-D/2", 11) << "long run";
   os << "\n";
   for (const auto& run : out.runs) {
-    os << "  " << pad(g(run.v0), 8) << pad(g(run.D_T), 8) << pad(run_waveform(run), lw) << pad(std::string(to_string(run.summary.status)), 11);
+    os << "  " << pad(g(run.v0), 8) << pad(g(run.D_T), 8) << pad(run_waveform(run), lw) << pad(std::string(to_string(run.summary.termination)), 11);
     if (run.stick_fraction) os << pad(g(*run.stick_fraction, 3), 8);
     if (o.frequency) os << pad(maybe(run.frequency), 8);
     if (run.dither_power) os << pad(g(*run.dither_power, 3), 10);
@@ -61,9 +61,9 @@ std::string simulate_console(const SceneResults& r) {
     }
     if (run.verdict) {
       const SimVerdict& v = *run.verdict;
-      os << pad(v.growth.valid ? g(v.growth.rate, 3) : "-", 11) << pad(g(v.averaging_rate, 3), 11) << to_string(v.long_run.state);
+      os << pad(v.growth.fitted() ? g(v.growth.rate, 3) : "-", 11) << pad(g(v.averaging_rate, 3), 11) << to_string(v.long_run.state);
     }
-    if (run.summary.status != SimStatus::completed) os << "  (" << run.summary.message << ")";
+    if (run.summary.termination != SimTermination::completed) os << "  (" << run.summary.message << ")";
     os << "\n";
   }
   for (const auto& sw : out.sweeps) {

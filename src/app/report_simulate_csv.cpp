@@ -54,7 +54,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     const SimRun& run = out.runs[i];
     const SimulationSummary& s = run.summary;
     run_prefix(runs, i, run);
-    runs.num(run.a_T).field(std::string(to_string(s.status))).integer(s.steps).integer(s.rejected);
+    runs.num(run.a_T).field(std::string(to_string(s.termination))).integer(s.steps).integer(s.rejected);
     runs.integer(s.stick_events).integer(s.unstick_events).integer(s.reversal_events).num(s.stick_time);
     runs.field(opt(run.stick_fraction)).field(maybe(run.frequency)).field(maybe(run.frequency_unstick));
     runs.field(opt(run.dither_power));
@@ -66,7 +66,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     }
     if (run.verdict) {
       const SimVerdict& v = *run.verdict;
-      runs.field(v.growth.valid ? csv_number(v.growth.rate) : "").field(v.growth.valid ? csv_number(v.growth.uncertainty) : "");
+      runs.field(v.growth.fitted() ? csv_number(v.growth.rate) : "").field(v.growth.fitted() ? csv_number(v.growth.uncertainty) : "");
       runs.num(v.averaging_rate).num(v.averaging_D).field(std::string(to_string(v.long_run.state)));
       runs.num(v.long_run.spread).num(v.long_run.threshold).num(v.long_run.sticks_per_period);
     } else {
@@ -102,7 +102,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
         const SimRun& run = out.runs[i];
         const SimVerdict& v = *run.verdict;
         c.num(sw.v0).field(sw.waveform).num(run.D_T).num(run.a_T);
-        c.field(v.growth.valid ? csv_number(v.growth.rate) : "").field(v.growth.valid ? csv_number(v.growth.uncertainty) : "");
+        c.field(v.growth.fitted() ? csv_number(v.growth.rate) : "").field(v.growth.fitted() ? csv_number(v.growth.uncertainty) : "");
         c.num(v.averaging_rate).field(std::string(to_string(v.long_run.state)));
         // undecided (e.g. stopped early) is neither oscillating nor not: empty
         if (v.long_run.state == LongRunState::undecided) c.field("");

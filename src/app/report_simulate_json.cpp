@@ -23,7 +23,7 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
          {"D_T", json_number(r.D_T)},
          {"a_T", json_number(r.a_T)},
          {"initial", {{"x", json_number(r.initial.x)}, {"v", json_number(r.initial.y)}}},
-         {"status", to_string(s.status)},
+         {"status", to_string(s.termination)},
          {"message", s.message},
          {"final_state", {{"t", json_number(s.final_state.t)}, {"x", json_number(s.final_state.x)},
                           {"v", json_number(s.final_state.y)}, {"phase", to_string(s.final_state.phase)}}},
@@ -54,16 +54,16 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
   if (o.envelope) j["envelope_points"] = r.envelope.size();
   if (r.verdict) {
     const SimVerdict& v = *r.verdict;
-    j["verdict"] = {{"rate", v.growth.valid ? json_number(v.growth.rate) : json(nullptr)},
-                    {"uncertainty", v.growth.valid ? json_number(v.growth.uncertainty) : json(nullptr)},
-                    {"rate_valid", v.growth.valid},
+    j["verdict"] = {{"rate", v.growth.fitted() ? json_number(v.growth.rate) : json(nullptr)},
+                    {"uncertainty", v.growth.fitted() ? json_number(v.growth.uncertainty) : json(nullptr)},
+                    {"rate_valid", v.growth.fitted()},
                     {"rate_message", v.growth.message},
                     {"fit_points", v.growth.points},
                     {"fixed_point_x", json_number(v.growth.fixed_point_x)},
                     {"slow_equilibrium", json_number(v.slow_equilibrium)},
                     {"averaging_D", json_number(v.averaging_D)},
                     {"averaging_rate", json_number(v.averaging_rate)},
-                    {"linearly_stable", v.growth.valid ? json(v.growth.rate < 0.0) : json(nullptr)},
+                    {"linearly_stable", v.growth.fitted() ? json(v.growth.rate < 0.0) : json(nullptr)},
                     {"averaging_stable", v.averaging_D > 0.0},
                     {"long_run", long_run_json(v.long_run)}};
   }
@@ -117,7 +117,7 @@ json simulate_inputs_json(const SimulateSpec& spec) {
 
 json long_run_json(const LongRun& r) {
   return {{"state", std::string(to_string(r.state))},
-          {"reason", r.reason},
+          {"reason", r.message},
           {"spread", json_number(r.spread)},
           {"spread_halves", json::array({json_number(r.spread_first), json_number(r.spread_second)})},
           {"envelope_halves", json::array({json_number(r.envelope_first), json_number(r.envelope_second)})},
@@ -159,7 +159,7 @@ json simulate_json(const SceneResults& r) {
       json e{{"D_T", json_number(st.D_T)},
              {"run", st.growth ? "growth_rate" : "long_run"},
              {"bisection", st.bisection},
-             {"status", std::string(to_string(st.status))},
+             {"status", std::string(to_string(st.termination))},
              {"message", st.message}};
       if (st.bisection) e["bracket"] = json_intervals({st.bracket})[0];
       stopped.push_back(e);

@@ -141,8 +141,8 @@ void bind_simulate(py::module_& m) {
 
   using Su = SimulationSummary;
   auto su = py::class_<Su>(m, "SimulationSummary", "How a run ended, with its counts.")
-                .def_readonly("status", &Su::status, "'completed', 'max_steps', 'zeno' or 'failed'")
-                .def_readonly("message", &Su::message, "why a run stopped early (empty when completed)")
+                .def_readonly("termination", &Su::termination, "'completed', 'max_steps', 'zeno' or 'failed'")
+                .def_readonly("message", &Su::message, "why a run stopped early, naming the bound (empty when completed)")
                 .def_readonly("final_state", &Su::final_state, "SimState at the end")
                 .def_readonly("steps", &Su::steps, "accepted steps")
                 .def_readonly("rejected", &Su::rejected, "rejected steps")
@@ -151,7 +151,8 @@ void bind_simulate(py::module_& m) {
                 .def_readonly("reversal_events", &Su::reversal_events, "slip direction reversals")
                 .def_readonly("stick_time", &Su::stick_time, "total time in stick")
                 .def_readonly("energy", &Su::energy, "EnergyBalance, only with energy_balance")
-                .def_readonly("variational", &Su::variational, "VariationalSummary, only with variational");
+                .def_readonly("variational", &Su::variational, "VariationalSummary, only with variational")
+                .def("brief_report", &Su::brief_report, "One line: termination, message (or where it ended), counts.");
   with_repr(su);
 
   py::class_<SimObserver>(m, "SimObserver", "Base of the observers simulate() can feed (built-in ones only).");

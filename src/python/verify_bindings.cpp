@@ -32,9 +32,13 @@ void bind_growth_rate(py::module_& m) {
                .def_readonly("uncertainty", &G::uncertainty, "|sigma(first half) - sigma(second half)|")
                .def_readonly("fixed_point_x", &G::fixed_point_x, "fitted fixed point of the section map (x)")
                .def_readonly("points", &G::points, "section points used")
-               .def_readonly("valid", &G::valid, "False when the fit is impossible")
-               .def_readonly("status", &G::status, "of the perturbation run")
-               .def_readonly("message", &G::message, "notes on the fit, or why there is none");
+               .def_readonly("termination", &G::termination,
+                             "how the estimate ended: 'fitted', 'run_stopped' (see run_termination) or 'no_fit'")
+               .def_readonly("run_termination", &G::run_termination,
+                             "of the perturbation run: 'completed', 'max_steps', 'zeno' or 'failed'")
+               .def_readonly("message", &G::message, "notes on the fit, or why there is none")
+               .def("fitted", &G::fitted, "termination == 'fitted'")
+               .def("brief_report", &G::brief_report, "One line: termination, message, and the rate when fitted.");
   with_repr(g);
   m.def(
       "estimate_growth_rate",
@@ -63,8 +67,11 @@ void bind_long_run(py::module_& m) {
                .def_readonly("state", &L::state,
                              "'steady_sliding', 'dither_locked_stick', 'pure_slip_oscillation', "
                              "'stick_slip_oscillation', 'decaying' or 'undecided'")
-               .def_readonly("reason", &L::reason, "the rule that decided, with the numbers it used")
-               .def_readonly("status", &L::status, "SimStatus of the run")
+               .def_readonly("termination", &L::termination,
+                             "how the classifier ended: 'decided', 'run_stopped' or 'tail_too_short'")
+               .def_readonly("message", &L::message, "the rule that decided (or why none could), with its numbers")
+               .def_readonly("run_termination", &L::run_termination,
+                             "of the run: 'completed', 'max_steps', 'zeno' or 'failed'")
                .def_readonly("period", &L::period, "section period: 2 pi/R_T, or 2 pi without dither")
                .def_readonly("t_tail", &L::t_tail, "start of the tail judged")
                .def_readonly("t_end", &L::t_end, "end of the tail judged")
@@ -78,7 +85,8 @@ void bind_long_run(py::module_& m) {
                .def_readonly("threshold", &L::threshold, "spread_floor + steady_spread size")
                .def_readonly("tail_sticks", &L::tail_sticks, "stick events in the tail")
                .def_readonly("tail_stick_time", &L::tail_stick_time, "time stuck in the tail")
-               .def_readonly("sticks_per_period", &L::sticks_per_period, "tail_sticks per section period");
+               .def_readonly("sticks_per_period", &L::sticks_per_period, "tail_sticks per section period")
+               .def("brief_report", &L::brief_report, "One line: termination, state and message.");
   with_repr(l);
   m.def("oscillating", &oscillating, py::arg("state"), "A sustained slow oscillation (pure slip or stick-slip).");
   m.def("slow_steady", &slow_steady, py::arg("state"), "steady_sliding or dither_locked_stick.");
@@ -116,8 +124,9 @@ void bind_floquet(py::module_& m) {
   with_repr(ms);
   using R = FloquetResult;
   auto r = py::class_<R>(m, "FloquetResult", "The forced periodic orbit and its Floquet multipliers.")
-               .def_readonly("status", &R::status, "'converged', 'no_convergence' or 'integration_failed'")
-               .def_readonly("message", &R::message, "what happened, readable")
+               .def_readonly("termination", &R::termination,
+                             "how Newton ended: 'converged', 'no_convergence' or 'integration_failed'")
+               .def_readonly("message", &R::message, "what happened, readable; for a failure, why")
                .def_readonly("period", &R::period, "T = 2 pi/R_T")
                .def_readonly("t0", &R::t0, "section time")
                .def_property_readonly("orbit", [](const R& x) { return array_of(x.orbit); }, "(x, x') on the section")
@@ -138,7 +147,8 @@ void bind_floquet(py::module_& m) {
                .def_readonly("liouville", &R::liouville, "exp(int tr J dt): equals det M on a sliding orbit")
                .def_readonly("iterations", &R::iterations, "Newton iterations")
                .def_readonly("residual", &R::residual, "|P(z) - z| at the answer")
-               .def("converged", &R::converged, "status == 'converged'");
+               .def("converged", &R::converged, "termination == 'converged'")
+               .def("brief_report", &R::brief_report, "One line: termination, message, iterations and residual.");
   with_repr(r);
   m.def(
       "stroboscopic_map",

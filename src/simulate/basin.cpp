@@ -153,7 +153,7 @@ std::vector<BasinStability> basin_sweep(const std::function<SimulationModel(doub
     BasinStability& b = out[m];
     b = summarise(
         outcomes, m * n, n, o.reached, [](const LongRun& r) { return r.state; },
-        [](const LongRun& r) { return r.status != SimStatus::completed; });
+        [](const LongRun& r) { return r.run_termination != SimTermination::completed; });
     if (keep_outcomes) {
       b.initial = initial;
       b.outcomes.assign(outcomes.begin() + static_cast<std::ptrdiff_t>(m * n),
@@ -196,7 +196,7 @@ std::vector<BasinStability> basin_map(const std::vector<SimulationModel>& cells,
         const SimulationModel& m = cells[k / n];
         const BasinPoint p = basin_point(o, basin_cell_seed(o.seed, k / n), k % n);
         const LongRun r = classify_long_run(m, start(p, m.v0), o.t_end, o.long_run, o.integrator);
-        return Verdict{r.state, r.status != SimStatus::completed};
+        return Verdict{r.state, r.run_termination != SimTermination::completed};
       },
       encode, decode, parallel, progress);
   std::vector<BasinStability> out;

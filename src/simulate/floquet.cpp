@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "quench/core/error.hpp"
+#include "quench/core/summary.hpp"
 
 namespace quench {
 
@@ -92,16 +93,16 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
   SlipMargin margin(model.v0);
   MapStep step = stroboscopic_map(model, r.t0, z, o.integrator, &margin);
   auto fail = [&](const MapStep& m) {
-    r.status = FloquetStatus::integration_failed;
+    r.termination = FloquetTermination::integration_failed;
     r.message = "the stroboscopic map failed at iteration " + std::to_string(r.iterations) + ": " + m.summary.message;
     return r;
   };
-  if (step.summary.status != SimStatus::completed) return fail(step);
+  if (step.summary.termination != SimTermination::completed) return fail(step);
   std::array<double, 2> res = residual_of(step);
   // Damped Newton on P(z) − z = 0 with the Jacobian M − I.
   while (inf_norm(res) > o.tolerance * (1.0 + inf_norm(z))) {
     if (r.iterations >= o.max_iterations) {
-      r.status = FloquetStatus::no_convergence;
+      r.termination = FloquetTermination::no_convergence;
       r.message = "Newton did not converge in " + std::to_string(o.max_iterations) + " iterations (residual " +
                   format_number(inf_norm(res), 3) + ")";
       r.orbit = z;
@@ -114,7 +115,7 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
     J << phi[0] - 1.0, phi[1], phi[2], phi[3] - 1.0;
     const Eigen::Vector2d dz = J.fullPivLu().solve(-Eigen::Vector2d(res[0], res[1]));
     if (!dz.allFinite()) {
-      r.status = FloquetStatus::no_convergence;
+      r.termination = FloquetTermination::no_convergence;
       r.message = "M − I is singular at iteration " + std::to_string(r.iterations) + " (a multiplier at 1: bifurcation)";
       r.orbit = z;
       return r;
@@ -125,7 +126,7 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
       const std::array<double, 2> trial{z[0] + lambda * dz(0), z[1] + lambda * dz(1)};
       SlipMargin trial_margin(model.v0);
       MapStep m = stroboscopic_map(model, r.t0, trial, o.integrator, &trial_margin);
-      if (m.summary.status != SimStatus::completed) continue;  // too far: shorten the step
+      if (m.summary.termination != SimTermination::completed) continue;  // too far: shorten the step
       const std::array<double, 2> tr{m.z1[0] - trial[0], m.z1[1] - trial[1]};
       if (inf_norm(tr) < before) {
         z = trial;
@@ -139,7 +140,7 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
     if (!improved) {
       // rounding: the residual cannot fall further; accept it if it is already tiny
       if (before <= 1e3 * o.tolerance * (1.0 + inf_norm(z))) break;
-      r.status = FloquetStatus::no_convergence;
+      r.termination = FloquetTermination::no_convergence;
       r.message = "no damped Newton step reduced the residual " + format_number(before, 3) + " at iteration " +
                   std::to_string(r.iterations);
       r.orbit = z;
@@ -149,7 +150,7 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
   }
   // The orbit found: the last accepted map evaluation started on it.
   const SimulationSummary& s = step.summary;
-  r.status = FloquetStatus::converged;
+  r.termination = FloquetTermination::converged;
   r.orbit = z;
   r.residual = inf_norm(res);
   r.monodromy = s.variational->phi;
@@ -172,6 +173,11 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
   r.message = "converged in " + std::to_string(r.iterations) + " Newton iterations; " + std::string(to_string(r.kind)) +
               " orbit, max |multiplier| " + format_number(r.spectral_radius, 8);
   return r;
+}
+
+std::string FloquetResult::brief_report() const {
+  return brief_line("floquet", termination, message) + "; " + std::to_string(iterations) + " Newton iterations, residual " +
+         format_number(residual, 3);
 }
 
 }  // namespace quench

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "quench/core/error.hpp"
+#include "quench/core/summary.hpp"
 #include "quench/simulate/floquet.hpp"
 #include "quench/simulate/sim_observers.hpp"
 
@@ -95,8 +96,9 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   const SimulationSummary s = simulate(model, start, o.duration, o.integrator, &observer);
   GrowthRate g;
   g.message = centre_note;
-  g.status = s.status;
-  if (s.status != SimStatus::completed) {
+  g.run_termination = s.termination;
+  if (s.termination != SimTermination::completed) {
+    g.termination = GrowthRateTermination::run_stopped;
     g.message += "simulation did not complete: " + s.message;
     return g;
   }
@@ -151,9 +153,15 @@ GrowthRate estimate_growth_rate(const SimulationModel& model, double slow_equili
   g.rate = l_all / T;
   g.uncertainty = std::abs(l1 - l2) / T;
   g.fixed_point_x = fx;
-  g.valid = true;
+  g.termination = GrowthRateTermination::fitted;
   g.message += "fitted on " + std::to_string(g.points) + " section points";
   return g;
+}
+
+std::string GrowthRate::brief_report() const {
+  std::string line = brief_line("growth rate", termination, message);
+  if (fitted()) line += "; rate " + format_number(rate, 6) + " +- " + format_number(uncertainty, 2);
+  return line;
 }
 
 }  // namespace quench

@@ -6,6 +6,7 @@
 
 #include "quench/core/bytes.hpp"
 #include "quench/core/error.hpp"
+#include "quench/core/summary.hpp"
 
 namespace quench {
 
@@ -104,7 +105,7 @@ void LongRunObserver::on_event(const SimEvent& e) {
 
 LongRun LongRunObserver::verdict(const SimulationSummary& summary) const {
   LongRun r;
-  r.status = summary.status;
+  r.run_termination = summary.termination;
   r.period = period_;
   r.t_tail = t_tail_;
   r.t_end = t_end_;
@@ -126,41 +127,48 @@ LongRun LongRunObserver::verdict(const SimulationSummary& summary) const {
   r.tail_stick_time = stick_time_;
   r.sticks_per_period = static_cast<double>(sticks_) * period_ / (t_end_ - t_tail_);
 
-  if (summary.status != SimStatus::completed) {
+  if (summary.termination != SimTermination::completed) {
     r.state = LongRunState::undecided;
-    r.reason = "the run stopped at t = " + num(summary.final_state.t) + " of " + num(t_end_) + " (" +
-               std::string(to_string(summary.status)) + (summary.message.empty() ? "" : ": " + summary.message) +
-               "): no long-run verdict";
+    r.termination = LongRunTermination::run_stopped;
+    r.message = "the run stopped at t = " + num(summary.final_state.t) + " of " + num(t_end_) + " (" +
+                std::string(to_string(summary.termination)) + (summary.message.empty() ? "" : ": " + summary.message) +
+                "): no long-run verdict";
     return r;
   }
   if (section_[0].n < min_half_points || section_[1].n < min_half_points) {
     r.state = LongRunState::undecided;
-    r.reason = "the tail [" + num(t_tail_) + ", " + num(t_end_) + "] holds " + std::to_string(section_[0].n) + " + " +
-               std::to_string(section_[1].n) + " section points (period " + num(period_) + "); each half needs " +
-               std::to_string(min_half_points) + ": lengthen t_end or late_fraction";
+    r.termination = LongRunTermination::tail_too_short;
+    r.message = "the tail [" + num(t_tail_) + ", " + num(t_end_) + "] holds " + std::to_string(section_[0].n) + " + " +
+                std::to_string(section_[1].n) + " section points (period " + num(period_) + "); each half needs " +
+                std::to_string(min_half_points) + ": lengthen t_end or late_fraction";
     return r;
   }
+  r.termination = LongRunTermination::decided;
   const bool sticking = sticks_ > 0 || stick_time_ > 0.0;
   const std::string stick_text = sticking ? std::to_string(sticks_) + " stick events in the tail (" +
                                                 num(r.sticks_per_period) + " per period)"
                                           : "no stick in the tail";
   if (r.spread <= r.threshold) {
     r.state = sticking ? LongRunState::dither_locked_stick : LongRunState::steady_sliding;
-    r.reason = "section converged: spread " + num(r.spread) + " <= " + num(r.threshold) + " (floor + " +
-               num(options_.steady_spread) + " x size " + num(size_) + "); " + stick_text;
+    r.message = "section converged: spread " + num(r.spread) + " <= " + num(r.threshold) + " (floor + " +
+                num(options_.steady_spread) + " x size " + num(size_) + "); " + stick_text;
     return r;
   }
   if (r.spread_second < options_.decay_ratio * r.spread_first) {
     r.state = LongRunState::decaying;
-    r.reason = "still decaying: spread " + num(r.spread_first) + " then " + num(r.spread_second) +
-               " over the halves of the tail (ratio " + num(r.spread_second / r.spread_first) + " < decay_ratio " +
-               num(options_.decay_ratio) + "), above the threshold " + num(r.threshold) + ": a longer run decides";
+    r.message = "still decaying: spread " + num(r.spread_first) + " then " + num(r.spread_second) +
+                " over the halves of the tail (ratio " + num(r.spread_second / r.spread_first) + " < decay_ratio " +
+                num(options_.decay_ratio) + "), above the threshold " + num(r.threshold) + ": a longer run decides";
     return r;
   }
   r.state = sticking ? LongRunState::stick_slip_oscillation : LongRunState::pure_slip_oscillation;
-  r.reason = "sustained oscillation: spread " + num(r.spread_first) + " then " + num(r.spread_second) +
-             " over the halves of the tail (threshold " + num(r.threshold) + "); " + stick_text;
+  r.message = "sustained oscillation: spread " + num(r.spread_first) + " then " + num(r.spread_second) +
+              " over the halves of the tail (threshold " + num(r.threshold) + "); " + stick_text;
   return r;
+}
+
+std::string LongRun::brief_report() const {
+  return brief_line("long run", termination, std::string(to_string(state)) + ": " + message);
 }
 
 LongRun classify_long_run(const SimulationModel& model, const SimState& initial, double t_end, const LongRunOptions& o,
@@ -172,7 +180,7 @@ LongRun classify_long_run(const SimulationModel& model, const SimState& initial,
 
 std::string encode_long_run(const LongRun& r) {
   ByteWriter w;
-  w.put(r.state).put(r.reason).put(r.status).put(r.period).put(r.t_tail).put(r.t_end).put(r.section_points);
+  w.put(r.state).put(r.termination).put(r.message).put(r.run_termination).put(r.period).put(r.t_tail).put(r.t_end).put(r.section_points);
   w.put(r.spread).put(r.spread_first).put(r.spread_second).put(r.envelope_first).put(r.envelope_second);
   w.put(r.size).put(r.threshold).put(r.tail_sticks).put(r.tail_stick_time).put(r.sticks_per_period);
   return w.take();
@@ -181,7 +189,7 @@ std::string encode_long_run(const LongRun& r) {
 LongRun decode_long_run(const std::string& bytes) {
   LongRun r;
   ByteReader in(bytes);
-  in.get(r.state), in.get(r.reason), in.get(r.status), in.get(r.period), in.get(r.t_tail), in.get(r.t_end);
+  in.get(r.state), in.get(r.termination), in.get(r.message), in.get(r.run_termination), in.get(r.period), in.get(r.t_tail), in.get(r.t_end);
   in.get(r.section_points), in.get(r.spread), in.get(r.spread_first), in.get(r.spread_second);
   in.get(r.envelope_first), in.get(r.envelope_second), in.get(r.size), in.get(r.threshold), in.get(r.tail_sticks);
   in.get(r.tail_stick_time), in.get(r.sticks_per_period);

@@ -257,7 +257,7 @@ class Integrator {
     while (t < t_end) {
       if (o_.checkpoint && (++iterations & 1023u) == 0) o_.checkpoint();
       if (sum.steps + sum.rejected >= o_.max_steps) {
-        sum.status = SimStatus::max_steps;
+        sum.termination = SimTermination::max_steps;
         sum.message = "max_steps reached at t = " + format_number(t, 10);
         break;
       }
@@ -265,7 +265,7 @@ class Integrator {
         const double dither_phase0 = f_.tangential.phase();
         const StickEnd end = stick_end(t, s[0], t_end);  // moves the forcing on to end.t
         if (end.exhausted) {
-          sum.status = SimStatus::failed;
+          sum.termination = SimTermination::failed;
           sum.message = "the stick-end search hit its evaluation bound at t = " + format_number(t, 12);
           break;
         }
@@ -361,7 +361,7 @@ class Integrator {
           f_(0.0, s, sign, before);
           f_(0.0, s, next == Phase::slip_positive ? 1.0 : -1.0, after);
           if (!(std::abs(before[1]) > 0.0)) {
-            sum.status = SimStatus::failed;
+            sum.termination = SimTermination::failed;
             sum.message = "grazing reversal at t = " + format_number(t, 12) +
                           " (zero acceleration on arrival): the saltation matrix is unbounded";
             break;
@@ -493,7 +493,7 @@ class Integrator {
     last_event_t_ = t;
     if (obs_) obs_->on_event({t, kind, s[0], s[1]});
     if (events_here_ > o_.max_events_at_instant) {
-      sum.status = SimStatus::zeno;
+      sum.termination = SimTermination::zeno;
       sum.message = std::to_string(events_here_) + " events within 1e-12 of t = " + format_number(t, 12) +
                     " (a Zeno sequence): stopped";
       return false;

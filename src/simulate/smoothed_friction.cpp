@@ -78,7 +78,7 @@ SmoothedSummary run(const SimulationModel& m, const FrictionSmoothing& sm, const
   auto k1 = rk::FirstStage::evaluate;
   while (t < t_end) {
     if (sum.steps + sum.rejected >= o.max_steps) {
-      sum.status = SimStatus::max_steps;
+      sum.termination = SimTermination::max_steps;
       sum.message = "max_steps (" + std::to_string(o.max_steps) + ") reached at t = " + format_number(t, 10) +
                     " with epsilon = " + format_number(sm.epsilon, 3) + " (explicit steps are bounded by ~epsilon)";
       break;
@@ -92,14 +92,14 @@ SmoothedSummary run(const SimulationModel& m, const FrictionSmoothing& sm, const
       h = std::isfinite(err) ? hh * std::max(0.2, 0.9 * std::pow(std::max(err, 1e-300), -exponent)) : 0.1 * hh;
       k1 = rk::FirstStage::keep;
       if (!(h > 1e-15 * std::max(1.0, std::abs(t)))) {
-        sum.status = SimStatus::failed;
+        sum.termination = SimTermination::failed;
         sum.message = "step size underflow at t = " + format_number(t, 10);
         break;
       }
       continue;
     }
     if (!std::isfinite(out[0]) || !std::isfinite(out[1])) {
-      sum.status = SimStatus::failed;
+      sum.termination = SimTermination::failed;
       sum.message = "non-finite state at t = " + format_number(t + hh, 10);
       break;
     }

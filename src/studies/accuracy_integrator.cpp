@@ -167,7 +167,7 @@ std::string events_note(const SwitchingError& e, const SimulationSummary& s) {
                   std::to_string(e.reference_count) + " in the reference); median error " + sci(e.median_dt) +
                   ", worst at the " + std::string(to_string(e.worst_kind)) + " at t = " + short_number(e.worst_t, 6) + "; " +
                   std::to_string(s.steps) + " steps, " + std::to_string(s.rejected) + " rejected";
-  if (s.status != SimStatus::completed) n += "; stopped: " + s.message;
+  if (s.termination != SimTermination::completed) n += "; stopped: " + s.message;
   return n;
 }
 
@@ -198,8 +198,8 @@ Threshold sine_threshold(const IntegratorOptions& o) {
   auto rate = [&](double a) {
     ++t.evaluations;
     const GrowthRate g = simulated_growth_rate(decreasing_law(), sine, kSystem, a, 1.0, so);
-    if (!g.valid) valid = false;
-    return g.valid ? g.rate : 0.0;
+    if (!g.fitted()) valid = false;
+    return g.fitted() ? g.rate : 0.0;
   };
   const double lo = rate(kThresholdLo), hi = rate(kThresholdHi);
   if (!valid || !(lo < 0.0 && hi > 0.0)) {
@@ -388,9 +388,9 @@ void event_tolerance_study(bool quick, const AccuracyProgress& progress, std::ve
     StudyItem item;
     AccuracyPoint p = switching_point(et, "dop853_rel_tol_" + short_number(rel, 2), time_fig11(o, w), e);
     p.note = events_note(e, run.summary) + "; amplitude error " + sci(std::abs(run.amplitude - ref.amplitude));
-    if (run.summary.status != SimStatus::completed)  // a remark: the run that stalled
+    if (run.summary.termination != SimTermination::completed)  // a remark: the run that stalled
       item.remarks.push_back(tol_label(et) + " (rel_tol " + short_number(rel, 2) + ", " +
-                             std::string(to_string(run.summary.status)) + " at t = " +
+                             std::string(to_string(run.summary.termination)) + " at t = " +
                              short_number(run.summary.final_state.t, 4) + ")");
     item.points.push_back(p);
     return item;
@@ -520,7 +520,7 @@ void dither_cost_study(bool quick, const AccuracyProgress& progress, std::vector
              " per unit time, " + short_number(static_cast<double>(run.steps) * 2.0 * std::numbers::pi / (R * t_end), 3) +
              " per dither period; error x R_T^2 = " + short_number(err * R * R, 3) + "; " +
              std::to_string(run.stick_events + run.reversal_events) + " switching events";
-    if (run.status != SimStatus::completed) p.note += "; stopped: " + run.message;
+    if (run.termination != SimTermination::completed) p.note += "; stopped: " + run.message;
     return StudyItem{{p}, {}};
   }, progress, s.name);
   for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
@@ -609,7 +609,7 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const AccuracyP
                        short_number(static_cast<double>(r.steps) / static_cast<double>(std::max(1L, def.steps)), 3) +
                        "x the exact model's), " + short_number(seconds / exact_seconds, 3) + "x its time; final x error " +
                        sci(std::abs(r.final_state.x - ref.final_state.x));
-    if (r.status != SimStatus::completed) note += "; stopped: " + r.message;
+    if (r.termination != SimTermination::completed) note += "; stopped: " + r.message;
     AccuracyPoint p;
     p.setting = eps[i];
     p.label = short_number(eps[i], 2);

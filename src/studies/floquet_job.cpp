@@ -25,7 +25,7 @@ FloquetResult orbit_at(const SimModels& models, const Scene& scene, const Simula
                              spec.floquet.options);
   } catch (const InputError& e) {
     FloquetResult r;
-    r.status = FloquetStatus::integration_failed;
+    r.termination = FloquetTermination::integration_failed;
     r.message = e.what();
     return r;
   }
@@ -52,7 +52,7 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
         fr.run = dithered[k];
         fr.result = orbit_at(models, scene, spec, run.v0, run.waveform, run.D_T);
         fr.averaging_rate = -0.5 * (2.0 * models.zeta() + scene.system.F * models.averaged(run.v0, run.waveform, run.D_T).slope);
-        if (run.verdict && run.verdict->growth.valid) {
+        if (run.verdict && run.verdict->growth.fitted()) {
           fr.fit_valid = true;
           fr.fit_rate = run.verdict->growth.rate;
         }
@@ -107,7 +107,7 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& spec, const Fr
       const FloquetResult r = orbit_at(models, scene, spec, sw.v0, sw.waveform, D);
       if (!r.converged()) {  // bisect_flag ends on the unknown flag: say where and why
         edge.undecided_at = D;
-        edge.undecided_status = r.status;
+        edge.undecided_termination = r.termination;
       }
       return job.kind == FloquetEdge::Kind::stability ? stable_flag(r) : sliding_flag(r);
     });

@@ -19,12 +19,12 @@ void get_maybe(ByteReader& r, MaybeValue& m) {
 
 void put_verdict(ByteWriter& w, const SimVerdict& v) {
   const GrowthRate& g = v.growth;
-  w.put(g.rate).put(g.uncertainty).put(g.fixed_point_x).put(g.points).put(g.valid).put(g.status).put(g.message);
+  w.put(g.rate).put(g.uncertainty).put(g.fixed_point_x).put(g.points).put(g.termination).put(g.run_termination).put(g.message);
   w.put(v.slow_equilibrium).put(v.averaging_D).put(v.averaging_rate).put(encode_long_run(v.long_run));
 }
 void get_verdict(ByteReader& r, SimVerdict& v) {
   GrowthRate& g = v.growth;
-  r.get(g.rate), r.get(g.uncertainty), r.get(g.fixed_point_x), r.get(g.points), r.get(g.valid), r.get(g.status);
+  r.get(g.rate), r.get(g.uncertainty), r.get(g.fixed_point_x), r.get(g.points), r.get(g.termination), r.get(g.run_termination);
   r.get(g.message), r.get(v.slow_equilibrium), r.get(v.averaging_D), r.get(v.averaging_rate);
   std::string long_run;
   r.get(long_run);
@@ -37,7 +37,7 @@ std::string encode_sim_run(const SimRun& run) {
   ByteWriter w;
   w.put(run.v0).put(run.waveform).put(run.D_T).put(run.a_T).put(run.initial);
   const SimulationSummary& s = run.summary;
-  w.put(s.status).put(s.message).put(s.final_state).put(s.steps).put(s.rejected).put(s.stick_events);
+  w.put(s.termination).put(s.message).put(s.final_state).put(s.steps).put(s.rejected).put(s.stick_events);
   w.put(s.unstick_events).put(s.reversal_events).put(s.stick_time);
   put_optional(w, s.energy, [&](const EnergyBalance& e) { w.put(e); });
   put_optional(w, s.variational, [&](const VariationalSummary& v) { w.put(v); });
@@ -58,7 +58,7 @@ SimRun decode_sim_run(const std::string& bytes) {
   ByteReader r(bytes);
   r.get(run.v0), r.get(run.waveform), r.get(run.D_T), r.get(run.a_T), r.get(run.initial);
   SimulationSummary& s = run.summary;
-  r.get(s.status), r.get(s.message), r.get(s.final_state), r.get(s.steps), r.get(s.rejected), r.get(s.stick_events);
+  r.get(s.termination), r.get(s.message), r.get(s.final_state), r.get(s.steps), r.get(s.rejected), r.get(s.stick_events);
   r.get(s.unstick_events), r.get(s.reversal_events), r.get(s.stick_time);
   get_optional(r, s.energy, [&](EnergyBalance& e) { r.get(e); });
   get_optional(r, s.variational, [&](VariationalSummary& v) { r.get(v); });

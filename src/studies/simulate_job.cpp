@@ -73,8 +73,7 @@ class Simulator {
     try {
       return estimate_growth_rate(m, slow_equilibrium, spec_.verdict.growth);
     } catch (const InputError& e) {
-      GrowthRate g;
-      g.valid = false;
+      GrowthRate g;  // refused inputs: no fit (termination no_fit), and the message says why
       g.message = e.what();
       return g;
     }
@@ -266,12 +265,12 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
     for (std::size_t i : sw.runs) {
       const SimRun& r = out.runs[i];
       D.push_back(r.D_T);
-      rf.push_back(r.verdict->growth.valid ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
+      rf.push_back(r.verdict->growth.fitted() ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
       sf.push_back(oscillation_flag(r.verdict->long_run.state));
-      if (r.summary.status != SimStatus::completed)
-        sw.stopped.push_back({r.D_T, false, false, r.summary.status, r.summary.message, {}});
-      if (r.verdict->growth.status != SimStatus::completed)
-        growth_stops.push_back({r.D_T, true, false, r.verdict->growth.status, r.verdict->growth.message, {}});
+      if (r.summary.termination != SimTermination::completed)
+        sw.stopped.push_back({r.D_T, false, false, r.summary.termination, r.summary.message, {}});
+      if (r.verdict->growth.run_termination != SimTermination::completed)
+        growth_stops.push_back({r.D_T, true, false, r.verdict->growth.run_termination, r.verdict->growth.message, {}});
     }
     sw.stopped.insert(sw.stopped.end(), growth_stops.begin(), growth_stops.end());
     const std::size_t index = out.sweeps.size();
@@ -300,12 +299,12 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& spec, const 
       const RunKey k{sw.v0, sw.waveform, D};
       if (job.rate) {
         const SimVerdict v = sim.verdict_without_long_run(k);
-        if (v.growth.status != SimStatus::completed) b.stopped = StoppedRun{D, true, true, v.growth.status, v.growth.message, {}};
-        return v.growth.valid ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
+        if (v.growth.run_termination != SimTermination::completed) b.stopped = StoppedRun{D, true, true, v.growth.run_termination, v.growth.message, {}};
+        return v.growth.fitted() ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
       }
       LongRun verdict;
       const SimulationSummary s = sim.long_run_only(k, verdict);
-      if (s.status != SimStatus::completed) b.stopped = StoppedRun{D, false, true, s.status, s.message, {}};
+      if (s.termination != SimTermination::completed) b.stopped = StoppedRun{D, false, true, s.termination, s.message, {}};
       return oscillation_flag(verdict.state);
     };
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, flag);

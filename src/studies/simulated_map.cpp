@@ -56,7 +56,7 @@ SimulatedMap simulated_stability_map(const FrictionLaw& law, const Waveform& wav
         const double a = m.a_T[c / nv], v = m.v0[c % nv];
         const EffectiveFriction ef(law, waveform, a);
         const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v, o);
-        return Cell{-0.5 * (2.0 * system.zeta + system.F * ef.slope(v)), g.valid ? g.rate : 0.0, g.valid ? char{1} : char{0}};
+        return Cell{-0.5 * (2.0 * system.zeta + system.F * ef.slope(v)), g.fitted() ? g.rate : 0.0, g.fitted() ? char{1} : char{0}};
       },
       encode, decode, o.parallel, progress);
   for (const Cell& c : out) {
@@ -85,7 +85,7 @@ std::vector<Interval> simulated_unstable_a_T(const FrictionLaw& law, const Wavef
   auto probe = [&](double a) {
     const EffectiveFriction ef(law, waveform, a);
     const GrowthRate g = cell_growth_rate(law, waveform, system, ef, a, v0, o);
-    return static_cast<char>((g.valid && g.rate > 0.0 ? 1 : 0) | (g.status != SimStatus::completed ? 2 : 0));
+    return static_cast<char>((g.fitted() && g.rate > 0.0 ? 1 : 0) | (g.run_termination != SimTermination::completed ? 2 : 0));
   };
   std::vector<double> a(static_cast<std::size_t>(scan_points));
   for (int i = 0; i < scan_points; ++i) a[static_cast<std::size_t>(i)] = a_lo + (a_hi - a_lo) * i / (scan_points - 1);

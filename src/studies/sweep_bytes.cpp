@@ -13,14 +13,14 @@ void finish(const ByteReader& r, const char* what) {
 }
 
 void put_floquet_result(ByteWriter& w, const FloquetResult& f) {
-  w.put(f.status).put(f.message).put(f.period).put(f.t0).put(f.orbit).put(f.monodromy).put(f.multipliers);
+  w.put(f.termination).put(f.message).put(f.period).put(f.t0).put(f.orbit).put(f.monodromy).put(f.multipliers);
   w.put(f.spectral_radius);
   put_optional(w, f.growth_rate, [&](double g) { w.put(g); });
   w.put(f.stable).put(f.kind).put(f.sticks).put(f.reversals).put(f.unsticks).put(f.min_slip).put(f.det);
   w.put(f.liouville).put(f.iterations).put(f.residual);
 }
 void get_floquet_result(ByteReader& r, FloquetResult& f) {
-  r.get(f.status), r.get(f.message), r.get(f.period), r.get(f.t0), r.get(f.orbit), r.get(f.monodromy);
+  r.get(f.termination), r.get(f.message), r.get(f.period), r.get(f.t0), r.get(f.orbit), r.get(f.monodromy);
   r.get(f.multipliers), r.get(f.spectral_radius);
   get_optional(r, f.growth_rate, [&](double& g) { r.get(g); });
   r.get(f.stable), r.get(f.kind), r.get(f.sticks), r.get(f.reversals), r.get(f.unsticks), r.get(f.min_slip);
@@ -33,7 +33,7 @@ std::string encode_bisection_outcome(const BisectionOutcome& b) {
   ByteWriter w;
   w.put(b.D_T).put(b.evaluations);
   put_optional(w, b.stopped, [&](const StoppedRun& s) {
-    w.put(s.D_T).put(s.growth).put(s.bisection).put(s.status).put(s.message).put(s.bracket);
+    w.put(s.D_T).put(s.growth).put(s.bisection).put(s.termination).put(s.message).put(s.bracket);
   });
   return w.take();
 }
@@ -43,7 +43,7 @@ BisectionOutcome decode_bisection_outcome(const std::string& bytes) {
   ByteReader r(bytes);
   r.get(b.D_T), r.get(b.evaluations);
   get_optional(r, b.stopped, [&](StoppedRun& s) {
-    r.get(s.D_T), r.get(s.growth), r.get(s.bisection), r.get(s.status), r.get(s.message), r.get(s.bracket);
+    r.get(s.D_T), r.get(s.growth), r.get(s.bisection), r.get(s.termination), r.get(s.message), r.get(s.bracket);
   });
   finish(r, "bisection");
   return b;
@@ -71,7 +71,7 @@ std::string encode_floquet_edge(const FloquetEdge& e) {
   ByteWriter w;
   w.put(e.kind).put(e.D_T).put(e.bracket).put(e.stable_below).put(e.evaluations);
   put_optional(w, e.undecided_at, [&](double d) { w.put(d); });
-  w.put(e.undecided_status);
+  w.put(e.undecided_termination);
   return w.take();
 }
 
@@ -80,7 +80,7 @@ FloquetEdge decode_floquet_edge(const std::string& bytes) {
   ByteReader r(bytes);
   r.get(e.kind), r.get(e.D_T), r.get(e.bracket), r.get(e.stable_below), r.get(e.evaluations);
   get_optional(r, e.undecided_at, [&](double& d) { r.get(d); });
-  r.get(e.undecided_status);
+  r.get(e.undecided_termination);
   finish(r, "Floquet edge");
   return e;
 }

@@ -62,7 +62,7 @@ MaybeValue fitted_order(const std::vector<double>& R_T, const std::vector<double
 double end_uncertainty(const FrictionLaw& law, const Waveform& waveform, const StabilityProblem& averaging, double v0,
                        double a, const SimulatedMapOptions& o) {
   const GrowthRate g = simulated_growth_rate(law, waveform, averaging.system(), a, v0, o);
-  if (!g.valid) return std::nan("");
+  if (!g.fitted()) return std::nan("");
   const double h = std::min(1e-4, 0.5 * a);
   const double D = averaging.damping(a, v0);
   const double left = (D - averaging.damping(a - h, v0)) / h, right = (averaging.damping(a + h, v0) - D) / h;

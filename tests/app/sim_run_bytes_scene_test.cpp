@@ -56,7 +56,7 @@ verdict = true
     CHECK(b.waveform == a.waveform);
     CHECK((same_bits(b.v0, a.v0) && same_bits(b.D_T, a.D_T) && same_bits(b.a_T, a.a_T)));
     CHECK((same_bits(b.initial.x, a.initial.x) && b.initial.phase == a.initial.phase));
-    CHECK((b.summary.status == a.summary.status && b.summary.message == a.summary.message));
+    CHECK((b.summary.termination == a.summary.termination && b.summary.message == a.summary.message));
     CHECK((b.summary.steps == a.summary.steps && b.summary.stick_events == a.summary.stick_events));
     CHECK(same_bits(b.summary.final_state.y, a.summary.final_state.y));
     REQUIRE(b.summary.energy.has_value() == a.summary.energy.has_value());
@@ -70,7 +70,7 @@ verdict = true
     if (a.frequency) CHECK((b.frequency->value == a.frequency->value && b.frequency->reason == a.frequency->reason));
     REQUIRE(b.verdict);
     CHECK((same_bits(b.verdict->growth.rate, a.verdict->growth.rate) && b.verdict->growth.message == a.verdict->growth.message));
-    CHECK((b.verdict->long_run.state == a.verdict->long_run.state && b.verdict->long_run.reason == a.verdict->long_run.reason));
+    CHECK((b.verdict->long_run.state == a.verdict->long_run.state && b.verdict->long_run.message == a.verdict->long_run.message));
     CHECK(same_bits(b.verdict->averaging_rate, a.verdict->averaging_rate));
     CHECK_THROWS_AS(decode_sim_run(bytes.substr(0, bytes.size() - 3)), InputError);
   }

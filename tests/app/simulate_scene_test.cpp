@@ -94,7 +94,7 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     REQUIRE(r.simulate);
     REQUIRE(r.simulate->runs.size() == 1);
     const SimRun& run = r.simulate->runs[0];
-    CHECK(run.summary.status == SimStatus::completed);
+    CHECK(run.summary.termination == SimTermination::completed);
     CHECK(run.series.empty());
     CHECK(run.poincare.empty());
     CHECK(run.envelope.empty());
@@ -385,7 +385,7 @@ TEST_CASE("app: a run stopped by max_steps is undecided in console, CSV and JSON
   const SceneResults r = run_scene(parse(dir, text));
   REQUIRE(r.simulate->runs.size() == 1);
   const SimRun& run = r.simulate->runs[0];
-  REQUIRE(run.summary.status == SimStatus::max_steps);
+  REQUIRE(run.summary.termination == SimTermination::max_steps);
   const double t_stop = run.summary.final_state.t;
   CHECK(t_stop < 300.0);
   CHECK(run.verdict->long_run.state == LongRunState::undecided);
@@ -459,13 +459,13 @@ TEST_CASE("app: a bisection step on a run that stopped early ends there and is r
                                                   "waveform = \"triangle\"\nD_T = [12.0, 12.6, 12.8]\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nduration = 60.0\n"
                                                   "bisection_tol = 0.05\n[simulate.integrator]\nmax_steps = 22000\n"));
-  for (const auto& run : r.simulate->runs) REQUIRE(run.summary.status == SimStatus::completed);
+  for (const auto& run : r.simulate->runs) REQUIRE(run.summary.termination == SimTermination::completed);
   const SimSweep& sw = r.simulate->sweeps.at(0);
   REQUIRE(sw.stopped.size() == 1);
   const StoppedRun& s = sw.stopped[0];
   CHECK(s.bisection);
   CHECK_FALSE(s.growth);
-  CHECK(s.status == SimStatus::max_steps);
+  CHECK(s.termination == SimTermination::max_steps);
   CHECK(s.D_T == Approx(12.7));
   CHECK(s.bracket.lo == Approx(12.6));
   CHECK(s.bracket.hi == Approx(12.8));

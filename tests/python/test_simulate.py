@@ -21,8 +21,23 @@ def test_energy_balance_closes(shape):
     model = quench.SimulationModel(law=STRIBECK, v0=0.05)
     model.tangential = quench.TangentialDither(getattr(quench.Waveform, shape)(), 0.4, 10.0)
     s = quench.simulate(model, quench.SimState(), 100.0, quench.IntegratorOptions(energy_balance=True))
-    assert s.status == "completed", s.message
+    assert s.termination == "completed", s.message
+    assert s.brief_report().startswith("simulation: completed — reached t = 100; ")
     assert abs(s.energy.residual()) <= ENERGY_REL * s.energy.scale()
+
+
+def test_a_run_out_of_steps_says_so():
+    # 50 steps cannot cover t = 100 at R_T = 10: the run ends at max_steps and says where
+    model = quench.SimulationModel(law=STRIBECK, v0=0.05)
+    model.tangential = quench.TangentialDither(quench.Waveform.sine(), 0.4, 10.0)
+    s = quench.simulate(model, quench.SimState(), 100.0, quench.IntegratorOptions(max_steps=50))
+    assert s.termination == "max_steps"
+    assert s.message.startswith("max_steps reached at t = ")
+    assert s.brief_report().startswith("simulation: max_steps — max_steps reached at t = ")
+    r = quench.classify_long_run(model, quench.SimState(), 100.0, quench.LongRunOptions(),
+                                 quench.IntegratorOptions(max_steps=50))
+    assert (r.state, r.termination, r.run_termination) == ("undecided", "run_stopped", "max_steps")
+    assert r.brief_report().startswith("long run: run_stopped — undecided: the run stopped at t = ")
 
 
 def test_every_unstick_is_at_the_static_level():
@@ -44,12 +59,14 @@ def test_long_run_states_either_side_of_v2S():
     # becomes the stick-slip cycle; above it (D > 0) a small offset decays to steady sliding.
     slow = quench.SimulationModel(law=STRIBECK, v0=0.05)
     r = quench.classify_long_run(slow, quench.SimState(), 600.0)
-    assert r.state == "stick_slip_oscillation", r.reason
+    assert r.state == "stick_slip_oscillation", r.message
     assert quench.oscillating(r.state)
     fast = quench.SimulationModel(law=STRIBECK, v0=0.25)
     start = quench.SimState(x=fast.F * STRIBECK.mu_plus(0.25) + 0.01, y=0.0, phase="slip_positive")
     r = quench.classify_long_run(fast, start, 400.0)
-    assert r.state == "steady_sliding", r.reason
+    assert r.state == "steady_sliding", r.message
+    assert r.termination == "decided" and r.run_termination == "completed"
+    assert r.brief_report() == "long run: decided — steady_sliding: " + r.message
     assert r.tail_sticks == 0
 
 
@@ -62,6 +79,8 @@ def test_floquet_det_is_liouville_and_stable_where_D_is_positive():
     z_bar = model.F * quench.EffectiveFriction(DECREASING, quench.Waveform.sine(), a_T).value(1.0)
     f = quench.floquet_stability(model, z_bar)
     assert f.converged(), f.message
+    assert f.termination == "converged"
+    assert f.brief_report().startswith("floquet: converged — converged in ")
     assert f.kind == "sliding"
     assert f.det == pytest.approx(f.liouville, rel=LIOUVILLE_REL)
     assert f.monodromy.shape == (2, 2) and np.linalg.det(f.monodromy) == pytest.approx(f.det, rel=1e-12)

@@ -47,8 +47,8 @@ Eigen::Matrix2d map_differences(const SimulationModel& m, double t0, const std::
     zp[static_cast<std::size_t>(j)] += h;
     zm[static_cast<std::size_t>(j)] -= h;
     const auto p = stroboscopic_map(m, t0, zp, o), q = stroboscopic_map(m, t0, zm, o);
-    REQUIRE(p.summary.status == SimStatus::completed);
-    REQUIRE(q.summary.status == SimStatus::completed);
+    REQUIRE(p.summary.termination == SimTermination::completed);
+    REQUIRE(q.summary.termination == SimTermination::completed);
     J(0, j) = (p.z1[0] - q.z1[0]) / (2 * h);
     J(1, j) = (p.z1[1] - q.z1[1]) / (2 * h);
   }
@@ -152,4 +152,30 @@ TEST_CASE("Floquet options and models are checked", "[floquet]") {
   m = fig11(3.0);
   m.normal = NormalDither{Waveform::sine(), 0.1, 15.0};  // R_N / R_T = 1.5: no common period
   CHECK_THROWS_AS(floquet_stability(m, 0.3), InputError);
+}
+
+TEST_CASE("Floquet says how Newton ended: converged, out of iterations, or a failed map", "[floquet][summary]") {
+  // Fig. 11 at D_T = 3, a sliding orbit of a nonlinear law: Newton from averaging's equilibrium
+  // (off the orbit by O(1/R_T²)) needs more than one step, and a map that cannot finish its period fails
+  const SimulationModel m = fig11(3.0);
+  const double Z = slow_equilibrium(m);
+  const FloquetResult ok = floquet_stability(m, Z);
+  REQUIRE(ok.termination == FloquetTermination::converged);
+  CHECK_THAT(ok.brief_report(), Catch::StartsWith("floquet: converged — converged in ") &&
+                                    Catch::Contains(std::to_string(ok.iterations) + " Newton iterations, residual "));
+  REQUIRE(ok.iterations > 1);
+
+  FloquetOptions one;
+  one.max_iterations = 1;
+  const FloquetResult short_of = floquet_stability(m, Z, one);
+  CHECK(short_of.termination == FloquetTermination::no_convergence);
+  CHECK_FALSE(short_of.converged());
+  CHECK_THAT(short_of.message, Catch::StartsWith("Newton did not converge in 1 iterations (residual "));
+
+  FloquetOptions few;
+  few.integrator.max_steps = 5;
+  const FloquetResult failed = floquet_stability(m, Z, few);
+  CHECK(failed.termination == FloquetTermination::integration_failed);
+  CHECK_THAT(failed.message, Catch::StartsWith("the stroboscopic map failed at iteration 0: max_steps reached"));
+  CHECK_THAT(failed.brief_report(), Catch::StartsWith("floquet: integration_failed — "));
 }

@@ -32,10 +32,10 @@ TEST_CASE("a perturbation of 1e-6 gives the same linear verdict and rate as 1e-3
     small.perturbation = 1e-6;
     const GrowthRate a = estimate_growth_rate(m, Z, big), b = estimate_growth_rate(m, Z, small);
     INFO("D_T = " << D << ": " << a.message << " | " << b.message);
-    REQUIRE(b.valid);
+    REQUIRE(b.fitted());
     CHECK((b.rate > 0.0) == !fl.stable);
     CHECK(b.rate == Approx(*fl.growth_rate).epsilon(0.02).margin(2e-5));
-    if (a.valid) {  // 1e-3 sticks within a few periods at 12.4, where the slip margin is 0.016
+    if (a.fitted()) {  // 1e-3 sticks within a few periods at 12.4, where the slip margin is 0.016
       CHECK((a.rate > 0.0) == (b.rate > 0.0));
       CHECK(a.rate == Approx(b.rate).epsilon(0.02).margin(2e-5));
     }
@@ -44,7 +44,7 @@ TEST_CASE("a perturbation of 1e-6 gives the same linear verdict and rate as 1e-3
 
 TEST_CASE("a perturbation run that stops early gives no rate and says it stopped", "[growth_rate]") {
   // 200 steps cannot cover 200 time units at R_T = 10 (the dither period alone is 0.63, and the
-  // steps resolve it): the fit has no rate, and the status tells "stopped" from "no fit possible".
+  // steps resolve it): the fit has no rate, and the termination tells "stopped" from "no fit possible".
   SimulationModel m;
   m.law = &decreasing;
   m.zeta = 0.005;
@@ -54,12 +54,34 @@ TEST_CASE("a perturbation run that stops early gives no rate and says it stopped
   GrowthRateOptions o;
   o.integrator.max_steps = 200;
   const GrowthRate g = estimate_growth_rate(m, Z, o);
-  CHECK_FALSE(g.valid);
-  CHECK(g.status == SimStatus::max_steps);
-  CHECK_THAT(g.message, Catch::Contains("did not complete"));
+  CHECK(g.termination == GrowthRateTermination::run_stopped);
+  CHECK_FALSE(g.fitted());
+  CHECK(g.run_termination == SimTermination::max_steps);
+  CHECK_THAT(g.message, Catch::Contains("did not complete") && Catch::Contains("max_steps"));
+  CHECK_THAT(g.brief_report(), Catch::StartsWith("growth rate: run_stopped — ") && !Catch::Contains("; rate "));
   const GrowthRate full = estimate_growth_rate(m, Z);
-  CHECK(full.valid);
-  CHECK(full.status == SimStatus::completed);
+  CHECK(full.termination == GrowthRateTermination::fitted);
+  CHECK(full.run_termination == SimTermination::completed);
+  CHECK_THAT(full.brief_report(), Catch::StartsWith("growth rate: fitted — ") &&
+                                      Catch::Contains("fitted on " + std::to_string(full.points) + " section points; rate "));
+}
+
+TEST_CASE("a run too short for the section fit gives no_fit, not a rate", "[growth_rate][summary]") {
+  // 2 time units at R_T = 10 hold 4 section points: each half of the fit needs 4 on its own
+  SimulationModel m;
+  m.law = &decreasing;
+  m.zeta = 0.005;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  const double Z = EffectiveFriction(decreasing, Waveform::triangle(), 0.8).value(1.0);
+  GrowthRateOptions o;
+  o.duration = 2.0;
+  o.skip = 0.0;
+  const GrowthRate g = estimate_growth_rate(m, Z, o);
+  CHECK(g.run_termination == SimTermination::completed);
+  CHECK(g.termination == GrowthRateTermination::no_fit);
+  CHECK_THAT(g.message, Catch::EndsWith("too few section points for a fit"));
+  CHECK_THAT(g.brief_report(), Catch::StartsWith("growth rate: no_fit — "));
 }
 
 TEST_CASE("growth rate options: validate names the field and the rule", "[growth_rate]") {

@@ -43,13 +43,15 @@ TEST_CASE("long-run states: steady sliding at a linearly stable point", "[long_r
   const SimulationModel m = stribeck(0.25);
   REQUIRE(damping(m) == Approx(0.474).margin(1e-3));
   const LongRun r = classify_long_run(m, displaced(m, 0.01), 400.0);
-  INFO(r.reason);
+  INFO(r.message);
   CHECK(r.state == LongRunState::steady_sliding);
+  CHECK(r.termination == LongRunTermination::decided);
+  CHECK_THAT(r.brief_report(), Catch::StartsWith("long run: decided — steady_sliding: section converged: spread "));
   CHECK(r.tail_sticks == 0);
   CHECK(r.spread <= r.threshold);
   // Fig. 11 at D_T = 14 from rest: restabilised (paper: from about 13), and pure slip.
   const LongRun f = classify_long_run(fig11(14.0), {}, 1000.0);
-  INFO(f.reason);
+  INFO(f.message);
   CHECK(f.state == LongRunState::steady_sliding);
 }
 
@@ -63,7 +65,7 @@ TEST_CASE("long-run states: D_T = 12.65 is dither-locked, sticking once per dith
   REQUIRE(peak == Approx(0.9935).margin(1e-4));
   for (double t_end : {400.0, 1000.0, 2000.0}) {
     const LongRun r = classify_long_run(fig11(12.65), {}, t_end);
-    INFO("t_end " << t_end << ": " << r.reason);
+    INFO("t_end " << t_end << ": " << r.message);
     CHECK(r.state == LongRunState::dither_locked_stick);
     CHECK(r.period == Approx(2 * pi / 10.0).epsilon(1e-15));
     // one stick per period, up to the one event a tail boundary can cut
@@ -83,7 +85,7 @@ TEST_CASE("long-run states: a pure-slip limit cycle where averaging predicts one
   const double A = std::sqrt(-4 * D / (3 * kappa));
   REQUIRE(A < m.v0);
   const LongRun r = classify_long_run(m, displaced(m, 0.01), 1000.0);
-  INFO(r.reason);
+  INFO(r.message);
   CHECK(r.state == LongRunState::pure_slip_oscillation);
   CHECK(r.tail_sticks == 0);
   // Without dither the envelope is the motion's range, 2A in x' (and in x: ω ≈ 1).
@@ -94,7 +96,7 @@ TEST_CASE("long-run states: the undithered Stribeck stick-slip cycle", "[long_ru
   // v0 = 0.05 from rest: the paper's stick-slip limit cycle at 0.666 ω0, one stick per cycle, so
   // 0.666 stick events per 2π section period (section period without dither: 2π).
   const LongRun r = classify_long_run(stribeck(0.05), {}, 1000.0);
-  INFO(r.reason);
+  INFO(r.message);
   CHECK(r.state == LongRunState::stick_slip_oscillation);
   CHECK(r.period == Approx(2 * pi).epsilon(1e-15));
   const double periods = (r.t_end - r.t_tail) / r.period;
@@ -109,14 +111,14 @@ TEST_CASE("long-run states: a slowly decaying run is decaying at a short t_end a
   const double D = damping(m);
   REQUIRE(D == Approx(0.01 - 0.11 / 0.2 * std::exp(-5.0)).epsilon(1e-12));
   const LongRun r = classify_long_run(m, {}, 400.0);
-  INFO(r.reason);
+  INFO(r.message);
   CHECK(r.state == LongRunState::decaying);
   // The envelope of a decaying oscillation shrinks at the decay rate (to the O(σπ) = 1% a half
   // cycle's offset between the two extremes makes).
   CHECK(r.spread_second / r.spread_first == Approx(std::exp(-D / 2 * 40.0)).epsilon(test::envelope_ratio_rel));
   // At t_end = 8000 the offset is 0.3 · exp(−0.00315 · 6400) = 5e-10: converged.
   const LongRun l = classify_long_run(m, {}, 8000.0);
-  INFO(l.reason);
+  INFO(l.message);
   CHECK(l.state == LongRunState::steady_sliding);
 }
 
@@ -125,12 +127,17 @@ TEST_CASE("long-run states: a run that stops early is undecided, and says where 
   few.max_steps = 200;
   const LongRun r = classify_long_run(fig11(8.0), {}, 400.0, {}, few);
   CHECK(r.state == LongRunState::undecided);
-  CHECK(r.status == SimStatus::max_steps);
-  CHECK_THAT(r.reason, Catch::Contains("stopped at t = ") && Catch::Contains("max_steps"));
+  CHECK(r.termination == LongRunTermination::run_stopped);
+  CHECK(r.run_termination == SimTermination::max_steps);
+  CHECK_THAT(r.message, Catch::Contains("stopped at t = ") && Catch::Contains("max_steps"));
+  CHECK_THAT(r.brief_report(), Catch::StartsWith("long run: run_stopped — undecided: the run stopped at t = "));
   // a tail with fewer than 3 section points per half: t_end = 20 undithered, tail [16, 20]
   const LongRun s = classify_long_run(stribeck(0.05), {}, 20.0);
   CHECK(s.state == LongRunState::undecided);
-  CHECK_THAT(s.reason, Catch::Contains("each half needs 3"));
+  CHECK(s.termination == LongRunTermination::tail_too_short);
+  CHECK(s.run_termination == SimTermination::completed);
+  CHECK_THAT(s.message, Catch::Contains("each half needs 3"));
+  CHECK_THAT(s.brief_report(), Catch::StartsWith("long run: tail_too_short — undecided: the tail ["));
 }
 
 TEST_CASE("long-run states: a converged run keeps its verdict from t_end = 400 to t_end = 1000", "[long_run]") {
@@ -150,7 +157,7 @@ TEST_CASE("long-run states: a converged run keeps its verdict from t_end = 400 t
                                 {"stick-slip, Fig. 11 D_T = 8", fig11(8.0), {}, LongRunState::stick_slip_oscillation}};
   for (const Case& c : cases) {
     const LongRun a = classify_long_run(c.model, c.initial, 400.0), b = classify_long_run(c.model, c.initial, 1000.0);
-    INFO(c.name << "\n  400: " << a.reason << "\n  1000: " << b.reason);
+    INFO(c.name << "\n  400: " << a.message << "\n  1000: " << b.message);
     CHECK(a.state == c.state);
     CHECK(b.state == c.state);
   }
@@ -172,7 +179,7 @@ TEST_CASE("long-run states: scaling the whole problem does not change a verdict"
       o.abs_tol = 1e-12 * lambda;  // the error control scaled with the state
       const SimState start = v0 == 0.05 ? SimState{} : displaced(m, 0.01 * lambda);
       const LongRun r = classify_long_run(m, start, 400.0, {}, o);
-      INFO("lambda " << lambda << ", v0 " << v0 << ": " << r.reason);
+      INFO("lambda " << lambda << ", v0 " << v0 << ": " << r.message);
       CHECK(r.state == (v0 == 0.05 ? LongRunState::stick_slip_oscillation : LongRunState::steady_sliding));
     }
   }

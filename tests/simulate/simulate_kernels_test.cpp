@@ -64,7 +64,7 @@ SimulationModel model(const FrictionLaw& law, const Waveform& w) {
 // bit_exact: states equal to the last bit; otherwise within `tol` (relative to max(1, |value|)).
 void require_same(const SimulationSummary& a, const SimulationSummary& b, double tol = 0.0) {
   auto close = [tol](double u, double v) { return std::abs(u - v) <= tol * std::max(1.0, std::abs(u)); };
-  REQUIRE(a.status == b.status);
+  REQUIRE(a.termination == b.termination);
   CHECK(a.steps == b.steps);
   CHECK(a.rejected == b.rejected);
   CHECK(a.stick_events + a.reversal_events == b.stick_events + b.reversal_events);

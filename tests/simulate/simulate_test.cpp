@@ -45,7 +45,7 @@ TEST_CASE("a slip phase with a linear law matches the matrix-exponential solutio
   m.v0 = 5.0;
   const double t1 = 7.0;
   const auto s = simulate(m, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   REQUIRE(s.stick_events + s.reversal_events == 0);
   const Eigen::Vector2d z = test::linear_slip_solution(m.zeta, m.F, 0.3, 0.05, m.v0, {0.1, -0.2}, t1);
   CHECK(s.final_state.x == Approx(z(0)).epsilon(1e-9));
@@ -75,7 +75,7 @@ TEST_CASE("undithered Stribeck stick-slip limit cycle near 0.666 omega0 (paper, 
   m.v0 = 0.05;
   Events ev;
   const auto s = simulate(m, {}, 400.0, {}, &ev);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   std::vector<double> unstick;
   for (const auto& e : ev.events)
     if (e.kind == SimEventKind::unstick) unstick.push_back(e.t);
@@ -97,7 +97,7 @@ TEST_CASE("energy balance closes over a dithered stick-slip run", "[simulate]") 
     o.energy_balance = true;
     const auto s = simulate(m, {}, 300.0, o);
     INFO(to_string(w.kind()) << " " << s.message);
-    REQUIRE(s.status == SimStatus::completed);
+    REQUIRE(s.termination == SimTermination::completed);
     REQUIRE(s.energy);
     CHECK(std::abs(s.energy->residual()) <= 1e-8 * s.energy->scale());
   }
@@ -131,7 +131,7 @@ TEST_CASE("simulated growth rate and slow equilibrium approach averaging's -D/2 
       o.duration = 150.0;
       const GrowthRate g = estimate_growth_rate(m, Z, o);
       INFO("a_T " << a << " R_T " << R << ": " << g.message);
-      REQUIRE(g.valid);
+      REQUIRE(g.fitted());
       CHECK((g.rate > 0) == (D < 0));  // the verdicts agree
       const double error = std::abs(g.rate + D / 2);
       CHECK(error < previous_error);   // and converge
@@ -153,7 +153,7 @@ TEST_CASE("energy balance closes to 1e-9 over a long decreasing-law run at rel_t
   o.abs_tol = 1e-14;
   o.energy_balance = true;
   const auto s = simulate(m, {}, 2000.0, o);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   CHECK(s.stick_events + s.reversal_events > 100);  // a stick-slip run, not pure slip
   REQUIRE(s.energy);
   CHECK(std::abs(s.energy->residual()) <= 1e-9 * s.energy->scale());
@@ -241,8 +241,8 @@ TEST_CASE("DOPRI5 and DOP853 agree on square-wave stick-slip at late times (jump
   b.method = RkMethod::dop853;
   a.rel_tol = b.rel_tol = 1e-10;  // both within ~1e-10 of a 1e-13 run on the triangle (integrator_bench)
   const auto sa = simulate(m, {}, 2000.0, a), sb = simulate(m, {}, 2000.0, b);
-  REQUIRE(sa.status == SimStatus::completed);
-  REQUIRE(sb.status == SimStatus::completed);
+  REQUIRE(sa.termination == SimTermination::completed);
+  REQUIRE(sb.termination == SimTermination::completed);
   CHECK(sa.stick_events == sb.stick_events);
   CHECK(sa.reversal_events == sb.reversal_events);
   CHECK(std::abs(sa.final_state.x - sb.final_state.x) < 1e-9);
@@ -260,4 +260,22 @@ TEST_CASE("an energy balance is computed only when asked for", "[simulate]") {
   // the work integrals ride along but do not steer the steps: the motion is the same
   CHECK(without.steps == with.steps);
   CHECK(without.final_state.x == with.final_state.x);
+}
+
+TEST_CASE("a run that hits max_steps says so, naming the limit and where it stopped", "[simulate][summary]") {
+  // Fig. 11 at D_T = 8 needs thousands of steps for t = 100 (the dither period is 0.63): 50 cannot do
+  IntegratorOptions o;
+  o.max_steps = 50;
+  const SimulationSummary s = simulate(fig11_model(8.0), {}, 100.0, o);
+  CHECK(s.termination == SimTermination::max_steps);
+  CHECK(s.steps + s.rejected == 50);
+  CHECK(s.final_state.t < 100.0);
+  CHECK_THAT(s.message, Catch::StartsWith("max_steps reached at t = "));
+  CHECK_THAT(s.brief_report(), Catch::StartsWith("simulation: max_steps — max_steps reached at t = ") &&
+                                   Catch::Contains("; " + std::to_string(s.steps) + " steps, "));
+  // the same run with room to finish: completed, and the report says where it ended
+  const SimulationSummary full = simulate(fig11_model(8.0), {}, 100.0);
+  CHECK(full.termination == SimTermination::completed);
+  CHECK(full.message.empty());
+  CHECK_THAT(full.brief_report(), Catch::StartsWith("simulation: completed — reached t = 100; "));
 }

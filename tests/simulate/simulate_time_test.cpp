@@ -26,7 +26,7 @@ SimState final_state(const SimState& start, RkMethod method, double rel_tol) {
   o.rel_tol = rel_tol;
   o.abs_tol = 1e-2 * rel_tol;
   const auto s = simulate(fig11(), start, 2000.0, o);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   REQUIRE(s.stick_events > 100);  // the run passes through many events
   return s.final_state;
 }

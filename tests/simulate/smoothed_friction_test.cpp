@@ -51,7 +51,7 @@ TEST_CASE("smoothed friction in pure slip converges to the exact solution as eps
     sm.epsilon = eps;
     const auto s = simulate_smoothed(m, sm, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
     INFO("eps " << eps << ": " << s.message);
-    REQUIRE(s.status == SimStatus::completed);
+    REQUIRE(s.termination == SimTermination::completed);
     CHECK(s.final_state.t == t1);
     if (10.0 * eps < 4.0) CHECK(s.creep_time == 0.0);  // w ≈ 5 never comes within the creep band 10 eps
     return std::hypot(s.final_state.x - z(0), s.final_state.y - z(1));
@@ -70,7 +70,7 @@ TEST_CASE("smoothed friction approaches the exact stick-slip cycle (undithered S
   m.v0 = 0.05;
   Span exact_span(50.0);
   const auto exact = simulate(m, {}, 100.0, {}, &exact_span);
-  REQUIRE(exact.status == SimStatus::completed);
+  REQUIRE(exact.termination == SimTermination::completed);
   const double A = exact_span.hi - exact_span.lo, stick = exact.stick_time / 100.0;
   REQUIRE(A > 0.2);  // a stick-slip cycle
   double previous = HUGE_VAL, previous_stick = HUGE_VAL;
@@ -80,7 +80,7 @@ TEST_CASE("smoothed friction approaches the exact stick-slip cycle (undithered S
     Span span(50.0);
     const auto s = simulate_smoothed(m, sm, {}, 100.0, {}, &span);
     INFO("eps " << eps << ": " << s.message);
-    REQUIRE(s.status == SimStatus::completed);
+    REQUIRE(s.termination == SimTermination::completed);
     const double err = std::abs((span.hi - span.lo) - A), err_stick = std::abs(s.creep_time / 100.0 - stick);
     CHECK(err < previous);
     CHECK(err_stick < previous_stick);
@@ -102,10 +102,11 @@ TEST_CASE("a stiff smoothed run stops at max_steps with a clear status instead o
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = simulate_smoothed(m, sm, {}, 100.0, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(s.status == SimStatus::max_steps);
+  CHECK(s.termination == SimTermination::max_steps);
   CHECK(s.steps + s.rejected == o.max_steps);
   CHECK(s.final_state.t < 100.0);
-  CHECK(s.message.find("max_steps") != std::string::npos);
+  CHECK_THAT(s.message, Catch::StartsWith("max_steps (20000) reached at t = "));
+  CHECK_THAT(s.brief_report(), Catch::StartsWith("smoothed simulation: max_steps — max_steps (20000)"));
   CHECK(seconds < 5.0);  // bounded work (20000 steps take milliseconds)
 }
 
@@ -121,7 +122,7 @@ TEST_CASE("smoothed friction lands on the kinks and jumps of the dither", "[smoo
   FrictionSmoothing sm;
   sm.epsilon = 1e-3;
   const auto s = simulate_smoothed(m, sm, {}, 5.0, {}, &ends);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   for (int n = 1; n * std::numbers::pi / 10 < 5.0; ++n) {
     const double tj = n * std::numbers::pi / 10;
     INFO("jump at " << tj);

@@ -30,7 +30,8 @@ struct Reversed {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 bool same(const LongRun& a, const LongRun& b) {
-  return a.state == b.state && a.reason == b.reason && a.status == b.status && same_bits(a.period, b.period) &&
+  return a.state == b.state && a.termination == b.termination && a.message == b.message &&
+         a.run_termination == b.run_termination && same_bits(a.period, b.period) &&
          same_bits(a.t_tail, b.t_tail) && same_bits(a.t_end, b.t_end) && a.section_points == b.section_points &&
          same_bits(a.spread, b.spread) && same_bits(a.spread_first, b.spread_first) &&
          same_bits(a.spread_second, b.spread_second) && same_bits(a.envelope_first, b.envelope_first) &&
@@ -44,8 +45,9 @@ bool same(const LongRun& a, const LongRun& b) {
 TEST_CASE("distributed: a LongRun survives its bytes, NaN and all; a short record throws", "[distributed]") {
   LongRun r;
   r.state = LongRunState::stick_slip_oscillation;
-  r.reason = "spread 0.3 > threshold 1e-6, with a \0 byte";
-  r.status = SimStatus::max_steps;
+  r.termination = LongRunTermination::decided;
+  r.message = "spread 0.3 > threshold 1e-6, with a \0 byte";
+  r.run_termination = SimTermination::max_steps;
   r.period = 2.0 * M_PI / 10.0, r.t_tail = 800.0, r.t_end = 1000.0, r.section_points = 318;
   r.spread = std::nan(""), r.spread_first = -0.0, r.spread_second = std::numeric_limits<double>::infinity();
   r.envelope_first = 1e-300, r.envelope_second = 0.1, r.size = 3.5, r.threshold = 1e-6;

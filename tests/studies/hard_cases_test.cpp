@@ -482,7 +482,7 @@ TEST_CASE("hard case: R_T = 1000, a linear-law slip phase matches the closed-for
   const Eigen::Vector2d z_star(m.F * (0.3 + 0.05 * m.v0), 0.0), z0(0.1, -0.2);
   const Eigen::Vector2d z = z_star + particular(t1) + (M * t1).exp() * (z0 - z_star - particular(0.0));
   const auto s = simulate(m, {0.0, z0(0), z0(1), Phase::slip_positive}, t1);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   CHECK(s.stick_events + s.reversal_events == 0);
   CHECK(std::abs(s.final_state.x - z(0)) <= 1e-9);
   CHECK(std::abs(s.final_state.y - z(1)) <= 1e-9);
@@ -504,7 +504,7 @@ TEST_CASE("hard case: R_T = 1000, the simulated growth rate and slow equilibrium
     o.duration = 150.0;
     const GrowthRate g = estimate_growth_rate(m, Z, o);
     INFO("a_T " << a << ": " << g.message);
-    REQUIRE(g.valid);
+    REQUIRE(g.fitted());
     CHECK((g.rate > 0) == (D < 0));
     CHECK(g.rate == Approx(-D / 2).epsilon(1e-3));
     CHECK(g.uncertainty <= 1e-3 * std::abs(D / 2));
@@ -548,7 +548,7 @@ TEST_CASE("hard case: stick-slip chattering (about 1000 short stick phases) obey
   o.max_events_at_instant = 2;
   const auto s = simulate(m, {}, 200.0, o, &check);
   INFO(s.message);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   CHECK(s.stick_events > 900);
   CHECK(s.reversal_events > 2000);
   CHECK(check.shortest < 1e-5);
@@ -585,7 +585,7 @@ TEST_CASE("hard case: a Zeno-prone sequence (steep rate-strengthening friction) 
   Events ev;
   const auto s = simulate(m, {}, 20.0, o, &ev);
   const double t_u = (0.4 - 2 * m.zeta * m.v0) / m.v0;
-  CHECK(s.status == SimStatus::zeno);
+  CHECK(s.termination == SimTermination::zeno);
   CHECK_THAT(s.message, Catch::Matchers::Contains("Zeno"));
   CHECK(s.final_state.t == Approx(t_u).epsilon(1e-5));  // the creep at rounding level from t_u on
   REQUIRE(ev.events.size() >= 5);
@@ -593,7 +593,7 @@ TEST_CASE("hard case: a Zeno-prone sequence (steep rate-strengthening friction) 
   CHECK(s.steps < 1000);
   m.law = &milder;
   const auto c = simulate(m, {}, 20.0, o);
-  CHECK(c.status == SimStatus::completed);
+  CHECK(c.termination == SimTermination::completed);
   CHECK(std::isfinite(c.final_state.x));
   CHECK(c.final_state.y == Approx(m.v0).epsilon(1e-2));  // creeping with the belt
 }
@@ -621,7 +621,7 @@ TEST_CASE("hard case: a start exactly at zero slip outside the static band slips
     Events ev;
     const auto s = simulate(m, {0.0, x0, m.v0, Phase::stick}, t1, {}, &ev);
     INFO("x0 " << x0);
-    REQUIRE(s.status == SimStatus::completed);
+    REQUIRE(s.termination == SimTermination::completed);
     CHECK(ev.events.empty());
     CHECK(s.final_state.phase == (x0 > 0 ? Phase::slip_positive : Phase::slip_negative));
     CHECK(std::abs(s.final_state.x - z(0)) <= 1e-9);
@@ -652,7 +652,7 @@ TEST_CASE("hard case: a start exactly at zero slip outside the static band slips
     m.v0 = 0.05;
     m.tangential = TangentialDither{Waveform::square(), 0.5, 10.0};
     const auto at = simulate(m, {0.0, 0.0, m.v0, Phase::stick}, 50.0), after = simulate(m, {1e-9, 0.0, m.v0, Phase::stick}, 50.0);
-    REQUIRE(at.status == SimStatus::completed);
+    REQUIRE(at.termination == SimTermination::completed);
     CHECK(at.final_state.x == Approx(after.final_state.x).margin(1e-12));
     CHECK(at.final_state.y == Approx(after.final_state.y).margin(1e-12));
     CHECK(at.stick_events == after.stick_events);
@@ -675,7 +675,7 @@ TEST_CASE("hard case: belt at rest (v0 = 0) and zeta = 0, the Coulomb-damped osc
   o.energy_balance = true;
   Events ev;
   const auto s = simulate(m, {0.0, 1.9, 0.0, Phase::stick}, 20.0, o, &ev);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   REQUIRE(ev.events.size() == 3);
   const double x_at[] = {-1.3, 0.7, -0.1};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -711,8 +711,8 @@ TEST_CASE("hard case: negative v0 mirrors positive v0 (x -> -x, the dither shift
     const auto c = simulate(p, {0.0, 0.0, 0.0, Phase::stick}, 300.0);
     const auto d = simulate(n, {pi / R, 0.0, 0.0, Phase::stick}, 300.0 + pi / R);
     INFO(to_string(w.kind()));
-    REQUIRE(c.status == SimStatus::completed);
-    REQUIRE(d.status == SimStatus::completed);
+    REQUIRE(c.termination == SimTermination::completed);
+    REQUIRE(d.termination == SimTermination::completed);
     CHECK(c.stick_events == d.stick_events);
     CHECK(c.reversal_events == d.reversal_events);
     CHECK(std::abs(c.final_state.x + d.final_state.x) <= 1e-9);
@@ -741,7 +741,7 @@ TEST_CASE("hard case: t = 1e5 without drift, the energy balance closes to 1e-7 o
   const auto s = simulate(m, start, period * 159154, o);  // t = 99 999.4
   const auto early = simulate(m, start, period * 9549, o);  // t = 5 999.8
   INFO(s.message);
-  REQUIRE(s.status == SimStatus::completed);
+  REQUIRE(s.termination == SimTermination::completed);
   CHECK(s.stick_events + s.reversal_events == 0);
   REQUIRE(s.energy);
   CHECK(std::abs(s.energy->residual()) <= 1e-7 * s.energy->scale());
@@ -772,7 +772,7 @@ TEST_CASE("hard case: an unstick far shorter than the old 1/64-period scan of th
       Events ev;
       const auto s = simulate(m, {t0, 0.0, 0.0, Phase::stick}, 10.0, {}, &ev);
       INFO("delta = " << delta << ", t0 = " << t0);
-      REQUIRE(s.status == SimStatus::completed);
+      REQUIRE(s.termination == SimTermination::completed);
       REQUIRE(!ev.events.empty());
       CHECK(ev.events.front().kind == SimEventKind::unstick);
       CHECK(ev.events.front().t == Approx(std::asin(1 / (1.0 + delta)) / R).epsilon(1e-12));
@@ -800,7 +800,7 @@ TEST_CASE("hard case: steps per unit time stay flat over a run to t = 1e5 for a 
     const double Z = EffectiveFriction(decreasing, w, 0.3).value(1.0);
     auto steps_from = [&](double t0) {
       const auto s = simulate(m, {t0, Z, 0.3 * w.G(10.0 * t0), Phase::slip_positive}, t0 + 100.0, o);
-      REQUIRE(s.status == SimStatus::completed);
+      REQUIRE(s.termination == SimTermination::completed);
       return static_cast<double>(s.steps + s.rejected);
     };
     const double at_0 = steps_from(0.0);
@@ -821,7 +821,7 @@ TEST_CASE("hard case: steps per unit time stay flat over a run to t = 1e5 for a 
   m.tangential = TangentialDither{tri, 3.0, 10.0};
   const double Z = EffectiveFriction(decreasing, tri, 0.3).value(1.0);
   const auto run = simulate(m, {0.0, Z, 0.3 * tri.G(0.0), Phase::slip_positive}, 1e5, o, &windows);
-  REQUIRE(run.status == SimStatus::completed);
+  REQUIRE(run.termination == SimTermination::completed);
   REQUIRE(run.stick_events + run.reversal_events == 0);
   const auto [lo, hi] = std::minmax_element(windows.count.begin(), windows.count.end());
   INFO("steps per 1e4: " << *lo << " … " << *hi);
@@ -845,13 +845,13 @@ TEST_CASE("hard case: a loose event tolerance neither merges a stick with the re
   o.max_steps = 2000000;
   Events reference;
   const auto ref = simulate(m, {}, 150.0, o, &reference);
-  REQUIRE(ref.status == SimStatus::completed);
+  REQUIRE(ref.termination == SimTermination::completed);
   for (double et : {1e-4, 1e-5, 1e-8}) {
     o.event_tol = et;
     Events ev;
     const auto s = simulate(m, {}, 150.0, o, &ev);
     INFO("event_tol = " << et << ": " << s.message);
-    REQUIRE(s.status == SimStatus::completed);
+    REQUIRE(s.termination == SimTermination::completed);
     REQUIRE(ev.events.size() == reference.events.size());
     double worst = 0.0;
     for (std::size_t i = 0; i < ev.events.size(); ++i) {

@@ -24,7 +24,7 @@ void check_refuses_damaged(const std::string& bytes, Decode decode) {
 
 FloquetResult some_floquet_result() {
   FloquetResult f;
-  f.status = FloquetStatus::converged;
+  f.termination = FloquetTermination::converged;
   f.message = "converged in 4 iterations";
   f.period = 2 * M_PI / 10;
   f.t0 = 0.125;
@@ -56,13 +56,13 @@ TEST_CASE("app: a bisection outcome survives its bytes, with and without a stopp
   CHECK(same_bits(plain.D_T, a.D_T));
   CHECK(plain.evaluations == 7);
   CHECK_FALSE(plain.stopped);
-  a.stopped = StoppedRun{12.7, true, true, SimStatus::max_steps, "max_steps reached at t = 41.5", {12.6, 12.8}};
+  a.stopped = StoppedRun{12.7, true, true, SimTermination::max_steps, "max_steps reached at t = 41.5", {12.6, 12.8}};
   const std::string bytes = encode_bisection_outcome(a);
   const BisectionOutcome b = decode_bisection_outcome(bytes);
   REQUIRE(b.stopped);
   CHECK(same_bits(b.stopped->D_T, 12.7));
   CHECK((b.stopped->growth && b.stopped->bisection));
-  CHECK(b.stopped->status == SimStatus::max_steps);
+  CHECK(b.stopped->termination == SimTermination::max_steps);
   CHECK(b.stopped->message == a.stopped->message);
   CHECK((same_bits(b.stopped->bracket.lo, 12.6) && same_bits(b.stopped->bracket.hi, 12.8)));
   check_refuses_damaged(bytes, decode_bisection_outcome);
@@ -79,7 +79,7 @@ TEST_CASE("app: a Floquet run and a Floquet edge survive their bytes", "[app][di
   const FloquetRun back = decode_floquet_run(bytes);
   const FloquetResult &f = back.result, &g = run.result;
   CHECK(back.run == 17);
-  CHECK((f.status == g.status && f.message == g.message && f.kind == g.kind && f.stable == g.stable));
+  CHECK((f.termination == g.termination && f.message == g.message && f.kind == g.kind && f.stable == g.stable));
   CHECK((same_bits(f.period, g.period) && same_bits(f.t0, g.t0) && same_bits(f.residual, g.residual)));
   for (int i = 0; i < 2; ++i) CHECK(same_bits(f.orbit[i], g.orbit[i]));
   for (int i = 0; i < 4; ++i) CHECK(same_bits(f.monodromy[i], g.monodromy[i]));
@@ -99,10 +99,10 @@ TEST_CASE("app: a Floquet run and a Floquet edge survive their bytes", "[app][di
   e.stable_below = true;
   e.evaluations = 11;
   e.undecided_at = 12.65;
-  e.undecided_status = FloquetStatus::no_convergence;
+  e.undecided_termination = FloquetTermination::no_convergence;
   const std::string edge_bytes = encode_floquet_edge(e);
   const FloquetEdge d = decode_floquet_edge(edge_bytes);
-  CHECK((d.kind == e.kind && d.stable_below && d.evaluations == 11 && d.undecided_status == e.undecided_status));
+  CHECK((d.kind == e.kind && d.stable_below && d.evaluations == 11 && d.undecided_termination == e.undecided_termination));
   CHECK((same_bits(d.D_T, e.D_T) && same_bits(d.bracket, e.bracket)));
   REQUIRE(d.undecided_at);
   CHECK(same_bits(*d.undecided_at, 12.65));

@@ -12,6 +12,8 @@
 #include "quench/optimize/optimize.hpp"
 #include "quench/optimize/pareto.hpp"
 #include "quench/core/quadrature.hpp"
+#include "quench/core/roots.hpp"
+#include "quench/simulate/growth_rate.hpp"
 #include "quench/simulate/runge_kutta.hpp"
 #include "quench/simulate/simulate.hpp"
 #include "quench/model/waveform.hpp"
@@ -26,8 +28,11 @@ TEST_CASE("vocabulary: every library enum round-trips through its names", "[voca
   check_round_trip<BasinSampling>("BasinSampling");
   check_round_trip<CertificateKind>("CertificateKind");
   check_round_trip<ConstraintFamily>("ConstraintFamily");
-  check_round_trip<FloquetStatus>("FloquetStatus");
+  check_round_trip<CrossingTermination>("CrossingTermination");
+  check_round_trip<FloquetTermination>("FloquetTermination");
+  check_round_trip<GrowthRateTermination>("GrowthRateTermination");
   check_round_trip<LongRunState>("LongRunState");
+  check_round_trip<LongRunTermination>("LongRunTermination");
   check_round_trip<NloptAlgorithm>("NloptAlgorithm");
   check_round_trip<Normalisation>("Normalisation");
   check_round_trip<ObjectiveKind>("ObjectiveKind");
@@ -36,8 +41,9 @@ TEST_CASE("vocabulary: every library enum round-trips through its names", "[voca
   check_round_trip<Phase>("Phase");
   check_round_trip<QuadratureTermination>("QuadratureTermination");
   check_round_trip<RkMethod>("RkMethod");
+  check_round_trip<RootTermination>("RootTermination");
   check_round_trip<SimEventKind>("SimEventKind");
-  check_round_trip<SimStatus>("SimStatus");
+  check_round_trip<SimTermination>("SimTermination");
   check_round_trip<SolverKind>("SolverKind");
   check_round_trip<StartKind>("StartKind");
   check_round_trip<Termination>("Termination");

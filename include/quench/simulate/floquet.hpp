@@ -38,17 +38,18 @@ struct EnumNames<OrbitKind> {
       {{OrbitKind::sliding, "sliding"}, {OrbitKind::reversing, "reversing"}, {OrbitKind::sticking, "sticking"}}};
 };
 
-enum class FloquetStatus {
+/// How the Newton search for the periodic orbit ended (FloquetResult::termination).
+enum class FloquetTermination {
   converged,           ///< |P(z) − z| ≤ tolerance·(1 + |z|)
-  no_convergence,      ///< Newton's iteration bound hit, or no damped step reduced the residual
+  no_convergence,      ///< Newton's iteration bound hit, M − I singular, or no damped step reduced the residual
   integration_failed,  ///< a run of the map failed (its message says why, e.g. a grazing reversal)
 };
 template <>
-struct EnumNames<FloquetStatus> {
-  static constexpr std::array<std::pair<FloquetStatus, std::string_view>, 3> table{
-      {{FloquetStatus::converged, "converged"},
-       {FloquetStatus::no_convergence, "no_convergence"},
-       {FloquetStatus::integration_failed, "integration_failed"}}};
+struct EnumNames<FloquetTermination> {
+  static constexpr std::array<std::pair<FloquetTermination, std::string_view>, 3> table{
+      {{FloquetTermination::converged, "converged"},
+       {FloquetTermination::no_convergence, "no_convergence"},
+       {FloquetTermination::integration_failed, "integration_failed"}}};
 };
 
 struct FloquetOptions {
@@ -68,9 +69,11 @@ struct MapStep {
   std::array<double, 2> z1{};
 };
 
+/// The periodic orbit, its multipliers and how the search ended (the Summary contract of
+/// quench/core/summary.hpp).
 struct FloquetResult {
-  FloquetStatus status = FloquetStatus::no_convergence;
-  std::string message;
+  FloquetTermination termination = FloquetTermination::no_convergence;
+  std::string message;  ///< what happened: the residual reached, or why Newton stopped
   double period = 0.0;                  ///< T = 2π/R_T
   double t0 = 0.0;                      ///< section time
   std::array<double, 2> orbit{};        ///< (x, x') on the section
@@ -89,7 +92,9 @@ struct FloquetResult {
   double liouville = 0.0;               ///< exp(∫ tr J dt): equals det M on a sliding orbit
   int iterations = 0;
   double residual = 0.0;                ///< |P(z) − z|∞ at the answer
-  bool converged() const { return status == FloquetStatus::converged; }
+  bool converged() const { return termination == FloquetTermination::converged; }
+  /// "floquet: <termination> — <message>; iterations, residual".
+  std::string brief_report() const;
 };
 
 /// P once from z = (x, x') at t0 (the model needs tangential dither: its frequency sets T; its

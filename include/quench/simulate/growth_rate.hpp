@@ -13,9 +13,28 @@
 // quarter of the linear window, measured on the same run (no second simulation is needed).
 #include <string>
 
+#include "quench/core/vocabulary.hpp"
 #include "quench/simulate/simulate.hpp"
 
 namespace quench {
+
+/// How the growth-rate estimate ended (GrowthRate::termination).
+enum class GrowthRateTermination {
+  fitted,       ///< the section map was fitted: rate and uncertainty are set
+  /// the perturbation run stopped before `duration` (run_termination says how): undecided, not
+  /// a property of the motion
+  run_stopped,
+  /// too few section points in the linear window (the perturbation stuck or grew out of it at
+  /// once, even with the shortened skip), or a degenerate fit
+  no_fit,
+};
+template <>
+struct EnumNames<GrowthRateTermination> {
+  static constexpr std::array<std::pair<GrowthRateTermination, std::string_view>, 3> table{
+      {{GrowthRateTermination::fitted, "fitted"},
+       {GrowthRateTermination::run_stopped, "run_stopped"},
+       {GrowthRateTermination::no_fit, "no_fit"}}};
+};
 
 struct GrowthRateOptions {
   double perturbation = 1e-3;  ///< initial displacement offset from the slow equilibrium (units of x), > 0
@@ -26,16 +45,22 @@ struct GrowthRateOptions {
   void validate() const;
 };
 
+/// The growth rate and how its estimate ended (the Summary contract of quench/core/summary.hpp).
 struct GrowthRate {
   double rate = 0.0;         ///< σ (1/time): < 0 stable, > 0 unstable
   double uncertainty = 0.0;  ///< |σ(first half) − σ(second half)|
   double fixed_point_x = 0.0;  ///< fitted fixed point of the section map (x)
   int points = 0;            ///< section points used
-  bool valid = false;        ///< false when the fit is impossible (too few points, stick-slip saturation)
+  GrowthRateTermination termination = GrowthRateTermination::no_fit;
   /// Of the perturbation run: anything but completed means it stopped before `duration`, so the
   /// missing rate is undecided (not a property of the motion).
-  SimStatus status = SimStatus::completed;
+  SimTermination run_termination = SimTermination::completed;
+  /// What happened: notes on the fit (a shortened skip, where the linear window ends), or why
+  /// there is none.
   std::string message;
+  bool fitted() const { return termination == GrowthRateTermination::fitted; }
+  /// "growth rate: <termination> — <message>; rate ± uncertainty when fitted".
+  std::string brief_report() const;
 };
 
 /// `slow_equilibrium` is Z̄ = F μ̄(v0) from averaging (15): the start of the orbit's Newton search

@@ -14,9 +14,11 @@
 //   envelope   max(x range, x' range) of the motion itself in each half (forced motion included);
 //   size       max |x|, |x'| over the tail: the scale the spread is judged against;
 //   sticks     stick events and stuck time in the tail, and stick events per section period.
-// The rules, in order (every verdict carries the reason that decided it, with these numbers):
-//   1. the run did not complete (max_steps, zeno, failed)            → undecided (where, why)
-//   2. a half of the tail holds fewer than 3 section points           → undecided (tail too short)
+// The rules, in order (every verdict carries the message of the rule that decided it, with these
+// numbers). The state is the verdict, what the motion does; the termination is how the classifier
+// ended: decided, or why it could not decide (rules 1 and 2):
+//   1. the run did not complete (max_steps, zeno, failed)            → undecided, run_stopped
+//   2. a half of the tail holds fewer than 3 section points           → undecided, tail_too_short
 //   3. spread ≤ spread_floor + steady_spread · size (converged section):
 //        no stick in the tail → steady_sliding; sticking → dither_locked_stick (the motion is
 //        periodic with the dither, so it sticks in every dither period)
@@ -55,6 +57,22 @@ struct EnumNames<LongRunState> {
        {LongRunState::undecided, "undecided"}}};
 };
 
+/// How the classifier ended (LongRun::termination): decided, or why there is no verdict. Rules 1
+/// and 2 of the header; every other rule decides (decaying included: the verdict that the motion
+/// is still converging).
+enum class LongRunTermination {
+  decided,         ///< a verdict: state is one of the five decided states
+  run_stopped,     ///< the run stopped before t_end (run_termination says how): state undecided
+  tail_too_short,  ///< a half of the tail holds fewer than 3 section points: state undecided
+};
+template <>
+struct EnumNames<LongRunTermination> {
+  static constexpr std::array<std::pair<LongRunTermination, std::string_view>, 3> table{
+      {{LongRunTermination::decided, "decided"},
+       {LongRunTermination::run_stopped, "run_stopped"},
+       {LongRunTermination::tail_too_short, "tail_too_short"}}};
+};
+
 /// A sustained slow oscillation (pure slip or stick-slip): not steady, not decaying, decided.
 bool oscillating(LongRunState state);
 /// Steady in the slow sense: steady_sliding or dither_locked_stick.
@@ -75,10 +93,13 @@ struct LongRunOptions {
   void validate() const;  ///< throws InputError naming the option
 };
 
+/// The verdict on a run and how the classifier ended (the Summary contract of
+/// quench/core/summary.hpp).
 struct LongRun {
-  LongRunState state = LongRunState::undecided;
-  std::string reason;  ///< the rule that decided, with the numbers it used
-  SimStatus status = SimStatus::completed;  ///< of the run
+  LongRunState state = LongRunState::undecided;  ///< the verdict
+  LongRunTermination termination = LongRunTermination::run_stopped;
+  std::string message;  ///< the rule that decided (or why none could), with the numbers it used
+  SimTermination run_termination = SimTermination::completed;  ///< of the run
   double period = 0.0;                      ///< section period: 2π/R_T, or 2π without dither
   double t_tail = 0.0, t_end = 0.0;         ///< the tail judged
   long section_points = 0;                  ///< in the tail
@@ -90,6 +111,8 @@ struct LongRun {
   long tail_sticks = 0;    ///< stick events in the tail
   double tail_stick_time = 0.0;    ///< time stuck in the tail
   double sticks_per_period = 0.0;  ///< tail_sticks per section period of the tail
+  /// "long run: <termination> — <state>: <message>".
+  std::string brief_report() const;
 };
 
 /// Lossless bytes of a LongRun and back (bytes.hpp), for results that cross processes.

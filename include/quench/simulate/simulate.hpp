@@ -110,12 +110,21 @@ class SimObserver {
   virtual void on_event(const SimEvent&) {}
 };
 
-enum class SimStatus { completed, max_steps, zeno, failed };
+/// How a run ended (SimulationSummary::termination, SmoothedSummary::termination).
+enum class SimTermination {
+  completed,  ///< reached t_end
+  max_steps,  ///< IntegratorOptions::max_steps (steps + rejected) ran out before t_end
+  /// more than max_events_at_instant events within 1e-12 of one time (a Zeno sequence)
+  zeno,
+  /// the run could not go on: step size underflow, a non-finite state, a grazing reversal under
+  /// variational equations, the stick-end search's evaluation bound (the message says which)
+  failed,
+};
 template <>
-struct EnumNames<SimStatus> {
-  static constexpr std::array<std::pair<SimStatus, std::string_view>, 4> table{
-      {{SimStatus::completed, "completed"}, {SimStatus::max_steps, "max_steps"}, {SimStatus::zeno, "zeno"},
-       {SimStatus::failed, "failed"}}};
+struct EnumNames<SimTermination> {
+  static constexpr std::array<std::pair<SimTermination, std::string_view>, 4> table{
+      {{SimTermination::completed, "completed"}, {SimTermination::max_steps, "max_steps"}, {SimTermination::zeno, "zeno"},
+       {SimTermination::failed, "failed"}}};
 };
 
 /// Work done on the mass, integrated alongside the motion; ΔE = W_damping + W_friction + W_dither
@@ -137,8 +146,10 @@ struct VariationalSummary {
   double trace_integral = 0.0;  ///< ∫ tr J dt over the slip phases = ∫ −(2ζ + F(t) μ'(v_r)) dt
 };
 
+/// A run's outcome and how it ended (the Summary contract of quench/core/summary.hpp).
 struct SimulationSummary {
-  SimStatus status = SimStatus::completed;
+  SimTermination termination = SimTermination::completed;
+  /// Why a run stopped early, naming the bound it hit and where (t); empty when completed.
   std::string message;
   SimState final_state;
   long steps = 0, rejected = 0;
@@ -146,6 +157,8 @@ struct SimulationSummary {
   double stick_time = 0.0;  ///< total time in stick
   std::optional<EnergyBalance> energy;  ///< only when IntegratorOptions::energy_balance
   std::optional<VariationalSummary> variational;  ///< only when IntegratorOptions::variational
+  /// "simulation: <termination> — <message, or where it ended>; steps, rejected, events".
+  std::string brief_report() const;
 };
 
 /// Integrates from `initial` to t_end. The initial phase is taken from x'(0): stick when

@@ -7,7 +7,7 @@
 // ε → 0 its solutions approach the stick-slip ones (sticking becomes a creep at |w| ~ ε), but
 // near w = 0 the friction's slope in x' is −F μ₊(0)/ε: the ODE is stiff, and an explicit
 // pair's step is bounded by its stability region, h ≲ c ε. The cost of a run therefore grows
-// like (creep time)/ε; max_steps bounds it and the status says when the bound was hit.
+// like (creep time)/ε; max_steps bounds it and the termination says when the bound was hit.
 //
 // The same embedded pairs as the exact model (runge_kutta.hpp), a plain adaptive loop, steps
 // landing exactly on the kinks and jumps of the waveforms (stage offsets as in simulate.cpp).
@@ -24,12 +24,15 @@ struct FrictionSmoothing {
   void validate() const;  ///< throws InputError
 };
 
+/// The smoothed run's outcome (the Summary contract of quench/core/summary.hpp).
 struct SmoothedSummary {
-  SimStatus status = SimStatus::completed;  ///< completed, max_steps or failed (never zeno: no events)
-  std::string message;                      ///< why a run stopped early
+  SimTermination termination = SimTermination::completed;  ///< completed, max_steps or failed (never zeno: no events)
+  std::string message;  ///< why a run stopped early, naming the bound it hit; empty when completed
   SimState final_state;                     ///< phase: the sign of w (never stick)
   long steps = 0, rejected = 0;
   double creep_time = 0.0;  ///< time with |w| ≤ creep_velocity (trapezoid rule on step ends)
+  /// "smoothed simulation: <termination> — <message, or where it ended>; steps, rejected".
+  std::string brief_report() const;
 };
 
 /// Integrates the smoothed model from `initial` to t_end. Uses the options' method, rel_tol,

@@ -259,7 +259,7 @@ struct StoppedRun {
   double D_T = 0.0;
   bool growth = false;     ///< the growth-rate perturbation run (else the run itself: its long-run state)
   bool bisection = false;  ///< a bisection step (else a grid point of the sweep)
-  SimStatus status = SimStatus::max_steps;
+  SimTermination termination = SimTermination::max_steps;
   std::string message;     ///< the integrator's: where and why it stopped
   Interval bracket{};      ///< bisection: the bracket the change is left in (not refined to tol)
 };
@@ -297,7 +297,7 @@ struct FloquetEdge {
   /// The bisection met an orbit it could not find (Newton did not converge, or a run of the map
   /// stopped): it ended there, with the bracket wider than asked.
   std::optional<double> undecided_at;
-  FloquetStatus undecided_status = FloquetStatus::converged;
+  FloquetTermination undecided_termination = FloquetTermination::converged;
 };
 struct FloquetSweep {
   double v0 = 0.0;
