@@ -204,7 +204,7 @@ class Integrator {
     while (now_.t < t_end) {
       if (o_.checkpoint && (++iterations & 1023u) == 0) o_.checkpoint();
       if (sum_.steps + sum_.rejected >= o_.max_steps) {
-        stop(SimStatus::max_steps, "max_steps reached at t = " + format_number(now_.t, 10));
+        stop(SimTermination::max_steps, "max_steps reached at t = " + format_number(now_.t, 10));
         break;
       }
       const bool go_on = phase_ == Phase::stick ? stick_phase() : slip_step();
@@ -242,8 +242,8 @@ class Integrator {
     return sum_;
   }
 
-  void stop(SimStatus status, std::string message) {
-    sum_.status = status;
+  void stop(SimTermination termination, std::string message) {
+    sum_.termination = termination;
     sum_.message = std::move(message);
   }
 
@@ -254,7 +254,7 @@ class Integrator {
     const double dither_phase0 = f_.forcing.tangential.phase();
     const StickEnd end = stick_end(t, s_[0], t_end_);  // moves the forcing on to end.t
     if (end.exhausted) {
-      stop(SimStatus::failed, "the stick-end search hit its evaluation bound at t = " + format_number(t, 12));
+      stop(SimTermination::failed, "the stick-end search hit its evaluation bound at t = " + format_number(t, 12));
       return false;
     }
     stick_segment(t, end.t, dither_phase0);
@@ -370,7 +370,7 @@ class Integrator {
     f_(0.0, s_, sign_before, before);
     f_(0.0, s_, sign_after, after);
     if (!(std::abs(before[1]) > 0.0)) {
-      stop(SimStatus::failed, "grazing reversal at t = " + format_number(now_.t, 12) +
+      stop(SimTermination::failed, "grazing reversal at t = " + format_number(now_.t, 12) +
                                   " (zero acceleration on arrival): the saltation matrix is unbounded");
       return false;
     }
@@ -483,7 +483,7 @@ class Integrator {
     last_event_t_ = t;
     if (obs_) obs_->on_event({t, kind, s_[0], s_[1]});
     if (events_here_ > o_.max_events_at_instant) {
-      stop(SimStatus::zeno, std::to_string(events_here_) + " events within 1e-12 of t = " + format_number(t, 12) +
+      stop(SimTermination::zeno, std::to_string(events_here_) + " events within 1e-12 of t = " + format_number(t, 12) +
                                 " (a Zeno sequence): stopped");
       return false;
     }
