@@ -422,7 +422,9 @@ class Integrator {
       const double tol = o_.event_tol * scale, root_tol = 4.0 * std::numeric_limits<double>::epsilon() * scale;
       const FirstCrossing up = first_positive(plus, 0.0, span, curvature, tol, root_tol);
       const FirstCrossing down = first_positive(minus, 0.0, up.t.value_or(span), curvature, tol, root_tol);
-      if (up.exhausted || down.exhausted) return {a, 0, true};
+      if (up.termination == CrossingTermination::max_evaluations ||
+          down.termination == CrossingTermination::max_evaluations)
+        return {a, 0, true};
       if (down.t || up.t) {
         const double sigma = down.t ? *down.t : *up.t;
         f_.forcing.advance(sigma, false);
