@@ -84,7 +84,7 @@ options = quench.OptimizerOptions(harmonics=8, objective="gmax",
 result = quench.optimize_waveform(options)
 certificate = quench.certify(options, quench.ObjectiveContext(), result.b, result.objective)
 series = quench.Waveform.square_series(8).normalised("unit_peak")  # Gibbs overshoot removed
-print(result.summary.brief_report(with_times=False))
+print(result.summary.brief_report())
 print(f"G_max optimum {result.objective:.6f} (certificate: {certificate.kind}, gap {certificate.gap:.2e}); "
       f"square series {series.G_max():.6f}; square wave {np.pi / 2:.6f}")
 

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <variant>
 
 #include "app/scene_sections.hpp"
 #include "app/reports.hpp"
@@ -69,11 +70,13 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
     if (row.other && !row.other->optimal())
       os << "  " << pad("", 6) << to_string(row.other->solver) << " comparison " << run_status(*row.other) << "\n";
     const Certificate& c = p.certificate;
-    if (c.bound)
-      os << "  " << pad("", 6) << "certificate (" << to_string(c.kind) << "): no waveform of the class does better than "
-         << general(12, *c.bound) << ", gap " << sci(1, *c.gap) << (c.attained ? " (attained)" : "") << "\n";
-    else
+    if (c.bound) {
+      const auto* scan = std::get_if<FamilyScanCertificate>(&c.detail);
+      os << "  " << pad("", 6) << "certificate (" << to_string(c.kind()) << "): no waveform of the class does better than "
+         << general(12, *c.bound) << ", gap " << sci(1, *c.gap) << (scan && scan->attained ? " (attained)" : "") << "\n";
+    } else {
       os << "  " << pad("", 6) << "certificate: " << c.message << "\n";
+    }
   }
   os << "\n  comparison: " << to_string(o.objective) << " of the exact shapes (" << to_string(o.constraints.normalisation)
      << ") and the optimum\n  " << pad("K", 6) << pad("optimum", 14);

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <variant>
 
 #include "app/scene_sections.hpp"
 #include "app/reports.hpp"
@@ -161,28 +162,24 @@ json summary_json(const OptimizerSummary& s) {
           {"seconds", json_number(s.seconds)},
           {"objective_seconds", json_number(s.objective_seconds)},
           {"gradient", s.gradient},
-          {"brief_report", s.brief_report(false)}};  // its times are "seconds", "objective_seconds"
+          {"brief_report", s.brief_report()}};  // no times: those are "seconds", "objective_seconds"
 }
 
 json certificate_json(const Certificate& c) {
   const auto maybe = [](const std::optional<double>& x) { return x ? json_number(*x) : json(nullptr); };
   json j{{"message", c.message}};
-  switch (c.kind) {
-    case CertificateKind::dual_lp:
-      j["points"] = c.points;
-      j["residual_term"] = json_number(c.residual_term);
-      break;
-    case CertificateKind::family_scan:
-      j["family_s"] = maybe(c.family_s);
-      j["attained"] = c.attained;
-      break;
-    case CertificateKind::local:
-      j["evidence_starts"] = c.starts;
-      j["evidence_converged"] = c.starts_converged;
-      j["evidence_best"] = maybe(c.best_start);
-      j["evidence_worst"] = maybe(c.worst_start);
-      j["evidence_beats_optimum"] = c.beaten;
-      break;
+  if (const auto* d = std::get_if<DualLpCertificate>(&c.detail)) {
+    j["points"] = d->points;
+    j["residual_term"] = json_number(d->residual_term);
+  } else if (const auto* f = std::get_if<FamilyScanCertificate>(&c.detail)) {
+    j["family_s"] = json_number(f->s);
+    j["attained"] = f->attained;
+  } else if (const auto* e = std::get_if<LocalEvidence>(&c.detail)) {
+    j["evidence_starts"] = e->starts;
+    j["evidence_converged"] = e->starts_converged;
+    j["evidence_best"] = maybe(e->best_start);
+    j["evidence_worst"] = maybe(e->worst_start);
+    j["evidence_beats_optimum"] = e->beaten;
   }
   return j;
 }
@@ -199,7 +196,7 @@ json run_json(const OptimizeRun& run) {
           {"l2_to_square", json_number(run.l2_to_square)},
           {"gap_pi_over_2_minus_G_max", json_number(run.gap)},
           {"worst_violation", json_number(run.worst_violation)},
-          {"certificate", std::string(to_string(run.certificate.kind))},
+          {"certificate", std::string(to_string(run.certificate.kind()))},
           {"bound", run.certificate.bound ? json_number(*run.certificate.bound) : json(nullptr)},
           {"gap", run.certificate.gap ? json_number(*run.certificate.gap) : json(nullptr)},
           {"certificate_detail", certificate_json(run.certificate)},

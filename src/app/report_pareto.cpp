@@ -91,7 +91,7 @@ json pareto_json(const ParetoOutput& o) {
                       {"moments", moments_json({run.result.moments.G_max, run.result.moments.mean_G2})},
                       {"termination", std::string(to_string(run.result.summary.termination))},
                       {"optimal", run.optimal()},
-                      {"certificate", std::string(to_string(run.certificate.kind))},
+                      {"certificate", std::string(to_string(run.certificate.kind()))},
                       {"bound", run.certificate.bound ? json_number(*run.certificate.bound) : json(nullptr)},
                       {"gap", run.certificate.gap ? json_number(*run.certificate.gap) : json(nullptr)},
                       {"at_gmax_end", json_number(p.at_gmax_end)},
@@ -134,7 +134,7 @@ void pareto_csv_files(const ParetoOutput& o, int digits, std::vector<OutputFile>
     const double lim = l ? value_of(l->values, p.objective) : std::nan("");
     marks.field("optimum").field(std::string(to_string(p.objective))).integer(p.harmonics);
     marks.num(p.run.result.moments.G_max).num(p.run.result.moments.mean_G2).num(v).num(lim).num(std::abs(v - lim) / std::abs(lim));
-    marks.field(std::string(to_string(p.run.certificate.kind))).num(p.run.certificate.gap ? *p.run.certificate.gap : std::nan("")).end();
+    marks.field(std::string(to_string(p.run.certificate.kind()))).num(p.run.certificate.gap ? *p.run.certificate.gap : std::nan("")).end();
   }
   for (const auto& l : o.limits) {
     const double lim = value_of(l.values, from_string<ObjectiveKind>(l.label));
@@ -244,7 +244,7 @@ std::string pareto_console(const SceneResults& r) {
          << pad(has ? text_number(100.0 * gain(sv), 3) + " %" : "-", 11)
          << pad(has ? text_number(100.0 * gain(p.at_gmax_end), 3) + " %" : "-", 13)
          << pad(has ? text_number(100.0 * gain(p.at_g2_end), 3) + " %" : "-", 13)
-         << pad(std::string(to_string(p.run.certificate.kind)), 13)
+         << pad(std::string(to_string(p.run.certificate.kind())), 13)
          << (p.run.certificate.gap ? text_number(*p.run.certificate.gap, 2) : std::string("-"))
          << (p.run.optimal() ? "" : "  (" + std::string(to_string(p.run.result.summary.termination)) + ")") << "\n";
     }

@@ -43,7 +43,7 @@ json robust_json(const OptimizeOutput& o) {
                     {"smoothing_bound", json_number(r.robust.smoothing_bound)},
                     {"stages_run", r.robust.stages_run},
                     {"termination", std::string(to_string(res.summary.termination))},
-                    {"brief_report", res.summary.brief_report(false)},
+                    {"brief_report", res.summary.brief_report()},
                     {"b", json_numbers(res.b)},
                     {"scenario_values", json_numbers(r.robust.scenario_values)},
                     {"nominal_optimum", json_number(r.nominal_optimum)},

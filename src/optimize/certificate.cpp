@@ -10,6 +10,7 @@
 #include "quench/core/error.hpp"
 #include "quench/optimize/moment_front.hpp"
 #include "quench/core/quadrature.hpp"
+#include "quench/core/summary.hpp"
 #include "quench/model/waveform_constraints.hpp"
 
 namespace quench {
@@ -70,9 +71,9 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd& M, const Eigen::VectorXd& c) {
 constexpr double kNearlyActive = 1e-6;
 
 // The weak-duality bound Σ λ_i r_i + B Σ|ρ_k| (ρ = c − Σ λ_i a_i) with λ the nonnegative fit of c
-// on the constraint points `points`; sets cert's bound, points and residual term.
-void bound_on(const std::vector<ConstraintCut>& points, const std::vector<double>& c, double B,
-              const WaveformConstraints& constraints, Certificate& cert) {
+// on the constraint points `points`; returns the bound, with its points and residual term in `dual_lp`.
+double bound_on(const std::vector<ConstraintCut>& points, const std::vector<double>& c, double B,
+                const WaveformConstraints& constraints, DualLpCertificate& dual_lp) {
   const std::size_t K = c.size(), n = points.size();
   Eigen::MatrixXd M(static_cast<Eigen::Index>(K), static_cast<Eigen::Index>(n));
   std::vector<double> rhs(n), row(K);
@@ -85,9 +86,9 @@ void bound_on(const std::vector<ConstraintCut>& points, const std::vector<double
   const Eigen::VectorXd residual = n > 0 ? Eigen::VectorXd(cv - M * lambda) : Eigen::VectorXd(cv);
   double dual = 0.0;
   for (std::size_t i = 0; i < n; ++i) dual += lambda(static_cast<Eigen::Index>(i)) * rhs[i];
-  cert.residual_term = B * residual.lpNorm<1>();
-  cert.bound = dual + cert.residual_term;
-  cert.points = static_cast<int>(n);
+  dual_lp.residual_term = B * residual.lpNorm<1>();
+  dual_lp.points = static_cast<int>(n);
+  return dual + dual_lp.residual_term;
 }
 
 Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, double objective) {
@@ -105,6 +106,7 @@ Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, dou
   // tried and the lowest bound kept (all are valid).
   const ContinuumCheck check = check_continuum(b, o.constraints);
   Certificate best;
+  best.termination = CertificateTermination::bounded;
   for (double delta : {0.0, 1e-7, 1e-6, 1e-5, 1e-4}) {
     std::vector<ConstraintCut> points;
     auto add = [&](ConstraintFamily f, double t) {
@@ -119,15 +121,15 @@ Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, dou
       }
     for (ConstraintFamily f : constraint_families(o.constraints))
       for (double t : {0.0, 0.5 * pi}) add(f, t);
-    Certificate cert;
-    bound_on(points, c, B, o.constraints, cert);
-    if (!best.bound || *cert.bound < *best.bound) {
-      best = cert;
+    DualLpCertificate cert;
+    const double bound = bound_on(points, c, B, o.constraints, cert);
+    if (!best.bound || bound < *best.bound) {
+      best.bound = bound;
+      best.detail = cert;
       best.message = "weak LP duality on " + std::to_string(cert.points) + " nearly active constraint points (flanks " +
                      format_number(delta, 1) + "); fit residual term " + format_number(cert.residual_term, 3);
     }
   }
-  best.kind = CertificateKind::dual_lp;
   best.gap = *best.bound - objective;
   return best;
 }
@@ -145,17 +147,19 @@ Certificate family_scan(const OptimizerOptions& o, const Objective& objective, c
   const auto phi = [&](double s) { return objective.evaluate(rms_front_coefficients(K, s), {}); };
   const Extremum best = find_extremum(phi, 0.0, 1.0, false, options.scan_points);
   Certificate cert;
-  cert.kind = CertificateKind::family_scan;
-  cert.family_s = best.t;
+  cert.termination = CertificateTermination::bounded;
+  FamilyScanCertificate scan;
+  scan.s = best.t;
   cert.bound = objective.reported(best.value);
   cert.gap = objective.evaluate(b, {}) - best.value;  // both minimised: the gap in natural units
   const std::vector<double> member = rms_front_coefficients(K, best.t);
   const double violation =
       std::max(check_continuum(member, o.constraints).worst, finite_constraint_violation(member, o.constraints));
-  cert.attained = violation <= o.feasibility_tol;
+  scan.attained = violation <= o.feasibility_tol;
+  cert.detail = scan;
   cert.message = "best of the unit-rms front family at s = " + format_number(best.t, 6) + " (" +
                  std::to_string(options.scan_points) + "-point scan refined by Brent); " +
-                 (cert.attained ? "that member meets every constraint, so the bound is attained"
+                 (scan.attained ? "that member meets every constraint, so the bound is attained"
                                 : "that member violates the constraints by " + format_number(violation, 3) +
                                       ": the bound is a relaxation's and may be loose");
   return cert;
@@ -165,6 +169,7 @@ Certificate family_scan(const OptimizerOptions& o, const Objective& objective, c
 Certificate multistart_evidence(const OptimizerOptions& o, const ObjectiveContext& context, const Objective& objective,
                                 const std::vector<double>& b, const CertificateOptions& options) {
   Certificate cert;
+  LocalEvidence& ev = cert.detail.emplace<LocalEvidence>();
   const std::string why = "no global bound for " + std::string(to_string(o.objective)) + " under " +
                           std::string(to_string(o.constraints.normalisation)) + ": the optimum is local";
   if (options.evidence_starts == 0 || b.empty()) {
@@ -180,29 +185,40 @@ Certificate multistart_evidence(const OptimizerOptions& o, const ObjectiveContex
     q.seed = o.seed + 1000u + static_cast<unsigned>(i);
     if (q.algorithm == NloptAlgorithm::multistart) q.algorithm = NloptAlgorithm::slsqp;
     const OptimizationResult r = optimize_waveform(q, context);
-    ++cert.starts;
+    ++ev.starts;
     if (!r.optimal()) continue;
     const double v = objective.evaluate(r.b, {});
-    if (cert.starts_converged++ == 0) best = worst = v;
+    if (ev.starts_converged++ == 0) best = worst = v;
     best = std::min(best, v);
     worst = std::max(worst, v);
   }
-  std::string evidence = std::to_string(cert.starts) + " solves from random starts, " +
-                         std::to_string(cert.starts_converged) + " converged";
-  if (cert.starts_converged > 0) {
-    cert.best_start = objective.reported(best);
-    cert.worst_start = objective.reported(worst);
-    cert.beaten = best < at_b - 1e-9 * (1.0 + std::abs(at_b));
+  cert.termination = CertificateTermination::evidence;
+  std::string evidence = std::to_string(ev.starts) + " solves from random starts, " +
+                         std::to_string(ev.starts_converged) + " converged";
+  if (ev.starts_converged > 0) {
+    ev.best_start = objective.reported(best);
+    ev.worst_start = objective.reported(worst);
+    ev.beaten = best < at_b - 1e-9 * (1.0 + std::abs(at_b));
     evidence += "; their optima span " + format_number(worst - best, 3) +
-                (cert.beaten ? "; the best beats this optimum by " + format_number(at_b - best, 3) + ": it is not global"
-                             : "; none beats this optimum by more than 1e-9 relative (the best differs by " +
-                                   format_number(std::abs(best - at_b), 3) + ")");
+                (ev.beaten ? "; the best beats this optimum by " + format_number(at_b - best, 3) + ": it is not global"
+                           : "; none beats this optimum by more than 1e-9 relative (the best differs by " +
+                                 format_number(std::abs(best - at_b), 3) + ")");
   }
   cert.message = why + "; evidence: " + evidence;
   return cert;
 }
 
 }  // namespace
+
+CertificateKind Certificate::kind() const {
+  if (std::holds_alternative<DualLpCertificate>(detail)) return CertificateKind::dual_lp;
+  if (std::holds_alternative<FamilyScanCertificate>(detail)) return CertificateKind::family_scan;
+  return CertificateKind::local;
+}
+
+std::string Certificate::brief_report() const {
+  return brief_line("certificate (" + std::string(to_string(kind())) + ")", termination, message);
+}
 
 void CertificateOptions::validate() const {
   require(evidence_starts >= 0 && evidence_starts <= 1000, "evidence_starts", "must be in 0..1000");

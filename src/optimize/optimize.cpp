@@ -11,6 +11,7 @@
 
 #include "optimize_backend.hpp"
 #include "quench/core/error.hpp"
+#include "quench/core/summary.hpp"
 
 namespace quench {
 
@@ -75,14 +76,12 @@ void OptimizerOptions::validate() const {
   }
 }
 
-std::string OptimizerSummary::brief_report(bool with_times) const {
+std::string OptimizerSummary::brief_report() const {
   std::ostringstream s;
-  s << solver << ": " << to_string(termination) << " — " << message << "; " << exchange_rounds << " exchange round(s), "
+  s << brief_line(solver, termination, message) << "; " << exchange_rounds << " exchange round(s), "
     << cuts << " cuts, " << evaluations << " objective evaluations, worst continuum violation "
     << format_number(worst_violation, 3);
   if (peak_rescale != 1.0) s << ", peak projection x" << format_number(peak_rescale, 15);
-  if (with_times)
-    s << ", " << format_number(seconds, 3) << " s (" << format_number(objective_seconds, 3) << " s in the objective)";
   return s.str();
 }
 

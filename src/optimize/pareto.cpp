@@ -34,7 +34,7 @@ ParetoPoint measured(double parameter, std::vector<double> b, const WaveformCons
 ParetoPoint from_result(double parameter, const OptimizationResult& r, const WaveformConstraints& c) {
   ParetoPoint p = measured(parameter, r.b, c);
   p.termination = r.summary.termination;
-  p.message = r.summary.brief_report(false);
+  p.message = r.summary.brief_report();
   return p;
 }
 

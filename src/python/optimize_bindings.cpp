@@ -113,8 +113,9 @@ void bind_optimize(py::module_& m) {
                 .def_readonly("seconds", &Su::seconds, "wall time")
                 .def_readonly("objective_seconds", &Su::objective_seconds, "of which spent on the objective and its gradient")
                 .def_readonly("gradient", &Su::gradient, "how the objective's gradient was obtained")
-                .def("brief_report", &Su::brief_report, py::arg("with_times") = true,
-                     "One line: solver, termination, rounds, cuts, evaluations, violation and (with_times) wall time.");
+                .def("brief_report", &Su::brief_report,
+                     "One line: solver, termination, message, rounds, cuts, evaluations, violation (no wall time:\n"
+                     "that is `seconds`).");
   with_repr(su);
 
   using R = OptimizationResult;
@@ -143,21 +144,32 @@ void bind_optimize(py::module_& m) {
   with_repr(co);
   add_keyword_init(co, "CertificateOptions(**fields): C++ defaults for the fields not given.");
 
+  auto dl = py::class_<DualLpCertificate>(m, "DualLpCertificate", "The detail of a 'dual LP' certificate.")
+                .def_readonly("points", &DualLpCertificate::points, "constraint points carrying multipliers")
+                .def_readonly("residual_term", &DualLpCertificate::residual_term, "B sum |rho_k|, the part the fit leaves");
+  with_repr(dl);
+  auto fs = py::class_<FamilyScanCertificate>(m, "FamilyScanCertificate", "The detail of a 'family scan' certificate.")
+                .def_readonly("s", &FamilyScanCertificate::s, "s of the family's best member")
+                .def_readonly("attained", &FamilyScanCertificate::attained, "that member meets every constraint");
+  with_repr(fs);
+  using Ev = LocalEvidence;
+  auto ev = py::class_<Ev>(m, "LocalEvidence", "The detail of a 'local' certificate: multistart evidence, no bound.")
+                .def_readonly("starts", &Ev::starts, "evidence solves run")
+                .def_readonly("starts_converged", &Ev::starts_converged, "of which converged to a feasible point")
+                .def_readonly("best_start", &Ev::best_start, "best of those optima (natural sign)")
+                .def_readonly("worst_start", &Ev::worst_start, "worst of those optima (natural sign)")
+                .def_readonly("beaten", &Ev::beaten, "an evidence start beat the optimum by > 1e-9 relative");
+  with_repr(ev);
   using Ce = Certificate;
   auto ce = py::class_<Ce>(m, "Certificate", "A bound on the best value of the optimum's class, and the gap to it.")
-                .def_readonly("kind", &Ce::kind, "'dual LP', 'family scan' or 'local'")
+                .def_property_readonly("kind", &Ce::kind, "'dual LP', 'family scan' or 'local': which detail it holds")
                 .def_readonly("bound", &Ce::bound, "no waveform of the class does better (None for 'local')")
                 .def_readonly("gap", &Ce::gap, "|objective - bound| (None for 'local')")
-                .def_readonly("points", &Ce::points, "dual LP: constraint points carrying multipliers")
-                .def_readonly("residual_term", &Ce::residual_term, "dual LP: B sum |rho_k|")
-                .def_readonly("family_s", &Ce::family_s, "family scan: s of the family's best member")
-                .def_readonly("attained", &Ce::attained, "family scan: that member meets every constraint")
-                .def_readonly("starts", &Ce::starts, "local: evidence solves run")
-                .def_readonly("starts_converged", &Ce::starts_converged, "local: of which converged to a feasible point")
-                .def_readonly("best_start", &Ce::best_start, "local: best of those optima (natural sign)")
-                .def_readonly("worst_start", &Ce::worst_start, "local: worst of those optima (natural sign)")
-                .def_readonly("beaten", &Ce::beaten, "local: an evidence start beat the optimum by > 1e-9 relative")
-                .def_readonly("message", &Ce::message, "how the bound was obtained, or why there is none");
+                .def_readonly("termination", &Ce::termination,
+                              "'bounded' (bound and gap set), 'evidence' (multistart, no bound) or 'no_evidence'")
+                .def_readonly("message", &Ce::message, "how the bound was obtained, or why there is none")
+                .def_readonly("detail", &Ce::detail, "DualLpCertificate, FamilyScanCertificate or LocalEvidence")
+                .def("brief_report", &Ce::brief_report, "One line: kind, termination and message.");
   with_repr(ce);
   m.def("certify", &certify, py::arg("options"), py::arg("context"), py::arg("b"), py::arg("objective"),
         py::arg("certificate_options") = CertificateOptions{}, release,

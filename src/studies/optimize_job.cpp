@@ -153,7 +153,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
       CertificateOptions without_evidence = spec.certificate;
       without_evidence.evidence_starts = 0;
       row.other->certificate = certify(o, context, row.other->result.b, row.other->result.objective, without_evidence);
-      if (row.other->certificate.kind == CertificateKind::local)
+      if (row.other->certificate.kind() == CertificateKind::local)
         row.other->certificate.message = "local; see the " + std::string(to_string(spec.options.solver)) +
                                          " run's multistart evidence";
       row.solver_difference = std::abs(row.primary.result.objective - row.other->result.objective);

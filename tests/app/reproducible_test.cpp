@@ -43,10 +43,12 @@ TEST_CASE("app: timings leave result.json and the CSV files for timings.json", "
 TEST_CASE("app: the optimizer's one-line report in result.json leaves out its wall time", "[app][output][reproducible]") {
   quench::OptimizerSummary s;
   s.solver = "nlopt slsqp";
+  s.termination = quench::Termination::max_iterations;
+  s.message = "the evaluation limit";
   s.seconds = 0.25;
   s.objective_seconds = 0.125;
-  CHECK_THAT(s.brief_report(), Catch::EndsWith(", 0.25 s (0.125 s in the objective)"));
-  CHECK_THAT(s.brief_report(false), !Catch::Contains(" s (") && Catch::StartsWith("nlopt slsqp: "));
+  CHECK_THAT(s.brief_report(), !Catch::Contains("0.25") && !Catch::Contains("0.125") &&
+                                   Catch::StartsWith("nlopt slsqp: max_iterations — the evaluation limit; "));
 }
 
 TEST_CASE("app: re-running the committed fig9a scene reproduces its files byte for byte", "[app][cli][reproducible]") {

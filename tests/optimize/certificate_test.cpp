@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <random>
+#include <variant>
 
 #include "paper_system.hpp"
 #include "quench/optimize/certificate.hpp"
@@ -35,7 +36,13 @@ TEST_CASE("certificate: the dual-LP bound at K = 2 is the closed-form optimum sq
   const OptimizationResult r = optimize_waveform(o);
   REQUIRE(r.optimal());
   const Certificate c = certify(o, {}, r.b, r.objective);
-  REQUIRE(c.kind == CertificateKind::dual_lp);
+  REQUIRE(c.kind() == CertificateKind::dual_lp);
+  CHECK(c.termination == CertificateTermination::bounded);
+  const auto* dual = std::get_if<DualLpCertificate>(&c.detail);
+  REQUIRE(dual);
+  CHECK(dual->points >= 1);  // the touching point carries the multiplier
+  CHECK_THAT(c.message, Catch::Matchers::StartsWith("weak LP duality on " + std::to_string(dual->points) + " "));
+  CHECK_THAT(c.brief_report(), Catch::Matchers::StartsWith("certificate (dual LP): bounded — weak LP duality on "));
   REQUIRE(c.bound);
   CHECK(*c.bound >= std::sqrt(1.5) - 1e-14);  // a bound on the true optimum, so not below it
   CHECK(*c.bound <= std::sqrt(1.5) + 1e-9);
@@ -126,14 +133,17 @@ TEST_CASE("certificate: the family scan's bound is never beaten by random wavefo
     INFO(to_string(k) << ": " << r.summary.brief_report());
     REQUIRE(r.optimal());
     const Certificate c = certify(o, ctx, r.b, r.objective);
-    REQUIRE(c.kind == CertificateKind::family_scan);
+    REQUIRE(c.kind() == CertificateKind::family_scan);
+    CHECK(c.termination == CertificateTermination::bounded);
     REQUIRE(c.bound);
-    CHECK(c.attained);
+    const auto* scan = std::get_if<FamilyScanCertificate>(&c.detail);
+    REQUIRE(scan);
+    CHECK(scan->attained);
     // SLSQP's tolerances (x_tol_rel 1e-12) leave ~1e-13 relative in the objective
     CHECK(std::abs(*c.gap) <= 1e-12 * (1.0 + std::abs(r.objective)));
     CHECK(*c.gap >= -1e-14 * (1.0 + std::abs(r.objective)));
     const auto f = make_objective(k, ctx);
-    const double bound_minimised = f->evaluate(rms_front_coefficients(4, *c.family_s), {});
+    const double bound_minimised = f->evaluate(rms_front_coefficients(4, scan->s), {});
     std::mt19937 rng(11);
     std::normal_distribution<double> n01;
     int better = 0;
@@ -163,16 +173,26 @@ TEST_CASE("certificate: without a bound, local with multistart evidence", "[cert
   CertificateOptions opts;
   opts.evidence_starts = 6;
   const Certificate c = certify(o, {}, r.b, r.objective, opts);
-  CHECK(c.kind == CertificateKind::local);
+  CHECK(c.kind() == CertificateKind::local);
+  CHECK(c.termination == CertificateTermination::evidence);
   CHECK_FALSE(c.bound);
   CHECK_FALSE(c.gap);
-  CHECK(c.starts == 6);
-  REQUIRE(c.starts_converged >= 1);
-  CHECK_FALSE(c.beaten);
-  CHECK(*c.best_start <= r.objective * (1 + 1e-9));  // maximised: no start above the optimum
+  const auto& ev = std::get<LocalEvidence>(c.detail);
+  CHECK(ev.starts == 6);
+  REQUIRE(ev.starts_converged >= 1);
+  CHECK_FALSE(ev.beaten);
+  CHECK(*ev.best_start <= r.objective * (1 + 1e-9));  // maximised: no start above the optimum
   CHECK_THAT(c.message, Catch::Matchers::Contains("local"));
+  CHECK_THAT(c.brief_report(), Catch::Matchers::StartsWith("certificate (local): evidence — no global bound for g2"));
   opts.evidence_starts = 0;
-  CHECK(certify(o, {}, r.b, r.objective, opts).starts == 0);
+  const Certificate none = certify(o, {}, r.b, r.objective, opts);
+  CHECK(none.termination == CertificateTermination::no_evidence);
+  CHECK(std::get<LocalEvidence>(none.detail).starts == 0);
+  CHECK_THAT(none.message, Catch::Matchers::EndsWith("(no multistart evidence: evidence_starts = 0)"));
+  // no optimum to certify: no bound, no evidence, and the message says the optimum is local
+  const Certificate empty = certify(o, {}, {}, 0.0);
+  CHECK(empty.termination == CertificateTermination::no_evidence);
+  CHECK(empty.kind() == CertificateKind::local);
   opts.evidence_starts = -1;
   CHECK_THROWS_AS(certify(o, {}, r.b, r.objective, opts), InputError);
   CHECK(to_string(CertificateKind::dual_lp) == "dual LP");

@@ -31,9 +31,13 @@ def test_unit_peak_gmax_K2_and_its_certificate():
     assert options.objective == "gmax" and options.constraints.normalisation == "unit_peak"
     r = quench.optimize_waveform(options)
     assert r.optimal(), r.summary.brief_report()
+    assert r.summary.brief_report().startswith(r.summary.solver + ": converged — " + r.summary.message + "; ")
     assert r.objective == pytest.approx(np.sqrt(1.5), rel=OPTIMUM_REL)
     c = quench.certify(options, quench.ObjectiveContext(), r.b, r.objective)
     assert c.kind == "dual LP"
+    assert c.termination == "bounded"
+    assert isinstance(c.detail, quench.DualLpCertificate) and c.detail.points >= 1
+    assert c.brief_report() == "certificate (dual LP): bounded — " + c.message
     assert c.bound >= r.objective - GAP_ABS
     assert c.gap <= GAP_ABS
     # the waveform the optimum describes meets the unit peak on a dense scan

@@ -27,6 +27,7 @@ TEST_CASE("vocabulary: every library enum round-trips through its names", "[voca
   check_round_trip<AveragingMethod>("AveragingMethod");
   check_round_trip<BasinSampling>("BasinSampling");
   check_round_trip<CertificateKind>("CertificateKind");
+  check_round_trip<CertificateTermination>("CertificateTermination");
   check_round_trip<ConstraintFamily>("ConstraintFamily");
   check_round_trip<CrossingTermination>("CrossingTermination");
   check_round_trip<FloquetTermination>("FloquetTermination");

@@ -25,6 +25,7 @@
 // further solves from seeded random starts, their spread, and whether any beat the optimum.
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "quench/optimize/optimize.hpp"
@@ -49,23 +50,56 @@ struct CertificateOptions {
   void validate() const;  ///< throws InputError
 };
 
+/// How certify ended (Certificate::termination).
+enum class CertificateTermination {
+  bounded,      ///< a rigorous bound on the best of the class (dual LP, family scan): bound and gap are set
+  /// no bound, but multistart evidence ran (LocalEvidence: how many converged, whether one beat
+  /// the optimum)
+  evidence,
+  /// no bound and no evidence: no optimum to certify (b empty) or evidence_starts = 0
+  no_evidence,
+};
+template <>
+struct EnumNames<CertificateTermination> {
+  static constexpr std::array<std::pair<CertificateTermination, std::string_view>, 3> table{
+      {{CertificateTermination::bounded, "bounded"},
+       {CertificateTermination::evidence, "evidence"},
+       {CertificateTermination::no_evidence, "no_evidence"}}};
+};
+
+/// dual_lp: weak LP duality on the optimum's nearly active constraint points.
+struct DualLpCertificate {
+  int points = 0;              ///< constraint points carrying multipliers
+  double residual_term = 0.0;  ///< B Σ|ρ_k|, the part of the bound the fit leaves
+};
+/// family_scan: the best member of the unit-rms front family.
+struct FamilyScanCertificate {
+  double s = 0.0;         ///< the s of the family's best member
+  bool attained = false;  ///< that member meets every constraint of the problem
+};
+/// local: no bound; solves from seeded random starts as evidence.
+struct LocalEvidence {
+  int starts = 0;            ///< evidence solves run
+  int starts_converged = 0;  ///< of which converged to a feasible point
+  std::optional<double> best_start, worst_start;  ///< best and worst of those optima (natural sign)
+  bool beaten = false;       ///< an evidence start beat the optimum by more than 1e-9 relative
+};
+
+/// A certificate: the fields every kind has, and the kind's own in `detail` (the Summary
+/// contract of quench/core/summary.hpp: termination, message, brief_report()).
 struct Certificate {
-  CertificateKind kind = CertificateKind::local;
   /// In the objective's natural sign: no waveform of the class does better (exceeds it for a
   /// maximised objective such as gmax, falls below it for a minimised one). Absent for `local`.
   std::optional<double> bound;
   /// How far the optimum can be from the best of the class: |objective − bound| in the
   /// objective's units, ≥ 0 up to rounding; absent for `local`.
   std::optional<double> gap;
-  int points = 0;               ///< dual_lp: constraint points carrying multipliers
-  double residual_term = 0.0;   ///< dual_lp: B Σ|ρ_k|, the part of the bound the fit leaves
-  std::optional<double> family_s;  ///< family_scan: the s of the family's best member
-  bool attained = false;        ///< family_scan: that member meets every constraint of the problem
-  int starts = 0;               ///< local: evidence solves run
-  int starts_converged = 0;     ///< local: of which converged to a feasible point
-  std::optional<double> best_start, worst_start;  ///< local: best and worst of those optima (natural sign)
-  bool beaten = false;          ///< local: an evidence start beat the optimum by more than 1e-9 relative
-  std::string message;          ///< how the bound was obtained, or why there is none
+  CertificateTermination termination = CertificateTermination::no_evidence;
+  std::string message;  ///< how the bound was obtained, or why there is none
+  std::variant<DualLpCertificate, FamilyScanCertificate, LocalEvidence> detail{LocalEvidence{}};
+  CertificateKind kind() const;  ///< which alternative `detail` holds
+  /// "certificate (<kind>): <termination> — <message>".
+  std::string brief_report() const;
 };
 
 /// The certificate of an optimum b (its reported objective `objective`) of the problem `o`;

@@ -52,6 +52,7 @@ struct EnumNames<StartKind> {
        {StartKind::random, "random"}}};
 };
 
+/// How an optimisation ended (OptimizerSummary::termination): the optimiser's termination.
 enum class Termination {
   converged,               ///< solver reports convergence and the continuum check passes
   roundoff_limited,        ///< the solver stopped on rounding: feasible, but optimality is unproven
@@ -97,6 +98,7 @@ struct OptimizerOptions {
   void validate() const;                   ///< throws InputError
 };
 
+/// How an optimisation ended, with its counts (the Summary contract of quench/core/summary.hpp).
 struct OptimizerSummary {
   Termination termination = Termination::failed;
   std::string message;             ///< readable: the solver's own code and what it means
@@ -109,8 +111,10 @@ struct OptimizerSummary {
   double seconds = 0.0;            ///< wall time
   double objective_seconds = 0.0;  ///< of which spent evaluating the objective and its gradient
   std::string gradient;            ///< how the objective's gradient was obtained
-  /// One line: solver, termination, rounds, cuts, evaluations, violation and (with_times) wall time.
-  std::string brief_report(bool with_times = true) const;
+  /// One line: solver, termination, message, rounds, cuts, evaluations, violation, and the peak
+  /// projection when there was one. Never the wall times (seconds, objective_seconds), so that
+  /// result.json, which stores it, is reproducible.
+  std::string brief_report() const;
 };
 
 struct OptimizationResult {
