@@ -10,8 +10,8 @@
 // with B a bound on |b_k| over the class (unit peak and positivity: 0 ≤ g ≤ 1, so
 // |b_k| = |(2/π)∫₀^π g sin kt dt| ≤ 4/π; a coefficient bound c tightens it to min(4/π, c)).
 // The λ_i are the nonnegative least-squares fit of c on the optimum's nearly active constraint
-// points (NLopt L-BFGS with bounds λ ≥ 0), so the bound is rigorous whatever the fit's quality:
-// a poor fit only loosens it. No continuum check of dual feasibility is needed, since every
+// points (Lawson and Hanson's active-set NNLS, certificate.cpp), so the bound is rigorous
+// whatever the fit's quality: a poor fit only loosens it. No continuum check of dual feasibility is needed, since every
 // t_i is a constraint of the continuum problem.
 //
 // family_scan (gmax, g2, stribeck_area, full_quench under unit rms): each is a function of
