@@ -268,7 +268,9 @@ class Integrator {
 
   // One trial step of the slip phase, accepted or rejected; an accepted step that holds an event
   // ends on it. False: the run ends.
-  bool slip_step() {
+  // Inlined into the run loop: a call per step cost the default run (DOP853, 1e-10) several
+  // per cent of its wall time, for steps of ~500 ns.
+  [[gnu::always_inline]] bool slip_step() {
     const double sign = phase_ == Phase::slip_positive ? 1.0 : -1.0;
     // the stepper works in the offset τ from t (see Rhs)
     auto rhs = [this, &friction = f_.friction(sign)](double tau, const Vec& z, Vec& dz) { f_(tau, z, friction, dz); };
@@ -302,7 +304,7 @@ class Integrator {
   // missed, however short. A slip that starts at w = 0 must first rise before a return to zero
   // counts. A step without an event goes to the observer whole.
   template <class StepRhs>
-  std::optional<double> locate_event(const StepRhs& rhs, double sign, double hh) {
+  [[gnu::always_inline]] std::optional<double> locate_event(const StepRhs& rhs, double sign, double hh) {
     if (!obs_ && screen_.excludes_event(stepper_, sign, m_.v0, hh)) return std::nullopt;
     const auto dense = stepper_.dense(rhs);
     screen_.learn(dense, hh);
