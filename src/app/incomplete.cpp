@@ -31,6 +31,8 @@ std::string stop_key(SimTermination s) {
   }
 }
 
+}  // namespace
+
 void simulate_notices(const SceneResults& r, Notices& notices) {
   const SimulateOutput& out = *r.simulate;
   // the runs themselves, one notice per status
@@ -93,25 +95,6 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
                                     g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
 }
 
-/// `section` is "verify" or "optimize.verify".
-void convergence_notices(const ConvergenceOutput& out, const std::string& section, Notices& notices) {
-  std::size_t points = 0, probes = 0;
-  std::vector<double> R_T;
-  for (const auto& p : out.points)
-    if (!p.stopped_a_T.empty()) {
-      ++points;
-      probes += p.stopped_a_T.size();
-      R_T.push_back(p.R_T);
-    }
-  if (points == 0) return;
-  std::sort(R_T.begin(), R_T.end());
-  R_T.erase(std::unique(R_T.begin(), R_T.end()), R_T.end());
-  notices.mark_incomplete(section + ".integrator",
-                          std::to_string(probes) + " growth-rate runs stopped before their duration in " + std::to_string(points) +
-                              " of " + std::to_string(out.points.size()) + " searches (R_T = " + value_list_text(R_T) +
-                              "): their simulated unstable a_T sets, and the errors and orders built on them, are undecided");
-}
-
 void basin_notices(const SceneResults& r, Notices& notices) {
   const BasinOutput& out = *r.basin;
   const std::size_t n = r.scene.basin->options.count();
@@ -142,28 +125,6 @@ void basin_notices(const SceneResults& r, Notices& notices) {
                                              " cells (basin_map.csv column stopped): undecided, neither reached nor not");
 }
 
-/// Why a run is not optimal, in one line.
-std::string not_optimal_text(const OptimizeRun& run) {
-  const OptimizerSummary& s = run.result.summary;
-  if (run.result.optimal() && run.below_unit_peak)
-    return "peaks at " + g(run.result.moments.peak) + ", not 1: not the unit-peak optimum its label says";
-  if (run.result.optimal() && run.worse_than_sine) return "converged by the solver, but worse than the exact sine";
-  return std::string(to_string(s.termination)) + ": " + s.message;
-}
-
-void optimize_notices(const OptimizeOutput& out, Notices& notices) {
-  for (const auto& row : out.rows) {
-    const std::string K = "K = " + std::to_string(row.harmonics) + " (";
-    if (!row.primary.optimal())
-      notices.mark_incomplete("optimize", K + std::string(to_string(row.primary.solver)) + "): " + not_optimal_text(row.primary));
-    // the comparison only checks the primary run: its failure leaves the answer standing
-    if (row.other && !row.other->optimal())
-      notices.warn("optimize.compare_solver",
-                   K + std::string(to_string(row.other->solver)) + " comparison): " + not_optimal_text(*row.other));
-  }
-}
-
-}  // namespace
 
 std::string value_list_text(const std::vector<double>& v) {
   if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
@@ -191,17 +152,6 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
                     std::string(to_string(s.termination)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
                     intervals_text({s.bracket}, 5));
   return out;
-}
-
-void collect_incomplete(const SceneResults& results, Notices& notices) {
-  if (results.simulate) {
-    simulate_notices(results, notices);
-    floquet_notices(*results.simulate, notices);
-  }
-  if (results.basin) basin_notices(results, notices);
-  if (results.verify) convergence_notices(*results.verify, "verify", notices);
-  if (results.optimize && results.optimize->verify) convergence_notices(*results.optimize->verify, "optimize.verify", notices);
-  if (results.optimize) optimize_notices(*results.optimize, notices);
 }
 
 }  // namespace quench::app

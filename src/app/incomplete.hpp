@@ -17,7 +17,10 @@ std::string stopped_grid_text(const SimSweep& sweep, bool growth);
 /// One line per bisection that ended on a run stopped early: where, why, the bracket left.
 std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep);
 
-/// Adds a notices.mark_incomplete for every incomplete part of `results`.
-void collect_incomplete(const SceneResults& results, Notices& notices);
+/// The incomplete parts of [simulate] (runs stopped early, sweeps undecided there) and of its
+/// Floquet outputs (orbits not found), and of [basin] (runs stopped before t_end).
+void simulate_notices(const SceneResults& results, Notices& notices);
+void floquet_notices(const SimulateOutput& output, Notices& notices);
+void basin_notices(const SceneResults& results, Notices& notices);
 
 }  // namespace quench::app

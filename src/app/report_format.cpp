@@ -44,3 +44,48 @@ std::string intervals_text(const std::vector<Interval>& v, int precision) {
 }
 
 }  // namespace quench::app
+
+namespace quench::app {
+
+std::string fixed_text(int precision, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", precision, x);
+  return buf;
+}
+std::string general_text(int precision, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, x);
+  return buf;
+}
+std::string sci_text(int precision, double x) {
+  if (!std::isfinite(x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", precision, x);
+  return buf;
+}
+
+std::size_t label_width(const SceneResults& r) {
+  std::size_t w = 8;
+  for (const auto& info : r.waveforms) w = std::max(w, info.spec.label.size() + 2);
+  return w;
+}
+
+nlohmann::json json_range(const Range& r) { return nlohmann::json::array({json_number(r[0]), json_number(r[1])}); }
+
+nlohmann::json moments_json(const WaveformMoments& m) {
+  return {{"G_max", json_number(m.G_max)}, {"mean_G2", json_number(m.mean_G2)}, {"peak", json_number(m.peak)},
+          {"rms", json_number(m.rms)}};
+}
+
+void put_maybe(nlohmann::json& j, const std::string& key, const MaybeValue& m) {
+  if (m.value) {
+    j[key] = json_number(*m.value);
+  } else {
+    j[key] = nullptr;
+    j[key + "_reason"] = m.reason;
+  }
+}
+
+std::string scene_title(const SceneResults& r) { return r.scene.title.empty() ? r.scene.name : r.scene.title; }
+
+}  // namespace quench::app

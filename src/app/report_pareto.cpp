@@ -40,7 +40,7 @@ const ParetoMark& best_shape(const ParetoOutput& o, ObjectiveKind k) {
   return *best;
 }
 
-json moments_json(MomentPair m) { return {{"G_max", json_number(m.G_max)}, {"mean_G2", json_number(m.mean_G2)}}; }
+json pair_json(MomentPair m) { return {{"G_max", json_number(m.G_max)}, {"mean_G2", json_number(m.mean_G2)}}; }
 
 json values_json(const std::vector<std::pair<ObjectiveKind, double>>& values) {
   json j = json::object();
@@ -48,7 +48,7 @@ json values_json(const std::vector<std::pair<ObjectiveKind, double>>& values) {
   return j;
 }
 
-json mark_json(const ParetoMark& m) { return {{"label", m.label}, {"moments", moments_json(m.moments)}, {"values", values_json(m.values)}}; }
+json mark_json(const ParetoMark& m) { return {{"label", m.label}, {"moments", pair_json(m.moments)}, {"values", values_json(m.values)}}; }
 
 json front_json(const ParetoFront& f) {
   json stretches = json::array();
@@ -88,7 +88,7 @@ json pareto_json(const ParetoOutput& o) {
     optima.push_back({{"objective", std::string(to_string(p.objective))},
                       {"harmonics", p.harmonics},
                       {"value", run.result.b.empty() ? json(nullptr) : json_number(run.result.objective)},
-                      {"moments", moments_json({run.result.moments.G_max, run.result.moments.mean_G2})},
+                      {"moments", pair_json({run.result.moments.G_max, run.result.moments.mean_G2})},
                       {"termination", std::string(to_string(run.result.summary.termination))},
                       {"optimal", run.optimal()},
                       {"certificate", std::string(to_string(run.certificate.kind()))},

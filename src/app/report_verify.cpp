@@ -204,4 +204,23 @@ std::string convergence_console(const ConvergenceOutput& out, const std::string&
   return os.str();
 }
 
+/// `section` is "verify" or "optimize.verify".
+void convergence_incomplete(const ConvergenceOutput& out, const std::string& section, Notices& notices) {
+  std::size_t points = 0, probes = 0;
+  std::vector<double> R_T;
+  for (const auto& p : out.points)
+    if (!p.stopped_a_T.empty()) {
+      ++points;
+      probes += p.stopped_a_T.size();
+      R_T.push_back(p.R_T);
+    }
+  if (points == 0) return;
+  std::sort(R_T.begin(), R_T.end());
+  R_T.erase(std::unique(R_T.begin(), R_T.end()), R_T.end());
+  notices.mark_incomplete(section + ".integrator",
+                          std::to_string(probes) + " growth-rate runs stopped before their duration in " + std::to_string(points) +
+                              " of " + std::to_string(out.points.size()) + " searches (R_T = " + value_list_text(R_T) +
+                              "): their simulated unstable a_T sets, and the errors and orders built on them, are undecided");
+}
+
 }  // namespace quench::app

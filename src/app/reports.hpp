@@ -91,6 +91,8 @@ void convergence_plot(const SceneResults& r, const ConvergenceOutput& out, const
                       const std::string& title, std::vector<PlotScript>& scripts);
 /// Console lines: each point's intervals, then each end's errors and order.
 std::string convergence_console(const ConvergenceOutput& out, const std::string& heading);
+/// Marks the searches with growth-rate runs stopped early (`section`: "verify" or "optimize.verify").
+void convergence_incomplete(const ConvergenceOutput& out, const std::string& section, Notices& notices);
 /// The integrator options as result.json shows them (also [simulate]'s).
 nlohmann::json integrator_json(const IntegratorOptions& options);
 /// A long-run verdict (long_run.hpp) with what it saw, and the classifier's options, as
@@ -164,6 +166,19 @@ std::string intervals_text(const std::vector<Interval>& v, int precision);
 /// Shortest round-trip text of a double for CSV files ("" for a non-finite value); with
 /// `digits` > 0, rounded to that many significant digits instead.
 std::string csv_number(double x, int digits = 0);
+/// Console number texts: printf's %.{p}f, %.{p}g and %.{p}e (the last "-" when not finite).
+std::string fixed_text(int precision, double x);
+std::string general_text(int precision, double x);
+std::string sci_text(int precision, double x);
+/// Column width of the waveform labels in the console summary.
+std::size_t label_width(const SceneResults& results);
+/// [lo, hi] and a waveform's moments as result.json shows them.
+nlohmann::json json_range(const Range& r);
+nlohmann::json moments_json(const WaveformMoments& m);
+/// A value or its absence: key = number, or key = null with key_reason.
+void put_maybe(nlohmann::json& j, const std::string& key, const MaybeValue& m);
+/// The scene's title, or its name when it has none (plot titles).
+std::string scene_title(const SceneResults& r);
 /// A gnuplot single-quoted string literal ('' escapes a quote, newlines become spaces).
 std::string gnuplot_quote(const std::string& s);
 

@@ -167,6 +167,23 @@ class Section {
     return std::vector<double>{to_number(k, *n)};
   }
 
+  /// An integer or an array of integers.
+  std::optional<std::vector<int>> integer_list(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    if (n->is_array()) return integers(k);
+    return std::vector<int>{to_int(k, *n)};
+  }
+
+  /// Any integer (64 bits).
+  std::optional<std::int64_t> int64(const std::string& k) const {
+    const toml::node* n = node(k);
+    if (!n) return std::nullopt;
+    auto i = n->as_integer();
+    if (!i) wrong_type(k, "an integer", *n);
+    return i->get();
+  }
+
   /// A string or an array of strings.
   std::optional<std::vector<std::string>> string_list(const std::string& k) const {
     const toml::node* n = node(k);
@@ -201,8 +218,13 @@ class Section {
     fail(k, unknown_name_message("value", *s, names));
   }
 
+  /// The sub-table [path.k] as a Section (k must name a table: check with sub_table first).
+  Section child(const std::string& k) const { return Section(*sub_table(k), key(k), scene_); }
+
   const toml::table& table() const { return table_; }
   const std::string& path() const { return path_; }
+  /// The scene being read (the key lines recorded so far, its file).
+  const Scene& scene() const { return scene_; }
 
  private:
   const toml::table& table_;

@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/scene_sections.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {
@@ -16,7 +17,7 @@ Command add_check_command(CLI::App& parent) {
             for (std::size_t i = 0; i < scene.waveforms.size(); ++i)
               std::cout << (i ? ", " : "") << scene.waveforms[i].label;
             std::cout << "); outputs: ";
-            const auto sections = scene.output_sections();
+            const auto sections = app::output_sections(scene);
             for (std::size_t i = 0; i < sections.size(); ++i) std::cout << (i ? ", " : "") << sections[i];
             std::cout << "\n";
             return 0;

@@ -55,23 +55,6 @@ SourceRef Scene::where(const std::string& key) const {
   return {file, 0};
 }
 
-std::vector<std::string> Scene::output_sections() const {
-  std::vector<std::string> out;
-  if (table) out.emplace_back("table");
-  if (friction_curves) out.emplace_back("friction_curves");
-  if (thresholds) out.emplace_back("thresholds");
-  if (intervals) out.emplace_back("intervals");
-  if (points) out.emplace_back("points");
-  if (map) out.emplace_back("map");
-  if (optimize) out.emplace_back("optimize");
-  if (pareto) out.emplace_back("pareto");
-  if (simulate) out.emplace_back("simulate");
-  if (verify) out.emplace_back("verify");
-  if (basin) out.emplace_back("basin");
-  for (const auto& entry : registered) out.push_back(entry.first);
-  return out;
-}
-
 Scene default_scene(const std::string& name) {
   Scene scene;
   scene.name = name;

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/scene_sections.hpp"
+
 #include <algorithm>
 
 #include "app/reports.hpp"
@@ -37,7 +39,7 @@ TEST_CASE("app: a [basin] scene parses with every default filled in", "[app][bas
   TempDir dir;
   const Scene s = parse(dir, system_text + basin_head);
   REQUIRE(s.basin);
-  CHECK(s.output_sections() == std::vector<std::string>{"basin"});
+  CHECK(output_sections(s) == std::vector<std::string>{"basin"});
   const BasinOptions& o = s.basin->options;
   CHECK(s.basin->v0 == 1.5);
   CHECK(!s.basin->waveform);

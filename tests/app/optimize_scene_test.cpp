@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/scene_sections.hpp"
+
 #include <algorithm>
 
 #include "app/reports.hpp"
@@ -25,7 +27,7 @@ TEST_CASE("app: an [optimize] scene without waveforms parses with defaults fille
   const Scene s = parse_scene_file(write_file(dir / "opt.toml", "[optimize]\n"));
   REQUIRE(s.optimize);
   CHECK(s.waveforms.empty());
-  CHECK(s.output_sections() == std::vector<std::string>{"optimize"});
+  CHECK(output_sections(s) == std::vector<std::string>{"optimize"});
   const OptimizeSpec& o = *s.optimize;
   const OptimizerOptions defaults;
   CHECK(o.harmonics == std::vector<int>{defaults.harmonics});

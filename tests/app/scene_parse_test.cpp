@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/scene_sections.hpp"
+
 #include "app/scene_parse.hpp"
 #include "app_test_util.hpp"
 
@@ -43,7 +45,7 @@ TEST_CASE("app: a minimal scene parses with every default filled in", "[app][sce
   CHECK(s.table->series_harmonics.empty());
   CHECK_FALSE(s.map.has_value());
   CHECK_FALSE(s.friction_curves.has_value());
-  CHECK(s.output_sections() == std::vector<std::string>{"table"});
+  CHECK(output_sections(s) == std::vector<std::string>{"table"});
 }
 
 TEST_CASE("app: a full scene resolves a_T_over_v_m, labels and law parameters", "[app][scene]") {

@@ -1,12 +1,16 @@
 // The section registry (app/scene_sections.hpp) through its one registered example,
 // [damping_margin]: parsed from its key table, run by run_scene, reported in result.json and CSV,
 // documented in docs/scene-reference.md.
+#include <set>
+#include <sstream>
+
 #include <catch2/catch.hpp>
 
 #include "app/run_scene.hpp"
 #include "app/reports.hpp"
 #include "app/scene_parse.hpp"
 #include "app/scene_sections.hpp"
+#include "app/input_tables.hpp"
 #include "app_test_util.hpp"
 #include "quench/model/friction.hpp"
 #include "quench/averaging/stability.hpp"
@@ -36,7 +40,7 @@ at = [[0.0, 0.05], [0.0, 0.3], [0.08, 0.05], [0.3, 0.05]]
 
 TEST_CASE("app: [damping_margin] at a_T = 0 is the undithered law's own criterion", "[app][sections]") {
   const Scene scene = parse_scene_string(margin_scene, "margin.toml");
-  REQUIRE(scene.output_sections() == std::vector<std::string>{"damping_margin"});
+  REQUIRE(output_sections(scene) == std::vector<std::string>{"damping_margin"});
   const SceneResults r = run_scene(scene);
   const nlohmann::json rows = results_json(r)["outputs"]["damping_margin"];
   REQUIRE(rows.size() == 4);
@@ -84,6 +88,98 @@ TEST_CASE("app: docs/scene-reference.md is what the key tables generate", "[app]
   for (const auto& m : section_modules()) {
     CHECK(find_section_module(m.name) == &m);
     CHECK_FALSE(m.summary.empty());
-    for (const auto& k : m.keys) CHECK_FALSE(k.doc.empty());
+    REQUIRE_FALSE(m.tables.empty());
+    CHECK(m.tables.front().path == m.name);
+    for (const auto& t : m.tables)
+      for (const auto& k : t.keys) {
+        INFO(t.path << "." << k.name);
+        CHECK_FALSE(k.doc.empty());
+        CHECK_FALSE(k.type.empty());
+        CHECK_FALSE(k.default_value.empty());
+      }
+  }
+}
+
+namespace {
+
+/// The names after "(valid: " in an unknown-key message.
+std::set<std::string> valid_names(const std::string& message) {
+  const auto at = message.find("(valid: ");
+  if (at == std::string::npos) return {};
+  const auto end = message.find(')', at);
+  std::set<std::string> names;
+  std::stringstream list(message.substr(at + 8, end - at - 8));
+  for (std::string name; std::getline(list, name, ',');) names.insert(name.substr(name.find_first_not_of(' ')));
+  return names;
+}
+
+/// Every table the scene reference documents, as (TOML header, key names, the [friction] law).
+struct DocumentedTable {
+  std::string header, law;
+  std::set<std::string> keys;
+};
+std::vector<DocumentedTable> documented_tables() {
+  std::vector<TableDoc> docs;
+  for (const auto& t : input_tables()) docs.insert(docs.end(), t.tables.begin(), t.tables.end());
+  for (const auto& m : section_modules()) docs.insert(docs.end(), m.tables.begin(), m.tables.end());
+  std::vector<DocumentedTable> out;
+  for (const auto& d : docs) {
+    DocumentedTable t{"[" + d.path + "]", "", {}};
+    for (const auto& k : d.keys) t.keys.insert(k.name);
+    if (d.path == "friction") t.law = d.summary.substr(7, d.summary.find('"', 7) - 7);  // summary: law = "name": ...
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("app: the scene reference lists exactly the keys the parser accepts, table by table", "[app][sections]") {
+  // For each documented table, a scene with one unknown key in it: the parser must refuse that key
+  // and name as valid exactly the keys the reference documents, so a key cannot be accepted without
+  // being documented, nor documented without being accepted.
+  TempDir dir;
+  const auto tables = documented_tables();
+  CHECK(tables.size() >= 34);  // 6 input tables (2 friction laws), 12 sections, 16 sub-tables
+  for (const auto& t : tables) {
+    INFO(t.header << (t.law.empty() ? "" : " law " + t.law));
+    std::string text = t.header + "\n";
+    if (!t.law.empty()) text += "law = \"" + t.law + "\"\n";
+    if (t.header == "[[waveform]]") text += "shape = \"sine\"\n";
+    text += "zz_not_a_key = 1\n";
+    const std::string message = scene_parse_error(dir, text);
+    CHECK_THAT(message, Catch::Contains("zz_not_a_key") && Catch::Contains("unknown key"));
+    CHECK(valid_names(message) == t.keys);
+  }
+}
+
+TEST_CASE("app: every registered section runs end to end from its example", "[app][sections]") {
+  // Parse, run, result.json, CSV, a file:line:key error and the reference, for each module.
+  TempDir dir;
+  const std::string reference = scene_reference_markdown();
+  for (const auto& m : section_modules()) {
+    INFO("[" << m.name << "]");
+    const std::string head = "[[waveform]]\nshape = \"sine\"\nlabel = \"sine\"\n\n";
+    const Scene scene = parse_scene_string(head + m.example, "example.toml");
+    CHECK(output_sections(scene) == std::vector<std::string>{m.name});
+    const SceneResults r = run_scene(scene);
+    const nlohmann::json j = results_json(r);
+    CHECK(j["inputs"].contains(m.name));
+    CHECK(j["outputs"].contains(m.name));
+    std::vector<OutputFile> files;
+    m.csv_files(r, files);
+    for (const auto& f : files) {
+      INFO(f.name);
+      std::stringstream lines(f.content);
+      std::string header, line;
+      REQUIRE(std::getline(lines, header));
+      const auto columns = std::count(header.begin(), header.end(), ',');
+      while (std::getline(lines, line)) CHECK(std::count(line.begin(), line.end(), ',') == columns);
+      CHECK(f.content.find("nan") == std::string::npos);
+    }
+    CHECK(reference.find("\n## [" + m.name + "]\n") != std::string::npos);
+    // The example's own table with one key too many: refused at its file, line and key.
+    const std::string bad = head + "[" + m.name + "]\nzz_not_a_key = 1\n";
+    CHECK_THAT(scene_parse_error(dir, bad), Catch::Contains("scene.toml:6") && Catch::Contains(m.name + ".zz_not_a_key"));
   }
 }

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/scene_sections.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -30,7 +32,7 @@ TEST_CASE("app: a [simulate] scene parses with defaults filled in", "[app][simul
   TempDir dir;
   const Scene s = parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n");
   REQUIRE(s.simulate);
-  CHECK(s.output_sections() == std::vector<std::string>{"simulate"});
+  CHECK(output_sections(s) == std::vector<std::string>{"simulate"});
   const SimulateSpec& sim = *s.simulate;
   CHECK(sim.effects == std::vector<SimEffect>{SimEffect::damping, SimEffect::friction, SimEffect::tangential_dither});
   CHECK(sim.t_end == 500.0);

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/scene_sections.hpp"
+
 #include <cmath>
 
 #include "app/reports.hpp"
@@ -27,7 +29,7 @@ TEST_CASE("app: a [verify] scene parses with every default filled in", "[app][ve
   TempDir dir;
   const Scene s = parse(dir, decreasing_sine + "[[waveform]]\nshape = \"square\"\n\n[verify]\nv0 = 1.0\n");
   REQUIRE(s.verify);
-  CHECK(s.output_sections() == std::vector<std::string>{"verify"});
+  CHECK(output_sections(s) == std::vector<std::string>{"verify"});
   const ConvergenceSpec& v = *s.verify;
   CHECK(v.waveforms == std::vector<std::string>{"sine", "square"});  // every [[waveform]]
   CHECK(v.v0 == std::vector<double>{1.0});

@@ -27,7 +27,7 @@ TEST_CASE("a default scene with one waveform validates, and validation keeps it 
   Scene s = one_sine_scene();
   REQUIRE_NOTHROW(validate_scene(s));
   CHECK(s.friction.law == "stribeck");
-  CHECK(s.output_sections().empty());  // no outputs asked for: nothing to compute
+  CHECK((!s.table && !s.map && !s.optimize && !s.simulate && s.registered.empty()));  // no outputs asked for
 }
 
 TEST_CASE("a bad value is a SceneError at its key, on the line the parser recorded", "[scene]") {

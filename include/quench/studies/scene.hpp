@@ -116,7 +116,7 @@ struct TableSpec {
 
 struct FrictionCurvesSpec {
   bool a_T_given_over_v_m = true;     ///< the scene used a_T_over_v_m (else a_T)
-  std::vector<double> a_T_over_v_m;   ///< as given (empty when a_T was given)
+  std::vector<double> a_T_over_v_m{0.0, 0.25, 0.5, 0.75, 1.0};  ///< as given (empty when a_T was given)
   std::vector<double> a_T;            ///< resolved dither strengths
   Range v_range{-0.6, 0.6};
   int points = 601;
@@ -319,8 +319,8 @@ struct Scene {
   std::optional<SimulateSpec> simulate;
   std::optional<ConvergenceSpec> verify;  ///< [verify]
   std::optional<BasinSpec> basin;         ///< [basin]
-  /// Sections added as modules through the app's registry (app/scene_sections.hpp), in registry
-  /// order: (name, spec), the spec of the module's own type (opaque here).
+  /// Sections whose spec type only their app module knows (app/scene_sections.hpp,
+  /// registered_slots): (name, spec), in the order they were read.
   std::vector<std::pair<std::string, std::any>> registered;
   /// Line of every key and section read ("system.zeta", "waveform[1].b", "map"): lets errors
   /// found later (while computing) point at the file position.
@@ -328,8 +328,6 @@ struct Scene {
 
   /// Where a dotted key is: its own line, else its section's, else the file alone.
   SourceRef where(const std::string& key) const;
-  /// Names of the output sections present, in schema order.
-  std::vector<std::string> output_sections() const;
 };
 
 /// A scene with the defaults of every always-present section (system, friction, averaging,

@@ -29,7 +29,7 @@ struct DampingMarginRow {
 };
 using DampingMarginOutput = std::vector<DampingMarginRow>;
 
-DampingMarginOutput run(const Scene& scene, const DampingMarginSpec& spec, const BuiltScene& built) {
+DampingMarginOutput run(const Scene& scene, const DampingMarginSpec& spec, BuiltScene& built, SceneResults&, const RunContext&) {
   DampingMarginOutput out;
   for (std::size_t w = 0; w < built.waveforms.size(); ++w)
     for (const auto& [a_T, v0] : spec.at) {
@@ -48,26 +48,28 @@ DampingMarginOutput run(const Scene& scene, const DampingMarginSpec& spec, const
 SectionModule damping_margin_section() {
   TypedSection<DampingMarginSpec, DampingMarginOutput> s;
   s.name = "damping_margin";
+  s.example = "[damping_margin]\nat = [[0.05, 0.1]]\n";
   s.summary =
       "The critical damping ratio zeta_c = -F mu_bar'(v0)/2 of steady sliding at each (a_T, v0) point, for every "
       "waveform, and the scene's margin zeta - zeta_c (= D/2; > 0 is stable). Writes damping_margin.csv.";
   s.keys = {scene_key<DampingMarginSpec>("at", [](DampingMarginSpec& d) -> auto& { return d.at; },
                                          "(a_T, v0) points: dither strength a_T >= 0 and belt speed v0 > 0")};
-  s.check = [](const Section& sec, const Scene&, DampingMarginSpec& spec) {
+  s.check = [](const Section& sec, DampingMarginSpec& spec) {
     if (spec.at.empty()) sec.fail("at", "missing: give at least one [a_T, v0] point");
     for (const auto& [a_T, v0] : spec.at)
       if (!(a_T >= 0.0) || !(v0 > 0.0))
         sec.fail("at", "needs a_T >= 0 and v0 > 0, got [" + scene_number(a_T) + ", " + scene_number(v0) + "]");
   };
+  s.slots = registered_slots<DampingMarginSpec, DampingMarginOutput>(s.name);
   s.run = run;
-  s.outputs_json = [](const DampingMarginOutput& rows) {
+  s.outputs_json = [](const DampingMarginOutput& rows, const SceneResults&) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"waveform", r.waveform}, {"a_T", r.a_T}, {"v0", r.v0}, {"mu_bar", r.mu_bar}, {"slope", r.slope},
                    {"zeta_crit", r.zeta_crit}, {"margin", r.margin}, {"stable", r.margin > 0.0}});
     return j;
   };
-  s.csv_files = [](const DampingMarginOutput& rows, std::vector<OutputFile>& files) {
+  s.csv_files = [](const DampingMarginOutput& rows, const SceneResults&, std::vector<OutputFile>& files) {
     Csv csv("waveform,a_T,v0,mu_bar,slope,zeta_crit,margin");
     for (const auto& r : rows) {
       csv.field(r.waveform).num(r.a_T).num(r.v0).num(r.mu_bar).num(r.slope).num(r.zeta_crit).num(r.margin);
@@ -75,7 +77,7 @@ SectionModule damping_margin_section() {
     }
     files.push_back({"damping_margin.csv", csv.take()});
   };
-  s.console = [](const DampingMarginOutput& rows) {
+  s.console = [](const DampingMarginOutput& rows, const SceneResults&) {
     std::string text = "damping margin (zeta_c = -F mu_bar'/2; margin = zeta - zeta_c, > 0 stable):\n";
     char line[200];
     for (const auto& r : rows) {

@@ -1,0 +1,67 @@
+#pragma once
+// The constants and step counts behind a scene's cost estimate (cost_estimate.hpp), shared by the
+// sections' estimates. Measured on the development machine (Release build; docs/guide/scenes.md,
+// "Long runs"); rough by design (a factor of a few).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/cost_estimate.hpp"
+#include "app/scene_parse.hpp"
+
+namespace quench::app::cost_model {
+
+inline constexpr double seconds_per_map_cell = 1.2e-6;    // D at one (a_T, v0), closed-form kernels
+inline constexpr double seconds_per_boundary = 1.0e-4;    // unstable_v0 at one a_T
+inline constexpr double seconds_per_harmonic2 = 1.4e-7;   // a K-harmonic waveform's moments (time ∝ K²)
+inline constexpr double seconds_per_step = 2.0e-6;        // one integrator step with its observers
+inline constexpr double seconds_per_bare_step = 0.4e-6;   // one step of a run that only reports its end
+inline constexpr double seconds_per_basin_step = 0.5e-6;  // basin runs carry only the long-run observer
+inline constexpr double steps_per_time_dithered = 5.5;    // per unit time and unit R_T (steps follow the dither)
+inline constexpr double steps_per_time_undithered = 5.5;  // per unit time
+inline constexpr double bytes_per_number = 13.0;          // shortest round-trip text and its comma
+inline constexpr double bytes_per_label = 10.0;
+inline constexpr double bytes_per_reduced_number = 9.0;  // plot_digits and its sign, point and comma
+
+inline std::string count_text(double n) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", n);
+  return buf;
+}
+
+// Steps per unit time at the integrator's tolerance, relative to DOP853 at its default 1e-10
+// (the figures above): h ∝ rel_tol^(1/(q+1)) with q the error estimate's order (5 for DOP853,
+// 4 for DOPRI5, which takes 1.6 times DOP853's steps at 1e-10 on the Fig. 11 run).
+inline double tolerance_factor(const IntegratorOptions& o) {
+  const double ratio = 1e-10 / o.rel_tol;
+  return o.method == RkMethod::dopri5 ? 1.6 * std::pow(ratio, 0.2) : std::pow(ratio, 1.0 / 6.0);
+}
+
+inline double steps_per_time(double R_T, const IntegratorOptions& o) {
+  return (R_T > 0.0 ? steps_per_time_dithered * R_T : steps_per_time_undithered) * tolerance_factor(o);
+}
+
+/// Steps of one simulated run of length t (R_T = 0: undithered), at most max_steps.
+inline double run_steps(double t, double R_T, const IntegratorOptions& integrator) {
+  return std::min(t * steps_per_time(R_T, integrator), static_cast<double>(integrator.max_steps));
+}
+
+/// The simulated time a run reaches: t_end, or less when max_steps stops it first.
+inline double reached_time(double t_end, double R_T, const IntegratorOptions& integrator) {
+  return run_steps(t_end, R_T, integrator) / steps_per_time(R_T, integrator);
+}
+
+/// A simulated-boundary study ([verify], [optimize.verify]): per (waveform, v0, R_T) the scan
+/// nodes, then about log2(range / tol) bisection runs per end.
+inline void convergence_cost(const std::string& name, const ConvergenceSpec& c, double waveforms, unsigned threads,
+                             CostEstimate& out) {
+  const double searches = waveforms * static_cast<double>(c.v0.size());
+  const double bisection = 2.0 * std::log2(std::max(2.0, (c.a_T_range[1] - c.a_T_range[0]) / c.a_T_tol));
+  double steps = 0.0;
+  for (double R_T : c.R_T) steps += searches * (c.scan_points + bisection) * run_steps(c.growth.duration, R_T, c.growth.integrator);
+  out.parts.push_back({name + ": " + count_text(searches * static_cast<double>(c.R_T.size())) + " boundary searches",
+                       steps * seconds_per_step / threads, 0.0, ""});
+}
+
+}  // namespace quench::app::cost_model

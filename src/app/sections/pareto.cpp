@@ -1,0 +1,54 @@
+// [pareto]: the (G_max, <G^2>) Pareto front per K, with the exact shapes and the moment
+// objectives' optima marked on it (report_pareto.cpp).
+#include "app/output_detail.hpp"
+#include "app/scene_sections.hpp"
+
+namespace quench::app {
+
+namespace {
+
+KeyTable<ParetoSpec> pareto_keys() {
+  using P = ParetoSpec;
+  return {
+      scene_key<P>("normalisation", [](P& p) -> auto& { return p.options.optimizer.constraints.normalisation; },
+                   "the design constraint: unit peak or unit rms", checked_by_validation("unit_peak or unit_rms")),
+      scene_key<P>("harmonics", [](P& p) -> auto& { return p.harmonics; }, "bandwidths K: one front per value, in order",
+                   checked_by_validation("at least one, each in [1, 256]")),
+      scene_key<P>("points", [](P& p) -> auto& { return p.options.points; }, "front points per K (ends included)",
+                   checked_by_validation("in [3, 2001]")),
+      scene_key<P>("starts", [](P& p) -> auto& { return p.options.starts; },
+                   "solves per front point (the previous optimum, then random starts)", checked_by_validation("in [1, 1000]")),
+      scene_key<P>("seed", [](P& p) -> auto& { return p.options.optimizer.seed; }, "seed of the random starts", at_least(0)),
+      scene_key<P>("optima", [](P& p) -> auto& { return p.optima; }, "also optimise each moment objective at each K and mark it"),
+      scene_key<P>("slew_rate", [](P& p) -> auto& { return p.options.optimizer.constraints.slew_rate; },
+                   "bound on |g'(t)| (none = unbounded)", checked_by_validation("> 0")),
+      scene_key<P>("coefficient_bound", [](P& p) -> auto& { return p.options.optimizer.constraints.coefficient_bound; },
+                   "bound on every |b_k| (none = unbounded)", checked_by_validation("> 0")),
+      scene_key<P>("max_seconds", [](P& p) -> auto& { return p.options.optimizer.max_seconds; }, "wall-time limit of one solve",
+                   checked_by_validation("in (0, 1e6]"))};
+}
+
+}  // namespace
+
+SectionModule pareto_section() {
+  TypedSection<ParetoSpec, ParetoOutput> s;
+  s.name = "pareto";
+  s.example = "[pareto]\nharmonics = 2\npoints = 3\nstarts = 1\noptima = false\n";
+  s.summary = "The (G_max, <G^2>) Pareto front per K, with the exact shapes and the moment optima marked. Writes pareto.csv, "
+              "pareto_coefficients.csv, pareto_marks.csv, pareto_limit.csv and the pareto_*.png plots.";
+  s.keys = pareto_keys();
+  s.slots = member_slots(&Scene::pareto, &SceneResults::pareto);
+  s.run = [](const Scene& scene, const ParetoSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
+    return run_pareto(scene, spec, *built.law, ctx);
+  };
+  s.inputs_json = pareto_inputs_json;
+  s.outputs_json = [](const ParetoOutput& out, const SceneResults&) { return pareto_json(out); };
+  s.csv_files = [](const ParetoOutput& out, const SceneResults& r, std::vector<OutputFile>& files) {
+    pareto_csv_files(out, data_digits(r.scene), files);
+  };
+  s.plot_scripts = [](const ParetoOutput&, const SceneResults& r, std::vector<PlotScript>& scripts) { pareto_plot_scripts(r, scripts); };
+  s.console = [](const ParetoOutput&, const SceneResults& r) { return pareto_console(r); };
+  return make_section(std::move(s));
+}
+
+}  // namespace quench::app
