@@ -38,9 +38,9 @@ std::string md_cell(const std::string& s) {
 }
 
 std::string time_cell(double s) {
-  if (s >= 1.0) return short_number(s, 3) + " s";
-  if (s >= 1e-3) return short_number(s * 1e3, 3) + " ms";
-  return short_number(s * 1e6, 3) + " µs";
+  if (s >= 1.0) return studies::short_number(s, 3) + " s";
+  if (s >= 1e-3) return studies::short_number(s * 1e3, 3) + " ms";
+  return studies::short_number(s * 1e6, 3) + " µs";
 }
 
 std::string layer_heading(const std::string& layer) {
@@ -129,9 +129,9 @@ std::string accuracy_plot_script(const AccuracyStudy& study) {
   for (const auto& p : study.points)
     if (p.setting == study.default_setting) {
       const std::string l = point_label(p);
-      default_label = default_label.empty() || default_label == l ? l : short_number(study.default_setting, 6);
+      default_label = default_label.empty() || default_label == l ? l : studies::short_number(study.default_setting, 6);
     }
-  if (default_label.empty()) default_label = short_number(study.default_setting, 6);
+  if (default_label.empty()) default_label = studies::short_number(study.default_setting, 6);
   os << ", \\\n     " << gnuplot_quote(csv) << " using 5:(strcol(1) eq " << gnuplot_quote(csv_number(study.default_setting))
      << " ? err($4) : NaN) with points pt 6 ps 2.4 lw 2 lc rgb 'black' title "
      << gnuplot_quote("quench default (" + default_label + ")") << "\n";
@@ -150,13 +150,13 @@ std::string accuracy_layer_markdown(const std::string& layer, const std::vector<
        << "- knob: " << s->knob << "\n"
        << "- error: " << s->quantity << "\n"
        << "- reference: " << s->reference << "\n"
-       << "- quench default: **" << short_number(s->default_setting, 6) << "** (rows marked ◀)\n\n";
+       << "- quench default: **" << studies::short_number(s->default_setting, 6) << "** (rows marked ◀)\n\n";
     md << "| series | setting | value | error | time | note |\n|---|---|---|---|---|---|\n";
     for (const auto& name : study_series(*s))
       for (const AccuracyPoint* p : series_trend(*s, name).points) {
         const bool is_default = p->setting == s->default_setting;
         md << "| " << md_cell(p->series) << " | " << (is_default ? "**" + md_cell(point_label(*p)) + "** ◀" : md_cell(point_label(*p)))
-           << " | " << short_number(p->value, 12) << " | " << short_number(p->error, 3) << " | " << time_cell(p->seconds) << " | "
+           << " | " << studies::short_number(p->value, 12) << " | " << studies::short_number(p->error, 3) << " | " << time_cell(p->seconds) << " | "
            << md_cell(p->note) << " |\n";
       }
     md << "\n**Verdict.** " << s->verdict << "\n\n";
@@ -192,8 +192,8 @@ std::string merge_accuracy_summary(const std::string& existing,
       << "error of a quantity against a reference computed at much higher accuracy, and the wall time "
       << "(std::chrono::steady_clock, best of repeats; timings depend on the machine and its load). "
       << "Plots: error against time on log-log axes, one curve per series, each point labelled with its setting, "
-      << "quench's default circled; errors below " << short_number(kAccuracyPlotFloor) << " are drawn at "
-      << short_number(kAccuracyPlotFloor) << ". One section per layer: `quench accuracy --only LAYER` rewrites "
+      << "quench's default circled; errors below " << studies::short_number(kAccuracyPlotFloor) << " are drawn at "
+      << studies::short_number(kAccuracyPlotFloor) << ". One section per layer: `quench accuracy --only LAYER` rewrites "
       << "only that layer's files and section.\n\n";
   for (const auto& layer : layers) out << sections[layer] << "\n";
   return out.str();

@@ -8,11 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "quench/studies/accuracy.hpp"
+#include "app/studies_names.hpp"
 
 namespace quench::app {
-
-using namespace quench::studies;  // the studies layer's names are the app's (app/scene.hpp)
 
 /// Errors below this are drawn at it in the plots (log axes have no zero); the CSV keeps them.
 inline constexpr double kAccuracyPlotFloor = 1e-17;

@@ -1,15 +1,13 @@
 #pragma once
 // Scenes from TOML files: the app reads the text (toml++), fills the studies layer's plain scene
-// structs (quench/studies/scene.hpp) and validates them there. The studies layer's names are the
-// app's too (the using-directive below), so app code says Scene, run_optimize, ... unqualified.
+// structs (quench/studies/scene.hpp) and validates them there. App code names the studies
+// layer's types and jobs unqualified through the using-declarations of studies_names.hpp.
 #include <filesystem>
 #include <string>
 
-#include "quench/studies/scene.hpp"
+#include "app/studies_names.hpp"
 
 namespace quench::app {
-
-using namespace quench::studies;
 
 /// Reads, parses and validates a scene file. Throws SceneError (file:line:key) for anything wrong.
 Scene parse_scene_file(const std::filesystem::path& path);

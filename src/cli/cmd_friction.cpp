@@ -9,11 +9,11 @@ namespace {
 struct FrictionArgs {
   LawOptions law;
   WaveformOptions waveform;
-  std::vector<double> a_T{0.1};
-  std::vector<double> v_range{-0.6, 0.6};
-  int points = 13;
-  std::string out;
-  bool no_plots = false;
+  app::FrictionCurvesSpec defaults;  ///< a scene's [friction_curves] without keys
+  std::vector<double> a_T{0.1};      ///< one curve (the scene's default is five, in units of v_m)
+  std::vector<double> v_range{defaults.v_range.begin(), defaults.v_range.end()};
+  int points = 13;  ///< a table read on screen: 13 rows, not the scene's 601 points of a plotted curve
+  OutputFlags output;
 };
 }  // namespace
 
@@ -26,8 +26,7 @@ Command add_friction_command(CLI::App& parent) {
   sub->add_option("--a-T", args->a_T, "dither strength(s) a_T >= 0")->capture_default_str();
   sub->add_option("--v-range", args->v_range, "slow slip velocity range LO HI")->expected(2)->capture_default_str();
   sub->add_option("--points", args->points, "number of v values (>= 2)")->capture_default_str()->check(integer_option());
-  sub->add_option("--out", args->out, "also write results (CSV, JSON, plot) to OUT/friction/");
-  sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
+  add_output_flags(*sub, args->output, {"also write results (CSV, JSON, plot) to OUT/friction/", true, false});
   FlagKeys flags = law_and_waveform_flags();
   flags.insert(flags.end(), {{"friction_curves.a_T", "--a-T"},
                              {"friction_curves.v_range", "--v-range"},
@@ -44,11 +43,9 @@ Command add_friction_command(CLI::App& parent) {
             spec.points = args->points;
             scene.friction_curves = spec;
             app::validate_scene(scene);
-            ExecuteOptions options;
+            ExecuteOptions options = execute_options(args->output);
             options.summary = false;
             options.extra = [](const app::SceneResults& r) { return app::friction_table(r); };
-            if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
-            options.plots = !args->no_plots;
             return execute_scene(scene, options);
           })};
 }

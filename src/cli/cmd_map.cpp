@@ -6,20 +6,18 @@
 namespace quench::cli {
 
 namespace {
+/// The flags' defaults are a scene's: those of a [map] table that leaves the keys out.
 struct MapArgs {
   LawOptions law;
   WaveformOptions waveform;
-  std::vector<double> a_T_range{0.0, 1.0};
-  std::vector<double> v0_range{0.0, 1.0};
-  std::vector<int> cells{100, 100};
-  int boundary_points = 100;
-  bool no_area = false;
+  app::MapSpec defaults;
+  std::vector<double> a_T_range{defaults.a_T_range.begin(), defaults.a_T_range.end()};
+  std::vector<double> v0_range{defaults.v0_range.begin(), defaults.v0_range.end()};
+  std::vector<int> cells{defaults.cells.begin(), defaults.cells.end()};
+  int boundary_points = defaults.boundary_points;
+  bool no_area = !defaults.area;
   std::string name;
-  std::string out;
-  bool no_plots = false;
-  bool full_data = false;
-  bool yes = false;
-  bool quiet = false;
+  OutputFlags output;
 };
 }  // namespace
 
@@ -38,11 +36,7 @@ Command add_map_command(CLI::App& parent) {
       ->check(integer_option());
   sub->add_flag("--no-area", args->no_area, "skip the unstable-area quadrature");
   sub->add_option("--name", args->name, "scene name, i.e. results sub-directory (default map-<law>)");
-  sub->add_option("--out", args->out, "write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/");
-  sub->add_flag("--no-plots", args->no_plots, "with --out: do not run gnuplot");
-  sub->add_flag("--full-data", args->full_data, "with --out: write every cell of map.csv in round-trip form (as run --full-data)");
-  add_yes_flag(*sub, args->yes);
-  add_quiet_flag(*sub, args->quiet);
+  add_output_flags(*sub, args->output, {"write results (map.csv, boundaries.csv, map.png, result.json) to OUT/<name>/"});
   FlagKeys flags = law_and_waveform_flags();
   flags.insert(flags.end(), {{"map.a_T_range", "--a-T-range"},
                              {"map.v0_range", "--v0-range"},
@@ -61,15 +55,10 @@ Command add_map_command(CLI::App& parent) {
             spec.boundary_points = args->boundary_points;
             spec.area = !args->no_area;
             scene.map = spec;
-            scene.full_data = args->full_data;
+            scene.full_data = args->output.full_data;
             app::validate_scene(scene);
-            ExecuteOptions options;
-            options.plots = !args->no_plots;
-            options.yes = args->yes;
-            options.quiet = args->quiet;
-            if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
-            const int status = execute_scene(scene, options);
-            if (args->out.empty()) std::cout << "(no files written: use --out DIR for map.csv, boundaries.csv, map.png)\n";
+            const int status = execute_scene(scene, execute_options(args->output));
+            if (args->output.out.empty()) std::cout << "(no files written: use --out DIR for map.csv, boundaries.csv, map.png)\n";
             return status;
           })};
 }

@@ -7,9 +7,7 @@ namespace quench::cli {
 namespace {
 struct TableArgs {
   int harmonics = 64;
-  std::string out;
-  bool yes = false;
-  bool quiet = false;
+  OutputFlags output;
 };
 }  // namespace
 
@@ -22,9 +20,7 @@ Command add_table_command(CLI::App& parent) {
   sub->add_option("--harmonics", args->harmonics, "largest K of the square-wave series (>= 1)")
       ->capture_default_str()
       ->check(integer_option(1, 100000));
-  sub->add_option("--out", args->out, "also write results to OUT/table/");
-  add_yes_flag(*sub, args->yes);
-  add_quiet_flag(*sub, args->quiet);
+  add_output_flags(*sub, args->output, {"also write results to OUT/table/", false, false});
   return {sub, [args] {
             app::Scene scene = app::default_scene("table");
             scene.title = "Waveform moments (paper Table 2) and square-wave series convergence";
@@ -41,11 +37,7 @@ Command add_table_command(CLI::App& parent) {
             table.series_harmonics.push_back(args->harmonics);  // K = 1, 2, 4, ..., harmonics
             scene.table = table;
             app::validate_scene(scene);
-            ExecuteOptions options;
-            options.yes = args->yes;
-            options.quiet = args->quiet;
-            if (!args->out.empty()) options.out_parent = std::filesystem::path(args->out);
-            return execute_scene(scene, options);
+            return execute_scene(scene, execute_options(args->output));
           }};
 }
 

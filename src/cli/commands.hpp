@@ -43,10 +43,24 @@ struct ExecuteOptions {
 /// cost estimate (cost_estimate.hpp) is above a threshold is refused (exit 2, nothing run or
 /// written) unless options.yes.
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options);
-/// The --yes flag of the commands that run a scene.
-void add_yes_flag(CLI::App& app, bool& yes);
-/// The --quiet flag of the commands that run a scene (no progress lines).
-void add_quiet_flag(CLI::App& app, bool& quiet);
+/// The output flags of the commands that run a scene, registered once for all of them.
+struct OutputFlags {
+  std::string out;         ///< --out: parent directory of the results
+  bool no_plots = false;   ///< --no-plots
+  bool full_data = false;  ///< --full-data
+  bool yes = false;        ///< --yes: run past the cost thresholds
+  bool quiet = false;      ///< -q, --quiet: no progress lines
+};
+/// Which of the output flags a command takes (--out, --yes and --quiet always).
+struct OutputFlagSet {
+  std::string out_help;  ///< what --out writes where
+  bool plots = true;     ///< --no-plots
+  bool full_data = true;  ///< --full-data
+};
+void add_output_flags(CLI::App& app, OutputFlags& flags, const OutputFlagSet& set);
+/// ExecuteOptions from the flags: results under --out when given, else under `default_out` (none:
+/// print only).
+ExecuteOptions execute_options(const OutputFlags& flags, std::optional<std::filesystem::path> default_out = std::nullopt);
 
 /// The project root for defaults (problems/default.toml, results/): the current directory if it
 /// has problems/, else $QUENCH_HOME, else the nearest directory above the executable with

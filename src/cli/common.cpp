@@ -17,14 +17,26 @@ namespace quench::cli {
 
 namespace fs = std::filesystem;
 
-void add_yes_flag(CLI::App& app, bool& yes) {
-  app.add_flag("--yes", yes,
+void add_output_flags(CLI::App& app, OutputFlags& flags, const OutputFlagSet& set) {
+  app.add_option("--out", flags.out, set.out_help);
+  if (set.plots) app.add_flag("--no-plots", flags.no_plots, "write data and .gp scripts but do not run gnuplot");
+  if (set.full_data)
+    app.add_flag("--full-data", flags.full_data,
+                 "write every row and digit of the data files (as [scene] full_data = true); by default long "
+                 "series and maps are written at the resolution their plot needs");
+  app.add_flag("--yes", flags.yes,
                "run even when the scene is estimated to take over " + std::to_string(static_cast<int>(app::cost_seconds_threshold)) +
                    " s or write over " + std::to_string(static_cast<int>(app::cost_bytes_threshold / 1e6)) + " MB");
+  app.add_flag("-q,--quiet", flags.quiet, "print no progress lines on stderr");
 }
 
-void add_quiet_flag(CLI::App& app, bool& quiet) {
-  app.add_flag("-q,--quiet", quiet, "print no progress lines on stderr");
+ExecuteOptions execute_options(const OutputFlags& flags, std::optional<std::filesystem::path> default_out) {
+  ExecuteOptions options;
+  options.out_parent = flags.out.empty() ? std::move(default_out) : std::filesystem::path(flags.out);
+  options.plots = !flags.no_plots;
+  options.yes = flags.yes;
+  options.quiet = flags.quiet;
+  return options;
 }
 
 int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
