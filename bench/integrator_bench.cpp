@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 
 #include "quench/core/gsl_errors.hpp"
@@ -102,29 +103,21 @@ std::pair<double, double> reference_run(double tol, long& steps) {
   return {y[0], y[1]};
 }
 
-}  // namespace
+/// The best (fastest) quench run of a set: time, error and where it was found.
+struct QuenchRun {
+  double ms = HUGE_VAL, error = 0.0, tol = 0.0;
+  RkMethod method = RkMethod::dop853;
+};
+/// The best reference run that reached an accuracy.
+struct ReferenceRun {
+  double ms = HUGE_VAL, error = 0.0;
+};
 
-int main() {
-  quench::use_gsl_status_codes();
-  const DecreasingLaw law(0.4, 0.29, 0.2);
-  SimulationModel m;
-  m.law = &law;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
-  IntegratorOptions exact;
-  exact.method = RkMethod::dop853;
-  exact.rel_tol = 1e-13;
-  exact.abs_tol = 1e-15;
-  const SimState truth = simulate(m, {}, 2000.0, exact).final_state;
-  auto error = [&](double x, double y) { return std::hypot(x - truth.x, y - truth.y); };
-
-  std::printf("Fig. 11 run, triangle, D_T = 8, t in [0, 2000]; errors of the final state vs quench at 1e-13\n");
-  std::printf("%-34s %10s %10s %12s\n", "method", "tolerance", "time [ms]", "error");
-  double quench_ms = 0.0, quench_err = 0.0;
-  // the issue-11 target: the cheapest method and tolerance whose final state is within 2e-10
-  const double target_err = 2e-10;
-  double target_ms = HUGE_VAL, target_e = 0.0, target_tol = 0.0;
-  RkMethod target_method = RkMethod::dop853;
+/// quench's pairs over the tolerances: its default run at 1e-10, and the cheapest run within
+/// `target_err` of the truth.
+std::pair<QuenchRun, QuenchRun> quench_runs(const SimulationModel& m, const std::function<double(double, double)>& error,
+                                            double target_err) {
+  QuenchRun at_default, target;
   for (RkMethod method : {RkMethod::dopri5, RkMethod::dop853}) {
     for (double tol : {1e-8, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
       IntegratorOptions o;
@@ -141,25 +134,20 @@ int main() {
       }
       const double e = error(s.final_state.x, s.final_state.y);
       char label[64];
-      std::snprintf(label, sizeof label, "quench %s (%ld steps)", std::string(to_string(method)).c_str(),
-                    s.steps + s.rejected);
+      std::snprintf(label, sizeof label, "quench %s (%ld steps)", std::string(to_string(method)).c_str(), s.steps + s.rejected);
       std::printf("%-34s %10.0e %10.2f %12.2e\n", label, tol, best, e);
-      if (tol == 1e-10 && method == IntegratorOptions{}.method) {
-        quench_ms = best;
-        quench_err = e;
-      }
-      if (e <= target_err && best < target_ms) {
-        target_ms = best;
-        target_e = e;
-        target_tol = tol;
-        target_method = method;
-      }
+      if (tol == 1e-10 && method == IntegratorOptions{}.method) at_default = {best, e, tol, method};
+      if (e <= target_err && best < target.ms) target = {best, e, tol, method};
     }
   }
-  // The reference at several tolerances; "equal accuracy" is its cheapest run at least as
-  // accurate as quench's default run (fair to the reference: a looser tolerance that still
-  // reaches the accuracy counts).
-  double ref_ms = HUGE_VAL, ref_err = 0.0, ref_target_ms = HUGE_VAL, ref_target_err = 0.0;
+  return {at_default, target};
+}
+
+/// The reference at several tolerances; "equal accuracy" is its cheapest run at least as accurate
+/// as quench's (fair to the reference: a looser tolerance that still reaches the accuracy counts).
+std::pair<ReferenceRun, ReferenceRun> reference_runs(const std::function<double(double, double)>& error, double default_err,
+                                                     double target_err) {
+  ReferenceRun at_default, target;
   for (double tol : {1e-9, 3e-10, 1e-10, 3e-11, 1e-11, 1e-12, 1e-13}) {
     long steps = 0;
     const auto t0 = Clock::now();
@@ -167,30 +155,56 @@ int main() {
     const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
     const double e = error(x, y);
     std::printf("%-34s %10.0e %10.2f %12.2e  (%ld steps)\n", "GSL rk8pd + back-up switching", tol, ms, e, steps);
-    if (e <= quench_err && ms < ref_ms) {
-      ref_ms = ms;
-      ref_err = e;
-    }
-    if (e <= target_e && ms < ref_target_ms) {
-      ref_target_ms = ms;
-      ref_target_err = e;
-    }
+    if (e <= default_err && ms < at_default.ms) at_default = {ms, e};
+    if (e <= target_err && ms < target.ms) target = {ms, e};
   }
-  if (std::isfinite(ref_ms))
+  return {at_default, target};
+}
+
+void print_verdicts(const QuenchRun& q, const QuenchRun& target, const ReferenceRun& ref, const ReferenceRun& ref_target,
+                    double target_err) {
+  const std::string method = std::string(to_string(IntegratorOptions{}.method));
+  if (std::isfinite(ref.ms))
     std::printf("default (%s) at 1e-10: %.1f ms, error %.1e; reference at equal accuracy: %.1f ms, error %.1e: %.1fx faster\n",
-                std::string(to_string(IntegratorOptions{}.method)).c_str(), quench_ms, quench_err, ref_ms, ref_err,
-                ref_ms / quench_ms);
+                method.c_str(), q.ms, q.error, ref.ms, ref.error, ref.ms / q.ms);
   else
     std::printf("default (%s) at 1e-10: %.1f ms, error %.1e; the reference did not reach that accuracy at any tolerance tried\n",
-                std::string(to_string(IntegratorOptions{}.method)).c_str(), quench_ms, quench_err);
-  if (!std::isfinite(target_ms))
+                method.c_str(), q.ms, q.error);
+  const std::string target_method = std::string(to_string(target.method));
+  if (!std::isfinite(target.ms))
     std::printf("target (error <= %.0e): no quench run tried reached it\n", target_err);
-  else if (std::isfinite(ref_target_ms))
-    std::printf("target (error <= %.0e): cheapest quench run %s at %.0e: %.1f ms, error %.1e; reference at equal accuracy: %.1f ms, error %.1e: %.1fx faster\n",
-                target_err, std::string(to_string(target_method)).c_str(), target_tol, target_ms, target_e, ref_target_ms,
-                ref_target_err, ref_target_ms / target_ms);
+  else if (std::isfinite(ref_target.ms))
+    std::printf("target (error <= %.0e): cheapest quench run %s at %.0e: %.1f ms, error %.1e; reference at equal accuracy: "
+                "%.1f ms, error %.1e: %.1fx faster\n",
+                target_err, target_method.c_str(), target.tol, target.ms, target.error, ref_target.ms, ref_target.error,
+                ref_target.ms / target.ms);
   else
     std::printf("target (error <= %.0e): cheapest quench run %s at %.0e: %.1f ms, error %.1e; the reference did not reach it\n",
-                target_err, std::string(to_string(target_method)).c_str(), target_tol, target_ms, target_e);
+                target_err, target_method.c_str(), target.tol, target.ms, target.error);
+}
+
+}  // namespace
+
+int main() {
+  quench::use_gsl_status_codes();
+  const DecreasingLaw law(0.4, 0.29, 0.2);
+  SimulationModel m;
+  m.law = &law;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  IntegratorOptions exact;
+  exact.method = RkMethod::dop853;
+  exact.rel_tol = 1e-13;
+  exact.abs_tol = 1e-15;
+  const SimState truth = simulate(m, {}, 2000.0, exact).final_state;
+  const std::function<double(double, double)> error = [&](double x, double y) { return std::hypot(x - truth.x, y - truth.y); };
+
+  std::printf("Fig. 11 run, triangle, D_T = 8, t in [0, 2000]; errors of the final state vs quench at 1e-13\n");
+  std::printf("%-34s %10s %10s %12s\n", "method", "tolerance", "time [ms]", "error");
+  // the target: the cheapest method and tolerance whose final state is within 2e-10
+  const double target_err = 2e-10;
+  const auto [at_default, target] = quench_runs(m, error, target_err);
+  const auto [ref, ref_target] = reference_runs(error, at_default.error, target.error);
+  print_verdicts(at_default, target, ref, ref_target, target_err);
   return 0;
 }

@@ -248,73 +248,68 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const ObjectiveC
   return optimize_waveform(o, *objective);
 }
 
-OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective& objective_ref) {
-  o.validate();
-  const auto t0 = Clock::now();
-  const Objective* objective = &objective_ref;
-  OptimizationResult result;
-  OptimizerSummary& s = result.summary;
-  s.solver = o.solver == SolverKind::ipopt ? "ipopt" : "nlopt " + std::string(to_string(o.algorithm));
-  s.gradient = objective->gradient_method();
+namespace {
 
-  // Constraints that rule the normalisation out are caught before any solve: the same verdict and
-  // reason at every K, not whatever a solver makes of an empty feasible set.
-  if (std::string why = normalisation_contradiction(o.constraints, o.harmonics); !why.empty()) {
-    s.termination = Termination::infeasible;
-    s.message = std::move(why);
-    s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    return result;
-  }
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-  std::vector<double> x = o.start_coefficients.empty()
-                              ? start_coefficients(o.start, o.harmonics, o.constraints.normalisation, o.seed)
-                              : o.start_coefficients;
-  if (o.start_coefficients.empty() && o.constraints.normalisation == Normalisation::unit_peak)
-    for (double& v : x) v *= 0.95;  // strictly inside: see StartKind
-  std::vector<ConstraintCut> cuts = initial_grid(o);
-  detail::LocalResult local;
-  ContinuumCheck check;
-  double worst = HUGE_VAL;
-  bool reached = false, stalled = false;
+/// Where the exchange loop ended.
+struct ExchangeOutcome {
+  std::vector<double> x;     ///< the last solve's coefficients
+  detail::LocalResult local;  ///< the last solve
+  double worst = HUGE_VAL;   ///< its violation on the continuum and the coefficient bounds
+  bool reached = false;      ///< worst <= feasibility_tol
+  bool stalled = false;      ///< the violation sits on a cut already
   bool timed_out = false;
+};
+
+/// Adds every violated local maximum of `check` that is not already a cut; returns how many.
+int add_violated_cuts(const ContinuumCheck& check, double feasibility_tol, std::vector<ConstraintCut>& cuts) {
+  int added = 0;
+  for (std::size_t i = 0; i < check.maxima.size(); ++i) {
+    if (check.maxima_violation[i] <= feasibility_tol) break;
+    const ConstraintCut& c = check.maxima[i];
+    const bool known = std::any_of(cuts.begin(), cuts.end(), [&](const ConstraintCut& k) {
+      return k.family == c.family && std::abs(k.t - c.t) <= 1e-15;
+    });
+    if (!known) {
+      cuts.push_back(c);
+      ++added;
+    }
+  }
+  return added;
+}
+
+/// The cutting-plane exchange: solve on the cuts, check the continuum, add the violated maxima,
+/// until feasible, stalled, out of rounds or out of time.
+ExchangeOutcome run_exchange(const OptimizerOptions& o, const Objective& objective, std::vector<double> x, OptimizerSummary& s,
+                             Clock::time_point t0) {
+  ExchangeOutcome e;
+  std::vector<ConstraintCut> cuts = initial_grid(o);
   detail::IpoptWarmStart warm;  // Ipopt: each round starts from the last one's primal-dual point
   std::vector<std::size_t> working(cuts.size());  // the cuts of the next solve: all, or Ipopt's working set
   std::iota(working.begin(), working.end(), std::size_t{0});
+  // The rms residual is removed exactly by the renormalisation after the loop (for objectives
+  // that improve with scale), so the loop judges the continuum and the coefficient bounds.
+  WaveformConstraints loop_constraints = o.constraints;
+  if (objective.monotone_in_scale()) loop_constraints.normalisation = Normalisation::unit_peak;
   for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
-    detail::LocalProblem p = local_problem(o, *objective, cuts, working, s.evaluations, s.objective_seconds);
-    p.seconds_left = o.max_seconds - std::chrono::duration<double>(Clock::now() - t0).count();
+    detail::LocalProblem p = local_problem(o, objective, cuts, working, s.evaluations, s.objective_seconds);
+    p.seconds_left = o.max_seconds - seconds_since(t0);
     if (p.seconds_left <= 0.0) {
-      timed_out = true;
+      e.timed_out = true;
       break;
     }
-    local = solve_local(p, o, x, s.exchange_rounds == 1, warm);
-    if (local.termination == Termination::time_limit) timed_out = true;
-    x = local.b;
-    check = check_continuum(x, o.constraints);
-    // The rms residual is removed exactly by the renormalisation below (for objectives that
-    // improve with scale), so the exchange loop judges the continuum and the coefficient bounds.
-    WaveformConstraints loop_constraints = o.constraints;
-    if (objective->monotone_in_scale()) loop_constraints.normalisation = Normalisation::unit_peak;
-    worst = std::max(check.worst, finite_constraint_violation(x, loop_constraints));
+    e.local = solve_local(p, o, x, s.exchange_rounds == 1, warm);
+    if (e.local.termination == Termination::time_limit) e.timed_out = true;
+    x = e.local.b;
+    const ContinuumCheck check = check_continuum(x, o.constraints);
+    e.worst = std::max(check.worst, finite_constraint_violation(x, loop_constraints));
     s.cuts = static_cast<int>(cuts.size());
-    reached = worst <= o.feasibility_tol;
-    if (reached || timed_out || local.termination == Termination::failed) break;
-    // Exchange: add every violated local maximum not already a cut.
+    e.reached = e.worst <= o.feasibility_tol;
+    if (e.reached || e.timed_out || e.local.termination == Termination::failed) break;
     const std::size_t first_new = cuts.size();
-    int added = 0;
-    for (std::size_t i = 0; i < check.maxima.size(); ++i) {
-      if (check.maxima_violation[i] <= o.feasibility_tol) break;
-      const ConstraintCut& c = check.maxima[i];
-      const bool known = std::any_of(cuts.begin(), cuts.end(), [&](const ConstraintCut& k) {
-        return k.family == c.family && std::abs(k.t - c.t) <= 1e-15;
-      });
-      if (!known) {
-        cuts.push_back(c);
-        ++added;
-      }
-    }
-    if (added == 0) {  // the violation sits on a cut already: the solver's tolerance limits it
-      stalled = true;
+    if (add_violated_cuts(check, o.feasibility_tol, cuts) == 0) {  // the solver's tolerance limits it
+      e.stalled = true;
       break;
     }
     if (o.solver == SolverKind::ipopt && warm.valid()) {
@@ -324,41 +319,40 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
       std::iota(working.begin(), working.end(), std::size_t{0});
     }
   }
-  // Whether the exchange loop itself finished: the projection below makes any point feasible, so
-  // feasibility after it says nothing about optimality.
-  const double worst_before_projection = worst;
-  const bool exchange_done =
-      reached || (stalled && worst_before_projection <= std::max(kStalledViolation, o.feasibility_tol));
   s.exchange_rounds = std::min(s.exchange_rounds, o.max_exchange_rounds);
+  e.x = std::move(x);
+  return e;
+}
 
-  // Exact projection onto unit peak, or exact unit rms, when an objective improves with scale.
+/// Exact projection onto unit peak, or exact unit rms when the objective improves with scale.
+void project_normalisation(const OptimizerOptions& o, const Objective& objective, std::vector<double>& x, OptimizerSummary& s) {
   if (o.constraints.normalisation == Normalisation::unit_peak) {
     const double peak = Waveform::fourier(x).peak();
     if (peak > 1.0) {
       s.peak_rescale = 1.0 / peak;
       for (double& v : x) v /= peak;
     }
-  } else if (objective->monotone_in_scale()) {
+  } else if (objective.monotone_in_scale()) {
     const double f = 1.0 / std::sqrt(half_sum_squares(x));
     if (std::isfinite(f) && f > 0.0)
       for (double& v : x) v *= f;
   }
-  check = check_continuum(x, o.constraints);
-  worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
-  s.worst_violation = worst;
+}
 
-  result.b = x;
-  result.objective = objective->reported(objective->evaluate(x, {}));
-  result.moments = Waveform::fourier(x).moments();
-  s.message = local.message;
-  if (timed_out) {
+/// The verdict on the final point: `worst` its violation after the projection.
+void set_termination(const OptimizerOptions& o, const ExchangeOutcome& e, double worst, OptimizerSummary& s) {
+  // Whether the exchange loop itself finished: the projection makes any point feasible, so
+  // feasibility after it says nothing about optimality.
+  const bool exchange_done = e.reached || (e.stalled && e.worst <= std::max(kStalledViolation, o.feasibility_tol));
+  s.message = e.local.message;
+  if (e.timed_out) {
     // Out of time: whatever the point is, it is the best so far and nothing more is claimed.
     s.termination = Termination::time_limit;
-    if (s.message.empty() || local.termination != Termination::time_limit)
+    if (s.message.empty() || e.local.termination != Termination::time_limit)
       s.message = "time limit max_seconds = " + format_number(o.max_seconds, 3) + " s hit";
     s.message += " in exchange round " + std::to_string(s.exchange_rounds) + "; continuum violation " +
                  format_number(worst, 3) + " after the final projection";
-  } else if (local.termination != Termination::failed && worst > std::max(kInfeasibleViolation, o.feasibility_tol)) {
+  } else if (e.local.termination != Termination::failed && worst > std::max(kInfeasibleViolation, o.feasibility_tol)) {
     // A point that breaks the constraints by more than rounding is no answer, whatever the solver
     // reported (roundoff_limited, an unfinished exchange loop, a converged subproblem): one verdict
     // for one cause at every K (e.g. a slew bound too tight for the normalisation at this K, or a
@@ -367,22 +361,56 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
     s.message += "; the point is not feasible: continuum violation " + format_number(worst, 3) +
                  " (no point meeting every constraint with the normalisation was found at K = " +
                  std::to_string(o.harmonics) + ")";
-  } else if (local.termination != Termination::converged) {
-    s.termination = local.termination;
+  } else if (e.local.termination != Termination::converged) {
+    s.termination = e.local.termination;
   } else if (!exchange_done) {
     s.termination = Termination::max_iterations;
-    s.message += "; the exchange loop ended (" + std::to_string(s.exchange_rounds) +
-                 " round(s)) with continuum violation " + format_number(worst_before_projection, 3) +
-                 " before the final projection, so optimality is not established";
+    s.message += "; the exchange loop ended (" + std::to_string(s.exchange_rounds) + " round(s)) with continuum violation " +
+                 format_number(e.worst, 3) + " before the final projection, so optimality is not established";
   } else if (worst > o.feasibility_tol) {
     // The solver converged but the continuum constraints still fail by more than asked (≤ kInfeasibleViolation).
     s.termination = Termination::max_iterations;
-    s.message += "; continuum violation " + format_number(worst, 3) + " exceeds feasibility_tol " +
-                 format_number(o.feasibility_tol, 3);
+    s.message += "; continuum violation " + format_number(worst, 3) + " exceeds feasibility_tol " + format_number(o.feasibility_tol, 3);
   } else {
     s.termination = Termination::converged;
   }
-  s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective& objective) {
+  o.validate();
+  const auto t0 = Clock::now();
+  OptimizationResult result;
+  OptimizerSummary& s = result.summary;
+  s.solver = o.solver == SolverKind::ipopt ? "ipopt" : "nlopt " + std::string(to_string(o.algorithm));
+  s.gradient = objective.gradient_method();
+
+  // Constraints that rule the normalisation out are caught before any solve: the same verdict and
+  // reason at every K, not whatever a solver makes of an empty feasible set.
+  if (std::string why = normalisation_contradiction(o.constraints, o.harmonics); !why.empty()) {
+    s.termination = Termination::infeasible;
+    s.message = std::move(why);
+    s.seconds = seconds_since(t0);
+    return result;
+  }
+
+  std::vector<double> start = o.start_coefficients.empty()
+                                  ? start_coefficients(o.start, o.harmonics, o.constraints.normalisation, o.seed)
+                                  : o.start_coefficients;
+  if (o.start_coefficients.empty() && o.constraints.normalisation == Normalisation::unit_peak)
+    for (double& v : start) v *= 0.95;  // strictly inside: see StartKind
+  ExchangeOutcome e = run_exchange(o, objective, std::move(start), s, t0);
+  std::vector<double>& x = e.x;
+  project_normalisation(o, objective, x, s);
+  const ContinuumCheck check = check_continuum(x, o.constraints);
+  const double worst = std::max(check.worst, finite_constraint_violation(x, o.constraints));
+  s.worst_violation = worst;
+  result.b = x;
+  result.objective = objective.reported(objective.evaluate(x, {}));
+  result.moments = Waveform::fourier(x).moments();
+  set_termination(o, e, worst, s);
+  s.seconds = seconds_since(t0);
   return result;
 }
 

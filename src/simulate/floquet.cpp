@@ -72,93 +72,50 @@ MapStep stroboscopic_map(const SimulationModel& model, double t0, const std::arr
   return m;
 }
 
-FloquetResult floquet_stability(const SimulationModel& model, double slow_equilibrium, const FloquetOptions& o,
-                                const std::optional<std::array<double, 2>>& start) {
-  o.validate();
-  model.validate();
-  require_finite(slow_equilibrium, "slow_equilibrium");
-  FloquetResult r;
-  r.period = period_of(model);
-  const double R = model.tangential->frequency;
-  r.t0 = o.section_phase / R;
-  const double a_T = model.tangential->amplitude / R;
-  std::array<double, 2> z = start.value_or(
-      std::array<double, 2>{slow_equilibrium, a_T * model.tangential->waveform.G(o.section_phase)});
-  require(std::isfinite(z[0]) && std::isfinite(z[1]), "start", "must be finite");
+namespace {
 
-  auto residual_of = [&](const MapStep& m) {
-    return std::array<double, 2>{m.z1[0] - z[0], m.z1[1] - z[1]};
-  };
-  // every evaluation of the map watches the slip margin; the accepted one's is the orbit's
-  SlipMargin margin(model.v0);
-  MapStep step = stroboscopic_map(model, r.t0, z, o.integrator, &margin);
-  auto fail = [&](const MapStep& m) {
-    r.termination = FloquetTermination::integration_failed;
-    r.message = "the stroboscopic map failed at iteration " + std::to_string(r.iterations) + ": " + m.summary.message;
-    return r;
-  };
-  if (step.summary.termination != SimTermination::completed) return fail(step);
-  std::array<double, 2> res = residual_of(step);
-  // Damped Newton on P(z) − z = 0 with the Jacobian M − I.
-  while (inf_norm(res) > o.tolerance * (1.0 + inf_norm(z))) {
-    if (r.iterations >= o.max_iterations) {
-      r.termination = FloquetTermination::no_convergence;
-      r.message = "Newton did not converge in " + std::to_string(o.max_iterations) + " iterations (residual " +
-                  format_number(inf_norm(res), 3) + ")";
-      r.orbit = z;
-      r.residual = inf_norm(res);
-      return r;
-    }
-    ++r.iterations;
-    const auto& phi = step.summary.variational->phi;
-    Eigen::Matrix2d J;
-    J << phi[0] - 1.0, phi[1], phi[2], phi[3] - 1.0;
-    const Eigen::Vector2d dz = J.fullPivLu().solve(-Eigen::Vector2d(res[0], res[1]));
-    if (!dz.allFinite()) {
-      r.termination = FloquetTermination::no_convergence;
-      r.message = "M − I is singular at iteration " + std::to_string(r.iterations) + " (a multiplier at 1: bifurcation)";
-      r.orbit = z;
-      return r;
-    }
-    bool improved = false;
-    const double before = inf_norm(res);
-    for (double lambda = 1.0; lambda >= 1.0 / 1024; lambda *= 0.5) {
-      const std::array<double, 2> trial{z[0] + lambda * dz(0), z[1] + lambda * dz(1)};
-      SlipMargin trial_margin(model.v0);
-      MapStep m = stroboscopic_map(model, r.t0, trial, o.integrator, &trial_margin);
-      if (m.summary.termination != SimTermination::completed) continue;  // too far: shorten the step
-      const std::array<double, 2> tr{m.z1[0] - trial[0], m.z1[1] - trial[1]};
-      if (inf_norm(tr) < before) {
-        z = trial;
-        step = std::move(m);
-        margin = trial_margin;
-        res = tr;
-        improved = true;
-        break;
-      }
-    }
-    if (!improved) {
-      // rounding: the residual cannot fall further; accept it if it is already tiny
-      if (before <= 1e3 * o.tolerance * (1.0 + inf_norm(z))) break;
-      r.termination = FloquetTermination::no_convergence;
-      r.message = "no damped Newton step reduced the residual " + format_number(before, 3) + " at iteration " +
-                  std::to_string(r.iterations);
-      r.orbit = z;
-      r.residual = before;
-      return r;
+/// The Newton iterate: the point on the section, its map evaluation, residual and slip margin.
+struct NewtonIterate {
+  std::array<double, 2> z, residual;
+  MapStep step;
+  SlipMargin margin;
+};
+
+/// One damped Newton step along `dz`: the first of λ = 1, 1/2, …, 1/1024 whose residual falls
+/// below the current one replaces `it`; false when none does.
+bool damped_step(const SimulationModel& model, double t0, const IntegratorOptions& integrator, const Eigen::Vector2d& dz,
+                 NewtonIterate& it) {
+  const double before = inf_norm(it.residual);
+  for (double lambda = 1.0; lambda >= 1.0 / 1024; lambda *= 0.5) {
+    const std::array<double, 2> trial{it.z[0] + lambda * dz(0), it.z[1] + lambda * dz(1)};
+    SlipMargin trial_margin(model.v0);
+    MapStep m = stroboscopic_map(model, t0, trial, integrator, &trial_margin);
+    if (m.summary.termination != SimTermination::completed) continue;  // too far: shorten the step
+    const std::array<double, 2> tr{m.z1[0] - trial[0], m.z1[1] - trial[1]};
+    if (inf_norm(tr) < before) {
+      it.z = trial;
+      it.step = std::move(m);
+      it.margin = trial_margin;
+      it.residual = tr;
+      return true;
     }
   }
-  // The orbit found: the last accepted map evaluation started on it.
-  const SimulationSummary& s = step.summary;
+  return false;
+}
+
+/// The converged orbit's monodromy, multipliers, events and kind, from the map evaluation that
+/// started on it.
+void describe_orbit(const NewtonIterate& it, FloquetResult& r) {
+  const SimulationSummary& s = it.step.summary;
   r.termination = FloquetTermination::converged;
-  r.orbit = z;
-  r.residual = inf_norm(res);
+  r.orbit = it.z;
+  r.residual = inf_norm(it.residual);
   r.monodromy = s.variational->phi;
   r.sticks = s.stick_events;
   r.reversals = s.reversal_events;
   r.unsticks = s.unstick_events;
   r.kind = s.stick_events > 0 ? OrbitKind::sticking : (s.reversal_events > 0 ? OrbitKind::reversing : OrbitKind::sliding);
-  r.min_slip = r.kind == OrbitKind::sliding ? margin.min() : 0.0;
+  r.min_slip = r.kind == OrbitKind::sliding ? it.margin.min() : 0.0;
   Eigen::Matrix2d M;
   M << r.monodromy[0], r.monodromy[1], r.monodromy[2], r.monodromy[3];
   const Eigen::EigenSolver<Eigen::Matrix2d> es(M, false);
@@ -172,6 +129,65 @@ FloquetResult floquet_stability(const SimulationModel& model, double slow_equili
   r.liouville = std::exp(s.variational->trace_integral);
   r.message = "converged in " + std::to_string(r.iterations) + " Newton iterations; " + std::string(to_string(r.kind)) +
               " orbit, max |multiplier| " + format_number(r.spectral_radius, 8);
+}
+
+FloquetResult no_convergence(FloquetResult r, std::string message, const std::array<double, 2>& z,
+                             std::optional<double> residual = std::nullopt) {
+  r.termination = FloquetTermination::no_convergence;
+  r.message = std::move(message);
+  r.orbit = z;
+  if (residual) r.residual = *residual;
+  return r;
+}
+
+}  // namespace
+
+FloquetResult floquet_stability(const SimulationModel& model, double slow_equilibrium, const FloquetOptions& o,
+                                const std::optional<std::array<double, 2>>& start) {
+  o.validate();
+  model.validate();
+  require_finite(slow_equilibrium, "slow_equilibrium");
+  FloquetResult r;
+  r.period = period_of(model);
+  const double R = model.tangential->frequency;
+  r.t0 = o.section_phase / R;
+  const double a_T = model.tangential->amplitude / R;
+  const std::array<double, 2> z0 =
+      start.value_or(std::array<double, 2>{slow_equilibrium, a_T * model.tangential->waveform.G(o.section_phase)});
+  require(std::isfinite(z0[0]) && std::isfinite(z0[1]), "start", "must be finite");
+
+  // every evaluation of the map watches the slip margin; the accepted one's is the orbit's
+  NewtonIterate it{z0, {}, {}, SlipMargin(model.v0)};
+  it.step = stroboscopic_map(model, r.t0, it.z, o.integrator, &it.margin);
+  if (it.step.summary.termination != SimTermination::completed) {
+    r.termination = FloquetTermination::integration_failed;
+    r.message = "the stroboscopic map failed at iteration " + std::to_string(r.iterations) + ": " + it.step.summary.message;
+    return r;
+  }
+  it.residual = {it.step.z1[0] - it.z[0], it.step.z1[1] - it.z[1]};
+  // Damped Newton on P(z) − z = 0 with the Jacobian M − I.
+  while (inf_norm(it.residual) > o.tolerance * (1.0 + inf_norm(it.z))) {
+    const double before = inf_norm(it.residual);
+    if (r.iterations >= o.max_iterations)
+      return no_convergence(r, "Newton did not converge in " + std::to_string(o.max_iterations) + " iterations (residual " +
+                                   format_number(before, 3) + ")",
+                            it.z, before);
+    ++r.iterations;
+    const auto& phi = it.step.summary.variational->phi;
+    Eigen::Matrix2d J;
+    J << phi[0] - 1.0, phi[1], phi[2], phi[3] - 1.0;
+    const Eigen::Vector2d dz = J.fullPivLu().solve(-Eigen::Vector2d(it.residual[0], it.residual[1]));
+    if (!dz.allFinite())
+      return no_convergence(r, "M − I is singular at iteration " + std::to_string(r.iterations) + " (a multiplier at 1: bifurcation)",
+                            it.z);
+    if (damped_step(model, r.t0, o.integrator, dz, it)) continue;
+    // rounding: the residual cannot fall further; accept it if it is already tiny
+    if (before <= 1e3 * o.tolerance * (1.0 + inf_norm(it.z))) break;
+    return no_convergence(r, "no damped Newton step reduced the residual " + format_number(before, 3) + " at iteration " +
+                                 std::to_string(r.iterations),
+                          it.z, before);
+  }
+  describe_orbit(it, r);
   return r;
 }
 

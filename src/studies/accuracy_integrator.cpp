@@ -10,6 +10,7 @@
 // observer, so no dense output unless an event needs it), while the value comes from an otherwise
 // identical observed run (the observer does not change the steps).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -245,31 +246,35 @@ AccuracyPoint switching_point(double setting, std::string series, double seconds
 }
 
 // Study 1: rel_tol → switching times and amplitude (one set of Fig. 11 runs), and the threshold.
-void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
+
+/// The reference of study 1 and, in full runs, its own accuracy: the other pair at the same
+/// tolerances, and the threshold by bisection.
+struct ToleranceReference {
+  Fig11Run run;
+  Threshold threshold;
+  std::string text, check_events, check_amplitude, check_threshold;
+};
+ToleranceReference tolerance_reference(bool quick, const RunWindow& w) {
+  ToleranceReference r;
+  r.text = "DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " + sci(kRefEventTol);
+  r.run = observe_fig11(reference_options(), w);
+  r.threshold = sine_threshold(reference_options());
+  if (quick) return r;
+  const Fig11Run alt = observe_fig11(reference_options(RkMethod::dopri5), w);
+  const SwitchingError e = switching_error(r.run.events, alt.events, w.t_end);
+  r.check_events = "; DOPRI5 at the same tolerances agrees to " + sci(e.max_dt) + " (median " + sci(e.median_dt) + ")";
+  r.check_amplitude = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt.amplitude - r.run.amplitude));
+  const Threshold alt_t = sine_threshold(reference_options(RkMethod::dopri5));
+  r.check_threshold = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt_t.value - r.threshold.value));
+  const auto iv = simulated_unstable_a_T(decreasing_law(), Waveform::sine(), kSystem, 1.0, kThresholdLo, kThresholdHi,
+                                         threshold_options(reference_options()), 2, 1e-9);
+  if (!iv.empty()) r.check_threshold += "; simulated_unstable_a_T (bisection to 1e-9) gives " + short_number(iv.front().lo, 10);
+  return r;
+}
+
+/// Study 1's three studies, described (no points yet): switching times, amplitude, threshold.
+std::array<AccuracyStudy, 3> tolerance_studies(const ToleranceReference& ref, const RunWindow& w, double avg_lo) {
   const IntegratorOptions defaults;
-  const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
-  const std::vector<double> tols =
-      quick ? std::vector<double>{1e-5, 1e-8, 1e-11} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
-  const std::vector<RkMethod> methods{RkMethod::dopri5, RkMethod::dop853};
-
-  const std::string ref_text = "DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " +
-                               sci(kRefEventTol);
-  const Fig11Run ref = observe_fig11(reference_options(), w);
-  const Threshold ref_threshold = sine_threshold(reference_options());
-  std::string check_events, check_amplitude, check_threshold;
-  if (!quick) {  // the reference's own accuracy: the other pair at the same tolerances
-    const Fig11Run alt = observe_fig11(reference_options(RkMethod::dopri5), w);
-    const SwitchingError e = switching_error(ref.events, alt.events, w.t_end);
-    check_events = "; DOPRI5 at the same tolerances agrees to " + sci(e.max_dt) + " (median " + sci(e.median_dt) + ")";
-    check_amplitude = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt.amplitude - ref.amplitude));
-    const Threshold alt_t = sine_threshold(reference_options(RkMethod::dopri5));
-    check_threshold = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt_t.value - ref_threshold.value));
-    const auto iv = simulated_unstable_a_T(decreasing_law(), Waveform::sine(), kSystem, 1.0, kThresholdLo, kThresholdHi,
-                                           threshold_options(reference_options()), 2, 1e-9);
-    if (!iv.empty())
-      check_threshold += "; simulated_unstable_a_T (bisection to 1e-9) gives " + short_number(iv.front().lo, 10);
-  }
-
   AccuracyStudy sw, amp, thr;
   sw.name = "integrator_rel_tol_switching";
   sw.title = "Integrator step tolerance: switching times (Fig. 11 run, D_T = 8)";
@@ -278,7 +283,7 @@ void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<Accur
                                  short_number(w.t_end, 4) + "]";
   sw.quantity = "max |t - t_ref| over all switching events (time units)";
   sw.reference = fig11_text + "; its stick, unstick and reversal events matched event by event to the reference's. Reference: " +
-                 ref_text + " (" + std::to_string(ref.events.size()) + " events)" + check_events + ". Time: one run.";
+                 ref.text + " (" + std::to_string(ref.run.events.size()) + " events)" + ref.check_events + ". Time: one run.";
   sw.default_setting = defaults.rel_tol;
   sw.tighter = -1;
   amp = sw;
@@ -286,51 +291,47 @@ void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<Accur
   amp.title = "Integrator step tolerance: limit-cycle amplitude (Fig. 11 run, D_T = 8)";
   amp.quantity = "|A - A_ref|, A = max x - min x late in the run";
   amp.reference = fig11_text + "; A over t = [" + short_number(w.late_from, 4) + ", " + short_number(w.t_end, 4) +
-                  "] from the extrema of the dense output. Reference: " + ref_text + ": A_ref = " +
-                  short_number(ref.amplitude, 10) + check_amplitude + ". Time: one run.";
+                  "] from the extrema of the dense output. Reference: " + ref.text + ": A_ref = " +
+                  short_number(ref.run.amplitude, 10) + ref.check_amplitude + ". Time: one run.";
   thr = sw;
   thr.name = "integrator_rel_tol_threshold";
   thr.title = "Integrator step tolerance: simulated stability threshold (sine, v0 = 1, R_T = 10)";
   thr.quantity = "|a - a_ref|, a the lower end of the simulated unstable a_T interval";
-  const auto avg = StabilityProblem(decreasing_law(), Waveform::sine(), kSystem).unstable_a_T(1.0, 0.3, 0.6);
-  const double avg_lo = avg.empty() ? std::nan("") : avg.front().lo;
   thr.reference = "decreasing law, sine, v0 = 1, R_T = 10: a is the zero of the simulated growth rate (fits over t = " +
                   short_number(ConvergenceSpec{}.growth.duration, 4) + ", as the [verify] scenes) in [" +
                   short_number(kThresholdLo, 3) + ", " + short_number(kThresholdHi, 3) + "], by Brent to 1e-13. Reference: " +
-                  ref_text + ": a_ref = " + short_number(ref_threshold.value, 12) + " (averaging: " + short_number(avg_lo, 6) +
-                  ")" + check_threshold + ". Time: the whole search.";
+                  ref.text + ": a_ref = " + short_number(ref.threshold.value, 12) + " (averaging: " + short_number(avg_lo, 6) +
+                  ")" + ref.check_threshold + ". Time: the whole search.";
+  return {std::move(sw), std::move(amp), std::move(thr)};
+}
 
-  // one item per (method, tol): its switching, amplitude and threshold points, in that order
-  const auto items = study_items(tols.size() * methods.size(), [&](std::size_t i) {
-    const RkMethod method = methods[i / tols.size()];
-    const double tol = tols[i % tols.size()];
-    const IntegratorOptions o = bounded(at_rel_tol(method, tol));
-    const Fig11Run run = observe_fig11(o, w);
-    const double seconds = time_fig11(o, w);
-    const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
-    StudyItem item;
-    AccuracyPoint p = switching_point(tol, std::string(to_string(method)), seconds, e);
-    p.note = events_note(e, run.summary);
-    item.points.push_back(p);
-    p.error = std::abs(run.amplitude - ref.amplitude);
-    p.value = run.amplitude;
-    p.note = "A = " + short_number(run.amplitude, 12) + "; " + std::to_string(run.summary.steps) + " steps";
-    item.points.push_back(p);
-    Threshold t;
-    p.seconds = time_best([&] { t = sine_threshold(o); }, 1).seconds;
-    p.error = t.found ? std::abs(t.value - ref_threshold.value) : kThresholdHi - kThresholdLo;
-    p.value = t.value;
-    p.note = t.found ? "a = " + short_number(t.value, 12) + "; " + std::to_string(t.evaluations) + " growth-rate runs"
-                     : t.message;
-    item.points.push_back(p);
-    return item;
-  }, ctx, "integrator_rel_tol");
-  for (const StudyItem& item : items) {
-    sw.points.push_back(item.points.at(0));
-    amp.points.push_back(item.points.at(1));
-    thr.points.push_back(item.points.at(2));
-  }
-  std::string thr_default_text;
+/// One (method, tol) of study 1: its switching, amplitude and threshold points, in that order.
+StudyItem tolerance_item(RkMethod method, double tol, const ToleranceReference& ref, const RunWindow& w) {
+  const IntegratorOptions o = bounded(at_rel_tol(method, tol));
+  const Fig11Run run = observe_fig11(o, w);
+  const double seconds = time_fig11(o, w);
+  const SwitchingError e = switching_error(ref.run.events, run.events, w.t_end);
+  StudyItem item;
+  AccuracyPoint p = switching_point(tol, std::string(to_string(method)), seconds, e);
+  p.note = events_note(e, run.summary);
+  item.points.push_back(p);
+  p.error = std::abs(run.amplitude - ref.run.amplitude);
+  p.value = run.amplitude;
+  p.note = "A = " + short_number(run.amplitude, 12) + "; " + std::to_string(run.summary.steps) + " steps";
+  item.points.push_back(p);
+  Threshold t;
+  p.seconds = time_best([&] { t = sine_threshold(o); }, 1).seconds;
+  p.error = t.found ? std::abs(t.value - ref.threshold.value) : kThresholdHi - kThresholdLo;
+  p.value = t.value;
+  p.note = t.found ? "a = " + short_number(t.value, 12) + "; " + std::to_string(t.evaluations) + " growth-rate runs" : t.message;
+  item.points.push_back(p);
+  return item;
+}
+
+/// Study 1's conclusions: the defaults' errors and times, the slopes, and the threshold's share.
+void finish_tolerance_studies(std::array<AccuracyStudy, 3>& studies, const ToleranceReference& ref, double avg_lo) {
+  const IntegratorOptions defaults;
+  auto& [sw, amp, thr] = studies;
   auto at_default = [&](const AccuracyStudy& s) {
     const AccuracyPoint* a = find_point(s, "dopri5", defaults.rel_tol);
     const AccuracyPoint* b = find_point(s, "dop853", defaults.rel_tol);
@@ -343,19 +344,34 @@ void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<Accur
            ", DOP853 " + short_number(log_log_slope(s, "dop853", 1e-9)) + ".";
   };
   finish_study(sw, {at_default(sw), slopes(sw),
-              "The largest error sits at a grazing event (the slip velocity touching zero with small acceleration), "
-              "where a state error delta moves the event by ~sqrt(delta): the median error (in the notes) is smaller."});
+                    "The largest error sits at a grazing event (the slip velocity touching zero with small acceleration), "
+                    "where a state error delta moves the event by ~sqrt(delta): the median error (in the notes) is smaller."});
   finish_study(amp, {at_default(amp), slopes(amp)});
-  const AccuracyPoint* thr_default = find_point(thr, std::string(to_string(defaults.method)), defaults.rel_tol);
-  if (thr_default)
-    thr_default_text = "The integrator's share of the threshold's error at the defaults (" + sci(thr_default->error) +
+  std::string thr_default_text;
+  if (const AccuracyPoint* d = find_point(thr, std::string(to_string(defaults.method)), defaults.rel_tol))
+    thr_default_text = "The integrator's share of the threshold's error at the defaults (" + sci(d->error) +
                        ") is far below the bisection tolerance a_T_tol = " + sci(ConvergenceSpec{}.a_T_tol) +
                        " of the [verify] scenes and below averaging's own error at R_T = 10 (" +
-                       sci(std::abs(avg_lo - ref_threshold.value)) + ").";
+                       sci(std::abs(avg_lo - ref.threshold.value)) + ").";
   finish_study(thr, {at_default(thr), slopes(thr), thr_default_text});
-  out.push_back(std::move(sw));
-  out.push_back(std::move(amp));
-  out.push_back(std::move(thr));
+}
+
+void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
+  const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
+  const std::vector<double> tols =
+      quick ? std::vector<double>{1e-5, 1e-8, 1e-11} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
+  const std::vector<RkMethod> methods{RkMethod::dopri5, RkMethod::dop853};
+  const ToleranceReference ref = tolerance_reference(quick, w);
+  const auto avg = StabilityProblem(decreasing_law(), Waveform::sine(), kSystem).unstable_a_T(1.0, 0.3, 0.6);
+  const double avg_lo = avg.empty() ? std::nan("") : avg.front().lo;
+  std::array<AccuracyStudy, 3> studies = tolerance_studies(ref, w, avg_lo);
+  const auto items = study_items(tols.size() * methods.size(), [&](std::size_t i) {
+    return tolerance_item(methods[i / tols.size()], tols[i % tols.size()], ref, w);
+  }, ctx, "integrator_rel_tol");
+  for (const StudyItem& item : items)
+    for (std::size_t k = 0; k < studies.size(); ++k) studies[k].points.push_back(item.points.at(k));
+  finish_tolerance_studies(studies, ref, avg_lo);
+  for (AccuracyStudy& s : studies) out.push_back(std::move(s));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -457,32 +473,97 @@ class DenseRecord final : public SimObserver {
   std::vector<SimSegment> segments_;
 };
 
-void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
-  const double a_T = kFig11DT / kFig11RT, v0 = 1.0, offset = 0.05, t_end = 50.0;
-  const Waveform wave = Waveform::triangle();
-  const EffectiveFriction ef(decreasing_law(), wave, a_T);
-  const double Z_bar = kSystem.F * ef.value(v0);
+/// The dither study's setting: a_T, the start offset and the time span, its averaged reference.
+struct DitherSetting {
+  double a_T = kFig11DT / kFig11RT, v0 = 1.0, offset = 0.05, t_end = 50.0;
+  Waveform wave = Waveform::triangle();
+  double Z_bar = 0.0;       ///< the averaged equilibrium F mu_bar(v0)
+  DenseRecord Z;            ///< the averaged equation's motion, the reference
+  long avg_steps = 0;
+  double avg_seconds = 0.0;  ///< the averaged equation's time at the defaults
+};
+/// A series of the dither study: an integrator pair at a tolerance.
+struct DitherSeries {
+  RkMethod method;
+  double rel_tol;
+  std::string name;
+};
+
+void averaged_reference(DitherSetting& d) {
+  const EffectiveFriction ef(decreasing_law(), d.wave, d.a_T);
+  d.Z_bar = kSystem.F * ef.value(d.v0);
   const AveragedLaw averaged(ef, decreasing_law().velocity_scale());
   SimulationModel avg_model;
   avg_model.law = &averaged;
   avg_model.zeta = kSystem.zeta;
   avg_model.F = kSystem.F;
-  avg_model.v0 = v0;
-  const SimState avg_start{0.0, Z_bar + offset, 0.0, Phase::slip_positive};
-  DenseRecord Z;
-  const SimulationSummary avg_run = simulate(avg_model, avg_start, t_end, reference_options(), &Z);
-  const double avg_seconds = time_best([&] { (void)simulate(avg_model, avg_start, t_end); }).seconds;
+  avg_model.v0 = d.v0;
+  const SimState avg_start{0.0, d.Z_bar + d.offset, 0.0, Phase::slip_positive};
+  d.avg_steps = simulate(avg_model, avg_start, d.t_end, reference_options(), &d.Z).steps;
+  d.avg_seconds = time_best([&] { (void)simulate(avg_model, avg_start, d.t_end); }).seconds;
+}
 
+/// The slow motion at R_T by one series, against the averaged reference on the Poincaré section.
+AccuracyPoint dither_point(const DitherSetting& d, const DitherSeries& se, double R) {
+  SimulationModel m = fig11_model();
+  m.tangential->amplitude = d.a_T * R;
+  m.tangential->frequency = R;
+  IntegratorOptions o = at_rel_tol(se.method, se.rel_tol);
+  o.max_steps = 100 * kMaxSteps;
+  const SimState start{0.0, d.Z_bar + d.offset, d.a_T * d.wave.G(0.0), Phase::slip_positive};
+  PoincareObserver section(R);
+  const SimulationSummary run = simulate(m, start, d.t_end, o, &section);
+  const double seconds = time_best([&] { (void)simulate(m, start, d.t_end, o); }).seconds;
+  double err = 0.0;
+  for (const auto& q : section.points()) err = std::max(err, std::abs(q.x - d.Z.x_at(q.t)));
+  AccuracyPoint p;
+  p.setting = R;
+  p.label = "R_T = " + short_number(R, 5);
+  p.series = se.name;
+  p.seconds = seconds;
+  p.value = err;
+  p.error = err;
+  p.note = std::to_string(run.steps) + " steps: " + short_number(static_cast<double>(run.steps) / d.t_end, 4) + " per unit time, " +
+           short_number(static_cast<double>(run.steps) * 2.0 * std::numbers::pi / (R * d.t_end), 3) +
+           " per dither period; error x R_T^2 = " + short_number(err * R * R, 3) + "; " +
+           std::to_string(run.stick_events + run.reversal_events) + " switching events";
+  if (run.termination != SimTermination::completed) p.note += "; stopped: " + run.message;
+  return p;
+}
+
+/// One series' verdict: how far its error follows c/R_T², and how its time grows.
+std::string dither_series_verdict(const AccuracyStudy& s, const DitherSeries& se, const std::vector<double>& Rs) {
+  std::vector<const AccuracyPoint*> pts;
+  for (double R : Rs)
+    if (const AccuracyPoint* p = find_point(s, se.name, R)) pts.push_back(p);
+  if (pts.size() < 2) return "";
+  const double c = pts.front()->error * pts.front()->setting * pts.front()->setting;
+  std::size_t follow = 0;
+  while (follow + 1 < pts.size()) {
+    const double ratio = pts[follow + 1]->error * pts[follow + 1]->setting * pts[follow + 1]->setting / c;
+    if (ratio > 2.0 || ratio < 0.5) break;
+    ++follow;
+  }
+  std::string v = se.name + ": the error is c/R_T^2 with c = " + short_number(c, 3) + " (within 2x) from R_T = " +
+                  short_number(pts.front()->setting, 5) + " to " + short_number(pts[follow]->setting, 5) + " (" +
+                  sci(pts.front()->error) + " -> " + sci(pts[follow]->error) + ")";
+  for (std::size_t i = follow + 1; i < pts.size(); ++i)
+    v += "; at R_T = " + short_number(pts[i]->setting, 5) + " it is " + sci(pts[i]->error) + ", " +
+         short_number(pts[i]->error * pts[i]->setting * pts[i]->setting / c, 2) + "x c/R_T^2: the integrator's error dominates";
+  const AccuracyPoint &lo = *pts.front(), &hi = *pts.back();
+  v += "; the time grows like R_T^" + short_number(std::log(hi.seconds / lo.seconds) / std::log(hi.setting / lo.setting), 2) + " (" +
+       time_text(lo.seconds) + " -> " + time_text(hi.seconds) + ").";
+  return v;
+}
+
+void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
+  DitherSetting d;
+  averaged_reference(d);
   const std::vector<double> Rs = quick ? std::vector<double>{10.0, 100.0} : std::vector<double>{10.0, 100.0, 1000.0, 10000.0};
   // The pairs at the default tolerances, and (full set) DOPRI5 at rel_tol 1e-12: where the error
   // leaves c/R_T², the two tolerances tell averaging's error from the integrator's.
-  struct Series {
-    RkMethod method;
-    double rel_tol;
-    std::string name;
-  };
   const IntegratorOptions defaults;
-  std::vector<Series> series{{RkMethod::dopri5, defaults.rel_tol, "dopri5"}, {RkMethod::dop853, defaults.rel_tol, "dop853"}};
+  std::vector<DitherSeries> series{{RkMethod::dopri5, defaults.rel_tol, "dopri5"}, {RkMethod::dop853, defaults.rel_tol, "dop853"}};
   if (!quick) series.push_back({RkMethod::dopri5, 1e-12, "dopri5_rel_tol_1e-12"});
   AccuracyStudy s;
   s.name = "integrator_dither_frequency";
@@ -492,69 +573,23 @@ void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracySt
   s.reference = "x(t_n) on the Poincare section R_T t_n = 2 pi n, t = [0, 50], of the simulated motion (decreasing law, "
                 "triangle, v0 = 1, from x = Z_bar + 0.05 on the fast orbit; default tolerances unless the series says "
                 "otherwise). Reference Z(t): the averaged equation (12) from the same start, with the closed-form mu_bar (1e-10) "
-                "as the friction law, integrated by DOP853 at rel_tol " + sci(kRefRelTol) + " (" + std::to_string(avg_run.steps) +
-                " steps; at the defaults it takes " + time_text(avg_seconds) + "). Time: one simulated run.";
+                "as the friction law, integrated by DOP853 at rel_tol " + sci(kRefRelTol) + " (" + std::to_string(d.avg_steps) +
+                " steps; at the defaults it takes " + time_text(d.avg_seconds) + "). Time: one simulated run.";
   s.default_setting = TangentialDither{}.frequency;
   s.tighter = +1;
   const auto items = study_items(Rs.size() * series.size(), [&](std::size_t i) {
-    const Series& se = series[i / Rs.size()];
-    const double R = Rs[i % Rs.size()];
-    SimulationModel m = fig11_model();
-    m.tangential->amplitude = a_T * R;
-    m.tangential->frequency = R;
-    IntegratorOptions o = at_rel_tol(se.method, se.rel_tol);
-    o.max_steps = 100 * kMaxSteps;
-    const SimState start{0.0, Z_bar + offset, a_T * wave.G(0.0), Phase::slip_positive};
-    PoincareObserver section(R);
-    const SimulationSummary run = simulate(m, start, t_end, o, &section);
-    const double seconds = time_best([&] { (void)simulate(m, start, t_end, o); }).seconds;
-    double err = 0.0;
-    for (const auto& q : section.points()) err = std::max(err, std::abs(q.x - Z.x_at(q.t)));
-    AccuracyPoint p;
-    p.setting = R;
-    p.label = "R_T = " + short_number(R, 5);
-    p.series = se.name;
-    p.seconds = seconds;
-    p.value = err;
-    p.error = err;
-    p.note = std::to_string(run.steps) + " steps: " + short_number(static_cast<double>(run.steps) / t_end, 4) +
-             " per unit time, " + short_number(static_cast<double>(run.steps) * 2.0 * std::numbers::pi / (R * t_end), 3) +
-             " per dither period; error x R_T^2 = " + short_number(err * R * R, 3) + "; " +
-             std::to_string(run.stick_events + run.reversal_events) + " switching events";
-    if (run.termination != SimTermination::completed) p.note += "; stopped: " + run.message;
-    return StudyItem{{p}, {}};
+    return StudyItem{{dither_point(d, series[i / Rs.size()], Rs[i % Rs.size()])}, {}};
   }, ctx, s.name);
   for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
-  for (const Series& se : series) {
-    std::vector<const AccuracyPoint*> pts;
-    for (double R : Rs)
-      if (const AccuracyPoint* p = find_point(s, se.name, R)) pts.push_back(p);
-    if (pts.size() < 2) continue;
-    const double c = pts.front()->error * pts.front()->setting * pts.front()->setting;
-    std::size_t follow = 0;
-    while (follow + 1 < pts.size()) {
-      const double ratio = pts[follow + 1]->error * pts[follow + 1]->setting * pts[follow + 1]->setting / c;
-      if (ratio > 2.0 || ratio < 0.5) break;
-      ++follow;
-    }
-    std::string v = se.name + ": the error is c/R_T^2 with c = " + short_number(c, 3) + " (within 2x) from R_T = " +
-                    short_number(pts.front()->setting, 5) + " to " + short_number(pts[follow]->setting, 5) + " (" +
-                    sci(pts.front()->error) + " -> " + sci(pts[follow]->error) + ")";
-    for (std::size_t i = follow + 1; i < pts.size(); ++i)
-      v += "; at R_T = " + short_number(pts[i]->setting, 5) + " it is " + sci(pts[i]->error) + ", " +
-           short_number(pts[i]->error * pts[i]->setting * pts[i]->setting / c, 2) + "x c/R_T^2: the integrator's error dominates";
-    const AccuracyPoint &lo = *pts.front(), &hi = *pts.back();
-    v += "; the time grows like R_T^" + short_number(std::log(hi.seconds / lo.seconds) / std::log(hi.setting / lo.setting), 2) +
-         " (" + time_text(lo.seconds) + " -> " + time_text(hi.seconds) + ").";
-    s.verdict += (s.verdict.empty() ? "" : " ") + v;
-  }
+  for (const DitherSeries& se : series)
+    if (const std::string v = dither_series_verdict(s, se, Rs); !v.empty()) s.verdict += (s.verdict.empty() ? "" : " ") + v;
   const AccuracyPoint* d5 = find_point(s, "dopri5", Rs.back());
   const AccuracyPoint* d8 = find_point(s, "dop853", Rs.back());
   if (d5 && d8)
     s.verdict += " At R_T = " + short_number(Rs.back(), 5) + " the step is bounded by h_max (a quarter of the dither period), "
                  "the triangle's kinks and the rounding of the phase R_T t, not by the order, and DOPRI5 takes " +
                  short_number(d5->seconds / d8->seconds, 2) + "x DOP853's time.";
-  s.verdict += " The averaged equation gives the slow motion in " + time_text(avg_seconds) +
+  s.verdict += " The averaged equation gives the slow motion in " + time_text(d.avg_seconds) +
                " whatever R_T: resolving fast dither costs time in proportion to R_T for an error that averaging "
                "already makes small.";
   out.push_back(std::move(s));
@@ -568,69 +603,58 @@ struct SmoothingCase {
   SimulationModel model;
   double t_end = 100.0, late_from = 50.0;
 };
-void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContext& ctx,
-                             std::vector<AccuracyStudy>& out) {
-  std::vector<double> eps;
-  if (quick) {
-    eps = {1e-1, 1e-2, 1e-3, 1e-4};
-  } else {
-    for (int k = 2; k <= 12; ++k) eps.push_back(std::pow(10.0, -0.5 * k));  // 1e-1 … 1e-6, half decades
-  }
-  const SimulationModel& m = c.model;
+/// The exact event-driven model's run of a smoothing case: the reference and the defaults.
+struct SmoothingReference {
+  SimulationSummary ref, def;
+  double A_ref = 0.0, stick_ref = 0.0, exact_seconds = 0.0, exact_error = 0.0;
+};
+SmoothingReference smoothing_reference(const SmoothingCase& c) {
+  SmoothingReference r;
   EventsAndExtrema ref_obs(c.late_from), def_obs(c.late_from);
-  const SimulationSummary ref = simulate(m, {}, c.t_end, reference_options(), &ref_obs);
-  const double A_ref = ref_obs.amplitude(), stick_ref = ref.stick_time / c.t_end;
-  const SimulationSummary def = simulate(m, {}, c.t_end, {}, &def_obs);
-  const double exact_seconds = time_best([&] { (void)simulate(m, {}, c.t_end); }).seconds;
-  const double exact_error = std::abs(def_obs.amplitude() - A_ref);
+  r.ref = simulate(c.model, {}, c.t_end, reference_options(), &ref_obs);
+  r.A_ref = ref_obs.amplitude();
+  r.stick_ref = r.ref.stick_time / c.t_end;
+  r.def = simulate(c.model, {}, c.t_end, {}, &def_obs);
+  r.exact_seconds = time_best([&] { (void)simulate(c.model, {}, c.t_end); }).seconds;
+  r.exact_error = std::abs(def_obs.amplitude() - r.A_ref);
+  return r;
+}
 
-  AccuracyStudy s;
-  s.name = c.name;
-  s.title = c.title;
-  s.knob = "eps (velocity units): sign(w) -> tanh(w/eps)";
-  s.quantity = "|A - A_exact| (amplitude), |creep - stick fraction| (stick_fraction)";
-  s.reference = c.system + ", from rest, default tolerances. amplitude: A = max x - min x over t = [" +
-                short_number(c.late_from, 4) + ", " + short_number(c.t_end, 4) + "]; stick_fraction: the fraction of t = [0, " +
-                short_number(c.t_end, 4) + "] with |w| <= 10 eps against the exact model's stick fraction. Time: one run. "
-                "Reference: exact event-driven stick-slip, DOP853 at rel_tol " + sci(kRefRelTol) + ", event_tol " + sci(kRefEventTol) +
-                ": A = " + short_number(A_ref, 10) + ", stick fraction " + short_number(stick_ref, 8) +
-                "; the exact model at its defaults gives A to " + sci(exact_error) + " in " + time_text(exact_seconds) +
-                " (" + std::to_string(def.steps) + " steps)";
-  s.default_setting = FrictionSmoothing{}.epsilon;
-  s.tighter = -1;
+/// The smoothed model at one ε: its amplitude and stick-fraction points.
+StudyItem smoothing_item(const SmoothingCase& c, const SmoothingReference& r, double eps) {
   IntegratorOptions o;  // the defaults, as for the exact model
   o.max_steps = 40 * kMaxSteps;
-  const auto items = study_items(eps.size(), [&](std::size_t i) {
-    FrictionSmoothing sm;
-    sm.epsilon = eps[i];
-    EventsAndExtrema obs(c.late_from);
-    const SmoothedSummary r = simulate_smoothed(m, sm, {}, c.t_end, o, &obs);
-    const double seconds = time_best([&] { (void)simulate_smoothed(m, sm, {}, c.t_end, o); }).seconds;
-    std::string note = std::to_string(r.steps) + " steps, " + std::to_string(r.rejected) + " rejected (" +
-                       short_number(static_cast<double>(r.steps) / static_cast<double>(std::max(1L, def.steps)), 3) +
-                       "x the exact model's), " + short_number(seconds / exact_seconds, 3) + "x its time; final x error " +
-                       sci(std::abs(r.final_state.x - ref.final_state.x));
-    if (r.termination != SimTermination::completed) note += "; stopped: " + r.message;
-    AccuracyPoint p;
-    p.setting = eps[i];
-    p.label = short_number(eps[i], 2);
-    p.seconds = seconds;
-    p.series = "amplitude";
-    p.value = obs.amplitude();
-    p.error = std::abs(obs.amplitude() - A_ref);
-    p.note = note;
-    StudyItem item;
-    item.points.push_back(p);
-    p.series = "stick_fraction";
-    p.value = r.creep_time / c.t_end;
-    p.error = std::abs(r.creep_time / c.t_end - stick_ref);
-    item.points.push_back(p);
-    return item;
-  }, ctx, s.name);
-  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
-  // The verdict: how the error falls with ε (a power law, or a floor), what ε = the library's
-  // default gives, what the smallest ε costs, and — extrapolated — what matching the exact model
-  // at its defaults would cost.
+  FrictionSmoothing sm;
+  sm.epsilon = eps;
+  EventsAndExtrema obs(c.late_from);
+  const SmoothedSummary run = simulate_smoothed(c.model, sm, {}, c.t_end, o, &obs);
+  const double seconds = time_best([&] { (void)simulate_smoothed(c.model, sm, {}, c.t_end, o); }).seconds;
+  std::string note = std::to_string(run.steps) + " steps, " + std::to_string(run.rejected) + " rejected (" +
+                     short_number(static_cast<double>(run.steps) / static_cast<double>(std::max(1L, r.def.steps)), 3) +
+                     "x the exact model's), " + short_number(seconds / r.exact_seconds, 3) + "x its time; final x error " +
+                     sci(std::abs(run.final_state.x - r.ref.final_state.x));
+  if (run.termination != SimTermination::completed) note += "; stopped: " + run.message;
+  AccuracyPoint p;
+  p.setting = eps;
+  p.label = short_number(eps, 2);
+  p.seconds = seconds;
+  p.series = "amplitude";
+  p.value = obs.amplitude();
+  p.error = std::abs(obs.amplitude() - r.A_ref);
+  p.note = note;
+  StudyItem item;
+  item.points.push_back(p);
+  p.series = "stick_fraction";
+  p.value = run.creep_time / c.t_end;
+  p.error = std::abs(run.creep_time / c.t_end - r.stick_ref);
+  item.points.push_back(p);
+  return item;
+}
+
+/// The verdict: how the error falls with ε (a power law, or a floor), what ε = the library's
+/// default gives, what the smallest ε costs, and — extrapolated — what matching the exact model
+/// at its defaults would cost.
+std::string smoothing_verdict(const AccuracyStudy& s, const std::vector<double>& eps, const SmoothingReference& r) {
   const double p_amp = log_log_slope(s, "amplitude", 0.0);
   const AccuracyPoint* def_pt = find_point(s, "amplitude", s.default_setting);
   const AccuracyPoint* last = find_point(s, "amplitude", eps.back());
@@ -647,26 +671,53 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContex
   v += ".";
   if (def_pt)
     v += " At the smoothed model's default eps = " + short_number(s.default_setting, 2) + " the amplitude is off by " +
-         sci(def_pt->error) + " (" + short_number(100.0 * def_pt->error / A_ref, 2) + "%) at " +
-         short_number(def_pt->seconds / exact_seconds, 3) + "x the exact model's time";
+         sci(def_pt->error) + " (" + short_number(100.0 * def_pt->error / r.A_ref, 2) + "%) at " +
+         short_number(def_pt->seconds / r.exact_seconds, 3) + "x the exact model's time";
   if (st_def && st_last)
     v += "; the stick fraction by " + sci(st_def->error) + " (" + sci(st_last->error) + " at eps = " + short_number(eps.back(), 2) + ")";
   v += ".";
   if (last)
-    v += " At eps = " + short_number(eps.back(), 2) + " the run costs " + short_number(last->seconds / exact_seconds, 3) +
-         "x the exact model's time (" + time_text(last->seconds) + " vs " + time_text(exact_seconds) + ") for an amplitude error of " +
-         sci(last->error) + "; the exact model at its defaults reaches " + sci(exact_error) + ".";
-  if (last && prev && p_amp > 0.0 && exact_error > 0.0 && last->error > exact_error) {
+    v += " At eps = " + short_number(eps.back(), 2) + " the run costs " + short_number(last->seconds / r.exact_seconds, 3) +
+         "x the exact model's time (" + time_text(last->seconds) + " vs " + time_text(r.exact_seconds) +
+         ") for an amplitude error of " + sci(last->error) + "; the exact model at its defaults reaches " + sci(r.exact_error) + ".";
+  if (last && prev && p_amp > 0.0 && r.exact_error > 0.0 && last->error > r.exact_error) {
     // cost model t = a + c/ε (the creep's stability-bounded steps) through the last two points
     const double slope_c = std::max(0.0, (last->seconds - prev->seconds) / (1.0 / eps.back() - 1.0 / eps[eps.size() - 2]));
-    const double eps_needed = eps.back() * std::pow(exact_error / last->error, 1.0 / p_amp);
+    const double eps_needed = eps.back() * std::pow(r.exact_error / last->error, 1.0 / p_amp);
     const double t_needed = last->seconds + slope_c * (1.0 / eps_needed - 1.0 / eps.back());
     v += " Extrapolated (error ~ eps^" + short_number(p_amp, 2) + ", time ~ a + c/eps through the last two points), matching "
-         "the exact model's " + sci(exact_error) + " would need eps ~ " + sci(eps_needed) + " and ~" + time_text(t_needed) + ".";
+         "the exact model's " + sci(r.exact_error) + " would need eps ~ " + sci(eps_needed) + " and ~" + time_text(t_needed) + ".";
   }
   v += " Near w = 0 the smoothed friction's slope in x' is -F mu_s/eps, so an explicit step is bounded by ~eps there: the cost "
        "grows like (time spent creeping)/eps.";
-  s.verdict = v;
+  return v;
+}
+
+void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
+  std::vector<double> eps;
+  if (quick) {
+    eps = {1e-1, 1e-2, 1e-3, 1e-4};
+  } else {
+    for (int k = 2; k <= 12; ++k) eps.push_back(std::pow(10.0, -0.5 * k));  // 1e-1 … 1e-6, half decades
+  }
+  const SmoothingReference r = smoothing_reference(c);
+  AccuracyStudy s;
+  s.name = c.name;
+  s.title = c.title;
+  s.knob = "eps (velocity units): sign(w) -> tanh(w/eps)";
+  s.quantity = "|A - A_exact| (amplitude), |creep - stick fraction| (stick_fraction)";
+  s.reference = c.system + ", from rest, default tolerances. amplitude: A = max x - min x over t = [" +
+                short_number(c.late_from, 4) + ", " + short_number(c.t_end, 4) + "]; stick_fraction: the fraction of t = [0, " +
+                short_number(c.t_end, 4) + "] with |w| <= 10 eps against the exact model's stick fraction. Time: one run. "
+                "Reference: exact event-driven stick-slip, DOP853 at rel_tol " + sci(kRefRelTol) + ", event_tol " + sci(kRefEventTol) +
+                ": A = " + short_number(r.A_ref, 10) + ", stick fraction " + short_number(r.stick_ref, 8) +
+                "; the exact model at its defaults gives A to " + sci(r.exact_error) + " in " + time_text(r.exact_seconds) + " (" +
+                std::to_string(r.def.steps) + " steps)";
+  s.default_setting = FrictionSmoothing{}.epsilon;
+  s.tighter = -1;
+  const auto items = study_items(eps.size(), [&](std::size_t i) { return smoothing_item(c, r, eps[i]); }, ctx, s.name);
+  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
+  s.verdict = smoothing_verdict(s, eps, r);
   out.push_back(std::move(s));
 }
 

@@ -184,52 +184,35 @@ std::string join_sentences(const AccuracyStudy& s, double noise, const std::stri
 // ---------------------------------------------------------------------------------------------
 // (1) harmonics K against the limit π/2.
 
-AccuracyStudy harmonics_study(bool quick, const RunContext& ctx) {
-  const OptimizerOptions defaults{};
-  AccuracyStudy s;
-  s.name = "optimizer_harmonics";
-  s.title = "Optimizer: harmonics K (actuator bandwidth) against the limit pi/2 of G_max";
-  s.knob = "harmonics K (OptimizerOptions), every other option at its default";
-  s.quantity = "relative gap (pi/2 - G_max(K)) / (pi/2) of the optimum";
-  s.reference = "pi/2, the square wave's G_max: the supremum of G_max under unit peak and under unit rms (paper Table 1; "
-                "docs/model.md section 4); for (c) each K also has the exact optimum sqrt(2 sum_{k<=2K-1, odd} 1/k^2)";
-  s.default_setting = defaults.harmonics;
-  s.tighter = +1;
-  const std::vector<int> nlopt_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
-  const std::vector<int> ipopt_K = quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8};
-  const std::vector<int> rms_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 4, 8, 16, 32, 64};
-  struct Job {
-    Problem p;
-    SolverKind solver;
-    int K;
-  };
-  std::vector<Job> jobs;
-  for (int K : nlopt_K) jobs.push_back({Problem::a_peak_gmax, SolverKind::nlopt, K});
-  for (int K : ipopt_K) jobs.push_back({Problem::a_peak_gmax, SolverKind::ipopt, K});
-  for (int K : rms_K) jobs.push_back({Problem::c_rms_gmax, SolverKind::nlopt, K});
-  std::size_t done = 0;
-  double worst_exact_c = 0.0;
-  for (const Job& j : jobs) {
-    const OptimizerOptions o = problem_options(j.p, j.K, j.solver);
-    const Run r = timed_run(o, {});
-    AccuracyPoint p;
-    p.setting = j.K;
-    p.series = solver_label(j.solver) + " " + problem_label(j.p);
-    p.value = r.result.objective;
-    p.error = std::abs(pi / 2 - p.value) / (pi / 2);
-    p.seconds = r.seconds;
-    p.note = run_note(r, o.constraints.normalisation);
-    if (j.p == Problem::c_rms_gmax) {
-      double sum = 0.0;
-      for (int k = 1; k <= 2 * j.K - 1; k += 2) sum += 1.0 / (static_cast<double>(k) * k);
-      const double exact = std::sqrt(2.0 * sum), dev = std::abs(p.value - exact) / exact;
-      worst_exact_c = std::max(worst_exact_c, dev);
-      p.note += "; exact sqrt(2 sum 1/k^2) differs by " + short_number(dev, 2);
-    }
-    s.points.push_back(p);
-    report_progress(ctx, s.name, ++done, jobs.size());
+struct HarmonicsJob {
+  Problem p;
+  SolverKind solver;
+  int K;
+};
+
+/// One run of the harmonics study; for (c) also its deviation from the exact optimum.
+AccuracyPoint harmonics_point(const HarmonicsJob& j, double& worst_exact_c) {
+  const OptimizerOptions o = problem_options(j.p, j.K, j.solver);
+  const Run r = timed_run(o, {});
+  AccuracyPoint p;
+  p.setting = j.K;
+  p.series = solver_label(j.solver) + " " + problem_label(j.p);
+  p.value = r.result.objective;
+  p.error = std::abs(pi / 2 - p.value) / (pi / 2);
+  p.seconds = r.seconds;
+  p.note = run_note(r, o.constraints.normalisation);
+  if (j.p == Problem::c_rms_gmax) {
+    double sum = 0.0;
+    for (int k = 1; k <= 2 * j.K - 1; k += 2) sum += 1.0 / (static_cast<double>(k) * k);
+    const double exact = std::sqrt(2.0 * sum), dev = std::abs(p.value - exact) / exact;
+    worst_exact_c = std::max(worst_exact_c, dev);
+    p.note += "; exact sqrt(2 sum 1/k^2) differs by " + short_number(dev, 2);
   }
-  // Verdict from the data: the gap's decay, the default's gap and cost, the solvers' agreement.
+  return p;
+}
+
+/// Verdict from the data: the gap's decay, the default's gap and cost, the solvers' agreement.
+std::string harmonics_verdict(const AccuracyStudy& s, double worst_exact_c) {
   const std::string a_nlopt = "nlopt_slsqp " + problem_label(Problem::a_peak_gmax);
   const std::string a_ipopt = "ipopt " + problem_label(Problem::a_peak_gmax);
   const std::string c_nlopt = "nlopt_slsqp " + problem_label(Problem::c_rms_gmax);
@@ -263,7 +246,34 @@ AccuracyStudy harmonics_study(bool quick, const RunContext& ctx) {
     v += "Ipopt agrees with NLopt to " + short_number(worst_agree, 2) + " (relative) wherever both ran and takes " +
          short_number(ratio_lo, 3) + "x to " + short_number(ratio_hi, 3) + "x NLopt's time. ";
   v += "(c) matches its exact optimum sqrt(2 sum 1/k^2) to " + short_number(worst_exact_c, 2) + " at every K.";
-  s.verdict = v;
+  return v;
+}
+
+AccuracyStudy harmonics_study(bool quick, const RunContext& ctx) {
+  const OptimizerOptions defaults{};
+  AccuracyStudy s;
+  s.name = "optimizer_harmonics";
+  s.title = "Optimizer: harmonics K (actuator bandwidth) against the limit pi/2 of G_max";
+  s.knob = "harmonics K (OptimizerOptions), every other option at its default";
+  s.quantity = "relative gap (pi/2 - G_max(K)) / (pi/2) of the optimum";
+  s.reference = "pi/2, the square wave's G_max: the supremum of G_max under unit peak and under unit rms (paper Table 1; "
+                "docs/model.md section 4); for (c) each K also has the exact optimum sqrt(2 sum_{k<=2K-1, odd} 1/k^2)";
+  s.default_setting = defaults.harmonics;
+  s.tighter = +1;
+  const std::vector<int> nlopt_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
+  const std::vector<int> ipopt_K = quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8};
+  const std::vector<int> rms_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 4, 8, 16, 32, 64};
+  std::vector<HarmonicsJob> jobs;
+  for (int K : nlopt_K) jobs.push_back({Problem::a_peak_gmax, SolverKind::nlopt, K});
+  for (int K : ipopt_K) jobs.push_back({Problem::a_peak_gmax, SolverKind::ipopt, K});
+  for (int K : rms_K) jobs.push_back({Problem::c_rms_gmax, SolverKind::nlopt, K});
+  std::size_t done = 0;
+  double worst_exact_c = 0.0;
+  for (const HarmonicsJob& j : jobs) {
+    s.points.push_back(harmonics_point(j, worst_exact_c));
+    report_progress(ctx, s.name, ++done, jobs.size());
+  }
+  s.verdict = harmonics_verdict(s, worst_exact_c);
   return s;
 }
 

@@ -34,17 +34,22 @@ FloquetResult orbit_at(const SimModels& models, const Scene& scene, const Simula
 int stable_flag(const FloquetResult& r) { return r.converged() ? (r.stable ? 1 : 0) : -1; }
 int sliding_flag(const FloquetResult& r) { return r.converged() ? (r.kind == OrbitKind::sliding ? 1 : 0) : -1; }
 
-}  // namespace
+/// One bisection of a sweep: a stability edge or the grazing point between two grid amplitudes.
+struct EdgeJob {
+  std::size_t sweep;
+  FloquetEdge::Kind kind;
+  double lo, hi;
+  int flag_lo;
+  FloquetEdge edge{};
+};
 
-FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law,
-                          const std::vector<SimRun>& runs, const RunContext& ctx) {
-  const SimulateSpec spec = checked(given, ctx);
-  FloquetOutput out;
-  const SimModels models(scene, spec, law);
+/// The orbit of every dithered run, with averaging's rate and the run's own fitted growth rate.
+std::vector<FloquetRun> run_orbits(const SimModels& models, const Scene& scene, const SimulateSpec& spec,
+                                   const std::vector<SimRun>& runs, const RunContext& ctx) {
   std::vector<std::size_t> dithered;
   for (std::size_t i = 0; i < runs.size(); ++i)
     if (!runs[i].waveform.empty() && runs[i].D_T > 0.0) dithered.push_back(i);
-  out.runs = distributed_map<FloquetRun>(
+  return distributed_map<FloquetRun>(
       dithered.size(),
       [&](std::size_t k) {
         const SimRun& run = runs[dithered[k]];
@@ -59,18 +64,14 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const F
         return fr;
       },
       encode_floquet_run, decode_floquet_run, ctx.parallel, ctx.progress_for("floquet"));
+}
 
-  // Sweeps: every (v0, waveform) with at least 3 dithered D_T.
-  struct Job {
-    std::size_t sweep;
-    FloquetEdge::Kind kind;
-    double lo, hi;
-    int flag_lo;
-    FloquetEdge edge{};
-  };
-  std::vector<Job> jobs;
-  // the sweeps over the dithered runs, with FloquetOutput::runs indices
-  std::vector<std::size_t> floquet_index(runs.size(), 0);
+/// The sweeps (every (v0, waveform) group of dithered runs) into `out.sweeps`, and the
+/// bisections their grid calls for: a stability flip, or a sliding orbit that starts to stick.
+std::vector<EdgeJob> sweep_edges(const SimModels& models, const Scene& scene, const SimulateSpec& spec, const FrictionLaw& law,
+                                 const std::vector<SimRun>& runs, FloquetOutput& out) {
+  std::vector<EdgeJob> jobs;
+  std::vector<std::size_t> floquet_index(runs.size(), 0);  // run -> FloquetOutput::runs index
   for (std::size_t k = 0; k < out.runs.size(); ++k) floquet_index[out.runs[k].run] = k;
   for (const SweepRuns& group : sweep_runs(spec, runs, false)) {
     FloquetSweep sw;
@@ -95,10 +96,15 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const F
                                                        runs[group.runs.front()].D_T, runs[group.runs.back()].D_T);
     out.sweeps.push_back(std::move(sw));
   }
+  return jobs;
+}
+
+/// Runs the bisections (independent of each other: they go to the MPI ranks like the orbits).
+void bisect_edges(const SimModels& models, const Scene& scene, const SimulateSpec& spec, const FloquetOutput& out,
+                  std::vector<EdgeJob>& jobs, const RunContext& ctx) {
   const double tol = spec.floquet.bisection_tol;
-  // the bisections are independent of each other: they go to the MPI ranks like the orbits
   const std::vector<FloquetEdge> edges = distributed_map<FloquetEdge>(jobs.size(), [&](std::size_t j) {
-    const Job& job = jobs[j];
+    const EdgeJob& job = jobs[j];
     FloquetEdge edge;
     const FloquetSweep& sw = out.sweeps[job.sweep];
     const Interval bracket = bisect_flag(job.lo, job.hi, job.flag_lo, tol, [&](double D) {
@@ -118,28 +124,42 @@ FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const F
   }, encode_floquet_edge, decode_floquet_edge, ctx.parallel,
      jobs.empty() ? ProgressCallback{} : ctx.progress_for("floquet bisection"));
   for (std::size_t j = 0; j < jobs.size(); ++j) jobs[j].edge = edges[j];
+}
 
-  for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
-    FloquetSweep& sw = out.sweeps[s];
-    for (const Job& job : jobs)
-      if (job.sweep == s) sw.edges.push_back(job.edge);
-    std::sort(sw.edges.begin(), sw.edges.end(), [](const FloquetEdge& a, const FloquetEdge& b) { return a.D_T < b.D_T; });
-    // unstable intervals: from the grid's flags, with the bisected stability edges as ends
-    const FloquetRun& first = out.runs[sw.runs.front()];
-    bool open = stable_flag(first.result) == 0;
-    double start = runs[first.run].D_T;
-    for (const FloquetEdge& e : sw.edges) {
-      if (e.kind != FloquetEdge::Kind::stability) continue;
-      if (e.stable_below && !open) {
-        open = true;
-        start = e.D_T;
-      } else if (!e.stable_below && open) {
-        sw.unstable_D_T.push_back({start, e.D_T});
-        open = false;
-      }
+/// A sweep's edges in D_T order, and its unstable intervals: from the grid's flags, with the
+/// bisected stability edges as ends.
+void finish_sweep(FloquetSweep& sw, std::size_t index, const std::vector<EdgeJob>& jobs, const FloquetOutput& out,
+                  const std::vector<SimRun>& runs) {
+  for (const EdgeJob& job : jobs)
+    if (job.sweep == index) sw.edges.push_back(job.edge);
+  std::sort(sw.edges.begin(), sw.edges.end(), [](const FloquetEdge& a, const FloquetEdge& b) { return a.D_T < b.D_T; });
+  const FloquetRun& first = out.runs[sw.runs.front()];
+  bool open = stable_flag(first.result) == 0;
+  double start = runs[first.run].D_T;
+  for (const FloquetEdge& e : sw.edges) {
+    if (e.kind != FloquetEdge::Kind::stability) continue;
+    if (e.stable_below && !open) {
+      open = true;
+      start = e.D_T;
+    } else if (!e.stable_below && open) {
+      sw.unstable_D_T.push_back({start, e.D_T});
+      open = false;
     }
-    if (open) sw.unstable_D_T.push_back({start, runs[out.runs[sw.runs.back()].run].D_T});
   }
+  if (open) sw.unstable_D_T.push_back({start, runs[out.runs[sw.runs.back()].run].D_T});
+}
+
+}  // namespace
+
+FloquetOutput run_floquet(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law,
+                          const std::vector<SimRun>& runs, const RunContext& ctx) {
+  const SimulateSpec spec = checked(given, ctx);
+  FloquetOutput out;
+  const SimModels models(scene, spec, law);
+  out.runs = run_orbits(models, scene, spec, runs, ctx);
+  std::vector<EdgeJob> jobs = sweep_edges(models, scene, spec, law, runs, out);
+  bisect_edges(models, scene, spec, out, jobs, ctx);
+  for (std::size_t s = 0; s < out.sweeps.size(); ++s) finish_sweep(out.sweeps[s], s, jobs, out, runs);
   return out;
 }
 

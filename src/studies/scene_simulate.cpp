@@ -53,9 +53,9 @@ std::vector<double> resolved_range(const Scene& s, const std::string& range_key,
 
 bool SimulateSpec::has(SimEffect e) const { return std::find(effects.begin(), effects.end(), e) != effects.end(); }
 
-void validate_simulate(Scene& s) {
-  if (!s.simulate) return;
-  SimulateSpec& spec = *s.simulate;
+namespace {
+
+void check_effects(const Scene& s, const SimulateSpec& spec) {
   if (!spec.has(SimEffect::friction))
     fail(s, "simulate.effects", "friction is required (the model is a mass on a moving belt): add \"friction\"");
   const bool tangential = spec.has(SimEffect::tangential_dither);
@@ -67,32 +67,24 @@ void validate_simulate(Scene& s) {
   if (!tangential && spec.tangential)
     fail(s, "simulate.tangential", "given, but \"tangential_dither\" is not in simulate.effects");
   if (!normal && spec.normal) fail(s, "simulate.normal", "given, but \"normal_dither\" is not in simulate.effects");
-  check_positive(s, "simulate.t_end", spec.t_end);
-  if (spec.v0.empty()) fail(s, "simulate.v0", "needs at least one belt speed");
-  if (spec.tangential) {
-    SimTangentialSpec& t = *spec.tangential;
-    if (t.waveforms.empty()) fail(s, "simulate.tangential.waveform", "needs at least one waveform label");
-    for (const auto& w : t.waveforms) check_label(s, "simulate.tangential.waveform", w);
-    if (t.D_T_from_range)
-      t.D_T = resolved_range(s, "simulate.tangential.D_T_range", "simulate.tangential.D_T_points", t.D_T_range,
-                             t.D_T_points, max_D_T_points);
-    const std::string key = t.D_T_from_range ? "simulate.tangential.D_T_range" : "simulate.tangential.D_T";
-    if (t.D_T.empty()) fail(s, key, "needs at least one amplitude");
-    for (double d : t.D_T)
-      if (d < 0.0) fail(s, key, "dither amplitude D_T must be >= 0, got " + num(d));
-    check_positive(s, "simulate.tangential.R_T", t.R_T);
-  }
-  if (spec.normal) {
-    check_label(s, "simulate.normal.waveform", spec.normal->waveform);
-    check_positive(s, "simulate.normal.R_N", spec.normal->R_N);
-  }
-  const SimOutputsSpec& o = spec.outputs;
-  if (!o.any()) {
-    // allowed: the run summary (status, counts) is always reported
-  }
-  check_positive(s, "simulate.outputs.series_interval", o.series_interval);
-  if (o.series && (spec.t_end - std::max(0.0, o.series_from)) / o.series_interval > max_samples)
-    fail(s, "simulate.outputs.series_interval", "would record more than " + num(max_samples) + " samples per run");
+}
+
+/// [simulate.tangential]: labels, the D_T list (resolved from D_T_range), R_T.
+void resolve_tangential(Scene& s, SimTangentialSpec& t) {
+  if (t.waveforms.empty()) fail(s, "simulate.tangential.waveform", "needs at least one waveform label");
+  for (const auto& w : t.waveforms) check_label(s, "simulate.tangential.waveform", w);
+  if (t.D_T_from_range)
+    t.D_T = resolved_range(s, "simulate.tangential.D_T_range", "simulate.tangential.D_T_points", t.D_T_range, t.D_T_points,
+                           max_D_T_points);
+  const std::string key = t.D_T_from_range ? "simulate.tangential.D_T_range" : "simulate.tangential.D_T";
+  if (t.D_T.empty()) fail(s, key, "needs at least one amplitude");
+  for (double d : t.D_T)
+    if (d < 0.0) fail(s, key, "dither amplitude D_T must be >= 0, got " + num(d));
+  check_positive(s, "simulate.tangential.R_T", t.R_T);
+}
+
+/// [simulate.verdict], [simulate.integrator] and [simulate.floquet], which take the integrator.
+void validate_solvers(Scene& s, SimulateSpec& spec) {
   const SimVerdictSpec& v = spec.verdict;
   validate_long_run(s, "simulate.verdict", v.long_run);
   try {
@@ -107,7 +99,7 @@ void validate_simulate(Scene& s) {
     rethrow_in_scene(s, "simulate.integrator", e);
   }
   spec.verdict.growth.integrator = spec.integrator;
-  if (o.floquet && !spec.tangential)
+  if (spec.outputs.floquet && !spec.tangential)
     fail(s, "simulate.outputs.floquet", "needs tangential dither: the Floquet map samples once per dither period");
   spec.floquet.options.integrator = spec.integrator;
   spec.floquet.options.integrator.energy_balance = false;
@@ -118,7 +110,10 @@ void validate_simulate(Scene& s) {
   }
   if (!(spec.floquet.bisection_tol >= 0.0))
     fail(s, "simulate.floquet.bisection_tol", "must be >= 0, got " + num(spec.floquet.bisection_tol));
-  // The library's own model checks, once per distinct model shape (law, amplitudes, frequencies).
+}
+
+/// The library's own model checks, once per belt speed (law, amplitudes, frequencies).
+void validate_models(const Scene& s, const SimulateSpec& spec) {
   try {
     const auto law = make_friction_law(s.friction.law, s.friction.parameter_map());
     for (double v0 : spec.v0) {
@@ -142,6 +137,27 @@ void validate_simulate(Scene& s) {
                                 : (k.find("v0") != std::string::npos ? "simulate.v0" : "simulate");
     fail(s, key, problem);
   }
+}
+
+}  // namespace
+
+void validate_simulate(Scene& s) {
+  if (!s.simulate) return;
+  SimulateSpec& spec = *s.simulate;
+  check_effects(s, spec);
+  check_positive(s, "simulate.t_end", spec.t_end);
+  if (spec.v0.empty()) fail(s, "simulate.v0", "needs at least one belt speed");
+  if (spec.tangential) resolve_tangential(s, *spec.tangential);
+  if (spec.normal) {
+    check_label(s, "simulate.normal.waveform", spec.normal->waveform);
+    check_positive(s, "simulate.normal.R_N", spec.normal->R_N);
+  }
+  const SimOutputsSpec& o = spec.outputs;  // no output at all is allowed: the run summary is always reported
+  check_positive(s, "simulate.outputs.series_interval", o.series_interval);
+  if (o.series && (spec.t_end - std::max(0.0, o.series_from)) / o.series_interval > max_samples)
+    fail(s, "simulate.outputs.series_interval", "would record more than " + num(max_samples) + " samples per run");
+  validate_solvers(s, spec);
+  validate_models(s, spec);
 }
 
 }  // namespace quench::studies

@@ -224,73 +224,65 @@ std::vector<Interval> flag_intervals(const std::vector<double>& D, const std::ve
   return out;
 }
 
-}  // namespace
+/// One bisection of a sweep: a growth-rate sign change or a long-run state change between grid
+/// points gap and gap + 1.
+struct SweepJob {
+  std::size_t sweep;
+  bool rate;        ///< growth-rate sign (else long-run state)
+  std::size_t gap;  ///< between grid points gap and gap + 1
+  double lo, hi;
+  int flag_lo;
+  double result = 0.0;
+  int evaluations = 0;
+  std::optional<StoppedRun> stopped;  ///< the step that met a run stopped early (bisection ended there)
+};
 
-SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law, const RunContext& ctx) {
-  const SimulateSpec spec = checked(given, ctx);
-  SimulateOutput out;
-  const Simulator sim(scene, spec, law);
-  const std::vector<RunKey> keys = enumerate_runs(spec);
-  // The grid runs may go to other MPI ranks, and so may the bisections below.
-  out.runs = distributed_map<SimRun>(
-      keys.size(), [&](std::size_t i) { return sim.run(keys[i]); }, encode_sim_run, decode_sim_run,
-      ctx.parallel, ctx.progress_for("simulate"));
-  for (std::size_t i = 0; i < out.runs.size(); ++i) ctx.record("simulate run " + std::to_string(i), out.runs[i].seconds);
-  if (spec.outputs.floquet) out.floquet = run_floquet(scene, spec, law, out.runs, ctx);
-  if (!spec.outputs.verdict || !spec.tangential) return out;
+/// A sweep's grid: its D_T and the flags of its runs (-1: unknown).
+struct SweepGrid {
+  std::vector<double> D;
+  std::vector<int> rate, state;
+};
 
-  // Sweeps: every (v0, waveform) with at least 3 distinct D_T (the undithered run belongs to each).
-  struct Job {
-    std::size_t sweep;
-    bool rate;  ///< growth-rate sign (else long-run state)
-    std::size_t gap;  ///< between grid points gap and gap + 1
-    double lo, hi;
-    int flag_lo;
-    double result = 0.0;
-    int evaluations = 0;
-    std::optional<StoppedRun> stopped;  ///< the step that met a run stopped early (bisection ended there)
-  };
-  std::vector<Job> jobs;
-  std::vector<std::vector<double>> grids;
-  std::vector<std::vector<int>> rate_flags, state_flags;
-  for (const SweepRuns& group : sweep_runs(spec, out.runs, true)) {
-    SimSweep sw;
-    sw.v0 = group.v0;
-    sw.waveform = group.waveform;
-    sw.R_T = sim.R_T();
-    sw.runs = group.runs;
-    std::vector<double> D;
-    std::vector<int> rf, sf;
-    std::vector<StoppedRun> growth_stops;
-    for (std::size_t i : sw.runs) {
-      const SimRun& r = out.runs[i];
-      D.push_back(r.D_T);
-      rf.push_back(r.verdict->growth.fitted() ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
-      sf.push_back(oscillation_flag(r.verdict->long_run.state));
-      if (r.summary.termination != SimTermination::completed)
-        sw.stopped.push_back({r.D_T, false, false, r.summary.termination, r.summary.message, {}});
-      if (r.verdict->growth.run_termination != SimTermination::completed)
-        growth_stops.push_back({r.D_T, true, false, r.verdict->growth.run_termination, r.verdict->growth.message, {}});
-    }
-    sw.stopped.insert(sw.stopped.end(), growth_stops.begin(), growth_stops.end());
-    const std::size_t index = out.sweeps.size();
-    for (std::size_t g = 0; g + 1 < D.size(); ++g) {
-      if (rf[g] >= 0 && rf[g + 1] >= 0 && rf[g] != rf[g + 1]) jobs.push_back({index, true, g, D[g], D[g + 1], rf[g], 0.0, 0, {}});
-      if (sf[g] >= 0 && sf[g + 1] >= 0 && sf[g] != sf[g + 1]) jobs.push_back({index, false, g, D[g], D[g + 1], sf[g], 0.0, 0, {}});
-    }
-    sw.averaging_unstable_D_T = averaging_unstable_D_T(scene, law, sim.waveform(sw.waveform), sim.zeta(), sw.v0, sw.R_T,
-                                                       D.front(), D.back());
-    grids.push_back(D);
-    rate_flags.push_back(rf);
-    state_flags.push_back(sf);
-    out.sweeps.push_back(std::move(sw));
+/// The sweep of one (v0, waveform) group: its grid flags, its stopped runs, averaging's
+/// unstable D_T, and the bisections its flag changes call for.
+SimSweep make_sweep(const Simulator& sim, const Scene& scene, const FrictionLaw& law, const SweepRuns& group,
+                    const std::vector<SimRun>& runs, std::size_t index, SweepGrid& grid, std::vector<SweepJob>& jobs) {
+  SimSweep sw;
+  sw.v0 = group.v0;
+  sw.waveform = group.waveform;
+  sw.R_T = sim.R_T();
+  sw.runs = group.runs;
+  std::vector<StoppedRun> growth_stops;
+  for (std::size_t i : sw.runs) {
+    const SimRun& r = runs[i];
+    grid.D.push_back(r.D_T);
+    grid.rate.push_back(r.verdict->growth.fitted() ? (r.verdict->growth.rate > 0.0 ? 1 : 0) : -1);
+    grid.state.push_back(oscillation_flag(r.verdict->long_run.state));
+    if (r.summary.termination != SimTermination::completed)
+      sw.stopped.push_back({r.D_T, false, false, r.summary.termination, r.summary.message, {}});
+    if (r.verdict->growth.run_termination != SimTermination::completed)
+      growth_stops.push_back({r.D_T, true, false, r.verdict->growth.run_termination, r.verdict->growth.message, {}});
   }
+  sw.stopped.insert(sw.stopped.end(), growth_stops.begin(), growth_stops.end());
+  const std::vector<double>& D = grid.D;
+  const std::vector<int>&rf = grid.rate, &sf = grid.state;
+  for (std::size_t g = 0; g + 1 < D.size(); ++g) {
+    if (rf[g] >= 0 && rf[g + 1] >= 0 && rf[g] != rf[g + 1]) jobs.push_back({index, true, g, D[g], D[g + 1], rf[g], 0.0, 0, {}});
+    if (sf[g] >= 0 && sf[g + 1] >= 0 && sf[g] != sf[g + 1]) jobs.push_back({index, false, g, D[g], D[g + 1], sf[g], 0.0, 0, {}});
+  }
+  sw.averaging_unstable_D_T =
+      averaging_unstable_D_T(scene, law, sim.waveform(sw.waveform), sim.zeta(), sw.v0, sw.R_T, D.front(), D.back());
+  return sw;
+}
+
+/// Each bisection is sequential (a step needs the last) but independent of the others: the
+/// bisections go to the MPI ranks like the grid runs.
+void bisect_sweeps(const Simulator& sim, const SimulateSpec& spec, const SimulateOutput& out, std::vector<SweepJob>& jobs,
+                   const RunContext& ctx) {
   const double tol = spec.verdict.bisection_tol;
   const ProgressCallback bbar = jobs.empty() ? ProgressCallback{} : ctx.progress_for("bisection");
-  // Each bisection is sequential (a step needs the last) but independent of the others: the
-  // bisections go to the MPI ranks like the grid runs.
   const std::vector<BisectionOutcome> outcomes = distributed_map<BisectionOutcome>(jobs.size(), [&](std::size_t j) {
-    const Job& job = jobs[j];
+    const SweepJob& job = jobs[j];
     BisectionOutcome b;
     const SimSweep& sw = out.sweeps[job.sweep];
     // A step on a run that stopped early has no flag (-1): the bisection ends there, and says so.
@@ -299,7 +291,8 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& given, const
       const RunKey k{sw.v0, sw.waveform, D};
       if (job.rate) {
         const SimVerdict v = sim.verdict_without_long_run(k);
-        if (v.growth.run_termination != SimTermination::completed) b.stopped = StoppedRun{D, true, true, v.growth.run_termination, v.growth.message, {}};
+        if (v.growth.run_termination != SimTermination::completed)
+          b.stopped = StoppedRun{D, true, true, v.growth.run_termination, v.growth.message, {}};
         return v.growth.fitted() ? (v.growth.rate > 0.0 ? 1 : 0) : -1;
       }
       LongRun verdict;
@@ -317,18 +310,46 @@ SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& given, const
     jobs[j].evaluations = outcomes[j].evaluations;
     jobs[j].stopped = outcomes[j].stopped;
   }
-  for (std::size_t s = 0; s < out.sweeps.size(); ++s) {
-    std::map<std::size_t, double> rate_b, state_b;
-    for (const Job& job : jobs) {
-      if (job.sweep != s) continue;
-      (job.rate ? out.sweeps[s].rate_changes : out.sweeps[s].state_changes).push_back(job.result);
-      (job.rate ? rate_b : state_b)[job.gap] = job.result;
-      out.sweeps[s].bisection_runs += job.evaluations;
-      if (job.stopped) out.sweeps[s].stopped.push_back(*job.stopped);
-    }
-    out.sweeps[s].unstable_D_T = flag_intervals(grids[s], rate_flags[s], rate_b);
-    out.sweeps[s].oscillating_D_T = flag_intervals(grids[s], state_flags[s], state_b);
+}
+
+/// A sweep's changes, bisection count, stopped bisections and intervals, from its jobs.
+void finish_sweep(SimSweep& sw, std::size_t index, const std::vector<SweepJob>& jobs, const SweepGrid& grid) {
+  std::map<std::size_t, double> rate_b, state_b;
+  for (const SweepJob& job : jobs) {
+    if (job.sweep != index) continue;
+    (job.rate ? sw.rate_changes : sw.state_changes).push_back(job.result);
+    (job.rate ? rate_b : state_b)[job.gap] = job.result;
+    sw.bisection_runs += job.evaluations;
+    if (job.stopped) sw.stopped.push_back(*job.stopped);
   }
+  sw.unstable_D_T = flag_intervals(grid.D, grid.rate, rate_b);
+  sw.oscillating_D_T = flag_intervals(grid.D, grid.state, state_b);
+}
+
+}  // namespace
+
+SimulateOutput run_simulate(const Scene& scene, const SimulateSpec& given, const FrictionLaw& law, const RunContext& ctx) {
+  const SimulateSpec spec = checked(given, ctx);
+  SimulateOutput out;
+  const Simulator sim(scene, spec, law);
+  const std::vector<RunKey> keys = enumerate_runs(spec);
+  // The grid runs may go to other MPI ranks, and so may the bisections below.
+  out.runs = distributed_map<SimRun>(
+      keys.size(), [&](std::size_t i) { return sim.run(keys[i]); }, encode_sim_run, decode_sim_run,
+      ctx.parallel, ctx.progress_for("simulate"));
+  for (std::size_t i = 0; i < out.runs.size(); ++i) ctx.record("simulate run " + std::to_string(i), out.runs[i].seconds);
+  if (spec.outputs.floquet) out.floquet = run_floquet(scene, spec, law, out.runs, ctx);
+  if (!spec.outputs.verdict || !spec.tangential) return out;
+
+  // Sweeps: every (v0, waveform) with at least 3 distinct D_T (the undithered run belongs to each).
+  std::vector<SweepJob> jobs;
+  std::vector<SweepGrid> grids;
+  for (const SweepRuns& group : sweep_runs(spec, out.runs, true)) {
+    grids.emplace_back();
+    out.sweeps.push_back(make_sweep(sim, scene, law, group, out.runs, out.sweeps.size(), grids.back(), jobs));
+  }
+  bisect_sweeps(sim, spec, out, jobs, ctx);
+  for (std::size_t s = 0; s < out.sweeps.size(); ++s) finish_sweep(out.sweeps[s], s, jobs, grids[s]);
   return out;
 }
 

@@ -71,22 +71,73 @@ double end_uncertainty(const FrictionLaw& law, const Waveform& waveform, const S
   return g.uncertainty / std::abs(0.25 * (left + right));
 }
 
+/// The rules validate_convergence checks with file:line:key, as InputErrors for a program that
+/// calls the study directly.
+void check_spec(const ConvergenceSpec& spec) {
+  require(!spec.v0.empty() && !spec.R_T.empty(), "v0", "needs at least one belt speed v0 and one R_T");
+  for (double v : spec.v0) require(v > 0.0 && std::isfinite(v), "v0", "must be > 0, got " + format_number(v));
+  for (double R : spec.R_T) require(R > 0.0 && std::isfinite(R), "R_T", "must be > 0, got " + format_number(R));
+  require(spec.a_T_range[0] >= 0.0 && spec.a_T_range[0] < spec.a_T_range[1] && std::isfinite(spec.a_T_range[1]), "a_T_range",
+          "needs 0 <= lo < hi");
+  require(spec.scan_points >= 2, "scan_points", "must be >= 2");
+  require(spec.a_T_tol > 0.0 && spec.a_T_tol < spec.a_T_range[1] - spec.a_T_range[0], "a_T_tol",
+          "must be > 0 and smaller than the a_T_range width");
+  spec.growth.validate();
+}
+
+/// One series over R_T per averaging interval end inside the range, for the points of one
+/// (waveform, v0), points[g .. g + nR).
+void collect_ends(const ConvergenceOutput& in, std::size_t g, const std::vector<std::size_t>& by_R, double lo, double hi,
+                  std::vector<ConvergenceEnd>& ends) {
+  const ConvergencePoint& first = in.points[g];
+  for (std::size_t i = 0; i < first.averaging.size(); ++i)
+    for (bool upper : {false, true}) {
+      const double a = upper ? first.averaging[i].hi : first.averaging[i].lo;
+      if (a <= lo || a >= hi) continue;  // a range edge, not a boundary
+      ConvergenceEnd e;
+      e.waveform = first.waveform;
+      e.v0 = first.v0;
+      e.interval = i;
+      e.upper = upper;
+      e.averaging = a;
+      for (std::size_t r : by_R) {
+        const ConvergencePoint& p = in.points[g + r];
+        if (p.match[i] < 0) continue;
+        const Interval& s = p.simulated[static_cast<std::size_t>(p.match[i])];
+        const double end = upper ? s.hi : s.lo;
+        e.R_T.push_back(p.R_T);
+        e.simulated.push_back(end);
+        e.error.push_back(end - a);
+        const Interval& u = p.uncertainty[static_cast<std::size_t>(p.match[i])];
+        e.uncertainty.push_back(upper ? u.hi : u.lo);
+      }
+      e.order = fitted_order(e.R_T, e.error, e.uncertainty);
+      ends.push_back(std::move(e));
+    }
+}
+
+/// The simulated unstable set of one point, with the a_T uncertainty of each end.
+void search_point(ConvergencePoint& p, const Waveform& w, const FrictionLaw& law, const SystemParams& system,
+                  const StabilityOptions& stability, const ConvergenceSpec& spec, const GrowthRateOptions& growth) {
+  const double lo = spec.a_T_range[0], hi = spec.a_T_range[1];
+  SimulatedMapOptions o;
+  o.R_T = p.R_T;
+  o.growth = growth;
+  o.parallel.threads = 1;
+  const auto start = std::chrono::steady_clock::now();
+  p.simulated = simulated_unstable_a_T(law, w, system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol, &p.stopped_a_T);
+  const StabilityProblem averaging(law, w, system, stability);
+  const auto uncertainty = [&](double a) { return a <= lo || a >= hi ? std::nan("") : end_uncertainty(law, w, averaging, p.v0, a, o); };
+  for (const auto& i : p.simulated) p.uncertainty.push_back({uncertainty(i.lo), uncertainty(i.hi)});
+  p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOptions& stability, const ConvergenceSpec& spec,
                                   const FrictionLaw& law, const std::vector<LabelledWaveform>& waveforms,
                                   const RunContext& ctx, const std::string& label) {
-  // The scene checks these with file:line:key (validate_convergence); a program calling the study
-  // directly gets the same rules as InputErrors.
-  require(!spec.v0.empty() && !spec.R_T.empty(), "v0", "needs at least one belt speed v0 and one R_T");
-  for (double v : spec.v0) require(v > 0.0 && std::isfinite(v), "v0", "must be > 0, got " + format_number(v));
-  for (double R : spec.R_T) require(R > 0.0 && std::isfinite(R), "R_T", "must be > 0, got " + format_number(R));
-  require(spec.a_T_range[0] >= 0.0 && spec.a_T_range[0] < spec.a_T_range[1] && std::isfinite(spec.a_T_range[1]),
-          "a_T_range", "needs 0 <= lo < hi");
-  require(spec.scan_points >= 2, "scan_points", "must be >= 2");
-  require(spec.a_T_tol > 0.0 && spec.a_T_tol < spec.a_T_range[1] - spec.a_T_range[0], "a_T_tol",
-          "must be > 0 and smaller than the a_T_range width");
-  spec.growth.validate();
+  check_spec(spec);
   GrowthRateOptions growth = spec.growth;
   growth.integrator = ctx.checked(growth.integrator);
   ConvergenceOutput out;
@@ -98,12 +149,12 @@ ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOpt
     for (double v0 : spec.v0) {
       const std::vector<Interval> unstable = averaging.unstable_a_T(v0, lo, hi);
       for (double R : spec.R_T) {
-        ConvergencePoint p;
+        out.points.push_back({});
+        ConvergencePoint& p = out.points.back();
         p.waveform = w.label;
         p.v0 = v0;
         p.R_T = R;
         p.averaging = unstable;
-        out.points.push_back(std::move(p));
         waveform_of.push_back(&w.waveform);
       }
     }
@@ -112,67 +163,25 @@ ConvergenceOutput run_convergence(const SystemParams& system, const StabilityOpt
   // finish together. Each search runs on one thread and fills only its own point.
   std::vector<std::size_t> order(out.points.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return out.points[a].R_T > out.points[b].R_T; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out.points[a].R_T > out.points[b].R_T; });
   const std::vector<std::string> searches = distributed_map<std::string>(
       order.size(),
       [&](std::size_t k) {
         ConvergencePoint p = out.points[order[k]];
-        SimulatedMapOptions o;
-        o.R_T = p.R_T;
-        o.growth = growth;
-        o.parallel.threads = 1;
-        const auto start = std::chrono::steady_clock::now();
-        const Waveform& w = *waveform_of[order[k]];
-        p.simulated =
-            simulated_unstable_a_T(law, w, system, p.v0, lo, hi, o, spec.scan_points, spec.a_T_tol, &p.stopped_a_T);
-        const StabilityProblem averaging(law, w, system, stability);
-        const auto uncertainty = [&](double a) {
-          return a <= lo || a >= hi ? std::nan("") : end_uncertainty(law, w, averaging, p.v0, a, o);
-        };
-        for (const auto& i : p.simulated) p.uncertainty.push_back({uncertainty(i.lo), uncertainty(i.hi)});
-        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        search_point(p, *waveform_of[order[k]], law, system, stability, spec, growth);
         return encode_convergence_search(p);
       },
-      [](std::string bytes) { return bytes; }, [](const std::string& bytes) { return bytes; },
-      ctx.parallel, ctx.progress_for(label));
+      [](std::string bytes) { return bytes; }, [](const std::string& bytes) { return bytes; }, ctx.parallel, ctx.progress_for(label));
   for (std::size_t k = 0; k < order.size(); ++k) decode_convergence_search(searches[k], out.points[order[k]]);
   for (const auto& p : out.points)
     ctx.record(label + " " + p.waveform + " v0=" + format_number(p.v0) + " R_T=" + format_number(p.R_T), p.seconds);
   for (auto& p : out.points) p.match = match_intervals(p.averaging, p.simulated);
 
-  // The ends: one series over R_T per averaging interval end inside the range.
   const std::size_t nR = spec.R_T.size();
   std::vector<std::size_t> by_R(nR);
   std::iota(by_R.begin(), by_R.end(), std::size_t{0});
   std::sort(by_R.begin(), by_R.end(), [&](std::size_t a, std::size_t b) { return spec.R_T[a] < spec.R_T[b]; });
-  for (std::size_t g = 0; g < out.points.size(); g += nR) {
-    const ConvergencePoint& first = out.points[g];
-    for (std::size_t i = 0; i < first.averaging.size(); ++i)
-      for (bool upper : {false, true}) {
-        const double a = upper ? first.averaging[i].hi : first.averaging[i].lo;
-        if (a <= lo || a >= hi) continue;  // a range edge, not a boundary
-        ConvergenceEnd e;
-        e.waveform = first.waveform;
-        e.v0 = first.v0;
-        e.interval = i;
-        e.upper = upper;
-        e.averaging = a;
-        for (std::size_t r : by_R) {
-          const ConvergencePoint& p = out.points[g + r];
-          if (p.match[i] < 0) continue;
-          const Interval& s = p.simulated[static_cast<std::size_t>(p.match[i])];
-          const double end = upper ? s.hi : s.lo;
-          e.R_T.push_back(p.R_T);
-          e.simulated.push_back(end);
-          e.error.push_back(end - a);
-          const Interval& u = p.uncertainty[static_cast<std::size_t>(p.match[i])];
-          e.uncertainty.push_back(upper ? u.hi : u.lo);
-        }
-        e.order = fitted_order(e.R_T, e.error, e.uncertainty);
-        out.ends.push_back(std::move(e));
-      }
-  }
+  for (std::size_t g = 0; g < out.points.size(); g += nR) collect_ends(out, g, by_R, lo, hi, out.ends);
   return out;
 }
 
