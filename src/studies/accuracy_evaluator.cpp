@@ -364,97 +364,80 @@ std::string verdict_for(const AccuracyStudy& s, const OwnErrors& own, const std:
   return v;
 }
 
-AccuracyStudy panel_nodes_study(bool quick, References& refs, const RunContext& ctx) {
-  const AveragingOptions defaults{};
-  OwnErrors own;
-  AccuracyStudy s;
-  s.name = "evaluator_panel_nodes";
-  s.title = "Averaging evaluator: Gauss-Legendre nodes per panel (decreasing law; sq32 = 32-harmonic unit-peak square series)";
-  s.knob = "panel_nodes (AveragingOptions), panel_resolution at its default " + short_number(defaults.panel_resolution);
-  s.quantity = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5";
-  s.default_setting = defaults.panel_nodes;
-  s.tighter = +1;
-  const std::vector<double> nodes = quick ? std::vector<double>{2, 4, 10, 16} : std::vector<double>{2, 3, 4, 5, 6, 8, 10, 12, 16, 24, 32};
-  std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low},  {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
-                                 {sq32(), Quantity::boundary},   {sine(), Quantity::slope_low},  {sine(), Quantity::slope_strong}};
-  s = sweep(s, series, nodes, [](StabilityOptions& o, double x) { o.averaging.panel_nodes = static_cast<int>(x); }, refs,
-            ctx, own);
-  s.reference = reference_text(quick);
-  s.verdict = verdict_for(s, own, "");
-  return s;
+/// A study that sweeps one evaluator option over settings for a set of series, as data: the
+/// table below is every such study, and run_knob_sweep runs any row.
+struct KnobSweep {
+  std::string name, title, knob, quantity;
+  double default_setting = 0.0;
+  int tighter = -1;  ///< +1: larger settings are more accurate; -1: smaller
+  std::vector<double> quick_settings, full_settings;
+  std::vector<SeriesSpec> series, full_only_series;  ///< the latter only in the full set
+  std::function<void(StabilityOptions&, double)> apply;
+  std::string lead;  ///< the verdict's first sentence, when the knob needs one
+};
+
+std::vector<KnobSweep> knob_sweeps() {
+  const AveragingOptions avg{};
+  const StabilityOptions stab{};
+  const std::string slope_and_boundary = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5";
+  const std::vector<SeriesSpec> panel_series{{sq32(), Quantity::slope_low}, {sq32(), Quantity::slope_high},
+                                             {sq32(), Quantity::slope_strong}, {sq32(), Quantity::boundary},
+                                             {sine(), Quantity::slope_low}, {sine(), Quantity::slope_strong}};
+  const auto quadrature = [](auto set) {
+    return [set](StabilityOptions& o, double x) {
+      o.averaging.method = AveragingMethod::quadrature;
+      set(o.averaging.quadrature, x);
+    };
+  };
+  return {
+      {"evaluator_panel_nodes",
+       "Averaging evaluator: Gauss-Legendre nodes per panel (decreasing law; sq32 = 32-harmonic unit-peak square series)",
+       "panel_nodes (AveragingOptions), panel_resolution at its default " + short_number(avg.panel_resolution), slope_and_boundary,
+       static_cast<double>(avg.panel_nodes), +1, {2, 4, 10, 16}, {2, 3, 4, 5, 6, 8, 10, 12, 16, 24, 32}, panel_series, {},
+       [](StabilityOptions& o, double x) { o.averaging.panel_nodes = static_cast<int>(x); }, ""},
+      {"evaluator_panel_resolution",
+       "Averaging evaluator: panel length bound h <= resolution/(rate + 1) (decreasing law; sq32 = 32-harmonic unit-peak square "
+       "series)",
+       "panel_resolution (AveragingOptions), panel_nodes at its default " + std::to_string(avg.panel_nodes), slope_and_boundary,
+       avg.panel_resolution, -1, {4.0, 2.0, 0.5}, {4.0, 3.0, 2.5, 2.0, 1.5, 1.0, 0.5, 0.25}, panel_series, {},
+       [](StabilityOptions& o, double x) { o.averaging.panel_resolution = x; }, ""},
+      {"evaluator_quadrature_rel_tol",
+       "Averaging evaluator: relative tolerance of the general quadrature kernel (GSL QAG; decreasing law)",
+       "quadrature.rel_tol (AveragingOptions, method = quadrature), abs_tol at its default " + short_number(avg.quadrature.abs_tol),
+       slope_and_boundary, avg.quadrature.rel_tol, -1, {1e-1, 1e-8, 1e-13}, {1e-1, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-13, 1e-14},
+       {{sq32(), Quantity::slope_low}, {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
+        {sine(), Quantity::slope_strong}, {triangle(), Quantity::slope_low}, {triangle(), Quantity::boundary}},
+       {{sq32(), Quantity::boundary}}, quadrature([](QuadratureOptions& q, double x) { q.rel_tol = x; }), ""},
+      {"evaluator_quadrature_abs_tol",
+       "Averaging evaluator: absolute tolerance of the general quadrature kernel (GSL QAG; decreasing law)",
+       "quadrature.abs_tol (AveragingOptions, method = quadrature), rel_tol at its default " + short_number(avg.quadrature.rel_tol),
+       "relative error of mu_bar'(v)", avg.quadrature.abs_tol, -1, {1e-1, 1e-9, 1e-15},
+       {1e-1, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-13, 1e-14, 1e-15},
+       {{sq32(), Quantity::slope_low}, {sq32(), Quantity::slope_strong}, {triangle(), Quantity::slope_low}}, {},
+       quadrature([](QuadratureOptions& q, double x) { q.abs_tol = x; }),
+       "The kernel raises abs_tol to at least rel_tol x |mu(0+)| = " + short_number(avg.quadrature.rel_tol * decreasing_law().mu_s()) +
+           " (value) and rel_tol x |mu'(0+)| (slope), so settings below that are inactive."},
+      {"evaluator_area_tolerance", "Stability: relative tolerance of the unstable-area quadrature over a_T (decreasing law)",
+       "area_rel_tol (StabilityOptions); evaluator at its defaults", "relative error of the unstable area in a_T 0..1.5, v0 0..1",
+       stab.area_rel_tol, -1, {1e-3, 1e-7}, {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11},
+       {{sq32(), Quantity::area}, {triangle(), Quantity::area}}, {{sine(), Quantity::area}, {square(), Quantity::area}},
+       [](StabilityOptions& o, double x) { o.area_rel_tol = x; }, ""}};
 }
 
-AccuracyStudy panel_resolution_study(bool quick, References& refs, const RunContext& ctx) {
-  const AveragingOptions defaults{};
-  OwnErrors own;
+AccuracyStudy run_knob_sweep(const KnobSweep& k, bool quick, References& refs, const RunContext& ctx) {
   AccuracyStudy s;
-  s.name = "evaluator_panel_resolution";
-  s.title = "Averaging evaluator: panel length bound h <= resolution/(rate + 1) (decreasing law; sq32 = 32-harmonic unit-peak square series)";
-  s.knob = "panel_resolution (AveragingOptions), panel_nodes at its default " + std::to_string(defaults.panel_nodes);
-  s.quantity = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5";
-  s.default_setting = defaults.panel_resolution;
-  s.tighter = -1;
-  const std::vector<double> res = quick ? std::vector<double>{4.0, 2.0, 0.5} : std::vector<double>{4.0, 3.0, 2.5, 2.0, 1.5, 1.0, 0.5, 0.25};
-  std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low},  {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
-                                 {sq32(), Quantity::boundary},   {sine(), Quantity::slope_low},  {sine(), Quantity::slope_strong}};
-  s = sweep(s, series, res, [](StabilityOptions& o, double x) { o.averaging.panel_resolution = x; }, refs, ctx, own);
-  s.reference = reference_text(quick);
-  s.verdict = verdict_for(s, own, "");
-  return s;
-}
-
-AccuracyStudy quadrature_rel_tol_study(bool quick, References& refs, const RunContext& ctx) {
-  const AveragingOptions defaults{};
+  s.name = k.name;
+  s.title = k.title;
+  s.knob = k.knob;
+  s.quantity = k.quantity;
+  s.default_setting = k.default_setting;
+  s.tighter = k.tighter;
+  std::vector<SeriesSpec> series = k.series;
+  if (!quick) series.insert(series.end(), k.full_only_series.begin(), k.full_only_series.end());
   OwnErrors own;
-  AccuracyStudy s;
-  s.name = "evaluator_quadrature_rel_tol";
-  s.title = "Averaging evaluator: relative tolerance of the general quadrature kernel (GSL QAG; decreasing law)";
-  s.knob = "quadrature.rel_tol (AveragingOptions, method = quadrature), abs_tol at its default " +
-           short_number(defaults.quadrature.abs_tol);
-  s.quantity = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5";
-  s.default_setting = defaults.quadrature.rel_tol;
-  s.tighter = -1;
-  const std::vector<double> tols =
-      quick ? std::vector<double>{1e-1, 1e-8, 1e-13} : std::vector<double>{1e-1, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-13, 1e-14};
-  std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low},     {sq32(), Quantity::slope_high}, {sq32(), Quantity::slope_strong},
-                                 {sine(), Quantity::slope_strong},  {triangle(), Quantity::slope_low}, {triangle(), Quantity::boundary}};
-  if (!quick) series.push_back({sq32(), Quantity::boundary});
-  s = sweep(s, series, tols,
-            [](StabilityOptions& o, double x) {
-              o.averaging.method = AveragingMethod::quadrature;
-              o.averaging.quadrature.rel_tol = x;
-            },
-            refs, ctx, own);
+  s = sweep(s, series, quick ? k.quick_settings : k.full_settings, k.apply, refs, ctx, own);
   s.reference = reference_text(quick);
-  s.verdict = verdict_for(s, own, "");
-  return s;
-}
-
-AccuracyStudy quadrature_abs_tol_study(bool quick, References& refs, const RunContext& ctx) {
-  const AveragingOptions defaults{};
-  const double law_floor = defaults.quadrature.rel_tol * decreasing_law().mu_s();
-  OwnErrors own;
-  AccuracyStudy s;
-  s.name = "evaluator_quadrature_abs_tol";
-  s.title = "Averaging evaluator: absolute tolerance of the general quadrature kernel (GSL QAG; decreasing law)";
-  s.knob = "quadrature.abs_tol (AveragingOptions, method = quadrature), rel_tol at its default " +
-           short_number(defaults.quadrature.rel_tol);
-  s.quantity = "relative error of mu_bar'(v)";
-  s.default_setting = defaults.quadrature.abs_tol;
-  s.tighter = -1;
-  const std::vector<double> tols =
-      quick ? std::vector<double>{1e-1, 1e-9, 1e-15} : std::vector<double>{1e-1, 1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-13, 1e-14, 1e-15};
-  std::vector<SeriesSpec> series{{sq32(), Quantity::slope_low}, {sq32(), Quantity::slope_strong}, {triangle(), Quantity::slope_low}};
-  s = sweep(s, series, tols,
-            [](StabilityOptions& o, double x) {
-              o.averaging.method = AveragingMethod::quadrature;
-              o.averaging.quadrature.abs_tol = x;
-            },
-            refs, ctx, own);
-  s.reference = reference_text(quick);
-  s.verdict = verdict_for(s, own,
-                          "The kernel raises abs_tol to at least rel_tol x |mu(0+)| = " + short_number(law_floor) +
-                              " (value) and rel_tol x |mu'(0+)| (slope), so settings below that are inactive.");
+  s.verdict = verdict_for(s, own, k.lead);
   return s;
 }
 
@@ -515,40 +498,14 @@ AccuracyStudy closed_form_study(bool quick, References& refs, const RunContext& 
   return s;
 }
 
-AccuracyStudy area_tolerance_study(bool quick, References& refs, const RunContext& ctx) {
-  const StabilityOptions defaults{};
-  OwnErrors own;
-  AccuracyStudy s;
-  s.name = "evaluator_area_tolerance";
-  s.title = "Stability: relative tolerance of the unstable-area quadrature over a_T (decreasing law)";
-  s.knob = "area_rel_tol (StabilityOptions); evaluator at its defaults";
-  s.quantity = "relative error of the unstable area in a_T 0..1.5, v0 0..1";
-  s.default_setting = defaults.area_rel_tol;
-  s.tighter = -1;
-  const std::vector<double> tols =
-      quick ? std::vector<double>{1e-3, 1e-7} : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
-  std::vector<SeriesSpec> series{{sq32(), Quantity::area}, {triangle(), Quantity::area}};
-  if (!quick) {
-    series.push_back({sine(), Quantity::area});
-    series.push_back({square(), Quantity::area});
-  }
-  s = sweep(s, series, tols, [](StabilityOptions& o, double x) { o.area_rel_tol = x; }, refs, ctx, own);
-  s.reference = reference_text(quick);
-  s.verdict = verdict_for(s, own, "");
-  return s;
-}
-
 }  // namespace
 
 std::vector<AccuracyStudy> evaluator_accuracy_studies(bool quick, const RunContext& ctx) {
   References refs(quick);
   std::vector<AccuracyStudy> out;
-  out.push_back(panel_nodes_study(quick, refs, ctx));
-  out.push_back(panel_resolution_study(quick, refs, ctx));
-  out.push_back(quadrature_rel_tol_study(quick, refs, ctx));
-  out.push_back(quadrature_abs_tol_study(quick, refs, ctx));
-  out.push_back(closed_form_study(quick, refs, ctx));
-  out.push_back(area_tolerance_study(quick, refs, ctx));
+  for (const KnobSweep& k : knob_sweeps()) out.push_back(run_knob_sweep(k, quick, refs, ctx));
+  // the closed forms against the quadrature: not a knob but a choice of method, with its own verdict
+  out.insert(out.end() - 1, closed_form_study(quick, refs, ctx));
   // Every study states the worst own accuracy of the references it used.
   for (auto& s : out) s.reference += "; own accuracy (difference to the coarser brute force) <= " + short_number(refs.worst_own_error(), 2);
   return out;
