@@ -46,6 +46,20 @@ std::vector<std::string> output_sections(const Scene& scene) {
   return out;
 }
 
+void validate_scene(Scene& scene) {
+  validate_scene_inputs(scene);
+  bool without = false;
+  std::string names;
+  for (const auto& m : section_modules())
+    if (m.works_without_waveforms) {
+      without = without || m.present(scene);
+      names += (names.empty() ? "[" : ", [") + m.name + "]";
+    }
+  if (scene.waveforms.empty() && !without)
+    scene_fail(scene, "waveform", "the scene needs at least one [[waveform]] (only a scene with " + names + " may have none)");
+  for (const auto& m : section_modules()) m.validate(scene);
+}
+
 namespace {
 /// Escapes the table separator inside a Markdown cell.
 std::string cell(std::string s) {

@@ -41,9 +41,13 @@ struct SectionModule {
   /// [[waveform]] labelled "sine": the registry's end-to-end test runs every module's example.
   std::string example;
   RunStage stage = RunStage::evaluate;
+  /// The section computes something for a scene without [[waveform]] (it designs or simulates).
+  bool works_without_waveforms = false;
   /// Reads the section's table into the scene; SceneErrors at file:line:key for anything wrong.
   std::function<void(const Section&, Scene&)> parse;
   std::function<bool(const Scene&)> present;
+  /// Checks and resolves the section's spec against the scene (SceneError at its key).
+  std::function<void(Scene&)> validate;
   /// Computes the section's output into the results (a studies-layer job; no I/O).
   std::function<void(const Scene&, BuiltScene&, SceneResults&, const RunContext&)> run;
   std::function<void(const Scene&, nlohmann::json& inputs)> inputs_json;           ///< sets inputs[name]
@@ -105,6 +109,9 @@ struct TypedSection {
   TableCheck<Spec> check;  ///< checks over several keys, after they are read
   SectionSlots<Spec, Output> slots;
   RunStage stage = RunStage::evaluate;
+  bool works_without_waveforms = false;  ///< SectionModule::works_without_waveforms
+  /// Checks over the scene once every table is read (a studies-layer validator; may be empty).
+  std::function<void(Scene&)> validate;
   std::function<Output(const Scene&, const Spec&, BuiltScene&, SceneResults&, const RunContext&)> run;
   /// Its settings in result.json (default: every key's TOML text, from the key table).
   std::function<nlohmann::json(const Spec&)> inputs_json;
@@ -135,6 +142,7 @@ SectionModule make_section(TypedSection<Spec, Output> t) {
   m.example = t.example;
   m.tables = table_docs(t.name, t.summary, t.keys);
   m.stage = t.stage;
+  m.works_without_waveforms = t.works_without_waveforms;
   const SectionSlots<Spec, Output> slots = t.slots;
   m.parse = [keys = t.keys, check = t.check, slots](const Section& s, Scene& scene) {
     Spec spec;
@@ -142,6 +150,9 @@ SectionModule make_section(TypedSection<Spec, Output> t) {
     slots.set_spec(scene, std::move(spec));
   };
   m.present = [slots](const Scene& s) { return slots.spec(s) != nullptr; };
+  m.validate = [f = t.validate, slots](Scene& s) {
+    if (f && slots.spec(s)) f(s);
+  };
   m.run = [run = t.run, slots](const Scene& scene, BuiltScene& built, SceneResults& r, const RunContext& ctx) {
     if (const Spec* spec = slots.spec(scene)) slots.set_output(r, run(scene, *spec, built, r, ctx));
   };
@@ -180,6 +191,10 @@ const std::vector<SectionModule>& section_modules();
 const SectionModule* find_section_module(const std::string& name);
 /// Names of the output sections a scene has, in registry order.
 std::vector<std::string> output_sections(const Scene& scene);
+/// Validates a scene (parsed, or built in code) before anything is computed: the input tables
+/// (validate_scene_inputs), that it has a [[waveform]] unless a section it has works without
+/// one, and every section it has through its module. SceneError at file:line:key.
+void validate_scene(Scene& scene);
 
 /// The scene reference (docs/scene-reference.md): every key of every table — the input tables,
 /// each registered section and its sub-tables — with type, default, allowed values and doc.

@@ -48,8 +48,10 @@ using studies::run_thresholds, studies::scenario_label, studies::scene_fail, stu
 using studies::seconds_since, studies::series_trend, studies::study_items;
 using studies::study_series, studies::sweep_runs, studies::time_best, studies::trend_sentence;
 using studies::unknown_name_message, studies::validate_basin, studies::validate_convergence;
-using studies::validate_long_run, studies::validate_optimize, studies::validate_pareto, studies::validate_scene;
+using studies::validate_long_run, studies::validate_optimize, studies::validate_pareto, studies::validate_scene_inputs;
 using studies::validate_simulate, studies::verifier_accuracy_studies;
-using studies::publication_projected_cores;
+using studies::publication_projected_cores, studies::validate_table, studies::validate_friction_curves;
+using studies::validate_thresholds, studies::validate_intervals, studies::validate_points, studies::validate_map;
+using studies::validate_verify;
 
 }  // namespace quench::app

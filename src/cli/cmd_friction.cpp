@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "app/reports.hpp"
+#include "app/scene_sections.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {

@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/scene_sections.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {

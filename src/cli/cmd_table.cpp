@@ -1,5 +1,6 @@
 #include <memory>
 
+#include "app/scene_sections.hpp"
 #include "commands.hpp"
 
 namespace quench::cli {

@@ -154,9 +154,6 @@ void validate_friction(Scene& s) {
 }
 
 void validate_waveforms(Scene& s) {
-  if (s.waveforms.empty() && !s.optimize && !s.pareto && !s.simulate && !s.basin)
-    fail(s, "waveform",
-         "the scene needs at least one [[waveform]] (only an [optimize], [pareto], [simulate] or [basin] scene may have none)");
   std::map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < s.waveforms.size(); ++i) {
     WaveformSpec& w = s.waveforms[i];
@@ -226,51 +223,6 @@ void validate_options(Scene& s) {
   check_count(s, "stability.scan_points", s.stability.scan_points, 8, max_points);
 }
 
-void validate_outputs(Scene& s) {
-  if (s.table)
-    for (int K : s.table->series_harmonics) check_count(s, "table.series_harmonics", K, 1, max_harmonics);
-  if (auto& fc = s.friction_curves) {
-    const std::string key = fc->a_T_given_over_v_m ? "friction_curves.a_T_over_v_m" : "friction_curves.a_T";
-    if (fc->a_T_given_over_v_m) {
-      const double v_m = make_friction_law(s.friction.law, s.friction.parameter_map())->velocity_scale();
-      fc->a_T.clear();
-      for (double r : fc->a_T_over_v_m) fc->a_T.push_back(r * v_m);
-    }
-    if (fc->a_T.empty()) fail(s, key, "needs at least one dither strength");
-    for (double a : fc->a_T) check_a_T(s, key, a);
-    check_range(s, "friction_curves.v_range", fc->v_range, false);
-    check_count(s, "friction_curves.points", fc->points, 2, max_points);
-  }
-  if (auto& t = s.thresholds) {
-    check_range(s, "thresholds.v0_range", t->v0_range, false);
-    check_finite(s, "thresholds.a_T_max", t->a_T_max);
-    if (!(t->a_T_max > 0.0)) fail(s, "thresholds.a_T_max", "must be > 0, got " + num(t->a_T_max));
-  }
-  if (auto& iv = s.intervals) {
-    if (iv->a_T.empty() && iv->v0.empty()) fail(s, "intervals", "give a_T = [...] and/or v0 = [...]");
-    for (double a : iv->a_T) check_a_T(s, "intervals.a_T", a);
-    for (double v : iv->v0) check_finite(s, "intervals.v0", v);
-    check_range(s, "intervals.v0_range", iv->v0_range, false);
-    check_range(s, "intervals.a_T_range", iv->a_T_range, true);
-  }
-  if (auto& p = s.points) {
-    if (p->at.empty()) fail(s, "points.at", "needs at least one [a_T, v0] pair");
-    for (const auto& [a, v] : p->at) {
-      check_a_T(s, "points.at", a);
-      check_finite(s, "points.at", v);
-    }
-  }
-  if (auto& m = s.map) {
-    check_range(s, "map.a_T_range", m->a_T_range, true);
-    check_range(s, "map.v0_range", m->v0_range, false);
-    check_count(s, "map.cells", m->cells[0], 2, max_cells);
-    check_count(s, "map.cells", m->cells[1], 2, max_cells);
-    if (m->boundary_points != 0 && (m->boundary_points < 2 || m->boundary_points > max_points))
-      fail(s, "map.boundary_points", "must be 0 (no boundaries) or between 2 and " + std::to_string(max_points) + ", got " +
-                                         std::to_string(m->boundary_points));
-  }
-}
-
 void check_name(const Scene& s) {
   if (s.name.empty()) fail(s, "scene.name", "must not be empty");
   for (char c : s.name)
@@ -281,7 +233,7 @@ void check_name(const Scene& s) {
 
 }  // namespace
 
-void validate_scene(Scene& scene) {
+void validate_scene_inputs(Scene& scene) {
   check_name(scene);
   try {
     scene.system.validate();
@@ -295,12 +247,70 @@ void validate_scene(Scene& scene) {
   validate_friction(scene);
   validate_waveforms(scene);
   validate_options(scene);
-  validate_outputs(scene);
-  validate_optimize(scene);
-  validate_pareto(scene);
-  validate_simulate(scene);
-  if (scene.verify) validate_convergence(scene, *scene.verify, "verify");
-  validate_basin(scene);
+}
+
+void validate_table(Scene& s) {
+  if (s.table)
+    for (int K : s.table->series_harmonics) check_count(s, "table.series_harmonics", K, 1, max_harmonics);
+}
+
+void validate_friction_curves(Scene& s) {
+  auto& fc = s.friction_curves;
+  if (!fc) return;
+  const std::string key = fc->a_T_given_over_v_m ? "friction_curves.a_T_over_v_m" : "friction_curves.a_T";
+  if (fc->a_T_given_over_v_m) {
+    const double v_m = make_friction_law(s.friction.law, s.friction.parameter_map())->velocity_scale();
+    fc->a_T.clear();
+    for (double r : fc->a_T_over_v_m) fc->a_T.push_back(r * v_m);
+  }
+  if (fc->a_T.empty()) fail(s, key, "needs at least one dither strength");
+  for (double a : fc->a_T) check_a_T(s, key, a);
+  check_range(s, "friction_curves.v_range", fc->v_range, false);
+  check_count(s, "friction_curves.points", fc->points, 2, max_points);
+}
+
+void validate_thresholds(Scene& s) {
+  const auto& t = s.thresholds;
+  if (!t) return;
+  check_range(s, "thresholds.v0_range", t->v0_range, false);
+  check_finite(s, "thresholds.a_T_max", t->a_T_max);
+  if (!(t->a_T_max > 0.0)) fail(s, "thresholds.a_T_max", "must be > 0, got " + num(t->a_T_max));
+}
+
+void validate_intervals(Scene& s) {
+  const auto& iv = s.intervals;
+  if (!iv) return;
+  if (iv->a_T.empty() && iv->v0.empty()) fail(s, "intervals", "give a_T = [...] and/or v0 = [...]");
+  for (double a : iv->a_T) check_a_T(s, "intervals.a_T", a);
+  for (double v : iv->v0) check_finite(s, "intervals.v0", v);
+  check_range(s, "intervals.v0_range", iv->v0_range, false);
+  check_range(s, "intervals.a_T_range", iv->a_T_range, true);
+}
+
+void validate_points(Scene& s) {
+  const auto& p = s.points;
+  if (!p) return;
+  if (p->at.empty()) fail(s, "points.at", "needs at least one [a_T, v0] pair");
+  for (const auto& [a, v] : p->at) {
+    check_a_T(s, "points.at", a);
+    check_finite(s, "points.at", v);
+  }
+}
+
+void validate_map(Scene& s) {
+  const auto& m = s.map;
+  if (!m) return;
+  check_range(s, "map.a_T_range", m->a_T_range, true);
+  check_range(s, "map.v0_range", m->v0_range, false);
+  check_count(s, "map.cells", m->cells[0], 2, max_cells);
+  check_count(s, "map.cells", m->cells[1], 2, max_cells);
+  if (m->boundary_points != 0 && (m->boundary_points < 2 || m->boundary_points > max_points))
+    fail(s, "map.boundary_points", "must be 0 (no boundaries) or between 2 and " + std::to_string(max_points) + ", got " +
+                                       std::to_string(m->boundary_points));
+}
+
+void validate_verify(Scene& s) {
+  if (s.verify) validate_convergence(s, *s.verify, "verify");
 }
 
 }  // namespace quench::studies

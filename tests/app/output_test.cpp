@@ -6,6 +6,7 @@
 #include "app/atomic_output.hpp"
 #include "app/run_scene.hpp"
 #include "app/reports.hpp"
+#include "app/scene_sections.hpp"
 #include "quench/core/version.hpp"
 #include "app_test_util.hpp"
 

@@ -23,9 +23,9 @@ Scene one_sine_scene() {
 }
 }  // namespace
 
-TEST_CASE("a default scene with one waveform validates, and validation keeps it as it is", "[scene]") {
+TEST_CASE("a default scene with one waveform passes the input checks, which keep it as it is", "[scene]") {
   Scene s = one_sine_scene();
-  REQUIRE_NOTHROW(validate_scene(s));
+  REQUIRE_NOTHROW(validate_scene_inputs(s));
   CHECK(s.friction.law == "stribeck");
   CHECK((!s.table && !s.map && !s.optimize && !s.simulate && s.registered.empty()));  // no outputs asked for
 }
@@ -37,7 +37,7 @@ TEST_CASE("a bad value is a SceneError at its key, on the line the parser record
   s.lines["system.zeta"] = 5;
   s.system.zeta = -0.1;
   try {
-    validate_scene(s);
+    validate_scene_inputs(s);
     FAIL("a negative zeta was accepted");
   } catch (const SceneError& e) {
     CHECK(e.key() == "system.zeta");

@@ -1,8 +1,8 @@
 #pragma once
 // A scene: what to compute, as plain structs with every default filled in, and its validation
-// (validate_scene builds the friction law and every waveform once, so the library's own checks run
+// (validate_scene_inputs builds the friction law and every waveform once, so the library's own checks run
 // before anything is computed). The app parses scenes from TOML (app/scene.hpp, parse_scene_file);
-// a program can equally build one in code (default_scene, then validate_scene).
+// a program can equally build one in code (default_scene, then the app's validate_scene).
 #include <any>
 #include <array>
 #include <map>
@@ -333,8 +333,20 @@ struct Scene {
 /// A scene with the defaults of every always-present section (system, friction, averaging,
 /// stability) and no waveform and no outputs: for scenes built in code.
 Scene default_scene(const std::string& name);
-/// Validates a scene built in code the same way a parsed one is (laws, waveforms, ranges, labels).
-void validate_scene(Scene& scene);
+/// Validates the input tables (name, system, friction law, waveforms and their labels, averaging
+/// and stability options). Each output section has its validator below (a no-op when the scene
+/// lacks the section); the app's validate_scene (app/scene_sections.hpp) runs this and then the
+/// validator of every section the scene has, through the section registry.
+void validate_scene_inputs(Scene& scene);
+/// Checks and resolves [table], [friction_curves] (a_T from a_T_over_v_m), [thresholds],
+/// [intervals], [points], [map] and [verify].
+void validate_table(Scene& scene);
+void validate_friction_curves(Scene& scene);
+void validate_thresholds(Scene& scene);
+void validate_intervals(Scene& scene);
+void validate_points(Scene& scene);
+void validate_map(Scene& scene);
+void validate_verify(Scene& scene);
 
 /// Checks and resolves the [optimize] section (belt speeds from a range, library option checks,
 /// the objective built once for the scene's law). Part of validate_scene.

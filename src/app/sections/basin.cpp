@@ -154,6 +154,8 @@ SectionModule basin_section() {
               "states, with its standard error. Writes basin.csv and basin.png.";
   s.keys = basin_keys();
   s.check = basin_check;
+  s.validate = validate_basin;
+  s.works_without_waveforms = true;
   s.slots = member_slots(&Scene::basin, &SceneResults::basin);
   s.run = [](const Scene& scene, const BasinSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_basin(scene, spec, *built.law, ctx);

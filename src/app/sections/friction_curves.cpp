@@ -137,6 +137,7 @@ SectionModule friction_curves_section() {
   s.check = [](const Section& sec, FrictionCurvesSpec&) {
     if (sec.has("a_T_over_v_m") && sec.has("a_T")) sec.fail("a_T", "give exactly one of a_T_over_v_m and a_T");
   };
+  s.validate = validate_friction_curves;
   s.slots = member_slots(&Scene::friction_curves, &SceneResults::friction_curves);
   s.run = [](const Scene& scene, const FrictionCurvesSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_curves(scene, spec, built, ctx);

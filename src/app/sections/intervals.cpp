@@ -56,6 +56,7 @@ SectionModule intervals_section() {
                          checked_by_validation("lo < hi, finite")),
             scene_key<I>("a_T_range", [](I& i) -> auto& { return i.a_T_range; }, "a_T searched for the a_T intervals",
                          checked_by_validation("0 <= lo < hi, finite"))};
+  s.validate = validate_intervals;
   s.slots = member_slots(&Scene::intervals, &SceneResults::intervals);
   s.run = [](const Scene& scene, const IntervalsSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_intervals(scene, spec, built, ctx);

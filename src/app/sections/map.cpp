@@ -202,6 +202,7 @@ SectionModule map_section() {
   s.summary = "The stability criterion D on an (a_T, v0) grid per waveform (and [optimize]'s optimum), its traced boundaries "
               "and the unstable area. Writes map.csv, boundaries.csv and map.png.";
   s.keys = map_keys();
+  s.validate = validate_map;
   s.slots = member_slots(&Scene::map, &SceneResults::map);
   s.stage = RunStage::after_designs;
   s.run = [](const Scene& scene, const MapSpec&, BuiltScene& built, SceneResults& r, const RunContext& ctx) {

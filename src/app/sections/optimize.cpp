@@ -174,6 +174,8 @@ SectionModule optimize_section() {
               "optimum_g.png and optimize_convergence.png.";
   s.keys = optimize_keys();
   s.check = optimize_check;
+  s.validate = validate_optimize;
+  s.works_without_waveforms = true;
   s.slots = member_slots(&Scene::optimize, &SceneResults::optimize);
   s.run = [](const Scene& scene, const OptimizeSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     try {

@@ -37,6 +37,8 @@ SectionModule pareto_section() {
   s.summary = "The (G_max, <G^2>) Pareto front per K, with the exact shapes and the moment optima marked. Writes pareto.csv, "
               "pareto_coefficients.csv, pareto_marks.csv, pareto_limit.csv and the pareto_*.png plots.";
   s.keys = pareto_keys();
+  s.validate = validate_pareto;
+  s.works_without_waveforms = true;
   s.slots = member_slots(&Scene::pareto, &SceneResults::pareto);
   s.run = [](const Scene& scene, const ParetoSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_pareto(scene, spec, *built.law, ctx);

@@ -46,6 +46,7 @@ SectionModule points_section() {
   s.summary = "The stability criterion D and the verdict at given (a_T, v0) points. Writes points.csv.";
   s.keys = {scene_key<P>("at", [](P& p) -> auto& { return p.at; }, "(a_T, v0) points at which D and the verdict are reported",
                          checked_by_validation("at least one; a_T >= 0, v0 finite"))};
+  s.validate = validate_points;
   s.slots = member_slots(&Scene::points, &SceneResults::points);
   s.run = [](const Scene& scene, const PointsSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_points(scene, spec, built, ctx);

@@ -170,6 +170,8 @@ SectionModule simulate_section() {
               "for in [simulate.outputs]. Writes runs.csv and the files of those outputs.";
   s.keys = simulate_keys();
   s.check = simulate_check;
+  s.validate = validate_simulate;
+  s.works_without_waveforms = true;
   s.slots = member_slots(&Scene::simulate, &SceneResults::simulate);
   s.run = [](const Scene& scene, const SimulateSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_simulate(scene, spec, *built.law, ctx);

@@ -84,6 +84,7 @@ SectionModule table_section() {
   s.keys = {scene_key<T>("series_harmonics", [](T& t) -> auto& { return t.series_harmonics; },
                          "K values of the band-limited square-wave series rows (unit peak and unit rms)",
                          checked_by_validation("each in [1, 100000]"))};
+  s.validate = validate_table;
   s.slots = member_slots(&Scene::table, &SceneResults::table);
   s.run = [](const Scene& scene, const TableSpec& spec, BuiltScene&, SceneResults& r, const RunContext& ctx) {
     return run_table(scene, spec, r.waveforms, ctx);

@@ -71,6 +71,7 @@ SectionModule thresholds_section() {
                          checked_by_validation("lo < hi, finite")),
             scene_key<T>("a_T_max", [](T& t) -> auto& { return t.a_T_max; }, "largest dither strength searched (full quench)",
                          checked_by_validation("> 0"))};
+  s.validate = validate_thresholds;
   s.slots = member_slots(&Scene::thresholds, &SceneResults::thresholds);
   s.run = [](const Scene& scene, const ThresholdsSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     return run_thresholds(scene, spec, built, ctx);

@@ -13,6 +13,7 @@ SectionModule verify_section() {
   s.summary = "The stability boundary in a_T by simulation against averaging's, per waveform, belt speed and R_T, with the "
               "errors' observed order in 1/R_T. Writes verify.csv and verify.png.";
   s.keys = convergence_keys(true);
+  s.validate = validate_verify;
   s.slots = member_slots(&Scene::verify, &SceneResults::verify);
   s.run = [](const Scene& scene, const ConvergenceSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
     std::vector<LabelledWaveform> waveforms;
