@@ -35,10 +35,7 @@ struct KeyBounds {
     return true;
   }
 };
-inline KeyBounds positive() { return {0.0, std::nullopt, true, false, {}}; }
 inline KeyBounds at_least(double lo) { return {lo, std::nullopt, false, false, {}}; }
-inline KeyBounds between(double lo, double hi) { return {lo, hi, false, false, {}}; }
-inline KeyBounds open_between(double lo, double hi) { return {lo, hi, true, true, {}}; }
 /// Documents a rule that validate_scene or a library validate() checks (with its own message).
 inline KeyBounds checked_by_validation(std::string text) { return {std::nullopt, std::nullopt, false, false, std::move(text)}; }
 
