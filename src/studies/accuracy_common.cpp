@@ -148,6 +148,27 @@ double log_log_slope(const AccuracyStudy& study, const std::string& series, doub
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+AccuracyStudy retitled(const AccuracyStudy& base, std::string name, std::string title, std::string quantity,
+                       std::string reference) {
+  AccuracyStudy s = base;
+  s.name = std::move(name);
+  s.title = std::move(title);
+  s.quantity = std::move(quantity);
+  if (!reference.empty()) s.reference = std::move(reference);
+  s.verdict.clear();
+  s.points.clear();
+  return s;
+}
+
+std::vector<std::string> collect_items(const std::vector<StudyItem>& items, AccuracyStudy& study) {
+  std::vector<std::string> remarks;
+  for (const StudyItem& item : items) {
+    study.points.insert(study.points.end(), item.points.begin(), item.points.end());
+    remarks.insert(remarks.end(), item.remarks.begin(), item.remarks.end());
+  }
+  return remarks;
+}
+
 void finish_study(AccuracyStudy& s, const std::vector<std::string>& extra, const std::string& floor_meaning) {
   std::string v;
   auto append = [&v](const std::string& sentence) {

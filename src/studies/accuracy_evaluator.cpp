@@ -425,13 +425,12 @@ std::vector<KnobSweep> knob_sweeps() {
 }
 
 AccuracyStudy run_knob_sweep(const KnobSweep& k, bool quick, References& refs, const RunContext& ctx) {
-  AccuracyStudy s;
-  s.name = k.name;
-  s.title = k.title;
-  s.knob = k.knob;
-  s.quantity = k.quantity;
-  s.default_setting = k.default_setting;
-  s.tighter = k.tighter;
+  AccuracyStudy s{.name = k.name,
+                  .title = k.title,
+                  .knob = k.knob,
+                  .quantity = k.quantity,
+                  .default_setting = k.default_setting,
+                  .tighter = k.tighter};
   std::vector<SeriesSpec> series = k.series;
   if (!quick) series.insert(series.end(), k.full_only_series.begin(), k.full_only_series.end());
   OwnErrors own;
@@ -444,14 +443,14 @@ AccuracyStudy run_knob_sweep(const KnobSweep& k, bool quick, References& refs, c
 AccuracyStudy closed_form_study(bool quick, References& refs, const RunContext& ctx) {
   const AveragingOptions defaults{};
   OwnErrors own;
-  AccuracyStudy s;
-  s.name = "evaluator_closed_form_vs_quadrature";
-  s.title = "Averaging evaluator: closed forms (sine, triangle, square) and panels (sq32) against the general quadrature";
-  s.knob = "method: 0 = automatic (closed form, or panels for a series), 1 = general quadrature at its default rel_tol " +
-           short_number(defaults.quadrature.rel_tol);
-  s.quantity = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5";
-  s.default_setting = static_cast<double>(defaults.method);
-  s.tighter = 0;
+  AccuracyStudy s{
+      .name = "evaluator_closed_form_vs_quadrature",
+      .title = "Averaging evaluator: closed forms (sine, triangle, square) and panels (sq32) against the general quadrature",
+      .knob = "method: 0 = automatic (closed form, or panels for a series), 1 = general quadrature at its default rel_tol " +
+              short_number(defaults.quadrature.rel_tol),
+      .quantity = "relative error of mu_bar'(v) and of the boundary v* at a_T = 0.5",
+      .default_setting = static_cast<double>(defaults.method),
+      .tighter = 0};
   std::vector<SeriesSpec> series{{sine(), Quantity::slope_high},     {triangle(), Quantity::slope_low},
                                  {triangle(), Quantity::slope_high}, {square(), Quantity::slope_low},
                                  {square(), Quantity::slope_high},   {sine(), Quantity::boundary},

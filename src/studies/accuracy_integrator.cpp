@@ -275,34 +275,33 @@ ToleranceReference tolerance_reference(bool quick, const RunWindow& w) {
 /// Study 1's three studies, described (no points yet): switching times, amplitude, threshold.
 std::array<AccuracyStudy, 3> tolerance_studies(const ToleranceReference& ref, const RunWindow& w, double avg_lo) {
   const IntegratorOptions defaults;
-  AccuracyStudy sw, amp, thr;
-  sw.name = "integrator_rel_tol_switching";
-  sw.title = "Integrator step tolerance: switching times (Fig. 11 run, D_T = 8)";
-  sw.knob = "rel_tol (abs_tol = rel_tol x " + sci(defaults.abs_tol / defaults.rel_tol) + ")";
   const std::string fig11_text = "Fig. 11 run: decreasing law, v0 = 1, triangle, R_T = 10, D_T = 8, from rest, t = [0, " +
                                  short_number(w.t_end, 4) + "]";
-  sw.quantity = "max |t - t_ref| over all switching events (time units)";
-  sw.reference = fig11_text + "; its stick, unstick and reversal events matched event by event to the reference's. Reference: " +
-                 ref.text + " (" + std::to_string(ref.run.events.size()) + " events)" + ref.check_events + ". Time: one run.";
-  sw.default_setting = defaults.rel_tol;
-  sw.tighter = -1;
-  amp = sw;
-  amp.name = "integrator_rel_tol_amplitude";
-  amp.title = "Integrator step tolerance: limit-cycle amplitude (Fig. 11 run, D_T = 8)";
-  amp.quantity = "|A - A_ref|, A = max x - min x late in the run";
-  amp.reference = fig11_text + "; A over t = [" + short_number(w.late_from, 4) + ", " + short_number(w.t_end, 4) +
-                  "] from the extrema of the dense output. Reference: " + ref.text + ": A_ref = " +
-                  short_number(ref.run.amplitude, 10) + ref.check_amplitude + ". Time: one run.";
-  thr = sw;
-  thr.name = "integrator_rel_tol_threshold";
-  thr.title = "Integrator step tolerance: simulated stability threshold (sine, v0 = 1, R_T = 10)";
-  thr.quantity = "|a - a_ref|, a the lower end of the simulated unstable a_T interval";
-  thr.reference = "decreasing law, sine, v0 = 1, R_T = 10: a is the zero of the simulated growth rate (fits over t = " +
-                  short_number(ConvergenceSpec{}.growth.duration, 4) + ", as the [verify] scenes) in [" +
-                  short_number(kThresholdLo, 3) + ", " + short_number(kThresholdHi, 3) + "], by Brent to 1e-13. Reference: " +
-                  ref.text + ": a_ref = " + short_number(ref.threshold.value, 12) + " (averaging: " + short_number(avg_lo, 6) +
-                  ")" + ref.check_threshold + ". Time: the whole search.";
-  return {std::move(sw), std::move(amp), std::move(thr)};
+  const AccuracyStudy sw{
+      .name = "integrator_rel_tol_switching",
+      .title = "Integrator step tolerance: switching times (Fig. 11 run, D_T = 8)",
+      .knob = "rel_tol (abs_tol = rel_tol x " + sci(defaults.abs_tol / defaults.rel_tol) + ")",
+      .quantity = "max |t - t_ref| over all switching events (time units)",
+      .reference = fig11_text + "; its stick, unstick and reversal events matched event by event to the reference's. Reference: " +
+                   ref.text + " (" + std::to_string(ref.run.events.size()) + " events)" + ref.check_events + ". Time: one run.",
+      .default_setting = defaults.rel_tol,
+      .tighter = -1};
+  const std::string amp_reference = fig11_text + "; A over t = [" + short_number(w.late_from, 4) + ", " + short_number(w.t_end, 4) +
+                                    "] from the extrema of the dense output. Reference: " + ref.text + ": A_ref = " +
+                                    short_number(ref.run.amplitude, 10) + ref.check_amplitude + ". Time: one run.";
+  const std::string thr_reference =
+      "decreasing law, sine, v0 = 1, R_T = 10: a is the zero of the simulated growth rate (fits over t = " +
+      short_number(ConvergenceSpec{}.growth.duration, 4) + ", as the [verify] scenes) in [" + short_number(kThresholdLo, 3) + ", " +
+      short_number(kThresholdHi, 3) + "], by Brent to 1e-13. Reference: " + ref.text + ": a_ref = " +
+      short_number(ref.threshold.value, 12) + " (averaging: " + short_number(avg_lo, 6) + ")" + ref.check_threshold +
+      ". Time: the whole search.";
+  AccuracyStudy amp = retitled(sw, "integrator_rel_tol_amplitude",
+                               "Integrator step tolerance: limit-cycle amplitude (Fig. 11 run, D_T = 8)",
+                               "|A - A_ref|, A = max x - min x late in the run", amp_reference);
+  AccuracyStudy thr = retitled(sw, "integrator_rel_tol_threshold",
+                               "Integrator step tolerance: simulated stability threshold (sine, v0 = 1, R_T = 10)",
+                               "|a - a_ref|, a the lower end of the simulated unstable a_T interval", thr_reference);
+  return {sw, std::move(amp), std::move(thr)};
 }
 
 /// One (method, tol) of study 1: its switching, amplitude and threshold points, in that order.
@@ -384,17 +383,17 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
   const std::vector<double> rel_tols = quick ? std::vector<double>{defaults.rel_tol} : std::vector<double>{defaults.rel_tol, kRefRelTol};
   const Fig11Run ref = observe_fig11(reference_options(), w);
 
-  AccuracyStudy s;
-  s.name = "integrator_event_tol";
-  s.title = "Integrator event tolerance: switching times (Fig. 11 run, D_T = 8)";
-  s.knob = "event_tol (event times located to event_tol max(1, |t|))";
-  s.quantity = "max |t - t_ref| over all switching events (time units)";
-  s.reference = "Fig. 11 run: decreasing law, v0 = 1, triangle, R_T = 10, D_T = 8, from rest, t = [0, " +
-                short_number(w.t_end, 4) + "], events matched event by event; one series per rel_tol (the amplitude error is in "
-                "the notes). Reference: DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " +
-                sci(kRefEventTol) + " (" + std::to_string(ref.events.size()) + " events). Time: one run.";
-  s.default_setting = defaults.event_tol;
-  s.tighter = -1;
+  AccuracyStudy s{
+      .name = "integrator_event_tol",
+      .title = "Integrator event tolerance: switching times (Fig. 11 run, D_T = 8)",
+      .knob = "event_tol (event times located to event_tol max(1, |t|))",
+      .quantity = "max |t - t_ref| over all switching events (time units)",
+      .reference = "Fig. 11 run: decreasing law, v0 = 1, triangle, R_T = 10, D_T = 8, from rest, t = [0, " +
+                   short_number(w.t_end, 4) + "], events matched event by event; one series per rel_tol (the amplitude error is "
+                   "in the notes). Reference: DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) +
+                   ", event_tol " + sci(kRefEventTol) + " (" + std::to_string(ref.events.size()) + " events). Time: one run.",
+      .default_setting = defaults.event_tol,
+      .tighter = -1};
   const auto items = study_items(tols.size() * rel_tols.size(), [&](std::size_t i) {
     const double rel = rel_tols[i / tols.size()], et = tols[i % tols.size()];
     IntegratorOptions o = bounded(at_rel_tol(RkMethod::dop853, rel));
@@ -412,11 +411,7 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
     item.points.push_back(p);
     return item;
   }, ctx, s.name);
-  std::vector<std::string> stalled;
-  for (const StudyItem& item : items) {
-    s.points.insert(s.points.end(), item.points.begin(), item.points.end());
-    stalled.insert(stalled.end(), item.remarks.begin(), item.remarks.end());
-  }
+  const std::vector<std::string> stalled = collect_items(items, s);
   std::string stall_text;
   if (!stalled.empty()) {
     stall_text = "Runs that did not complete within " + std::to_string(kMaxSteps) + " steps (a cascade of tiny steps after a "
@@ -565,22 +560,23 @@ void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracySt
   const IntegratorOptions defaults;
   std::vector<DitherSeries> series{{RkMethod::dopri5, defaults.rel_tol, "dopri5"}, {RkMethod::dop853, defaults.rel_tol, "dop853"}};
   if (!quick) series.push_back({RkMethod::dopri5, 1e-12, "dopri5_rel_tol_1e-12"});
-  AccuracyStudy s;
-  s.name = "integrator_dither_frequency";
-  s.title = "Cost of resolving the dither: slow motion at fixed a_T = 0.8 as R_T grows";
-  s.knob = "R_T (D_T = a_T R_T, a_T = 0.8)";
-  s.quantity = "max_n |x(t_n) - Z(t_n)|: slow motion against the averaged equation (12)";
-  s.reference = "x(t_n) on the Poincare section R_T t_n = 2 pi n, t = [0, 50], of the simulated motion (decreasing law, "
-                "triangle, v0 = 1, from x = Z_bar + 0.05 on the fast orbit; default tolerances unless the series says "
-                "otherwise). Reference Z(t): the averaged equation (12) from the same start, with the closed-form mu_bar (1e-10) "
-                "as the friction law, integrated by DOP853 at rel_tol " + sci(kRefRelTol) + " (" + std::to_string(d.avg_steps) +
-                " steps; at the defaults it takes " + time_text(d.avg_seconds) + "). Time: one simulated run.";
-  s.default_setting = TangentialDither{}.frequency;
-  s.tighter = +1;
+  AccuracyStudy s{
+      .name = "integrator_dither_frequency",
+      .title = "Cost of resolving the dither: slow motion at fixed a_T = 0.8 as R_T grows",
+      .knob = "R_T (D_T = a_T R_T, a_T = 0.8)",
+      .quantity = "max_n |x(t_n) - Z(t_n)|: slow motion against the averaged equation (12)",
+      .reference = "x(t_n) on the Poincare section R_T t_n = 2 pi n, t = [0, 50], of the simulated motion (decreasing law, "
+                   "triangle, v0 = 1, from x = Z_bar + 0.05 on the fast orbit; default tolerances unless the series says "
+                   "otherwise). Reference Z(t): the averaged equation (12) from the same start, with the closed-form mu_bar "
+                   "(1e-10) as the friction law, integrated by DOP853 at rel_tol " + sci(kRefRelTol) + " (" +
+                   std::to_string(d.avg_steps) + " steps; at the defaults it takes " + time_text(d.avg_seconds) +
+                   "). Time: one simulated run.",
+      .default_setting = TangentialDither{}.frequency,
+      .tighter = +1};
   const auto items = study_items(Rs.size() * series.size(), [&](std::size_t i) {
     return StudyItem{{dither_point(d, series[i / Rs.size()], Rs[i % Rs.size()])}, {}};
   }, ctx, s.name);
-  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
+  collect_items(items, s);
   for (const DitherSeries& se : series)
     if (const std::string v = dither_series_verdict(s, se, Rs); !v.empty()) s.verdict += (s.verdict.empty() ? "" : " ") + v;
   const AccuracyPoint* d5 = find_point(s, "dopri5", Rs.back());
@@ -701,22 +697,22 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContex
     for (int k = 2; k <= 12; ++k) eps.push_back(std::pow(10.0, -0.5 * k));  // 1e-1 … 1e-6, half decades
   }
   const SmoothingReference r = smoothing_reference(c);
-  AccuracyStudy s;
-  s.name = c.name;
-  s.title = c.title;
-  s.knob = "eps (velocity units): sign(w) -> tanh(w/eps)";
-  s.quantity = "|A - A_exact| (amplitude), |creep - stick fraction| (stick_fraction)";
-  s.reference = c.system + ", from rest, default tolerances. amplitude: A = max x - min x over t = [" +
-                short_number(c.late_from, 4) + ", " + short_number(c.t_end, 4) + "]; stick_fraction: the fraction of t = [0, " +
-                short_number(c.t_end, 4) + "] with |w| <= 10 eps against the exact model's stick fraction. Time: one run. "
-                "Reference: exact event-driven stick-slip, DOP853 at rel_tol " + sci(kRefRelTol) + ", event_tol " + sci(kRefEventTol) +
-                ": A = " + short_number(r.A_ref, 10) + ", stick fraction " + short_number(r.stick_ref, 8) +
-                "; the exact model at its defaults gives A to " + sci(r.exact_error) + " in " + time_text(r.exact_seconds) + " (" +
-                std::to_string(r.def.steps) + " steps)";
-  s.default_setting = FrictionSmoothing{}.epsilon;
-  s.tighter = -1;
+  AccuracyStudy s{
+      .name = c.name,
+      .title = c.title,
+      .knob = "eps (velocity units): sign(w) -> tanh(w/eps)",
+      .quantity = "|A - A_exact| (amplitude), |creep - stick fraction| (stick_fraction)",
+      .reference = c.system + ", from rest, default tolerances. amplitude: A = max x - min x over t = [" +
+                   short_number(c.late_from, 4) + ", " + short_number(c.t_end, 4) + "]; stick_fraction: the fraction of t = [0, " +
+                   short_number(c.t_end, 4) + "] with |w| <= 10 eps against the exact model's stick fraction. Time: one run. "
+                   "Reference: exact event-driven stick-slip, DOP853 at rel_tol " + sci(kRefRelTol) + ", event_tol " +
+                   sci(kRefEventTol) + ": A = " + short_number(r.A_ref, 10) + ", stick fraction " + short_number(r.stick_ref, 8) +
+                   "; the exact model at its defaults gives A to " + sci(r.exact_error) + " in " + time_text(r.exact_seconds) +
+                   " (" + std::to_string(r.def.steps) + " steps)",
+      .default_setting = FrictionSmoothing{}.epsilon,
+      .tighter = -1};
   const auto items = study_items(eps.size(), [&](std::size_t i) { return smoothing_item(c, r, eps[i]); }, ctx, s.name);
-  for (const StudyItem& item : items) s.points.insert(s.points.end(), item.points.begin(), item.points.end());
+  collect_items(items, s);
   s.verdict = smoothing_verdict(s, eps, r);
   out.push_back(std::move(s));
 }

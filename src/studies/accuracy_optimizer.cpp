@@ -251,15 +251,15 @@ std::string harmonics_verdict(const AccuracyStudy& s, double worst_exact_c) {
 
 AccuracyStudy harmonics_study(bool quick, const RunContext& ctx) {
   const OptimizerOptions defaults{};
-  AccuracyStudy s;
-  s.name = "optimizer_harmonics";
-  s.title = "Optimizer: harmonics K (actuator bandwidth) against the limit pi/2 of G_max";
-  s.knob = "harmonics K (OptimizerOptions), every other option at its default";
-  s.quantity = "relative gap (pi/2 - G_max(K)) / (pi/2) of the optimum";
-  s.reference = "pi/2, the square wave's G_max: the supremum of G_max under unit peak and under unit rms (paper Table 1; "
-                "docs/model.md section 4); for (c) each K also has the exact optimum sqrt(2 sum_{k<=2K-1, odd} 1/k^2)";
-  s.default_setting = defaults.harmonics;
-  s.tighter = +1;
+  AccuracyStudy s{.name = "optimizer_harmonics",
+                  .title = "Optimizer: harmonics K (actuator bandwidth) against the limit pi/2 of G_max",
+                  .knob = "harmonics K (OptimizerOptions), every other option at its default",
+                  .quantity = "relative gap (pi/2 - G_max(K)) / (pi/2) of the optimum",
+                  .reference = "pi/2, the square wave's G_max: the supremum of G_max under unit peak and under unit rms "
+                               "(paper Table 1; docs/model.md section 4); for (c) each K also has the exact optimum "
+                               "sqrt(2 sum_{k<=2K-1, odd} 1/k^2)",
+                  .default_setting = static_cast<double>(defaults.harmonics),
+                  .tighter = +1};
   const std::vector<int> nlopt_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
   const std::vector<int> ipopt_K = quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8};
   const std::vector<int> rms_K = quick ? std::vector<int>{1, 2, 4, 8} : std::vector<int>{1, 2, 4, 8, 16, 32, 64};
@@ -287,6 +287,13 @@ struct KnobRun {
   OptimizerOptions options;
   std::string label;
 };
+
+const char* kProjectedGmaxError = "relative error of the optimum G_max (after the exact unit-peak projection)";
+
+// The violation study of an objective study: the same knob and runs, its own name, title and quantity.
+AccuracyStudy violation_twin(const AccuracyStudy& objective, std::string name, std::string title) {
+  return retitled(objective, std::move(name), std::move(title), "worst constraint violation before the final projection (dense scan)");
+}
 
 std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy obj, AccuracyStudy vio, Problem problem, int K,
                                                                 const std::vector<KnobRun>& runs, const RunContext& ctx,
@@ -332,18 +339,16 @@ std::pair<AccuracyStudy, AccuracyStudy> objective_and_violation(AccuracyStudy ob
 std::vector<AccuracyStudy> exchange_studies(bool quick, const RunContext& ctx, FixedKReferences& references) {
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
-  AccuracyStudy obj, vio;
-  obj.name = "optimizer_exchange_tol";
-  obj.title = "Optimizer: exchange-loop feasibility tolerance, (a) unit-peak G_max at the default K = " + std::to_string(K);
-  obj.knob = "feasibility_tol (OptimizerOptions): the exchange loop stops when the worst continuum violation is below it";
-  obj.quantity = "relative error of the optimum G_max (after the exact unit-peak projection)";
-  obj.default_setting = defaults.feasibility_tol;
-  obj.tighter = -1;
-  vio = obj;
-  vio.name = "optimizer_exchange_tol_violation";
-  vio.title = "Optimizer: exchange-loop feasibility tolerance against the constraint violation it leaves, (a) at K = " +
-              std::to_string(K);
-  vio.quantity = "worst constraint violation before the final projection (dense scan)";
+  const AccuracyStudy obj{
+      .name = "optimizer_exchange_tol",
+      .title = "Optimizer: exchange-loop feasibility tolerance, (a) unit-peak G_max at the default K = " + std::to_string(K),
+      .knob = "feasibility_tol (OptimizerOptions): the exchange loop stops when the worst continuum violation is below it",
+      .quantity = kProjectedGmaxError,
+      .default_setting = defaults.feasibility_tol,
+      .tighter = -1};
+  const AccuracyStudy vio = violation_twin(
+      obj, "optimizer_exchange_tol_violation",
+      "Optimizer: exchange-loop feasibility tolerance against the constraint violation it leaves, (a) at K = " + std::to_string(K));
   const std::vector<double> nl = quick ? std::vector<double>{1e-2, 1e-6, 1e-11}
                                        : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-11, 1e-12, 1e-13};
   const std::vector<double> ip = quick ? std::vector<double>{1e-2, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8, 1e-11};
@@ -384,18 +389,17 @@ std::vector<AccuracyStudy> grid_studies(bool quick, const RunContext& ctx, Fixed
   const int K = defaults.harmonics;
   // initial_cuts = 0 means 4K + 16 per family (OptimizerOptions::initial_cuts; optimize.cpp).
   const int default_cuts = defaults.initial_cuts > 0 ? defaults.initial_cuts : 4 * K + 16;
-  AccuracyStudy obj, vio;
-  obj.name = "optimizer_grid";
-  obj.title = "Optimizer: initial constraint grid (cuts per family on [0, pi/2]), (a) unit-peak G_max at K = " + std::to_string(K);
-  obj.knob = "initial_cuts (OptimizerOptions; default 0 = 4K + 16 = " + std::to_string(default_cuts) +
-             "): grid only (max_exchange_rounds = 1) and grid followed by the default exchange loop";
-  obj.quantity = "relative error of the optimum G_max (after the exact unit-peak projection)";
-  obj.default_setting = default_cuts;
-  obj.tighter = +1;
-  vio = obj;
-  vio.name = "optimizer_grid_violation";
-  vio.title = "Optimizer: initial constraint grid against the constraint violation it leaves, (a) at K = " + std::to_string(K);
-  vio.quantity = "worst constraint violation before the final projection (dense scan)";
+  const AccuracyStudy obj{
+      .name = "optimizer_grid",
+      .title = "Optimizer: initial constraint grid (cuts per family on [0, pi/2]), (a) unit-peak G_max at K = " + std::to_string(K),
+      .knob = "initial_cuts (OptimizerOptions; default 0 = 4K + 16 = " + std::to_string(default_cuts) +
+              "): grid only (max_exchange_rounds = 1) and grid followed by the default exchange loop",
+      .quantity = kProjectedGmaxError,
+      .default_setting = static_cast<double>(default_cuts),
+      .tighter = +1};
+  const AccuracyStudy vio = violation_twin(
+      obj, "optimizer_grid_violation",
+      "Optimizer: initial constraint grid against the constraint violation it leaves, (a) at K = " + std::to_string(K));
   const std::vector<int> grid = quick ? std::vector<int>{16, default_cuts, 256}
                                       : std::vector<int>{12, 16, 24, 32, default_cuts, 64, 128, 256, 512, 1024, 4096};
   std::vector<KnobRun> runs;
@@ -444,15 +448,14 @@ AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx, FixedKReferenc
   const OptimizerOptions defaults{};
   const int K = defaults.harmonics;
   const double ratio = defaults.f_tol_rel / defaults.x_tol_rel;
-  AccuracyStudy s;
-  s.name = "optimizer_solver_tol";
-  s.title = "Optimizer: solver tolerance (NLopt x_tol_rel with f_tol_rel in the default ratio; Ipopt tol) at K = " +
-            std::to_string(K);
-  s.knob = "x_tol_rel = tau, f_tol_rel = tau x " + short_number(ratio) +
-           " (the defaults' ratio); Ipopt's tol is 1e3 x max(f_tol_rel, 1e-14) = max(tau, 1e-11)";
-  s.quantity = "relative error of the optimum objective";
-  s.default_setting = defaults.x_tol_rel;
-  s.tighter = -1;
+  AccuracyStudy s{.name = "optimizer_solver_tol",
+                  .title = "Optimizer: solver tolerance (NLopt x_tol_rel with f_tol_rel in the default ratio; Ipopt tol) at K = " +
+                           std::to_string(K),
+                  .knob = "x_tol_rel = tau, f_tol_rel = tau x " + short_number(ratio) +
+                          " (the defaults' ratio); Ipopt's tol is 1e3 x max(f_tol_rel, 1e-14) = max(tau, 1e-11)",
+                  .quantity = "relative error of the optimum objective",
+                  .default_setting = defaults.x_tol_rel,
+                  .tighter = -1};
   const std::vector<double> taus =
       quick ? std::vector<double>{1e-2, 1e-8, 1e-12} : std::vector<double>{1e-1, 1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14};
   struct Job {
@@ -507,8 +510,6 @@ AccuracyStudy solver_tol_study(bool quick, const RunContext& ctx, FixedKReferenc
   return s;
 }
 
-}  // namespace
-
 // One optimisation and its certificate, timed: the point of a certificate-gap study.
 AccuracyPoint certified_point(Problem problem, const OptimizerOptions& o, double setting, const std::string& series) {
   OptimizationResult r;
@@ -533,89 +534,95 @@ const char* certificate_reference =
     "front-family scan for unit-rms moment objectives), so its gap is an upper bound on the optimum's distance to the "
     "global optimum of its class. Time: optimisation plus certificate (NLopt SLSQP).";
 
-// The certificate's gap against the exchange tolerance, one series per K: how close to the
-// class's best the optimum is proven to be, and what the proof costs.
-AccuracyStudy certificate_study(bool quick, const RunContext& ctx) {
+// One series of a certificate-gap study: a certified problem at a bandwidth K.
+struct CertifiedSeries {
+  Problem problem;
+  int K;
+  std::string label;
+};
+
+// A certificate-gap study as data: one knob swept over every series, the optimiser's options at
+// each (series, setting) from `at`, and the sentence that closes its verdict.
+struct CertificateSweep {
+  AccuracyStudy header;  ///< name, title, knob, quantity, reference, default, direction; no points
+  std::vector<double> quick_settings, full_settings;
+  std::vector<CertifiedSeries> series;
+  std::size_t quick_series;  ///< how many of the series (from the first) a quick run keeps
+  void (*set)(OptimizerOptions& options, double setting);  ///< the knob, on the series' NLopt options
+  std::string closing;
+};
+
+std::vector<CertificateSweep> certificate_sweeps() {
   const OptimizerOptions defaults{};
-  AccuracyStudy s;
-  s.name = "optimizer_certificate_gap";
-  s.title = "Optimizer: certified gap of the unit-peak G_max optimum against the exchange tolerance";
-  s.knob = "feasibility_tol (the exchange loop's target violation on the continuum)";
-  s.quantity = "bound - G_max, the dual-LP bound on every K-harmonic unit-peak waveform minus the optimum (>= 0)";
-  s.reference = certificate_reference;
-  s.default_setting = defaults.feasibility_tol;
-  s.tighter = -1;
-  const std::vector<int> Ks = quick ? std::vector<int>{8} : std::vector<int>{8, 32};
-  const std::vector<double> tols = quick ? std::vector<double>{1e-6, 1e-11}
-                                         : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
-  std::size_t done = 0;
-  for (int K : Ks)
-    for (double tol : tols) {
-      OptimizerOptions o = problem_options(Problem::a_peak_gmax, K, SolverKind::nlopt);
-      o.feasibility_tol = tol;
-      s.points.push_back(certified_point(Problem::a_peak_gmax, o, tol, "K = " + std::to_string(K)));
-      report_progress(ctx, s.name, ++done, Ks.size() * tols.size());
-    }
-  finish_study(s, {"The gap is what the optimum is proven to be within, not an estimate: below it no K-harmonic "
-                   "unit-peak waveform can be better."});
-  return s;
+  const std::string gap_units = "|optimum - bound|, in the objective's units (>= 0)";
+  const auto both_at = [](int K) {
+    return std::vector<CertifiedSeries>{{Problem::a_peak_gmax, K, problem_label(Problem::a_peak_gmax)},
+                                        {Problem::e_full_quench, K, problem_label(Problem::e_full_quench)}};
+  };
+  return {
+      {{.name = "optimizer_certificate_gap",
+        .title = "Optimizer: certified gap of the unit-peak G_max optimum against the exchange tolerance",
+        .knob = "feasibility_tol (the exchange loop's target violation on the continuum)",
+        .quantity = "bound - G_max, the dual-LP bound on every K-harmonic unit-peak waveform minus the optimum (>= 0)",
+        .reference = certificate_reference,
+        .default_setting = defaults.feasibility_tol,
+        .tighter = -1},
+       {1e-6, 1e-11},
+       {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12},
+       {{Problem::a_peak_gmax, 8, "K = 8"}, {Problem::a_peak_gmax, 32, "K = 32"}},
+       1,
+       [](OptimizerOptions& o, double tol) { o.feasibility_tol = tol; },
+       "The gap is what the optimum is proven to be within, not an estimate: below it no K-harmonic unit-peak waveform "
+       "can be better."},
+      {{.name = "optimizer_certificate_gap_solver_tol",
+        .title = "Optimizer: certified gap against the solver tolerance x_tol_rel (K = 8)",
+        .knob = "x_tol_rel (NLopt SLSQP's relative tolerance on b; f_tol_rel at its default 1e-15)",
+        .quantity = gap_units,
+        .reference = certificate_reference,
+        .default_setting = defaults.x_tol_rel,
+        .tighter = -1},
+       {1e-4, 1e-12},
+       {1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14},
+       both_at(8),
+       2,
+       [](OptimizerOptions& o, double tol) { o.x_tol_rel = tol; },
+       "Unit-rms full_quench is certified by the front family (exact, attained), so its gap is the solver's own error; "
+       "unit-peak G_max by the dual LP, which also carries the exchange tolerance."},
+      {{.name = "optimizer_certificate_gap_harmonics",
+        .title = "Optimizer: certified gap against the bandwidth K (default tolerances)",
+        .knob = "harmonics K",
+        .quantity = gap_units,
+        .reference = certificate_reference,
+        .default_setting = static_cast<double>(defaults.harmonics),
+        .tighter = 0},
+       {2, 8},
+       {2, 4, 8, 16, 32, 64},
+       both_at(defaults.harmonics),  // the setting replaces K
+       2,
+       [](OptimizerOptions& o, double K) { o.harmonics = static_cast<int>(K); },
+       "The dual-LP gap grows with K (more nearly active touch points, each located to the exchange tolerance); the "
+       "family-scan gap stays at rounding."}};
 }
 
-// Both certified problems, (a) dual LP and (e) family scan, at every setting of one knob: the
-// options of each point come from `at(problem, setting)`.
-template <class At>
-void certified_sweep(AccuracyStudy& s, const std::vector<double>& settings, const RunContext& ctx, At at) {
-  const std::vector<Problem> problems{Problem::a_peak_gmax, Problem::e_full_quench};
+// Every (series, setting) of one certificate sweep, certified and timed, series by series.
+AccuracyStudy run_certificate_sweep(const CertificateSweep& c, bool quick, const RunContext& ctx) {
+  AccuracyStudy s = c.header;
+  const std::vector<double>& settings = quick ? c.quick_settings : c.full_settings;
+  const std::vector<CertifiedSeries> series(c.series.begin(),
+                                            c.series.begin() + static_cast<std::ptrdiff_t>(quick ? c.quick_series : c.series.size()));
   std::size_t done = 0;
-  for (Problem pr : problems)
+  for (const CertifiedSeries& one : series)
     for (double setting : settings) {
-      s.points.push_back(certified_point(pr, at(pr, setting), setting, problem_label(pr)));
-      report_progress(ctx, s.name, ++done, problems.size() * settings.size());
+      OptimizerOptions o = problem_options(one.problem, one.K, SolverKind::nlopt);
+      c.set(o, setting);
+      s.points.push_back(certified_point(one.problem, o, setting, one.label));
+      report_progress(ctx, s.name, ++done, series.size() * settings.size());
     }
-}
-
-// The certificate's gap against the solver tolerance x_tol_rel (the exchange tolerance at its
-// default), for the dual-LP and the family-scan certificates.
-AccuracyStudy certificate_solver_tol_study(bool quick, const RunContext& ctx) {
-  const OptimizerOptions defaults{};
-  AccuracyStudy s;
-  s.name = "optimizer_certificate_gap_solver_tol";
-  s.title = "Optimizer: certified gap against the solver tolerance x_tol_rel (K = 8)";
-  s.knob = "x_tol_rel (NLopt SLSQP's relative tolerance on b; f_tol_rel at its default 1e-15)";
-  s.quantity = "|optimum - bound|, in the objective's units (>= 0)";
-  s.reference = certificate_reference;
-  s.default_setting = defaults.x_tol_rel;
-  s.tighter = -1;
-  const std::vector<double> tols = quick ? std::vector<double>{1e-4, 1e-12}
-                                         : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14};
-  certified_sweep(s, tols, ctx, [](Problem pr, double tol) {
-    OptimizerOptions o = problem_options(pr, 8, SolverKind::nlopt);
-    o.x_tol_rel = tol;
-    return o;
-  });
-  finish_study(s, {"Unit-rms full_quench is certified by the front family (exact, attained), so its gap is the "
-                   "solver's own error; unit-peak G_max by the dual LP, which also carries the exchange tolerance."});
+  finish_study(s, {c.closing});
   return s;
 }
 
-// The certificate's gap against the bandwidth K at default tolerances.
-AccuracyStudy certificate_harmonics_study(bool quick, const RunContext& ctx) {
-  const OptimizerOptions defaults{};
-  AccuracyStudy s;
-  s.name = "optimizer_certificate_gap_harmonics";
-  s.title = "Optimizer: certified gap against the bandwidth K (default tolerances)";
-  s.knob = "harmonics K";
-  s.quantity = "|optimum - bound|, in the objective's units (>= 0)";
-  s.reference = certificate_reference;
-  s.default_setting = defaults.harmonics;
-  s.tighter = 0;
-  const std::vector<double> Ks = quick ? std::vector<double>{2, 8} : std::vector<double>{2, 4, 8, 16, 32, 64};
-  certified_sweep(s, Ks, ctx,
-                  [](Problem pr, double K) { return problem_options(pr, static_cast<int>(K), SolverKind::nlopt); });
-  finish_study(s, {"The dual-LP gap grows with K (more nearly active touch points, each located to the exchange "
-                   "tolerance); the family-scan gap stays at rounding."});
-  return s;
-}
+}  // namespace
 
 std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
@@ -624,9 +631,7 @@ std::vector<AccuracyStudy> optimizer_accuracy_studies(bool quick, const RunConte
   for (auto& s : exchange_studies(quick, ctx, references)) out.push_back(std::move(s));
   for (auto& s : grid_studies(quick, ctx, references)) out.push_back(std::move(s));
   out.push_back(solver_tol_study(quick, ctx, references));
-  out.push_back(certificate_study(quick, ctx));
-  out.push_back(certificate_solver_tol_study(quick, ctx));
-  out.push_back(certificate_harmonics_study(quick, ctx));
+  for (const CertificateSweep& c : certificate_sweeps()) out.push_back(run_certificate_sweep(c, quick, ctx));
   return out;
 }
 

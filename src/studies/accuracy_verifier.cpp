@@ -48,17 +48,17 @@ struct FloquetKnob {
 };
 
 void floquet_study(const FloquetKnob& k, const RunContext& ctx, std::vector<AccuracyStudy>& out) {
-  AccuracyStudy s;
-  s.name = k.name;
-  s.title = k.title;
-  s.knob = k.knob;
-  s.quantity = "|max |lambda| - reference| (the spectral radius of the monodromy matrix)";
-  s.reference = "Fig. 11 system (decreasing law, v0 = 1, triangle, R_T = 10); the forced orbit by Newton to 1e-13 at rel_tol " +
-                sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " + sci(kRefEventTol) +
-                ". Newton's own tolerance at each point: the default 1e-11, or rel_tol where the map is too noisy for 1e-11. "
-                "Time: one floquet_stability call, best of 3.";
-  s.default_setting = k.default_setting;
-  s.tighter = -1;
+  AccuracyStudy s{
+      .name = k.name,
+      .title = k.title,
+      .knob = k.knob,
+      .quantity = "|max |lambda| - reference| (the spectral radius of the monodromy matrix)",
+      .reference = "Fig. 11 system (decreasing law, v0 = 1, triangle, R_T = 10); the forced orbit by Newton to 1e-13 at rel_tol " +
+                   sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " + sci(kRefEventTol) +
+                   ". Newton's own tolerance at each point: the default 1e-11, or rel_tol where the map is too noisy for 1e-11. "
+                   "Time: one floquet_stability call, best of 3.",
+      .default_setting = k.default_setting,
+      .tighter = -1};
   std::vector<std::string> failed;
   // the references first (one orbit each), then one item per (orbit, setting)
   std::vector<FloquetResult> refs;
@@ -93,10 +93,7 @@ void floquet_study(const FloquetKnob& k, const RunContext& ctx, std::vector<Accu
     item.points.push_back(p);
     return item;
   }, ctx, s.name);
-  for (const StudyItem& item : items) {
-    s.points.insert(s.points.end(), item.points.begin(), item.points.end());
-    failed.insert(failed.end(), item.remarks.begin(), item.remarks.end());
-  }
+  for (std::string& remark : collect_items(items, s)) failed.push_back(std::move(remark));
   std::string failed_text;
   if (!failed.empty()) {
     failed_text = "No orbit (left out): ";
@@ -136,17 +133,17 @@ void basin_study(bool quick, const RunContext& ctx, std::vector<AccuracyStudy>& 
   ref_options.seed = 1000003;  // not one of the study's seeds 1 … seeds
   const BasinFraction ref = basin_stability(m, ref_options, ctx.parallel).reached;
 
-  AccuracyStudy s;
-  s.name = "verifier_basin_sample_size";
-  s.title = "Basin stability: fraction of steady sliding against the number of initial conditions (bSTAB friction oscillator)";
-  s.knob = "N, random initial conditions (uniform in x in [-2, 2], x' in [0, 2])";
-  s.quantity = "rms over " + std::to_string(seeds) + " seeds of |fraction - reference|";
-  s.reference = "bSTAB's friction oscillator (zeta = 0.05, decreasing law mu_s = 1, mu_m = 0.5, v_m = 0.5, belt speed 1.5, "
-                "t_end = 1000): the fraction " + short_number(ref.fraction, 4) + " of an independent sample of " +
-                std::to_string(n_ref) + " (standard error " + sci(ref.standard_error) +
-                ", which floors the rms). Time: one basin of N points on all cores.";
-  s.default_setting = static_cast<double>(BasinOptions{}.points);
-  s.tighter = +1;
+  AccuracyStudy s{
+      .name = "verifier_basin_sample_size",
+      .title = "Basin stability: fraction of steady sliding against the number of initial conditions (bSTAB friction oscillator)",
+      .knob = "N, random initial conditions (uniform in x in [-2, 2], x' in [0, 2])",
+      .quantity = "rms over " + std::to_string(seeds) + " seeds of |fraction - reference|",
+      .reference = "bSTAB's friction oscillator (zeta = 0.05, decreasing law mu_s = 1, mu_m = 0.5, v_m = 0.5, belt speed 1.5, "
+                   "t_end = 1000): the fraction " + short_number(ref.fraction, 4) + " of an independent sample of " +
+                   std::to_string(n_ref) + " (standard error " + sci(ref.standard_error) +
+                   ", which floors the rms). Time: one basin of N points on all cores.",
+      .default_setting = static_cast<double>(BasinOptions{}.points),
+      .tighter = +1};
   std::size_t done = 0;
   for (long n : sizes) {
     double sum2 = 0.0, mean = 0.0, seconds = 0.0;

@@ -24,6 +24,17 @@ MaybeValue maybe(std::optional<double> v, std::string reason) {
 }
 MaybeValue maybe(double v, std::string reason) { return maybe(std::optional<double>(v), std::move(reason)); }
 
+// Calls f(w, problem) for every waveform w of the scene in order, with its stability problem,
+// after checking the stop (reported as `job`).
+template <class F>
+void for_each_problem(const Scene& scene, const BuiltScene& built, const RunContext& ctx, const char* job, F f) {
+  for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
+    ctx.stop.throw_if_stopped(job);
+    const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
+    f(w, problem);
+  }
+}
+
 }  // namespace
 
 WaveformInfo describe(const WaveformSpec& spec, const Waveform& wf) {
@@ -91,8 +102,7 @@ FrictionCurvesOutput run_curves(const Scene& scene, const FrictionCurvesSpec& sp
 
 ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   ThresholdsOutput out;
-  for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
-    ctx.stop.throw_if_stopped("thresholds");
+  for_each_problem(scene, built, ctx, "thresholds", [&](std::size_t w, const StabilityProblem& problem) {
     const Waveform& wf = built.waveforms[w];
     WaveformThresholds t;
     t.waveform = scene.waveforms[w].label;
@@ -108,35 +118,30 @@ ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, 
       t.v2D = maybe(decreasing_v2(*d, scene.system),
                     "F (mu_s - mu_m) <= 2 zeta v_m: undithered sliding is stable at every speed");
     }
-    const StabilityProblem problem(*built.law, wf, scene.system, scene.stability);
     const NumericalThresholds n = numerical_thresholds(problem, spec.v0_range[0], spec.v0_range[1], spec.a_T_max);
     t.v_upper_undithered = maybe(n.v_upper_undithered, "no unstable v0 in v0_range at a_T = 0");
     t.a_full_quench = maybe(n.a_full_quench, n.note);
     t.v_nose = maybe(n.v_nose, "no full-quench strength found, so no nose");
     out.waveforms.push_back(std::move(t));
-  }
+  });
   return out;
 }
 
 IntervalsOutput run_intervals(const Scene& scene, const IntervalsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   IntervalsOutput out;
-  for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
-    ctx.stop.throw_if_stopped("intervals");
-    const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
+  for_each_problem(scene, built, ctx, "intervals", [&](std::size_t w, const StabilityProblem& problem) {
     const std::string& label = scene.waveforms[w].label;
     for (double a : spec.a_T)
       out.v0_at_a_T.push_back({label, a, problem.unstable_v0(a, spec.v0_range[0], spec.v0_range[1])});
     for (double v : spec.v0)
       out.a_T_at_v0.push_back({label, v, problem.unstable_a_T(v, spec.a_T_range[0], spec.a_T_range[1])});
-  }
+  });
   return out;
 }
 
 PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   PointsOutput out;
-  for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
-    ctx.stop.throw_if_stopped("points");
-    const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
+  for_each_problem(scene, built, ctx, "points", [&](std::size_t w, const StabilityProblem& problem) {
     for (const auto& [a, v] : spec.at) {
       double D = 0.0;
       try {
@@ -146,15 +151,14 @@ PointsOutput run_points(const Scene& scene, const PointsSpec& spec, const BuiltS
       }
       out.verdicts.push_back({scene.waveforms[w].label, a, v, D, D < 0.0});
     }
-  }
+  });
   return out;
 }
 
 MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& built, const RunContext& ctx) {
   MapOutput out;
   const Window window{spec.a_T_range[0], spec.a_T_range[1], spec.v0_range[0], spec.v0_range[1]};
-  for (std::size_t w = 0; w < built.waveforms.size(); ++w) {
-    const StabilityProblem problem(*built.law, built.waveforms[w], scene.system, scene.stability);
+  for_each_problem(scene, built, ctx, "map", [&](std::size_t w, const StabilityProblem& problem) {
     const std::string& label = scene.waveforms[w].label;
     WaveformMap m;
     m.waveform = label;
@@ -169,7 +173,7 @@ MapOutput run_map(const Scene& scene, const MapSpec& spec, const BuiltScene& bui
     }
     if (spec.area) m.area = problem.unstable_area(window);
     out.waveforms.push_back(std::move(m));
-  }
+  });
   return out;
 }
 

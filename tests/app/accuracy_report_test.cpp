@@ -13,6 +13,7 @@
 #include "quench/studies/accuracy_common.hpp"
 #include "app/report_accuracy.hpp"
 #include "app/reports.hpp"
+#include "accuracy_test_util.hpp"
 #include "app_test_util.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/optimize/optimize.hpp"
@@ -25,50 +26,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<AccuracyStudy>& evaluator_quick() {
-  static const std::vector<AccuracyStudy> s = evaluator_accuracy_studies(true, RunContext{});
-  return s;
-}
-const std::vector<AccuracyStudy>& optimizer_quick() {
-  static const std::vector<AccuracyStudy> s = optimizer_accuracy_studies(true, RunContext{});
-  return s;
-}
+const std::vector<AccuracyStudy>& evaluator_quick() { return studies::test::quick_studies<AccuracyLayer::evaluator>(); }
+const std::vector<AccuracyStudy>& optimizer_quick() { return studies::test::quick_studies<AccuracyLayer::optimizer>(); }
+using studies::test::find_study;
 
-const AccuracyStudy& study(const std::vector<AccuracyStudy>& all, const std::string& name) {
-  for (const auto& s : all)
-    if (s.name == name) return s;
-  FAIL("no study " << name);
-  throw std::logic_error("unreachable");
-}
-
-// Every point finite, error ≥ 0, time > 0; the texts filled in; names usable as file stems.
-void check_well_formed(const std::vector<AccuracyStudy>& all, const std::string& layer) {
-  REQUIRE(!all.empty());
-  std::set<std::string> names;
-  for (const auto& s : all) {
-    INFO(s.name);
-    CHECK(names.insert(s.name).second);
-    CHECK(accuracy_layer(s) == layer);
-    CHECK(!s.title.empty());
-    CHECK(!s.knob.empty());
-    CHECK(!s.quantity.empty());
-    CHECK(!s.reference.empty());
-    CHECK(!s.verdict.empty());
-    REQUIRE(!s.points.empty());
-    bool has_default = false;
-    for (const auto& p : s.points) {
-      INFO(p.series << " at " << p.setting << ": " << p.note);
-      CHECK(std::isfinite(p.setting));
-      CHECK(std::isfinite(p.value));
-      CHECK(std::isfinite(p.error));
-      CHECK(p.error >= 0.0);
-      CHECK(std::isfinite(p.seconds));
-      CHECK(p.seconds > 0.0);
-      CHECK(!p.series.empty());
-      has_default = has_default || p.setting == s.default_setting;
-    }
-    CHECK(has_default);
-  }
+// The shared checks, and the report's own layer of every study.
+void check_well_formed(const std::vector<AccuracyStudy>& all, AccuracyLayer layer) {
+  studies::test::check_well_formed(all, layer, studies::test::DefaultPoint::required);
+  for (const auto& s : all) CHECK(accuracy_layer(s) == to_string(layer));
 }
 
 // For ordered knobs: in every series the tightest setting's error is at most the loosest's, up to
@@ -122,38 +87,38 @@ AccuracyStudy synthetic(const std::string& name, double default_setting) {
 TEST_CASE("quick evaluator accuracy studies: finite points, library defaults, errors fall as the knob tightens",
           "[accuracy][app]") {
   const auto& all = evaluator_quick();
-  check_well_formed(all, "evaluator");
+  check_well_formed(all, AccuracyLayer::evaluator);
   check_tightening(all, 1e-14);
   const AveragingOptions a{};
   const StabilityOptions st{};
-  CHECK(study(all, "evaluator_panel_nodes").default_setting == a.panel_nodes);
-  CHECK(study(all, "evaluator_panel_resolution").default_setting == a.panel_resolution);
-  CHECK(study(all, "evaluator_quadrature_rel_tol").default_setting == a.quadrature.rel_tol);
-  CHECK(study(all, "evaluator_quadrature_abs_tol").default_setting == a.quadrature.abs_tol);
-  CHECK(study(all, "evaluator_closed_form_vs_quadrature").default_setting == static_cast<double>(a.method));
-  CHECK(study(all, "evaluator_area_tolerance").default_setting == st.area_rel_tol);
+  CHECK(find_study(all, "evaluator_panel_nodes").default_setting == a.panel_nodes);
+  CHECK(find_study(all, "evaluator_panel_resolution").default_setting == a.panel_resolution);
+  CHECK(find_study(all, "evaluator_quadrature_rel_tol").default_setting == a.quadrature.rel_tol);
+  CHECK(find_study(all, "evaluator_quadrature_abs_tol").default_setting == a.quadrature.abs_tol);
+  CHECK(find_study(all, "evaluator_closed_form_vs_quadrature").default_setting == static_cast<double>(a.method));
+  CHECK(find_study(all, "evaluator_area_tolerance").default_setting == st.area_rel_tol);
   // Where the knob matters, it matters by orders of magnitude.
-  check_falls(study(all, "evaluator_panel_nodes"), "sq32 slope a=0.5 v=0.3", 1e-6);
-  check_falls(study(all, "evaluator_panel_nodes"), "sine slope a=2 v=1", 1e-6);
-  check_falls(study(all, "evaluator_panel_resolution"), "sq32 slope a=0.5 v=0.3", 1e-1);
-  check_falls(study(all, "evaluator_area_tolerance"), "sq32 area", 1e-2);
+  check_falls(find_study(all, "evaluator_panel_nodes"), "sq32 slope a=0.5 v=0.3", 1e-6);
+  check_falls(find_study(all, "evaluator_panel_nodes"), "sine slope a=2 v=1", 1e-6);
+  check_falls(find_study(all, "evaluator_panel_resolution"), "sq32 slope a=0.5 v=0.3", 1e-1);
+  check_falls(find_study(all, "evaluator_area_tolerance"), "sq32 area", 1e-2);
   // The closed forms are exact to rounding against the independent reference.
-  for (const auto& p : study(all, "evaluator_closed_form_vs_quadrature").points)
+  for (const auto& p : find_study(all, "evaluator_closed_form_vs_quadrature").points)
     if (p.label == "closed form") CHECK(p.error < 1e-14);
 }
 
 TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, errors fall as the knob tightens",
           "[accuracy][app]") {
   const auto& all = optimizer_quick();
-  check_well_formed(all, "optimizer");
+  check_well_formed(all, AccuracyLayer::optimizer);
   check_tightening(all, 1e-10);
   const OptimizerOptions o{};
-  CHECK(study(all, "optimizer_harmonics").default_setting == o.harmonics);
-  CHECK(study(all, "optimizer_exchange_tol").default_setting == o.feasibility_tol);
-  CHECK(study(all, "optimizer_solver_tol").default_setting == o.x_tol_rel);
-  CHECK(study(all, "optimizer_grid").default_setting == 4 * o.harmonics + 16);
+  CHECK(find_study(all, "optimizer_harmonics").default_setting == o.harmonics);
+  CHECK(find_study(all, "optimizer_exchange_tol").default_setting == o.feasibility_tol);
+  CHECK(find_study(all, "optimizer_solver_tol").default_setting == o.x_tol_rel);
+  CHECK(find_study(all, "optimizer_grid").default_setting == 4 * o.harmonics + 16);
   // The gap to π/2 shrinks with every doubling of K, for both solvers; the solvers agree.
-  const AccuracyStudy& h = study(all, "optimizer_harmonics");
+  const AccuracyStudy& h = find_study(all, "optimizer_harmonics");
   for (const std::string series : {"nlopt_slsqp (a) peak gmax", "ipopt (a) peak gmax", "nlopt_slsqp (c) rms gmax"}) {
     const SeriesTrend t = series_trend(h, series);
     REQUIRE(t.points.size() >= 2);
@@ -161,14 +126,14 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
   }
   for (const auto& p : h.points)
     if (p.setting == 2 && p.series.find("(a)") != std::string::npos) CHECK(p.value == Approx(std::sqrt(1.5)).epsilon(1e-9));
-  check_falls(study(all, "optimizer_exchange_tol"), "nlopt_slsqp", 1e-6);
-  check_falls(study(all, "optimizer_exchange_tol_violation"), "nlopt_slsqp", 1e-6);
-  check_falls(study(all, "optimizer_grid"), "nlopt_slsqp grid only", 1e-1);
-  check_falls(study(all, "optimizer_solver_tol"), "nlopt_slsqp (e) rms full_quench", 1e-6);
+  check_falls(find_study(all, "optimizer_exchange_tol"), "nlopt_slsqp", 1e-6);
+  check_falls(find_study(all, "optimizer_exchange_tol_violation"), "nlopt_slsqp", 1e-6);
+  check_falls(find_study(all, "optimizer_grid"), "nlopt_slsqp grid only", 1e-1);
+  check_falls(find_study(all, "optimizer_solver_tol"), "nlopt_slsqp (e) rms full_quench", 1e-6);
   // The exchange loop keeps its promise on the independent dense scan.
-  for (const auto& p : study(all, "optimizer_exchange_tol_violation").points) CHECK(p.error <= 1.5 * p.setting);
+  for (const auto& p : find_study(all, "optimizer_exchange_tol_violation").points) CHECK(p.error <= 1.5 * p.setting);
   // The certified gap closes as the exchange tolerance tightens, and is within 1e-8 at the default.
-  const AccuracyStudy& c = study(all, "optimizer_certificate_gap");
+  const AccuracyStudy& c = find_study(all, "optimizer_certificate_gap");
   CHECK(c.default_setting == o.feasibility_tol);
   const auto gaps = series_trend(c, "K = 8").points;  // loose -> tight
   REQUIRE(gaps.size() == 2);
@@ -176,7 +141,7 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
   CHECK(gaps.back()->error <= 1e-8);
   // Against the solver tolerance: the gap closes too; the family scan's is the solver's error
   // alone (SLSQP to x_tol_rel 1e-12 leaves ~1e-15 in a_T^L).
-  const AccuracyStudy& st = study(all, "optimizer_certificate_gap_solver_tol");
+  const AccuracyStudy& st = find_study(all, "optimizer_certificate_gap_solver_tol");
   for (const std::string series : {"(a) peak gmax", "(e) rms full_quench"}) {
     const auto g = series_trend(st, series).points;
     REQUIRE(g.size() == 2);
@@ -184,7 +149,7 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
   }
   CHECK(series_trend(st, "(e) rms full_quench").points.back()->error <= 1e-13);
   // Against K: every point certified, the family scan's gap at rounding at every K.
-  const AccuracyStudy& sk = study(all, "optimizer_certificate_gap_harmonics");
+  const AccuracyStudy& sk = find_study(all, "optimizer_certificate_gap_harmonics");
   REQUIRE(sk.points.size() == 4);
   for (const auto& p : sk.points) {
     CHECK(std::isfinite(p.error));
@@ -195,7 +160,7 @@ TEST_CASE("quick optimizer accuracy studies: finite points, library defaults, er
 
 TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and keeps the other layers",
           "[accuracy][app]") {
-  test::TempDir tmp;
+  app::test::TempDir tmp;
   const fs::path dir = tmp / "accuracy";
   const bool gnuplot = !find_on_path("gnuplot").empty();
   const AccuracyWriteReport first = write_accuracy_report({synthetic("alpha_one", 1e-6), synthetic("alpha_two", 1e-2)}, dir);
@@ -207,7 +172,7 @@ TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and 
     CHECK(first.notes.empty());
   }
   // CSV: the header, one row per point, commas in free text replaced, the zero error kept as 0.
-  const std::string csv = test::read_file(dir / "alpha_one.csv");
+  const std::string csv = app::test::read_file(dir / "alpha_one.csv");
   CHECK(csv.rfind("setting,series,value,error,seconds,note,label\n", 0) == 0);
   std::size_t rows = 0;
   for (char c : csv) rows += c == '\n';
@@ -216,7 +181,7 @@ TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and 
   CHECK(csv.find("nan") == std::string::npos);
   CHECK(csv.find("inf") == std::string::npos);
   // The script clamps errors for the log axis and says so, marks the default and labels points.
-  const std::string gp = test::read_file(dir / "alpha_one.gp");
+  const std::string gp = app::test::read_file(dir / "alpha_one.gp");
   CHECK(gp.find("set logscale xy") != std::string::npos);
   CHECK(gp.find("err(e) = (e > floor ? e : floor)") != std::string::npos);
   CHECK(gp.find("drawn at 1e-17") != std::string::npos);
@@ -228,7 +193,7 @@ TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and 
   CHECK(fs::exists(dir / "alpha_one.csv"));
   CHECK(fs::exists(dir / "beta_one.csv"));
   if (gnuplot) CHECK(fs::exists(dir / "alpha_one.png"));
-  std::string md = test::read_file(dir / "summary.md");
+  std::string md = app::test::read_file(dir / "summary.md");
   CHECK(md.find("### synthetic alpha_one") != std::string::npos);
   CHECK(md.find("### synthetic beta_one") != std::string::npos);
   CHECK(md.find("note \\| with pipe") != std::string::npos);
@@ -236,7 +201,7 @@ TEST_CASE("the accuracy report writes csv, gp, png and summary.md per layer and 
 
   // Rewriting a layer replaces its section (no duplicate, a dropped study disappears from it).
   write_accuracy_report({synthetic("alpha_one", 1e-6)}, dir, {false});
-  md = test::read_file(dir / "summary.md");
+  md = app::test::read_file(dir / "summary.md");
   CHECK(md.find("### synthetic alpha_one") == md.rfind("### synthetic alpha_one"));
   CHECK(md.find("### synthetic alpha_two") == std::string::npos);
   CHECK(md.find("### synthetic beta_one") != std::string::npos);
@@ -264,19 +229,19 @@ TEST_CASE("trend sentences are computed from the points: floor, bend and the def
 }
 
 TEST_CASE("quench accuracy --only evaluator --quick --no-plots writes the evaluator layer only", "[accuracy][app][cli]") {
-  test::TempDir tmp;
+  app::test::TempDir tmp;
   const fs::path dir = tmp / "acc";
   fs::create_directories(dir);
-  test::write_file(dir / "integrator_keep.csv", "kept\n");
-  const auto r = test::run_quench("accuracy --only evaluator --quick --no-plots --out " + test::shell_quote(dir.string()), tmp.path());
+  app::test::write_file(dir / "integrator_keep.csv", "kept\n");
+  const auto r = app::test::run_quench("accuracy --only evaluator --quick --no-plots --out " + app::test::shell_quote(dir.string()), tmp.path());
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(fs::exists(dir / "evaluator_panel_nodes.csv"));
   CHECK(fs::exists(dir / "evaluator_panel_nodes.gp"));
   CHECK(fs::exists(dir / "summary.md"));
   CHECK(!fs::exists(dir / "optimizer_harmonics.csv"));
-  CHECK(test::read_file(dir / "integrator_keep.csv") == "kept\n");
+  CHECK(app::test::read_file(dir / "integrator_keep.csv") == "kept\n");
   CHECK(r.output.find("evaluator_panel_nodes:") != std::string::npos);
-  const auto bad = test::run_quench("accuracy --only nothing", tmp.path());
+  const auto bad = app::test::run_quench("accuracy --only nothing", tmp.path());
   CHECK(bad.status == 2);
 }

@@ -11,12 +11,11 @@
 using namespace quench;
 using namespace quench::app;
 using namespace quench::studies;
-using quench::app::test::TempDir;
-using quench::app::test::write_file;
+using namespace quench::app::test;
 
 namespace {
 
-std::string scene_error(const TempDir& dir, const std::string& text) { return test::scene_parse_error(dir, text, "opt.toml"); }
+const SceneFile scene_file{"opt.toml"};
 
 const std::string decreasing = "[friction]\nlaw = \"decreasing\"\n\n";
 
@@ -51,23 +50,23 @@ TEST_CASE("app: an [optimize] scene without waveforms parses with defaults fille
 TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   TempDir dir;
   const std::string file = (dir / "opt.toml").string();
-  CHECK(scene_error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
+  CHECK(scene_file.error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
         file + ":3: key 'optimize.harmonic': unknown key 'harmonic', did you mean 'harmonics'? (valid: objective, "
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
                "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, evidence_starts, "
                "slew_rate, coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
                "window_nodes, verify, robust)");
-  const std::string area = scene_error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
+  const std::string area = scene_file.error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
   CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
   CHECK_THAT(area, Catch::Contains("Stribeck"));
-  CHECK_THAT(scene_error(dir, "[optimize]\nx_tol_rel = 0.0\n"), Catch::StartsWith(file + ":2: key 'optimize.x_tol_rel': "));
-  CHECK_THAT(scene_error(dir, "[optimize]\nharmonics = [1, 300]\n"), Catch::StartsWith(file + ":2: key 'optimize.harmonics': "));
-  CHECK_THAT(scene_error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
-  CHECK_THAT(scene_error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
-  CHECK_THAT(scene_error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
-  CHECK_THAT(scene_error(dir, "[optimize]\nmax_seconds = -1.0\n"), Catch::StartsWith(file + ":2: key 'optimize.max_seconds': "));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nx_tol_rel = 0.0\n"), Catch::StartsWith(file + ":2: key 'optimize.x_tol_rel': "));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nharmonics = [1, 300]\n"), Catch::StartsWith(file + ":2: key 'optimize.harmonics': "));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
+  CHECK_THAT(scene_file.error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nmax_seconds = -1.0\n"), Catch::StartsWith(file + ":2: key 'optimize.max_seconds': "));
   // MMA cannot do unit-peak problems: refused with the reason before anything is computed
-  const std::string mma = scene_error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
+  const std::string mma = scene_file.error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
   CHECK_THAT(mma, Catch::StartsWith(file + ":3: key 'optimize.algorithm': "));
   CHECK_THAT(mma, Catch::Contains("mma cannot solve unit-peak problems"));
 }
@@ -92,7 +91,7 @@ TEST_CASE("app: unit-rms moment optima carry a family-scan bound, others multist
   CHECK(jp["certificate_detail"]["evidence_starts"] == 3);
   CHECK(jp["certificate_detail"]["evidence_beats_optimum"] == false);
   CHECK(results_json(peak)["inputs"]["optimize"]["evidence_starts"] == 3);
-  CHECK_THAT(scene_error(dir, "[optimize]\nevidence_starts = -2\n"), Catch::Contains("key 'optimize.evidence_starts': "));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nevidence_starts = -2\n"), Catch::Contains("key 'optimize.evidence_starts': "));
 }
 
 TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {

@@ -12,13 +12,12 @@
 using namespace quench;
 using namespace quench::app;
 using namespace quench::studies;
-using quench::app::test::TempDir;
-using quench::app::test::write_file;
+using namespace quench::app::test;
 
 namespace {
 
 /// The error a scene file named pareto.toml with `text` raises.
-std::string scene_error(const TempDir& dir, const std::string& text) { return test::scene_parse_error(dir, text, "pareto.toml"); }
+const SceneFile scene_file{"pareto.toml"};
 
 const char* stribeck = "[system]\nzeta = 0.005\nF = 1.0\n[friction]\nlaw = \"stribeck\"\nmu_s = 0.4\nmu_m = 0.29\nv_m = 0.2\n";
 
@@ -65,7 +64,7 @@ TEST_CASE("app: [pareto] without a Stribeck law marks gmax and g2 only; errors n
   CHECK(r.pareto->fronts[0].method == ParetoMethod::epsilon_constraint);
   CHECK(r.pareto->fronts[0].points.size() == 5);
   const std::string file = (dir / "pareto.toml").string();
-  CHECK_THAT(scene_error(dir, "[pareto]\npoints = 1\n"), Catch::StartsWith(file + ":2: key 'pareto.points': "));
-  CHECK_THAT(scene_error(dir, "[pareto]\nharmonics = [0]\n"), Catch::StartsWith(file + ":2: key 'pareto.harmonics': "));
-  CHECK_THAT(scene_error(dir, "[pareto]\npoint = 3\n"), Catch::Contains("did you mean 'points'?"));
+  CHECK_THAT(scene_file.error(dir, "[pareto]\npoints = 1\n"), Catch::StartsWith(file + ":2: key 'pareto.points': "));
+  CHECK_THAT(scene_file.error(dir, "[pareto]\nharmonics = [0]\n"), Catch::StartsWith(file + ":2: key 'pareto.harmonics': "));
+  CHECK_THAT(scene_file.error(dir, "[pareto]\npoint = 3\n"), Catch::Contains("did you mean 'points'?"));
 }

@@ -12,13 +12,12 @@
 using namespace quench;
 using namespace quench::app;
 using namespace quench::studies;
-using quench::app::test::TempDir;
-using quench::app::test::write_file;
+using namespace quench::app::test;
 
 namespace {
 
 /// The error a scene file named robust.toml with `text` raises.
-std::string scene_error(const TempDir& dir, const std::string& text) { return test::scene_parse_error(dir, text, "robust.toml"); }
+const SceneFile scene_file{"robust.toml"};
 
 const std::string robust_scene =
     "[friction]\nlaw = \"stribeck\"\n"
@@ -54,10 +53,10 @@ TEST_CASE("app: [optimize.robust] errors name file, line and key", "[app][robust
   TempDir dir;
   const std::string file = (dir / "robust.toml").string();
   const std::string base = "[optimize]\nobjective = \"required_strength\"\nbelt_speeds = [0.1]\n[optimize.robust]\n";
-  CHECK_THAT(scene_error(dir, base + "laws = [\"stribek\"]\n"), Catch::StartsWith(file + ":5: key 'optimize.robust.laws': "));
-  CHECK_THAT(scene_error(dir, base + "v_m = [0.1]\nv_m_range = [0.1, 0.2]\n"), Catch::Contains("key 'optimize.robust.v_m_range': "));
-  CHECK_THAT(scene_error(dir, base + "smoothing = 0.5\n"), Catch::Contains("key 'optimize.robust.smoothing': "));
-  CHECK_THAT(scene_error(dir, base + "vm = [0.1]\n"), Catch::Contains("did you mean 'v_m'?"));
-  CHECK_THAT(scene_error(dir, "[optimize]\nobjective = \"gmax\"\n[optimize.robust]\nzeta = [0.01]\n"),
+  CHECK_THAT(scene_file.error(dir, base + "laws = [\"stribek\"]\n"), Catch::StartsWith(file + ":5: key 'optimize.robust.laws': "));
+  CHECK_THAT(scene_file.error(dir, base + "v_m = [0.1]\nv_m_range = [0.1, 0.2]\n"), Catch::Contains("key 'optimize.robust.v_m_range': "));
+  CHECK_THAT(scene_file.error(dir, base + "smoothing = 0.5\n"), Catch::Contains("key 'optimize.robust.smoothing': "));
+  CHECK_THAT(scene_file.error(dir, base + "vm = [0.1]\n"), Catch::Contains("did you mean 'v_m'?"));
+  CHECK_THAT(scene_file.error(dir, "[optimize]\nobjective = \"gmax\"\n[optimize.robust]\nzeta = [0.01]\n"),
              Catch::Contains("optimize.robust") && Catch::Contains("minimised objective"));
 }

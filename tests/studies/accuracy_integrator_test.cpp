@@ -20,34 +20,15 @@ using test::loose_to_tight;
 using test::series_of;
 
 namespace {
-const std::vector<AccuracyStudy>& quick_studies() {
-  static const std::vector<AccuracyStudy> studies = integrator_accuracy_studies(true, RunContext{});
-  return studies;
-}
-const AccuracyStudy& study(const std::string& name) { return test::find_study(quick_studies(), name); }
+const AccuracyStudy& study(const std::string& name) { return test::quick_study<AccuracyLayer::integrator>(name); }
 }  // namespace
 
 TEST_CASE("integrator accuracy studies: every point is a finite error with a positive time", "[accuracy][integrator]") {
-  const auto& studies = quick_studies();
+  const auto& studies = test::quick_studies<AccuracyLayer::integrator>();
   REQUIRE(studies.size() == 7);
-  for (const auto& s : studies) {
-    INFO(s.name);
-    CHECK(!s.title.empty());
-    CHECK(!s.knob.empty());
-    CHECK(!s.quantity.empty());
-    CHECK(!s.reference.empty());
-    CHECK(!s.verdict.empty());
-    CHECK(s.tighter != 0);
-    REQUIRE(!s.points.empty());
-    for (const auto& p : s.points) {
-      INFO(p.series << " at " << p.setting << ": " << p.note);
-      CHECK(std::isfinite(p.error));
-      CHECK(p.error >= 0.0);
-      CHECK(p.seconds > 0.0);
-      CHECK(std::isfinite(p.seconds));
-      CHECK(std::isfinite(p.value));
-    }
-  }
+  // the quick settings leave some defaults out (a tolerance between two of them)
+  test::check_well_formed(studies, AccuracyLayer::integrator, test::DefaultPoint::optional);
+  for (const auto& s : studies) CHECK(s.tighter != 0);
 }
 
 TEST_CASE("integrator accuracy studies: the defaults are the library's", "[accuracy][integrator]") {

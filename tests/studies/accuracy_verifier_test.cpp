@@ -15,27 +15,15 @@ using test::loose_to_tight;
 using test::series_of;
 
 namespace {
-const std::vector<AccuracyStudy>& quick_studies() {
-  static const std::vector<AccuracyStudy> studies = verifier_accuracy_studies(true, RunContext{});
-  return studies;
-}
-const AccuracyStudy& study(const std::string& name) { return test::find_study(quick_studies(), name); }
+const AccuracyStudy& study(const std::string& name) { return test::quick_study<AccuracyLayer::verifier>(name); }
 }  // namespace
 
 TEST_CASE("verifier accuracy studies: every point is a finite error with a positive time", "[accuracy][verifier]") {
-  const auto& studies = quick_studies();
+  const auto& studies = test::quick_studies<AccuracyLayer::verifier>();
   REQUIRE(studies.size() == 3);
-  for (const auto& s : studies) {
-    INFO(s.name);
-    CHECK(s.name.rfind("verifier_", 0) == 0);
-    CHECK(!s.verdict.empty());
-    REQUIRE(!s.points.empty());
-    for (const auto& p : s.points) {
-      CHECK(std::isfinite(p.error));
-      CHECK(p.error >= 0.0);
-      CHECK(p.seconds > 0.0);
-    }
-  }
+  // the quick settings leave some defaults out (a tolerance between two of them)
+  test::check_well_formed(studies, AccuracyLayer::verifier, test::DefaultPoint::optional);
+  for (const auto& s : studies) CHECK(s.tighter != 0);
 }
 
 TEST_CASE("verifier accuracy studies: Floquet multipliers converge with rel_tol and do not depend on event_tol",

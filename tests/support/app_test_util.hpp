@@ -86,6 +86,14 @@ inline std::string scene_parse_error(const TempDir& dir, const std::string& text
   return "";
 }
 
+/// Scenes written as the file `name` in a test's directory: parsed, or the error they raise (one
+/// name per test file, so that its messages name the same file).
+struct SceneFile {
+  std::string name;
+  Scene parse(const TempDir& dir, const std::string& text) const { return parse_scene_file(write_file(dir / name, text)); }
+  std::string error(const TempDir& dir, const std::string& text) const { return scene_parse_error(dir, text, name); }
+};
+
 /// True if no number anywhere in `j` is NaN or infinite.
 inline bool finite_everywhere(const nlohmann::json& j) {
   if (j.is_number_float()) return std::isfinite(j.get<double>());

@@ -36,15 +36,16 @@ struct AccuracyPoint {
 };
 
 /// One knob and one quantity: a curve (or a few, one per `series`) of error against time.
+/// Members have default initializers so a study can be declared as one designated-initializer row.
 struct AccuracyStudy {
-  std::string name;         ///< file stem, e.g. "evaluator_panel_nodes"
-  std::string title;        ///< plot title / table heading
-  std::string knob;         ///< what `setting` is, with unit
-  std::string quantity;     ///< what `error` measures, with unit
-  std::string reference;    ///< where the reference value comes from, and its own accuracy
+  std::string name{};         ///< file stem, e.g. "evaluator_panel_nodes"
+  std::string title{};        ///< plot title / table heading
+  std::string knob{};         ///< what `setting` is, with unit
+  std::string quantity{};     ///< what `error` measures, with unit
+  std::string reference{};    ///< where the reference value comes from, and its own accuracy
   double default_setting = 0.0;  ///< quench's default for this knob (marked in plot and table)
-  std::string verdict;      ///< why the default sits where it does (where the curve bends)
-  std::vector<AccuracyPoint> points;
+  std::string verdict{};      ///< why the default sits where it does (where the curve bends)
+  std::vector<AccuracyPoint> points{};
   /// Which way the knob tightens: +1 when larger settings are more accurate (nodes, K), −1 when
   /// smaller ones are (tolerances), 0 when the settings are not ordered (e.g. a choice of method).
   int tighter = 0;

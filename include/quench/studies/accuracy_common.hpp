@@ -53,6 +53,11 @@ std::string trend_sentence(const AccuracyStudy& study, const std::string& series
 /// setting ≥ `from` and error > 0 (NaN with fewer than two such points).
 double log_log_slope(const AccuracyStudy& study, const std::string& series, double from);
 
+/// A study of the same knob, settings and direction as `base` that measures another quantity:
+/// its own name, title, quantity and reference (an empty reference keeps base's). No points.
+AccuracyStudy retitled(const AccuracyStudy& base, std::string name, std::string title, std::string quantity,
+                       std::string reference = "");
+
 /// The verdict of a study: a trend sentence per series (trend_sentence) and then `extra`.
 void finish_study(AccuracyStudy& study, const std::vector<std::string>& extra, const std::string& floor_meaning = "");
 
@@ -67,6 +72,9 @@ struct StudyItem {
 /// process either way, since the items time themselves. Progress bar `study` as they finish.
 std::vector<StudyItem> study_items(std::size_t n, const std::function<StudyItem(std::size_t)>& f,
                                    const RunContext& ctx, const std::string& study);
+
+/// Appends every item's points to `study` and returns the items' remarks, in item order.
+std::vector<std::string> collect_items(const std::vector<StudyItem>& items, AccuracyStudy& study);
 
 /// Reports (done, total) of `study` to ctx's progress, after checking ctx's stop.
 inline void report_progress(const RunContext& ctx, const std::string& study, std::size_t done, std::size_t total) {
