@@ -96,9 +96,7 @@ TEST_CASE("app: unit-rms moment optima carry a family-scan bound, others multist
 
 TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {
   TempDir dir;
-  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
-      "[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2]\nnormalisation = \"unit_peak\"\ncompare_solver = true\n"));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, "[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2]\nnormalisation = \"unit_peak\"\ncompare_solver = true\n");
   REQUIRE(r.optimize);
   REQUIRE(r.optimize->rows.size() == 2);
   CHECK(r.optimize->rows[1].primary.result.objective == Approx(std::sqrt(1.5)).epsilon(1e-9));
@@ -143,9 +141,7 @@ TEST_CASE("app: run_scene optimises each K and reports coefficients, termination
 TEST_CASE("app: a run that did not converge is shown as NOT converged, never as optimal", "[app][optimize]") {
   TempDir dir;
   // feasibility_tol = 1e-15 is below what rounding allows: the run cannot be proven optimal.
-  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
-      "[optimize]\nharmonics = [4, 16]\nfeasibility_tol = 1e-15\n"));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, "[optimize]\nharmonics = [4, 16]\nfeasibility_tol = 1e-15\n");
   REQUIRE(r.optimize);
   std::size_t not_optimal = 0;
   for (const auto& row : r.optimize->rows) not_optimal += row.primary.optimal() ? 0 : 1;
@@ -161,10 +157,8 @@ TEST_CASE("app: a run that did not converge is shown as NOT converged, never as 
 
 TEST_CASE("app: the map of a Stribeck scene includes the optimum of the largest K", "[app][optimize]") {
   TempDir dir;
-  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
-      "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 3]\n\n"
-      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n"));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 3]\n\n"
+      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n");
   REQUIRE(r.map);
   REQUIRE(r.map->waveforms.size() == 2);
   CHECK(r.map->waveforms[1].waveform == "optimum K=3");
@@ -175,10 +169,8 @@ TEST_CASE("app: the map takes the largest K that is optimal, not a larger one th
   // One exchange round of 10 evaluations cannot settle K = 8 (its continuum check fails), while
   // K = 1 under unit peak is the sine itself: the map must draw K = 1 and call nothing else optimum.
   TempDir dir;
-  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
-      "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 8]\nmax_evaluations = 10\nmax_exchange_rounds = 1\n\n"
-      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n"));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 8]\nmax_evaluations = 10\nmax_exchange_rounds = 1\n\n"
+      "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n");
   REQUIRE(r.optimize->rows.size() == 2);
   REQUIRE(r.optimize->rows[0].primary.optimal());
   REQUIRE_FALSE(r.optimize->rows[1].primary.optimal());
@@ -188,16 +180,14 @@ TEST_CASE("app: the map takes the largest K that is optimal, not a larger one th
   // With no optimal K at all, the largest K's coefficients are drawn under a label that says so.
   OptimizeOutput none = *r.optimize;
   none.rows.erase(none.rows.begin());
-  const auto w = optimum_waveform(scene, none);
+  const auto w = optimum_waveform(r.scene, none);
   REQUIRE(w);
   CHECK(w->label == "best found K=8 (max_iterations)");
 }
 
 TEST_CASE("app: an infeasible optimisation scene ends with a clear message and no optimum", "[app][optimize]") {
   TempDir dir;
-  const Scene scene = parse_scene_file(write_file(dir / "infeasible.toml",
-      "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n"));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n");
   REQUIRE(r.optimize);
   const auto& run = r.optimize->rows.front().primary;
   CHECK(run.result.summary.termination == Termination::infeasible);
@@ -214,9 +204,7 @@ TEST_CASE("app: [optimize.verify] checks the optimum and the exact shapes by sim
   // Unit-peak gmax with K = 1 is the sine itself: its simulated boundary is the sine's.
   const std::string verify = "[optimize.verify]\nv0 = 1.0\nR_T = 10\na_T_range = [0.3, 0.6]\nscan_points = 4\n"
                              "a_T_tol = 1e-3\nduration = 60.0\n";
-  const Scene scene = parse_scene_file(write_file(dir / "opt.toml",
-      decreasing + "[optimize]\nobjective = \"gmax\"\nharmonics = [1]\n" + verify));
-  const SceneResults r = run_scene(scene);
+  const SceneResults r = scene_file.run(dir, decreasing + "[optimize]\nobjective = \"gmax\"\nharmonics = [1]\n" + verify);
   REQUIRE(r.optimize);
   REQUIRE(r.optimize->verify);
   const ConvergenceOutput& out = *r.optimize->verify;

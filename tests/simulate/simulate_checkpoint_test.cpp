@@ -3,18 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include "paper_params.hpp"
+#include "sim_cases.hpp"
 #include "quench/simulate/simulate.hpp"
 
 using namespace quench;
 
 namespace {
-SimulationModel dithered() {
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 4.0, 10.0};
-  return m;
-}
+SimulationModel dithered() { return test::fig11_model(4.0); }
 
 struct Stop {};
 long calls = 0;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "paper_params.hpp"
+#include "sim_cases.hpp"
 #include "test_laws.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/simulate/growth_rate.hpp"
@@ -24,30 +25,19 @@ struct Events : SimObserver {
   void on_event(const SimEvent& e) override { events.push_back(e); }
 };
 
-// The paper's Fig. 11 system: decreasing law, v0 = 1, triangle dither at R_T = 10.
-SimulationModel fig11_model(double D_T) {
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), D_T, 10.0};
-  return m;
-}
+using test::fig11_model;
 
 }  // namespace
 
 TEST_CASE("a slip phase with a linear law matches the matrix-exponential solution", "[simulate]") {
   // Positive slip throughout (v0 large): x'' = −2ζx' − x + F(μ0 + c(v0 − x')), i.e.
   // z' = A z + b with z = (x, x'), A = [[0, 1], [−1, −2ζ − Fc]], b = (0, F(μ0 + c v0)).
-  const LinearLaw law(0.3, 0.05);
-  SimulationModel m;
-  m.law = &law;
-  m.zeta = 0.02;
-  m.v0 = 5.0;
+  const test::LinearSlipCase slip;
   const double t1 = 7.0;
-  const auto s = simulate(m, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
+  const auto s = simulate(slip.model(), slip.start(), t1);
   REQUIRE(s.termination == SimTermination::completed);
   REQUIRE(s.stick_events + s.reversal_events == 0);
-  const Eigen::Vector2d z = test::linear_slip_solution(m.zeta, m.F, 0.3, 0.05, m.v0, {0.1, -0.2}, t1);
+  const Eigen::Vector2d z = slip.exact(t1);
   CHECK(s.final_state.x == Approx(z(0)).epsilon(1e-9));
   CHECK(s.final_state.y == Approx(z(1)).epsilon(1e-9));
 }
@@ -144,10 +134,7 @@ TEST_CASE("simulated growth rate and slow equilibrium approach averaging's -D/2 
 
 TEST_CASE("energy balance closes to 1e-9 over a long decreasing-law run at rel_tol 1e-12", "[simulate][hard]") {
   // The residual grows like (steps × tolerance): 5e-8 of the work at 1e-10, 5e-10 at 1e-12.
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
+  const SimulationModel m = fig11_model(8.0);
   IntegratorOptions o;
   o.rel_tol = 1e-12;
   o.abs_tol = 1e-14;
@@ -160,14 +147,8 @@ TEST_CASE("energy balance closes to 1e-9 over a long decreasing-law run at rel_t
 }
 
 TEST_CASE("square-wave jumps are step boundaries", "[simulate]") {
-  struct Ends : SimObserver {
-    std::vector<double> ends;
-    void on_segment(const SimSegment& s) override { ends.push_back(s.t1); }
-  } ends;
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::square(), 3.0, 10.0};
+  test::SegmentEnds ends;
+  const SimulationModel m = test::fig11_model(3.0, Waveform::square());
   simulate(m, {}, 20.0, {}, &ends);
   // jumps at R t = nπ, i.e. t = nπ/10
   for (int n = 1; n * pi / 10 < 20.0; ++n) {
@@ -185,7 +166,7 @@ TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-sl
   // paper's runs from rest oscillate from D_T ≈ 4. At D_T = 4.5 the linearised Poincaré map of
   // steady sliding is stable (negative growth rate), yet the run from zero initial conditions
   // ends on a large oscillation: two attractors, and the paper's onset at 4 is the other one's.
-  const auto model = fig11_model;
+  const auto model = [](double DT) { return fig11_model(DT); };
   auto spread_from_rest = [&](double DT) {
     PoincareObserver p(10.0);
     simulate(model(DT), {}, 2000.0, {}, &p);
@@ -214,15 +195,8 @@ TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-sl
 TEST_CASE("no event is missed at loose tolerances: the final state converges with the tolerance", "[simulate][hard]") {
   // Events are bracketed on the monotone pieces of the dense quartic, not on samples: at rel_tol
   // 1e-8 a Fig. 11 stick-slip run still follows the 1e-12 trajectory (sampled detection lost it).
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
-  IntegratorOptions loose, tight;
-  loose.rel_tol = 1e-8;
-  loose.abs_tol = 1e-10;
-  tight.rel_tol = 1e-12;
-  tight.abs_tol = 1e-14;
+  const SimulationModel m = fig11_model(8.0);
+  const IntegratorOptions loose = test::at_tolerances(1e-8, 1e-10), tight = test::at_tolerances(1e-12, 1e-14);
   const auto a = simulate(m, {}, 2000.0, loose), b = simulate(m, {}, 2000.0, tight);
   CHECK(std::hypot(a.final_state.x - b.final_state.x, a.final_state.y - b.final_state.y) <= 1e-6);
   CHECK(a.stick_events == b.stick_events);

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "paper_params.hpp"
+#include "sim_cases.hpp"
 #include "test_laws.hpp"
 #include "quench/core/error.hpp"
 #include "quench/simulate/sim_observers.hpp"
@@ -39,17 +40,14 @@ struct Span final : SimObserver {
 TEST_CASE("smoothed friction in pure slip converges to the exact solution as eps -> 0", "[smoothed]") {
   // v0 = 5 and small motion: w = v0 − x' stays near 5, where tanh(w/ε) = 1 − O(e^{−2w/ε}); the
   // exact stick-slip model is then a linear ODE, z' = A z + b (as in simulate_test).
-  const LinearLaw law(0.3, 0.05);
-  SimulationModel m;
-  m.law = &law;
-  m.zeta = 0.02;
-  m.v0 = 5.0;
+  const test::LinearSlipCase slip;
+  const SimulationModel m = slip.model();
   const double t1 = 7.0;
-  const Eigen::Vector2d z = test::linear_slip_solution(m.zeta, m.F, 0.3, 0.05, m.v0, {0.1, -0.2}, t1);
+  const Eigen::Vector2d z = slip.exact(t1);
   auto error = [&](double eps) {
     FrictionSmoothing sm;
     sm.epsilon = eps;
-    const auto s = simulate_smoothed(m, sm, {0.0, 0.1, -0.2, Phase::slip_positive}, t1);
+    const auto s = simulate_smoothed(m, sm, slip.start(), t1);
     INFO("eps " << eps << ": " << s.message);
     REQUIRE(s.termination == SimTermination::completed);
     CHECK(s.final_state.t == t1);
@@ -111,14 +109,8 @@ TEST_CASE("a stiff smoothed run stops at max_steps with a clear status instead o
 }
 
 TEST_CASE("smoothed friction lands on the kinks and jumps of the dither", "[smoothed]") {
-  struct Ends : SimObserver {
-    std::vector<double> ends;
-    void on_segment(const SimSegment& s) override { ends.push_back(s.t1); }
-  } ends;
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::square(), 3.0, 10.0};
+  test::SegmentEnds ends;
+  const SimulationModel m = test::fig11_model(3.0, Waveform::square());
   FrictionSmoothing sm;
   sm.epsilon = 1e-3;
   const auto s = simulate_smoothed(m, sm, {}, 5.0, {}, &ends);

@@ -28,6 +28,7 @@
 
 #include "brute_force.hpp"
 #include "paper_system.hpp"
+#include "sim_cases.hpp"
 #include "test_laws.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/core/error.hpp"
@@ -465,12 +466,9 @@ TEST_CASE("hard case: R_T = 1000, a linear-law slip phase matches the closed-for
   // x'' + γx' + x = F(μ0 + c v0) + D sin(R t), γ = 2ζ + Fc: particular solution A sin + B cos with
   // A = D(1 − R²)/Δ, B = −DγR/Δ, Δ = (1 − R²)² + γ²R², plus the matrix-exponential homogeneous
   // part. 1 600 dither periods; the step is bounded by a quarter period.
-  const LinearLaw law(0.3, 0.05);
-  SimulationModel m;
-  m.law = &law;
-  m.zeta = 0.02;
-  m.v0 = 5.0;
-  const double R = 1000.0, D = 500.0, t1 = 10.0, gamma = 2 * m.zeta + m.F * 0.05;
+  const test::LinearSlipCase slip;
+  SimulationModel m = slip.model();
+  const double R = 1000.0, D = 500.0, t1 = 10.0, gamma = 2 * m.zeta + m.F * slip.c;
   m.tangential = TangentialDither{Waveform::sine(), D, R};
   const double den = (1 - R * R) * (1 - R * R) + gamma * gamma * R * R;
   const double A = D * (1 - R * R) / den, B = -D * gamma * R / den;
@@ -479,7 +477,7 @@ TEST_CASE("hard case: R_T = 1000, a linear-law slip phase matches the closed-for
   };
   Eigen::Matrix2d M;
   M << 0, 1, -1, -gamma;
-  const Eigen::Vector2d z_star(m.F * (0.3 + 0.05 * m.v0), 0.0), z0(0.1, -0.2);
+  const Eigen::Vector2d z_star(m.F * (slip.mu0 + slip.c * m.v0), 0.0), z0 = slip.z0;
   const Eigen::Vector2d z = z_star + particular(t1) + (M * t1).exp() * (z0 - z_star - particular(0.0));
   const auto s = simulate(m, {0.0, z0(0), z0(1), Phase::slip_positive}, t1);
   REQUIRE(s.termination == SimTermination::completed);
@@ -555,11 +553,7 @@ TEST_CASE("hard case: stick-slip chattering (about 1000 short stick phases) obey
   // event times to event_tol·t = 2e-12, times the force's rate D_T R = 300: ~1e-9
   CHECK(check.worst_excess <= 1e-8);
   CHECK(check.worst_unstick <= 1e-8);
-  IntegratorOptions loose, tight;
-  loose.rel_tol = 1e-8;
-  loose.abs_tol = 1e-10;
-  tight.rel_tol = 1e-12;
-  tight.abs_tol = 1e-14;
+  const IntegratorOptions loose = test::at_tolerances(1e-8, 1e-10), tight = test::at_tolerances(1e-12, 1e-14);
   const auto a = simulate(m, {}, 200.0, loose), b = simulate(m, {}, 200.0, tight);
   CHECK(a.stick_events == b.stick_events);
   CHECK(a.reversal_events == b.reversal_events);

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "paper_system.hpp"
+#include "sim_cases.hpp"
 #include "quench/core/parallel.hpp"
 #include "quench/simulate/simulate.hpp"
 #include "quench/studies/jobs.hpp"
@@ -15,13 +16,7 @@ using namespace quench;
 using namespace quench::studies;
 
 namespace {
-SimulationModel dithered_model() {
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 4.0, 10.0};
-  return m;
-}
+SimulationModel dithered_model() { return test::fig11_model(4.0); }
 
 int polls = 0;
 void count_poll() { ++polls; }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/run_scene.hpp"
 #include "app/scene_parse.hpp"
 #include "quench/studies/scene_errors.hpp"
 
@@ -92,6 +93,7 @@ struct SceneFile {
   std::string name;
   Scene parse(const TempDir& dir, const std::string& text) const { return parse_scene_file(write_file(dir / name, text)); }
   std::string error(const TempDir& dir, const std::string& text) const { return scene_parse_error(dir, text, name); }
+  SceneResults run(const TempDir& dir, const std::string& text) const { return run_scene(parse(dir, text)); }
 };
 
 /// True if no number anywhere in `j` is NaN or infinite.
