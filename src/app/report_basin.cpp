@@ -53,16 +53,20 @@ std::string stopped_text(const BasinStability& b, std::size_t n) {
 
 std::string parameter_label(BasinParameter p) { return p == BasinParameter::v0 ? "belt speed v0" : "dither amplitude D_T"; }
 
-std::string title(const SceneResults& r) { return r.scene.title.empty() ? r.scene.name : r.scene.title; }
+/// The script's header and its title line: the scene's title, or its name.
+std::string titled_header(const SceneResults& r, const std::string& what, const std::string& data, const std::string& image,
+                          int width, int height) {
+  const std::string& title = r.scene.title.empty() ? r.scene.name : r.scene.title;
+  return gnuplot_header(r, what, data, image, width, height) + "set title " + gnuplot_quote(title) + " noenhanced\n";
+}
 
 PlotScript basin_script(const SceneResults& r) {
   const BasinOutput& out = *r.basin;
   const BasinSpec& spec = *r.scene.basin;
   std::ostringstream os;
-  os << gnuplot_header(r, "Basin of attraction: every initial condition (x(0), x'(0)) coloured by its long-run state.",
-                       "basin.csv (index,x,v,state,reached,spread,sticks_per_period)", "basin.png", 900, 700);
-  os << "set title " << gnuplot_quote(title(r)) << " noenhanced\n"
-     << "set xlabel 'x(0)'\nset ylabel 'dx/dt(0)'\n"
+  os << titled_header(r, "Basin of attraction: every initial condition (x(0), x'(0)) coloured by its long-run state.",
+                      "basin.csv (index,x,v,state,reached,spread,sticks_per_period)", "basin.png", 900, 700);
+  os << "set xlabel 'x(0)'\nset ylabel 'dx/dt(0)'\n"
      << "set xrange [" << csv_number(spec.options.region.x_lo) << ":" << csv_number(spec.options.region.x_hi) << "]\n"
      << "set yrange [" << csv_number(spec.options.region.v_lo) << ":" << csv_number(spec.options.region.v_hi) << "]\n"
      << "set key outside bottom center horizontal noenhanced\n"
@@ -85,13 +89,12 @@ PlotScript sweep_script(const SceneResults& r) {
   const BasinOutput& out = *r.basin;
   const BasinSpec& spec = *r.scene.basin;
   std::ostringstream os;
-  os << gnuplot_header(r, "Basin stability against the swept parameter: the fraction of initial conditions reaching the "
-                          "counted states, with binomial standard-error bars; dashed, each state's own fraction.",
-                       "basin_sweep.csv (parameter,value,points,reached_count,reached_fraction,reached_standard_error, "
-                       "then <state>_fraction,<state>_standard_error per state)",
-                       "basin_sweep.png", 1000, 600);
-  os << "set title " << gnuplot_quote(title(r)) << " noenhanced\n"
-     << "set xlabel " << gnuplot_quote(parameter_label(spec.sweep->parameter)) << "\nset ylabel 'fraction of initial conditions'\n"
+  os << titled_header(r, "Basin stability against the swept parameter: the fraction of initial conditions reaching the "
+                         "counted states, with binomial standard-error bars; dashed, each state's own fraction.",
+                      "basin_sweep.csv (parameter,value,points,reached_count,reached_fraction,reached_standard_error, "
+                      "then <state>_fraction,<state>_standard_error per state)",
+                      "basin_sweep.png", 1000, 600);
+  os << "set xlabel " << gnuplot_quote(parameter_label(spec.sweep->parameter)) << "\nset ylabel 'fraction of initial conditions'\n"
      << "set yrange [-0.02:1.02]\nset key outside bottom center horizontal noenhanced\n"
      << "plot 'basin_sweep.csv' using 2:5:6 with yerrorlines pt 7 ps 0.8 lw 2 lc rgb 'black' title "
      << gnuplot_quote("reached: " + state_list(spec.options.reached));
@@ -114,13 +117,12 @@ PlotScript map_script(const SceneResults& r) {
   const double dD = (ms.D_T.back() - ms.D_T.front()) / static_cast<double>(ms.D_T.size() - 1);
   const double dv = (ms.v0.back() - ms.v0.front()) / static_cast<double>(ms.v0.size() - 1);
   std::ostringstream os;
-  os << gnuplot_header(r, "Basin-stability map: per (D_T, v0) cell the fraction of initial conditions reaching the "
-                          "counted states (colour 0 ... 1); red marks, averaging's unstable D_T range at each v0.",
-                       "basin_map.csv (D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped, "
-                       "then <state>_fraction per state), basin_map_averaging.csv (v0,D_T_lo,D_T_hi)",
-                       "basin_map.png", 900, 700);
-  os << "set title " << gnuplot_quote(title(r)) << " noenhanced\n"
-     << "set xlabel 'dither amplitude D_T'\nset ylabel 'belt speed v_0'\n"
+  os << titled_header(r, "Basin-stability map: per (D_T, v0) cell the fraction of initial conditions reaching the "
+                         "counted states (colour 0 ... 1); red marks, averaging's unstable D_T range at each v0.",
+                      "basin_map.csv (D_T,v0,points,reached_count,reached_fraction,reached_standard_error,stopped, "
+                      "then <state>_fraction per state), basin_map_averaging.csv (v0,D_T_lo,D_T_hi)",
+                      "basin_map.png", 900, 700);
+  os << "set xlabel 'dither amplitude D_T'\nset ylabel 'belt speed v_0'\n"
      << "set xrange [" << csv_number(ms.D_T.front() - dD / 2) << ":" << csv_number(ms.D_T.back() + dD / 2) << "]\n"
      << "set yrange [" << csv_number(ms.v0.front() - dv / 2) << ":" << csv_number(ms.v0.back() + dv / 2) << "]\n"
      << "set cbrange [0:1]\nset cblabel " << gnuplot_quote("fraction reached: " + state_list(r.scene.basin->options.reached))

@@ -48,9 +48,12 @@ class FrictionLaw {
 };
 
 /// The two built-in laws share their parameters: static level μ_s, limiting level μ_m and a
-/// velocity scale v_m. Requires 0 ≤ μ_m ≤ μ_s, μ_s > 0, v_m > 0, all finite (InputError).
+/// velocity scale v_m. Requires 0 ≤ μ_m ≤ μ_s, μ_s > 0, v_m > 0, all finite (InputError). Each is
+/// one analytic formula in w, so its continuation past w = 0 is the formula itself.
 class LevelsLaw : public FrictionLaw {
  public:
+  double mu_plus_continued(double w) const override { return mu_plus(w); }
+  double dmu_plus_continued(double w) const override { return dmu_plus(w); }
   double velocity_scale() const override { return v_m_; }
   std::vector<LawParameter> parameters() const override;
   double mu_s() const { return mu_s_; }
@@ -69,8 +72,6 @@ class StribeckLaw final : public LevelsLaw {
   std::string name() const override { return "stribeck"; }
   double mu_plus(double w) const override;
   double dmu_plus(double w) const override;
-  double mu_plus_continued(double w) const override { return mu_plus(w); }  ///< the cubic, for any w
-  double dmu_plus_continued(double w) const override { return dmu_plus(w); }
   double a1() const { return -1.5 * (mu_s_ - mu_m_) / v_m_; }                  ///< (22)
   double a3() const { return 0.5 * (mu_s_ - mu_m_) / (v_m_ * v_m_ * v_m_); }  ///< (22)
 };
@@ -82,8 +83,6 @@ class DecreasingLaw final : public LevelsLaw {
   std::string name() const override { return "decreasing"; }
   double mu_plus(double w) const override;
   double dmu_plus(double w) const override;
-  double mu_plus_continued(double w) const override { return mu_plus(w); }  ///< the exponential, for any w
-  double dmu_plus_continued(double w) const override { return dmu_plus(w); }
 };
 
 /// Registry entry: a law's name, its scene keys with defaults, and its factory.
