@@ -9,7 +9,8 @@ trap 'rm -rf "$work"' EXIT
 # A D_T sweep of [simulate] (Fig. 11's law, short runs, every output) with its long-run and
 # growth-rate bisections and its Floquet orbits and their bisections, the simulated boundary
 # searches of [verify], then the basin of steady sliding, its sweep over the belt speed and its
-# (D_T, v0) map: every distributed phase.
+# (D_T, v0) map: every distributed phase. t_end = 250 leaves the undithered runs a tail long
+# enough for a long-run verdict, so the scene is complete (exit 0).
 cat >"$work/mpi_sweep.toml" <<'TOML'
 [scene]
 name = "mpi_sweep"
@@ -24,7 +25,7 @@ v_m = 0.5
 shape = "triangle"
 [simulate]
 effects = ["damping", "friction", "tangential_dither"]
-t_end = 100.0
+t_end = 250.0
 initial = "rest"
 v0 = [0.5, 1.5]
 [simulate.tangential]

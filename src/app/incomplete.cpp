@@ -57,6 +57,19 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
                                 ") at v0 = " + value_list_text(v0) + ", D_T = " + value_list_text(D_T) +
                                 ": their outputs end there and their long-run states are undecided");
   }
+  // runs that reached t_end without a long-run verdict: the reason of each
+  std::vector<std::string> undecided;
+  for (const auto& run : out.runs) {
+    if (!run.verdict || run.summary.termination != SimTermination::completed) continue;
+    const SimVerdict& v = *run.verdict;
+    const std::string at = "v0 = " + g(run.v0) + ", D_T = " + g(run.D_T) + ": ";
+    if (v.long_run.state == LongRunState::undecided) undecided.push_back(at + "long-run state undecided (" + v.long_run.message + ")");
+  }
+  if (!undecided.empty()) {
+    std::string text;
+    for (const std::string& u : undecided) text.append(text.empty() ? "" : "; ").append(u);
+    notices.mark_incomplete("simulate.verdict", text);
+  }
   for (const auto& sw : out.sweeps) {
     if (sw.complete()) continue;
     std::string parts;
@@ -97,32 +110,44 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
 
 void basin_notices(const SceneResults& r, Notices& notices) {
   const BasinOutput& out = *r.basin;
-  const std::size_t n = r.scene.basin->options.count();
-  if (out.basin.stopped > 0)
-    notices.mark_incomplete("basin.integrator", std::to_string(out.basin.stopped) + " of " + std::to_string(n) +
-                                                    " runs stopped before t_end: undecided, neither reached nor not");
+  // The key to change: max_steps when runs stopped early, t_end when their tails were too short.
+  const auto key = [](const char* part, long stopped) {
+    return std::string("basin") + part + (stopped > 0 ? ".integrator" : ".t_end");
+  };
+  if (out.basin.undecided > 0)
+    notices.mark_incomplete(key("", out.basin.stopped),
+                            out.basin.undecided_text() + (out.basin.decided() ? ": the fractions are over the decided runs"
+                                                                              : ": too few verdicts for a fraction"));
   std::vector<double> values;
-  long stopped = 0;
+  long undecided = 0, stopped = 0;
   for (const auto& p : out.sweep)
-    if (p.basin.stopped > 0) {
+    if (p.basin.undecided > 0) {
       values.push_back(p.value);
+      undecided += p.basin.undecided;
       stopped += p.basin.stopped;
     }
   if (!values.empty())
-    notices.mark_incomplete("basin.sweep", std::to_string(stopped) + " runs stopped before t_end at " +
-                                               std::string(to_string(r.scene.basin->sweep->parameter)) + " = " +
-                                               value_list_text(values) + ": undecided, neither reached nor not");
+    notices.mark_incomplete(key(".sweep", stopped),
+                            std::to_string(undecided) + " runs undecided (" + std::to_string(stopped) +
+                                " stopped before t_end, the others too short for the long-run classifier) at " +
+                                std::string(to_string(r.scene.basin->sweep->parameter)) + " = " + value_list_text(values) +
+                                ": the fractions are over the decided runs, blank where most runs are undecided");
   if (!out.map) return;
-  long map_stopped = 0, map_cells = 0;
+  long map_undecided = 0, map_stopped = 0, map_cells = 0, no_fraction = 0;
   for (const auto& c : out.map->cells)
-    if (c.basin.stopped > 0) {
+    if (c.basin.undecided > 0) {
+      map_undecided += c.basin.undecided;
       map_stopped += c.basin.stopped;
       ++map_cells;
+      if (!c.basin.decided()) ++no_fraction;
     }
-  if (map_stopped > 0)
-    notices.mark_incomplete("basin.map", std::to_string(map_stopped) + " runs stopped before t_end in " +
-                                             std::to_string(map_cells) + " of " + std::to_string(out.map->cells.size()) +
-                                             " cells (basin_map.csv column stopped): undecided, neither reached nor not");
+  if (map_undecided > 0)
+    notices.mark_incomplete(key(".map", map_stopped),
+                            std::to_string(map_undecided) + " runs undecided (" + std::to_string(map_stopped) +
+                                " stopped before t_end, the others too short for the long-run classifier) in " +
+                                std::to_string(map_cells) + " of " + std::to_string(out.map->cells.size()) + " cells; " +
+                                std::to_string(no_fraction) +
+                                " cells have too few verdicts for a fraction (blank in basin_map.csv, grey in the plot)");
 }
 
 

@@ -31,24 +31,35 @@ std::string state_list(const std::vector<LongRunState>& states) {
 json fraction_json(const BasinFraction& f) {
   return {{"count", f.count}, {"fraction", json_number(f.fraction)}, {"standard_error", json_number(f.standard_error)}};
 }
+/// A decided state's fraction, or (in a basin that is mostly undecided) its count alone: a
+/// fraction of too few decided runs is no answer.
+json fraction_json(const BasinStability& b, const BasinFraction& f) {
+  if (b.decided()) return fraction_json(f);
+  return {{"count", f.count}, {"fraction", nullptr}, {"standard_error", nullptr}};
+}
 
 json fractions_json(const BasinStability& b) {
   json states = json::object();
-  for (std::size_t i = 0; i < states_table.size(); ++i) states[std::string(states_table[i].second)] = fraction_json(b.states[i]);
-  return {{"reached", fraction_json(b.reached)}, {"states", states}, {"stopped_early", b.stopped}};
+  for (std::size_t i = 0; i < states_table.size(); ++i) {
+    const bool undecided = states_table[i].first == LongRunState::undecided;
+    states[std::string(states_table[i].second)] = undecided ? fraction_json(b.states[i]) : fraction_json(b, b.states[i]);
+  }
+  return {{"reached", fraction_json(b, b.reached)}, {"states", states}, {"stopped_early", b.stopped}};
 }
 
 std::string fraction_text(const BasinFraction& f) {
   return text_number(f.fraction, 4) + " +- " + text_number(f.standard_error, 2) + " (" + std::to_string(f.count) + ")";
 }
 
-/// "" or "; undecided: 12 of 1500 runs stopped early, so reached lies in [0.3, 0.308]": a
-/// stopped run is neither reached nor not.
-std::string stopped_text(const BasinStability& b, std::size_t n) {
-  if (b.stopped == 0) return "";
-  const double p = b.reached.fraction, hi = p + static_cast<double>(b.stopped) / static_cast<double>(n);
-  return "; undecided: " + std::to_string(b.stopped) + " of " + std::to_string(n) +
-         " runs stopped early, so reached lies in [" + text_number(p, 4) + ", " + text_number(hi, 4) + "]";
+/// The fraction reached of the decided runs and, beside it, the undecided runs and the bounds
+/// they leave on the fraction of all runs; "undecided" when most runs are.
+std::string reached_text(const BasinStability& b) {
+  if (b.undecided == 0) return fraction_text(b.reached);
+  const double n = static_cast<double>(b.runs);
+  const double lo = static_cast<double>(b.reached.count) / n, hi = lo + static_cast<double>(b.undecided) / n;
+  const std::string bounds = "; of all runs, reached lies in [" + text_number(lo, 4) + ", " + text_number(hi, 4) + "]";
+  if (!b.decided()) return "undecided (" + b.undecided_text() + bounds + ")";
+  return fraction_text(b.reached) + " of the decided runs; " + b.undecided_text() + bounds;
 }
 
 std::string parameter_label(BasinParameter p) { return p == BasinParameter::v0 ? "belt speed v0" : "dither amplitude D_T"; }
@@ -128,7 +139,17 @@ PlotScript map_script(const SceneResults& r) {
      << "set cbrange [0:1]\nset cblabel " << gnuplot_quote("fraction reached: " + state_list(r.scene.basin->options.reached))
      << " noenhanced\nset palette defined (0 '#440154', 0.5 '#21918c', 1 '#fde725')\n"
      << "set key outside bottom center horizontal noenhanced\nset grid front\n"
-     << "plot 'basin_map.csv' skip 1 using 1:2:5 with image notitle";
+     << "plot 'basin_map.csv' skip 1 using 1:2:";
+  // A cell without a fraction has a blank reached_fraction: the image takes it as NaN (a blank
+  // field would break its grid) and a grey box, with its own key, covers it.
+  bool undecided = false;
+  for (const auto& c : map.cells) undecided = undecided || !c.basin.decided();
+  if (!undecided) os << "5 with image notitle";
+  else
+    os << "(strcol(5) eq \"\" ? NaN : column(5)) with image notitle, \\\n"
+       << "     '' skip 1 using 1:(strcol(5) eq \"\" ? column(2) : NaN):(" << csv_number(dD / 2) << "):(" << csv_number(dv / 2)
+       << ") with boxxyerror fs solid 1.0 noborder lc rgb '#bdbdbd' "
+          "title 'undecided: too few runs with a verdict (undecided_fraction > 0.5)'";
   bool any = false;
   for (const auto& iv : map.averaging_unstable_D_T) any = any || !iv.empty();
   if (any)
@@ -156,7 +177,7 @@ json map_json(const BasinMapOutput& map) {
     // reached and stopped only: every state's fraction is in basin_map.csv (keeps result.json small)
     cells.push_back({{"D_T", json_number(c.D_T)},
                      {"v0", json_number(c.v0)},
-                     {"reached", fraction_json(c.basin.reached)},
+                     {"reached", fraction_json(c.basin, c.basin.reached)},
                      {"stopped_early", c.basin.stopped}});
   }
   json averaging = json::array();
@@ -177,7 +198,22 @@ json map_json(const BasinMapOutput& map) {
 }
 
 void fraction_columns(Csv& c, const BasinStability& b) {
-  c.integer(b.reached.count).num(b.reached.fraction).num(b.reached.standard_error);
+  c.integer(b.reached.count);
+  if (b.decided()) c.num(b.reached.fraction).num(b.reached.standard_error);
+  else c.field("").field("");  // too few decided runs: no fraction
+}
+
+/// Every state's fraction (and standard error) columns: blank for a decided state in a basin
+/// that is mostly undecided.
+void state_columns(Csv& c, const BasinStability& b, bool with_standard_error) {
+  for (std::size_t i = 0; i < states_table.size(); ++i) {
+    const bool blank = !b.decided() && states_table[i].first != LongRunState::undecided;
+    if (blank) c.field("");
+    else c.num(b.states[i].fraction);
+    if (!with_standard_error) continue;
+    if (blank) c.field("");
+    else c.num(b.states[i].standard_error);
+  }
 }
 
 std::string map_console(const SceneResults& r) {
@@ -192,13 +228,13 @@ std::string map_console(const SceneResults& r) {
      << text_number(ms.D_T.back(), 4) << "\n";
   for (std::size_t j = ms.v0.size(); j-- > 0;) {
     os << "    v0 " << pad(text_number(ms.v0[j], 4), 7);
-    long stopped = 0;
+    long undecided = 0;
     for (std::size_t i = 0; i < ms.D_T.size(); ++i) {
       const BasinStability& b = map.cells[i * ms.v0.size() + j].basin;
-      os << " " << pad(text_number(b.reached.fraction, 2), 5);
-      stopped += b.stopped;
+      os << " " << pad(b.decided() ? text_number(b.reached.fraction, 2) : std::string("?"), 5);
+      undecided += b.undecided;
     }
-    if (stopped > 0) os << "  (" << stopped << " stopped early)";
+    if (undecided > 0) os << "  (" << undecided << " runs undecided; ? = a cell without a fraction)";
     os << "\n";
   }
   os << "  time per run " << duration_text(map.per_run_seconds) << " on one core (CPU time / runs); a "
@@ -283,7 +319,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     const LongRun& o = b.outcomes[i];
     c.integer(static_cast<long long>(i)).field(short_number(b.initial[i].x, 7)).field(short_number(b.initial[i].v, 7));
     c.field(std::string(to_string(o.state)));
-    if (o.run_termination != SimTermination::completed) c.field("");  // stopped early: neither reached nor not
+    if (o.state == LongRunState::undecided) c.field("");  // no verdict: neither reached nor not
     else c.integer(b.counts_as_reached(o.state) ? 1 : 0);
     c.field(short_number(o.spread, 3)).field(short_number(o.sticks_per_period, 4)).end();
   }
@@ -296,7 +332,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
       m.num(cell.D_T).num(cell.v0).integer(static_cast<long long>(r.scene.basin->options.count()));
       fraction_columns(m, cell.basin);
       m.integer(cell.basin.stopped);
-      for (const BasinFraction& f : cell.basin.states) m.num(f.fraction);
+      state_columns(m, cell.basin, false);
       m.end();
     }
     files.push_back({"basin_map.csv", m.take()});
@@ -314,7 +350,7 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
   for (const auto& p : r.basin->sweep) {
     s.field(parameter).num(p.value).integer(static_cast<long long>(r.scene.basin->options.count()));
     fraction_columns(s, p.basin);
-    for (const BasinFraction& f : p.basin.states) s.num(f.fraction).num(f.standard_error);
+    state_columns(s, p.basin, true);
     s.end();
   }
   files.push_back({"basin_sweep.csv", s.take()});
@@ -339,16 +375,19 @@ std::string basin_console(const SceneResults& r) {
      << ", v0 = " << text_number(spec.v0, 4)
      << (spec.waveform ? ", " + *spec.waveform + " D_T = " + text_number(spec.D_T, 4) : std::string(", undithered")) << " ("
      << text_number(out.seconds, 3) << " s)\n"
-     << "  reached (" << state_list(o.reached) << "): " << fraction_text(out.basin.reached) << stopped_text(out.basin, o.count())
+     << "  reached (" << state_list(o.reached) << "): " << reached_text(out.basin)
      << "\n";
   for (std::size_t i = 0; i < states_table.size(); ++i)
     if (out.basin.states[i].count > 0)
-      os << "    " << pad(std::string(states_table[i].second), 24) << fraction_text(out.basin.states[i]) << "\n";
+      os << "    " << pad(std::string(states_table[i].second), 24)
+         << (out.basin.decided() || states_table[i].first == LongRunState::undecided ? fraction_text(out.basin.states[i])
+                                                                                     : std::to_string(out.basin.states[i].count))
+         << "\n";
   if (spec.sweep) {
     os << "  sweep of " << to_string(spec.sweep->parameter) << " (" << out.sweep.size() << " values, "
        << text_number(out.sweep_seconds, 3) << " s): fraction reached +- standard error\n";
     for (const auto& p : out.sweep)
-      os << "    " << pad(text_number(p.value, 5), 10) << fraction_text(p.basin.reached) << stopped_text(p.basin, o.count())
+      os << "    " << pad(text_number(p.value, 5), 10) << reached_text(p.basin)
          << "\n";
   }
   if (out.map) os << map_console(r);

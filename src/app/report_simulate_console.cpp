@@ -62,6 +62,8 @@ std::string simulate_console(const SceneResults& r) {
     if (run.verdict) {
       const SimVerdict& v = *run.verdict;
       os << pad(v.growth.fitted() ? g(v.growth.rate, 3) : "-", 11) << pad(g(v.averaging_rate, 3), 11) << to_string(v.long_run.state);
+      if (v.long_run.state == LongRunState::undecided && run.summary.termination == SimTermination::completed)
+        os << " (" << to_string(v.long_run.termination) << ")";
     }
     if (run.summary.termination != SimTermination::completed) os << "  (" << run.summary.message << ")";
     os << "\n";

@@ -48,6 +48,8 @@ BasinPoint basin_point(const BasinOptions& o, std::uint64_t seed, std::size_t i)
   return {r.x_lo + (r.x_hi - r.x_lo) * u, r.v_lo + (r.v_hi - r.v_lo) * w};
 }
 
+/// The decided states over the decided runs; the undecided over all runs. With no decided run
+/// the decided fractions are 0 of 0, which BasinStability::decided() says is no answer.
 void tally(BasinStability& b, const std::vector<LongRunState>& states) {
   std::array<long, EnumNames<LongRunState>::table.size()> counts{};
   long reached = 0;
@@ -55,9 +57,13 @@ void tally(BasinStability& b, const std::vector<LongRunState>& states) {
     ++counts[state_index(s)];
     if (b.counts_as_reached(s)) ++reached;
   }
-  const long n = static_cast<long>(states.size());
-  for (std::size_t i = 0; i < counts.size(); ++i) b.states[i] = basin_fraction(counts[i], n);
-  b.reached = basin_fraction(reached, n);
+  const std::size_t undecided = state_index(LongRunState::undecided);
+  b.runs = static_cast<long>(states.size());
+  b.undecided = counts[undecided];
+  const long decided = b.runs - b.undecided;
+  const auto over = [](long count, long n) { return n > 0 ? basin_fraction(count, n) : BasinFraction{}; };
+  for (std::size_t i = 0; i < counts.size(); ++i) b.states[i] = over(counts[i], i == undecided ? b.runs : decided);
+  b.reached = over(reached, decided);
 }
 
 /// The basin of items [first, first + n): their states tallied, the runs that stopped counted.
@@ -116,6 +122,17 @@ BasinFraction basin_fraction(long count, long n) {
   require(n > 0 && count >= 0 && count <= n, "count", "needs 0 <= count <= n, n > 0");
   const double p = static_cast<double>(count) / static_cast<double>(n);
   return {count, p, std::sqrt(p * (1.0 - p) / static_cast<double>(n))};
+}
+
+std::string BasinStability::undecided_text() const {
+  if (undecided == 0) return "";
+  std::string why;
+  const long short_tail = undecided - stopped;
+  if (stopped > 0) why = std::to_string(stopped) + " stopped before t_end (max_steps, zeno or a failed step)";
+  if (short_tail > 0)
+    why += (why.empty() ? "" : ", ") + std::to_string(short_tail) +
+           " too short for the long-run classifier (fewer than 3 section points in a half of the tail; raise t_end)";
+  return std::to_string(undecided) + " of " + std::to_string(runs) + " runs undecided: " + why;
 }
 
 bool BasinStability::counts_as_reached(LongRunState s) const {

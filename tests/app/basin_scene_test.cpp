@@ -178,14 +178,19 @@ TEST_CASE("app: basin runs that stop before t_end are undecided, counted apart, 
   CHECK(r.basin->basin.reached.count == 0);
   for (const auto& p : r.basin->sweep) CHECK(p.basin.stopped == 4);
   const std::string console = console_summary(r);
-  CHECK_THAT(console, Catch::Contains("undecided: 4 of 4 runs stopped early, so reached lies in [0, 1]"));
+  CHECK_THAT(console, Catch::Contains("reached (steady_sliding): undecided (4 of 4 runs undecided: 4 stopped before t_end") &&
+                          Catch::Contains("of all runs, reached lies in [0, 1])"));
   REQUIRE(r.notices.incomplete.size() == 2);
   CHECK(r.notices.incomplete[0].key == "basin.integrator");
-  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("4 of 4 runs stopped before t_end"));
-  CHECK(r.notices.incomplete[1].key == "basin.sweep");
-  CHECK_THAT(r.notices.incomplete[1].message, Catch::Contains("8 runs stopped before t_end at v0 = 1, 1.5"));
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("4 of 4 runs undecided: 4 stopped before t_end"));
+  CHECK(r.notices.incomplete[1].key == "basin.sweep.integrator");
+  CHECK_THAT(r.notices.incomplete[1].message, Catch::Contains("8 runs undecided (8 stopped before t_end") &&
+                                                  Catch::Contains("at v0 = 1, 1.5"));
   const nlohmann::json j = results_json(r);
   CHECK(j["outputs"]["basin"]["stopped_early"] == 4);
+  // no verdict, so no fraction: null, never 0
+  CHECK(j["outputs"]["basin"]["reached"]["fraction"].is_null());
+  CHECK(j["outputs"]["basin"]["states"]["undecided"]["fraction"] == 1.0);
   std::string basin_csv;
   for (const auto& f : csv_files(r))
     if (f.name == "basin.csv") basin_csv = f.content;
@@ -319,6 +324,43 @@ TEST_CASE("app: map runs that stop before t_end mark basin.map incomplete", "[ap
   CHECK(stopped == 12);
   bool marked = false;
   for (const auto& n : r.notices.incomplete)
-    marked = marked || (n.key == "basin.map" && n.message.find("12 runs stopped before t_end in 4 of 4 cells") != std::string::npos);
+    marked = marked || (n.key == "basin.map.integrator" &&
+                        n.message.find("12 runs undecided (12 stopped before t_end, the others too short for the long-run "
+                                       "classifier) in 4 of 4 cells; 4 cells have too few verdicts") != std::string::npos);
   CHECK(marked);
+  // Cells without verdicts have no fraction: blank in the CSV (never 0 with standard error 0),
+  // grey with their own key in the plot, "?" on the console.
+  std::string csv, script;
+  for (const auto& f : csv_files(r))
+    if (f.name == "basin_map.csv") csv = f.content;
+  for (const auto& p : plot_scripts(r))
+    if (p.script_name == "basin_map.gp") script = p.content;
+  CHECK_THAT(csv, Catch::Contains("\n4,0.8,3,0,,,3,,,,,,1\n"));
+  CHECK_THAT(script, Catch::Contains("(strcol(5) eq \"\" ? NaN : column(5)) with image") &&
+                         Catch::Contains("with boxxyerror") && Catch::Contains("title 'undecided:"));
+  CHECK_THAT(console_summary(r), Catch::Contains("v0 0.8     ?     ?      (6 runs undecided; ? = a cell without a fraction)"));
+  for (const auto& c : results_json(r)["outputs"]["basin"]["map"]["cells"]) CHECK(c["reached"]["fraction"].is_null());
+}
+
+TEST_CASE("app: a [basin] too short for the long-run classifier is undecided with its reason, never a fraction of 0",
+          "[app][basin][incomplete]") {
+  // bSTAB's oscillator undithered to t_end = 100: every run reaches t_end, but the slow motion's
+  // tail holds too few section points for a verdict. Before, basin.csv said reached = 0 and the
+  // console "reached 0 +- 0", with nothing incomplete.
+  TempDir dir;
+  const SceneResults r = scene_file.run(dir, system_text + basin_head + "t_end = 100.0\npoints = 10\n");
+  const BasinStability& b = r.basin->basin;
+  CHECK(b.stopped == 0);
+  CHECK(b.undecided == 10);
+  CHECK_FALSE(b.decided());
+  for (const LongRun& o : b.outcomes) CHECK(o.termination == LongRunTermination::tail_too_short);
+  std::string csv;
+  for (const auto& f : csv_files(r))
+    if (f.name == "basin.csv") csv = f.content;
+  CHECK_THAT(csv, Catch::Contains(",undecided,,") && !Catch::Contains(",undecided,0,"));
+  CHECK_THAT(console_summary(r), Catch::Contains("undecided (10 of 10 runs undecided: 10 too short for the long-run classifier"));
+  REQUIRE(r.notices.incomplete.size() == 1);
+  CHECK(r.notices.incomplete[0].key == "basin.t_end");
+  CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("raise t_end") && Catch::Contains("too few verdicts"));
+  CHECK(results_json(r)["outputs"]["basin"]["reached"]["fraction"].is_null());
 }

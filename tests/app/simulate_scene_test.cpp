@@ -520,3 +520,26 @@ TEST_CASE("app: periodic orbits not found leave the Floquet sweep undecided, not
   CHECK(j["complete"] == false);
   CHECK(j["orbit_not_found_D_T"].size() == 3);
 }
+
+TEST_CASE("app: a [simulate] run too short for the long-run classifier is undecided with its reason, and incomplete",
+          "[app][simulate][incomplete]") {
+  // t_end = 10 at R_T = 10 holds 16 dither periods: the run completes, but the classifier's tail
+  // is too short for a verdict. Before, the verdict said undecided with no reason and nothing was
+  // marked incomplete (exit 0).
+  TempDir dir;
+  const SceneResults r = scene_file.run(dir, header +
+                                                 "[simulate]\nt_end = 10.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+                                                 "D_T = 8.0\n[simulate.outputs]\nverdict = true\n");
+  REQUIRE(r.simulate->runs.size() == 1);
+  const SimRun& run = r.simulate->runs.front();
+  REQUIRE(run.verdict);
+  CHECK(run.summary.termination == SimTermination::completed);
+  CHECK(run.verdict->long_run.termination == LongRunTermination::tail_too_short);
+  CHECK(run.verdict->long_run.state == LongRunState::undecided);
+  CHECK_THAT(console_summary(r), Catch::Contains("undecided (tail_too_short)"));
+  CHECK_FALSE(r.notices.complete());
+  bool marked = false;
+  for (const auto& n : r.notices.incomplete)
+    marked = marked || (n.key == "simulate.verdict" && n.message.find("v0 = 1, D_T = 8: long-run state undecided (") == 0);
+  CHECK(marked);
+}

@@ -9,6 +9,7 @@
 // (common random numbers: the differences between values carry less sampling noise).
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "quench/simulate/long_run.hpp"
@@ -73,17 +74,29 @@ struct BasinFraction {
 };
 BasinFraction basin_fraction(long count, long n);
 
+/// The basin of a set of runs. A run without a verdict (long-run state undecided: it stopped
+/// before t_end, or its tail was too short for the classifier) is never counted as a value: the
+/// decided states' fractions and `reached` are over the decided runs, `undecided` counts the
+/// rest beside them, and a basin whose runs are mostly undecided has no fraction at all.
 struct BasinStability {
   std::vector<BasinPoint> initial;  ///< the initial conditions
   std::vector<LongRun> outcomes;    ///< one per initial condition
-  /// Per long-run state, in EnumNames order (every state, counts may be 0).
+  /// Per long-run state, in EnumNames order (every state, counts may be 0): the decided states
+  /// over the decided runs; the entry of `undecided`, its count over all runs.
   std::array<BasinFraction, EnumNames<LongRunState>::table.size()> states{};
   std::vector<LongRunState> reached_states;  ///< BasinOptions::reached
-  BasinFraction reached;                     ///< of the reached states together
-  /// Runs that stopped before t_end (max_steps, zeno, failed): undecided, neither reached nor
-  /// not, so the true fraction reached lies in [reached.fraction, reached.fraction + stopped/N].
+  BasinFraction reached;                     ///< of the reached states together, over the decided runs
+  long runs = 0;       ///< N, every run
+  long undecided = 0;  ///< runs without a verdict
+  /// Of the undecided, the runs that stopped before t_end (max_steps, zeno, failed); the others
+  /// ran to t_end with a tail too short for the classifier (tail_too_short).
   long stopped = 0;
   bool counts_as_reached(LongRunState s) const;
+  /// True when at least half of the runs have a verdict: only then are the fractions an answer.
+  bool decided() const { return runs > 0 && 2 * undecided <= runs; }
+  /// "" when every run is decided, else why runs are undecided: "3 of 20 runs undecided: 2
+  /// stopped before t_end, 1 too short for the long-run classifier".
+  std::string undecided_text() const;
 };
 
 /// The basin of `model`: every initial condition run to t_end and classified.
