@@ -19,6 +19,7 @@
 #include "app/boundary_branches.hpp"
 #include "app/interrupt.hpp"
 #include "app/reports.hpp"
+#include "app/staged_check.hpp"
 #include "quench/core/error.hpp"
 
 namespace quench::app {
@@ -161,8 +162,12 @@ std::string make_plot(const fs::path& gnuplot, const fs::path& directory, const 
   const fs::path image = directory / image_name;
   if (problem.empty() && !fs::exists(image, ec)) problem = "gnuplot wrote no " + image_name;
   if (problem.empty() && fs::file_size(image, ec) == 0) problem = "gnuplot wrote an empty " + image_name;
+  if (problem.empty()) {
+    shrink_png(directory, image_name);
+    // a full disk or a killed gnuplot leaves a truncated image behind a zero exit status
+    if (const std::string broken = staged_file_problem(image); !broken.empty()) problem = "gnuplot wrote " + broken;
+  }
   if (!problem.empty()) fs::remove(image, ec);  // a broken image is not kept
-  else shrink_png(directory, image_name);
   return problem;
 }
 

@@ -14,8 +14,10 @@ namespace quench::app {
 
 inline constexpr const char* manifest_name = ".quench-manifest";
 
-/// Throws std::runtime_error (refusing the run before anything is computed or written) when
-/// `destination` exists and is not a directory.
+/// Throws std::runtime_error (refusing the run before anything is computed or written) when the
+/// staging folder could not be made beside `destination` (no write access), when `destination`
+/// exists and is not a directory, or when it holds a file quench did not write under a name quench
+/// writes (result.json, timings.json, *.csv, *.gp, *.png): quench never overwrites a user's file.
 void check_results_destination(const std::filesystem::path& destination);
 
 /// The files quench wrote into `folder` on its last run (empty when it never did).
@@ -24,12 +26,13 @@ std::vector<std::string> quench_files_in(const std::filesystem::path& folder);
 struct FolderCommit {
   std::vector<std::string> removed;  ///< quench's files of the previous run that this run did not write
   std::vector<std::string> kept;     ///< entries quench did not write, left untouched ("sub/" for folders)
-  std::vector<std::string> replaced_foreign;  ///< files quench had not written that this run replaced (same name)
 };
 
-/// Commits the staged files `written` of `out` into its destination: a new folder appears whole;
-/// into an existing one each file is moved in by one rename (complete or not at all), then the
-/// previous run's files that were not rewritten are removed and the manifest is updated.
+/// Commits the staged files `written` of `out` into its destination as a whole: every staged file
+/// is checked complete (staged_check.hpp), the entries of an existing destination that quench did
+/// not write are carried into the staging folder (hard links), and the staging folder then
+/// replaces the destination by renames. Any failure before the swap leaves the destination
+/// exactly as it was; a same-named file quench did not write is never overwritten (throws).
 FolderCommit commit_results(AtomicOutput& out, const std::vector<std::string>& written);
 
 /// "kept 2 files quench did not write: notes.txt, sub/" and the like; empty when nothing to say.

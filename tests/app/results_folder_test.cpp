@@ -7,6 +7,7 @@
 #include "app/atomic_output.hpp"
 #include "app/reports.hpp"
 #include "app/results_folder.hpp"
+#include "app/staged_check.hpp"
 #include "app_process_util.hpp"
 #include "app_test_util.hpp"
 
@@ -47,14 +48,42 @@ TEST_CASE("app: a re-run keeps the user's files and folders in the results folde
   CHECK_THAT(r.output, Catch::Contains("note: kept 2 files quench did not write: notes.txt, sub/"));
   CHECK_THAT(r.output, !Catch::Contains("replaced"));
   CHECK(entries_starting(out, ".tiny.").empty());
-  // A user's file that happens to bear the name of an output this run now writes is replaced: said so.
+  // A user's file under a name quench writes is never overwritten: the run is refused before it
+  // computes anything (before, it was replaced with a note), and the folder is left as it was.
   write_file(scene, std::string(with_map) + "[friction_curves]\na_T_over_v_m = [0.5]\n");
   write_file(out / "tiny" / "friction_curves.csv", "mine too");
+  const std::string before = read_file(out / "tiny" / "result.json");
   const auto again = run_quench(run_args(scene, out), dir.path());
   INFO(again.output);
-  REQUIRE(again.status == 0);
-  CHECK_THAT(again.output,
-             Catch::Contains("note: replaced 1 file of the same name that quench had not written: friction_curves.csv"));
+  CHECK(again.status == 2);
+  CHECK_THAT(again.output, Catch::Contains("holds 1 file that quench did not write but might (friction_curves.csv)") &&
+                               Catch::Contains("never overwrites"));
+  CHECK(read_file(out / "tiny" / "friction_curves.csv") == "mine too");
+  CHECK(read_file(out / "tiny" / "result.json") == before);
+  CHECK(entries_starting(out, ".tiny.").empty());
+}
+
+TEST_CASE("app: a folder of the user's without a manifest is never written over", "[app][cli][output]") {
+  // No manifest and no result.json: nothing in it is quench's. Before, its map.csv was overwritten.
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", with_map);
+  const auto out = dir / "out";
+  fs::create_directories(out / "tiny");
+  write_file(out / "tiny" / "map.csv", "the user's own map");
+  write_file(out / "tiny" / "notes.txt", "notes");
+  const auto r = run_quench(run_args(scene, out), dir.path());
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("(map.csv): quench never overwrites them"));
+  CHECK(read_file(out / "tiny" / "map.csv") == "the user's own map");
+  CHECK_FALSE(fs::exists(out / "tiny" / "result.json"));
+  // A folder of other files only is shared: quench writes beside them and keeps them.
+  fs::remove(out / "tiny" / "map.csv");
+  const auto ok = run_quench(run_args(scene, out), dir.path());
+  INFO(ok.output);
+  CHECK(ok.status == 0);
+  CHECK(read_file(out / "tiny" / "notes.txt") == "notes");
+  CHECK_THAT(ok.output, Catch::Contains("kept 1 file quench did not write: notes.txt"));
 }
 
 TEST_CASE("app: folder notes name at most 10 entries", "[app][output]") {
@@ -128,8 +157,8 @@ TEST_CASE("app: commit_results is all or nothing: a writer that throws leaves th
   const auto dest = dir / "tiny";
   {
     AtomicOutput out(dest);
-    out.write("result.json", "old");
-    out.write("map.csv", "old map");
+    out.write("result.json", "{\"run\": \"old\"}\n");
+    out.write("map.csv", "old map\n");
     commit_results(out, {"result.json", "map.csv"});
   }
   write_file(dest / "notes.txt", "mine");
@@ -139,10 +168,35 @@ TEST_CASE("app: commit_results is all or nothing: a writer that throws leaves th
                     throw std::runtime_error("writer failed");
                   }()),
                   std::runtime_error);
-  CHECK(read_file(dest / "result.json") == "old");
-  CHECK(read_file(dest / "map.csv") == "old map");
+  const auto unchanged = [&] {
+    CHECK(read_file(dest / "result.json") == "{\"run\": \"old\"}\n");
+    CHECK(read_file(dest / "map.csv") == "old map\n");
+    CHECK(read_file(dest / "notes.txt") == "mine");
+    CHECK(quench_files_in(dest) == std::vector<std::string>{"map.csv", "result.json"});
+    CHECK(entries_starting(dir.path(), ".tiny.").empty());
+  };
+  unchanged();
+  // A staged file that is not complete (a full disk truncates it) stops the commit before the swap.
+  CHECK_THROWS_WITH(([&] {
+                      AtomicOutput out(dest);
+                      out.write("map.csv", "new map\n");
+                      out.write("result.json", "{\"run\": ");
+                      commit_results(out, {"result.json", "map.csv"});
+                    }()),
+                    Catch::Contains("the new result.json is a JSON file that does not parse") &&
+                        Catch::Contains("is left as it was"));
+  unchanged();
+  // A complete run replaces the folder as a whole and carries the user's file over.
+  {
+    AtomicOutput out(dest);
+    out.write("result.json", "{\"run\": \"new\"}\n");
+    const FolderCommit c = commit_results(out, {"result.json"});
+    CHECK(c.removed == std::vector<std::string>{"map.csv"});
+    CHECK(c.kept == std::vector<std::string>{"notes.txt"});
+  }
+  CHECK(read_file(dest / "result.json") == "{\"run\": \"new\"}\n");
+  CHECK_FALSE(fs::exists(dest / "map.csv"));
   CHECK(read_file(dest / "notes.txt") == "mine");
-  CHECK(quench_files_in(dest) == std::vector<std::string>{"map.csv", "result.json"});
   CHECK(entries_starting(dir.path(), ".tiny.").empty());
 }
 
@@ -152,7 +206,9 @@ TEST_CASE("app: a plot that fails is reported incomplete (exit 3), its image not
   const auto scene = write_file(dir / "tiny.toml", with_map);
   const auto out = dir / "out";
   // First a good run with an image from a stand-in gnuplot, so a stale map.png exists.
-  const std::string good = fake_gnuplot_path(dir, "good", "echo PNG > \"${1%.gp}.png\"");
+  // (the smallest file the completeness check takes for a PNG: its signature and an IEND chunk)
+  const std::string good =
+      fake_gnuplot_path(dir, "good", "printf '\\211PNG\\r\\n\\032\\n\\0\\0\\0\\0IEND\\256B`\\202' > \"${1%.gp}.png\"");
   REQUIRE(run_quench(run_args(scene, out, ""), dir.path(), "env PATH=" + shell_quote(good)).status == 0);
   REQUIRE(fs::exists(out / "tiny" / "map.png"));
   // A gnuplot that fails midway, as a real one does: an empty image, a few lines of output, status 1.
@@ -182,6 +238,32 @@ TEST_CASE("app: a plot that fails is reported incomplete (exit 3), its image not
   CHECK_THAT(e.output, Catch::Contains("map.png: plot failed: gnuplot wrote an empty map.png"));
   CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
   CHECK_FALSE(fs::exists(out / "tiny" / "map.gnuplot.log"));  // no output this time: the old log goes
+  // A truncated image behind a zero exit status (a full disk): not kept, not listed, incomplete.
+  const std::string truncated = fake_gnuplot_path(dir, "truncated", "printf '\\211PNG\\r\\n\\032\\nIHDR' > \"${1%.gp}.png\"");
+  const auto t = run_quench(run_args(scene, out, ""), dir.path(), "env PATH=" + shell_quote(truncated));
+  INFO(t.output);
+  CHECK(t.status == 3);
+  CHECK_THAT(t.output, Catch::Contains("map.png: plot failed: gnuplot wrote a truncated PNG image (no IEND chunk at its end)"));
+  CHECK_FALSE(fs::exists(out / "tiny" / "map.png"));
+  CHECK_THAT(read_file(out / "tiny" / manifest_name), !Catch::Contains("map.png"));
+}
+
+TEST_CASE("app: staged_file_problem tells complete result files from truncated ones", "[app][output]") {
+  TempDir dir;
+  const auto check = [&](const std::string& name, const std::string& bytes) {
+    return staged_file_problem(write_file(dir / name, bytes));
+  };
+  const std::string png_head("\x89PNG\r\n\x1a\n", 8), iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  CHECK(check("a.png", png_head + "IHDR...." + iend).empty());
+  CHECK_THAT(check("b.png", png_head + "IHDR"), Catch::Contains("truncated PNG"));
+  CHECK_THAT(check("c.png", "PNG\n"), Catch::Contains("not a PNG"));
+  CHECK(check("a.csv", "x,y\n1,2\n\"a, b\",3\n").empty());
+  CHECK_THAT(check("b.csv", "x,y\n1,2\n3"), Catch::Contains("no newline"));
+  CHECK_THAT(check("c.csv", "x,y\n1,2\n3\n"), Catch::Contains("row 3 has 1 fields, the header 2"));
+  CHECK_THAT(check("d.csv", ""), Catch::Contains("empty CSV"));
+  CHECK(check("a.json", "{\"a\": [1, 2]}\n").empty());
+  CHECK_THAT(check("b.json", "{\"a\": [1, "), Catch::Contains("does not parse"));
+  CHECK(check("a.gp", "plot x\n").empty());
 }
 
 TEST_CASE("app: make_plot with the real gnuplot: a script that fails leaves no image and gives gnuplot's error line",
