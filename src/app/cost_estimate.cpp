@@ -57,7 +57,10 @@ CostThresholds cost_thresholds() {
     if (v == nullptr) return;
     char* end = nullptr;
     const double x = std::strtod(v, &end);
-    if (end != v && *end == '\0' && std::isfinite(x) && x > 0.0) into = x * unit;
+    // a limit the user set and mistyped must not silently become the default
+    if (end == v || *end != '\0' || !std::isfinite(x) || x <= 0.0)
+      throw InputError(name, std::string("environment variable ") + name + " must be a positive finite number, got '" + v + "'");
+    into = x * unit;
   };
   read("QUENCH_MAX_SECONDS", 1.0, t.seconds);
   read("QUENCH_MAX_MB", 1e6, t.bytes);

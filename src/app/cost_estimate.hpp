@@ -21,7 +21,8 @@ struct CostThresholds {
   double bytes = cost_bytes_threshold;
 };
 /// The thresholds, overridden by the environment variables QUENCH_MAX_SECONDS and QUENCH_MAX_MB
-/// when set to a positive number (a slower machine, a script's own limit).
+/// (a slower machine, a script's own limit); a value that is not a positive finite number throws
+/// InputError naming the variable.
 CostThresholds cost_thresholds();
 
 struct CostPart {

@@ -96,6 +96,22 @@ TEST_CASE("app cost: quench run refuses a costly scene without --yes, runs it wi
     CHECK_THAT(r.output, Catch::Contains("(--yes given)"));
     CHECK(fs::exists(out / "costly" / "map.csv"));
   }
+  SECTION("a limit that is not a positive number is an error naming the variable, never the default") {
+    // Before, QUENCH_MAX_SECONDS=abc, -1, nan or 0 was silently replaced by 300 s.
+    const auto scene = write_file(dir / "small.toml", map_scene(10, false));
+    const std::string args = "run " + shell_quote(scene.string()) + " --no-plots --out " + shell_quote(out.string());
+    for (const char* bad : {"abc", "-1", "nan", "0", "inf", "5s"}) {
+      const auto r = run_quench(args, dir.path(), std::string("env QUENCH_MAX_SECONDS=") + bad);
+      INFO(bad << ": " << r.output);
+      CHECK(r.status == 2);
+      CHECK_THAT(r.output, Catch::Contains("QUENCH_MAX_SECONDS must be a positive finite number, got '" + std::string(bad) + "'"));
+      CHECK_FALSE(fs::exists(out));
+    }
+    const auto r = run_quench(args, dir.path(), "env QUENCH_MAX_MB=-3");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains("QUENCH_MAX_MB must be a positive finite number, got '-3'"));
+    CHECK(run_quench(args, dir.path(), "env QUENCH_MAX_SECONDS=2.5").status == 0);
+  }
   SECTION("quench map and quench table refuse too") {
     auto r = run_quench("map --cells 4000 4000 --full-data --out " + shell_quote(out.string()), dir.path());
     CHECK(r.status == 2);
