@@ -113,8 +113,18 @@ double stribeck_v2(const ObjectiveContext& c, const char* objective) {
   const auto* law = dynamic_cast<const StribeckLaw*>(c.law);
   require(law != nullptr, "friction.law", std::string(objective) + " is defined for the Stribeck law (35)-(37)");
   const double v2 = stribeck_thresholds(*law, Waveform::sine(), c.system).v2;  // v2 does not depend on g
-  require(v2 > 0.0, "system", "no unstable band: v_2^S = 0 for this damping");
-  return v2;
+  if (v2 > 0.0) return v2;
+  // Name the cause: a flat law has no velocity weakening at all; otherwise damping outweighs it.
+  const double weakening = 3.0 * (law->mu_s() - law->mu_m()) * c.system.F, damping = 4.0 * c.system.zeta * law->v_m();
+  if (!(weakening > 0.0))
+    throw InputError("friction.mu_m", std::string(objective) + ": no unstable band to quench: mu_s - mu_m = " +
+                                          format_number(law->mu_s() - law->mu_m(), 6) + " (F = " + format_number(c.system.F, 6) +
+                                          "), so the Stribeck law does not weaken with speed and undithered sliding is "
+                                          "stable at every speed");
+  throw InputError("system.zeta", std::string(objective) + ": no unstable band to quench: the damping outweighs the "
+                                      "friction's weakening, 4 zeta v_m = " + format_number(damping, 6) +
+                                      " >= 3 F (mu_s - mu_m) = " + format_number(weakening, 6) +
+                                      " (the radicand of (36) is <= 0), so undithered sliding is stable at every speed");
 }
 
 }  // namespace

@@ -117,3 +117,30 @@ TEST_CASE("objectives evaluate named waveforms consistently with their coefficie
     CHECK(f->reported_for(w) == Approx(f->reported(f->evaluate(b_test, {}))).epsilon(1e-12));
   }
 }
+
+TEST_CASE("objectives: a Stribeck system without an unstable band names the cause, not the damping alone", "[objectives]") {
+  // (36): v_2^S = v_m sqrt(1 - 4 zeta v_m / (3 (mu_s - mu_m) F)) exists only while the friction's
+  // weakening 3F(mu_s - mu_m) exceeds the damping 4 zeta v_m. A flat law (mu_m = mu_s) has no
+  // weakening at all: the message used to blame "this damping" for it.
+  const StribeckLaw flat(0.4, 0.4, 0.2);
+  ObjectiveContext c;
+  c.law = &flat;
+  try {
+    (void)make_objective(ObjectiveKind::full_quench, c);
+    FAIL("a flat law has no band to quench");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.key()) == "friction.mu_m");
+    CHECK_THAT(e.what(), Catch::Contains("mu_s - mu_m = 0") && Catch::Contains("does not weaken with speed"));
+  }
+  // zeta = 0.2: 4 zeta v_m = 0.16 >= 3 F (mu_s - mu_m) = 0.33 is false; zeta = 0.5 gives 0.4 >= 0.33
+  const StribeckLaw paper(0.4, 0.29, 0.2);
+  c.law = &paper;
+  c.system.zeta = 0.5;
+  try {
+    (void)make_objective(ObjectiveKind::stribeck_area, c);
+    FAIL("damping above the weakening leaves no band");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.key()) == "system.zeta");
+    CHECK_THAT(e.what(), Catch::Contains("4 zeta v_m = 0.4 >= 3 F (mu_s - mu_m) = 0.33"));
+  }
+}
