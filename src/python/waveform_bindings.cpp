@@ -20,6 +20,11 @@ void bind_waveform(py::module_& m) {
   with_repr(violation);
 
   using W = Waveform;
+  // The constructors with the scene path's assumption check after them (opt out: check_assumptions=False).
+  const auto checked = [](W w, bool check_assumptions, const char* key) {
+    if (check_assumptions) w.require_assumptions(key);
+    return w;
+  };
   py::class_<W>(m, "Waveform",
                 "A dither waveform g satisfying the paper's assumptions 1-5 (zero mean, period 2 pi,\n"
                 "g(t +- pi) = -g(t), odd, g > 0 on (0, pi)): a shape on the half period times a scale.\n"
@@ -28,20 +33,28 @@ void bind_waveform(py::module_& m) {
       .def_static("sine", &W::sine, "g = sin t.")
       .def_static("triangle", &W::triangle, "Exact triangle (7)-(9), peak 1.")
       .def_static("square", &W::square, "Exact square wave, +-1.")
-      .def_static("fourier", &W::fourier, py::arg("b"),
+      .def_static("fourier", [checked](std::vector<double> b, bool check) { return checked(W::fourier(std::move(b)), check, "b"); }, py::arg("b"), py::arg("check_assumptions") = true,
                   "sum_j b[j] sin((2j+1) t): b = (b_1, b_3, b_5, ...). Raises InputError for an empty or\n"
-                  "non-finite list.")
+                  "non-finite list, and (as a scene does) for coefficients that break assumption 5 (g > 0 on\n"
+                  "(0, pi)) unless check_assumptions=False.")
       .def_static("square_series", &W::square_series, py::arg("K"),
                   "The K-harmonic truncated square-wave series b_k = 4/(pi k) (overshoots 1: Gibbs).")
-      .def_static("sampled", &W::sampled, py::arg("half_period_samples"), py::arg("symmetrize") = false,
+      .def_static("sampled", [checked](std::vector<double> y, bool symmetrize, bool check) {
+                    return checked(W::sampled(std::move(y), symmetrize), check, "half_period_samples");
+                  }, py::arg("half_period_samples"),
+                  py::arg("symmetrize") = false, py::arg("check_assumptions") = true,
                   "Samples g(t_i), t_i = i pi/(n-1), i = 0..n-1, n >= 2, over one half period (end samples\n"
                   "are g(0+) and g(pi-)), linearly interpolated. They must be symmetric (y_i = y_{n-1-i}\n"
-                  "to 1e-9 peak, assumptions 3-4) unless `symmetrize` averages each pair first.")
-      .def_static("sampled_period", &W::sampled_period, py::arg("period_samples"), py::arg("symmetrize"),
-                  py::arg("tolerance") = 1e-9,
+                  "to 1e-9 peak, assumptions 3-4) unless `symmetrize` averages each pair first; assumption 5\n"
+                  "is checked unless check_assumptions=False.")
+      .def_static("sampled_period", [checked](const std::vector<double>& y, bool symmetrize, double tolerance, bool check) {
+                    return checked(W::sampled_period(y, symmetrize, tolerance), check, "period_samples");
+                  }, py::arg("period_samples"),
+                  py::arg("symmetrize"), py::arg("tolerance") = 1e-9, py::arg("check_assumptions") = true,
                   "Samples over one full period, t_i = 2 pi i/n, n even >= 4. Checks assumptions 1, 3, 4 to\n"
                   "tolerance*peak (InputError naming the first that fails), or (symmetrize=True) projects\n"
-                  "onto the odd, antiperiodic part first; then keeps the half period.")
+                  "onto the odd, antiperiodic part first; then keeps the half period. Assumption 5 is checked\n"
+                  "unless check_assumptions=False.")
       .def_static("symmetrized_half", [](std::vector<double> y) { return to_array(W::symmetrized_half(std::move(y))); },
                   py::arg("half_period_samples"), "The half-period samples sampled(y, True) uses: each pair y_i, y_{n-1-i} averaged.")
       .def_static("odd_antiperiodic_part", [](const std::vector<double>& y) { return to_array(W::odd_antiperiodic_part(y)); },

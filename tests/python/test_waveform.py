@@ -83,3 +83,21 @@ def test_bad_input_raises_the_library_message():
         quench.StribeckLaw(0.2, 0.3, 0.2)
     with pytest.raises(quench.InputError, match=r"^unknown value 'unit_pk' \(valid: as_given, unit_peak, unit_rms\)$"):
         quench.Waveform.sine().normalised("unit_pk")
+
+
+def test_a_waveform_that_breaks_assumption_5_is_refused_as_in_a_scene():
+    # g = -sin t is negative on (0, pi): before, Python accepted it and unstable_a_T gave [0.447, 2.0]
+    # where the sine gives [0.447, 1.0], while a scene refused the same coefficients.
+    with pytest.raises(quench.InputError, match=r"^b: assumption 5 \(g > 0 on \(0, pi\)\) fails") as e:
+        quench.Waveform.fourier([-1.0])
+    assert e.value.key == "b"
+    t = np.linspace(0.0, np.pi, 65)
+    with pytest.raises(quench.InputError, match=r"^half_period_samples: assumption 5"):
+        quench.Waveform.sampled(-np.sin(t))
+    tt = 2 * np.pi * np.arange(64) / 64
+    with pytest.raises(quench.InputError, match=r"^period_samples: assumption 5"):
+        quench.Waveform.sampled_period(-np.sin(tt), False)
+    # the explicit opt-out builds it, for a study of what the assumption rules out
+    w = quench.Waveform.fourier([-1.0], check_assumptions=False)
+    assert w.G_max() == pytest.approx(-1.0)
+    assert quench.Waveform.fourier([1.0, 0.1]).G_max() > 0.0  # a valid waveform passes untouched
