@@ -60,3 +60,15 @@ TEST_CASE("app: [optimize.robust] errors name file, line and key", "[app][robust
   CHECK_THAT(scene_file.error(dir, "[optimize]\nobjective = \"gmax\"\n[optimize.robust]\nzeta = [0.01]\n"),
              Catch::Contains("optimize.robust") && Catch::Contains("minimised objective"));
 }
+
+TEST_CASE("app: a robust scenario without an unstable band names its cause (delta_mu = 0), not the damping",
+          "[app][robust]") {
+  // Before: "no unstable band: v_2^S = 0 for this damping" for a scenario whose law is flat.
+  TempDir dir;
+  const std::string text =
+      "[friction]\nlaw = \"stribeck\"\n[optimize]\nobjective = \"full_quench\"\nharmonics = [2]\nnormalisation = \"unit_rms\"\n"
+      "evidence_starts = 0\n[optimize.robust]\nlaws = [\"stribeck\"]\ndelta_mu = [0.0]\n";
+  CHECK_THAT(scene_file.error(dir, text), Catch::Contains("robust.toml:8: key 'optimize.robust'") &&
+                                              Catch::Contains("mu_s - mu_m = 0") &&
+                                              Catch::Contains("does not weaken with speed") && !Catch::Contains("this damping"));
+}
