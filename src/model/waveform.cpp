@@ -14,6 +14,16 @@ using std::numbers::pi;
 
 namespace {
 std::string fmt(double x) { return format_number(x, 6); }
+
+/// The moments square the samples (<G^2>, rms): a peak outside [1e-150, 1e150] would under- or
+/// overflow there and be reported as a zero or non-finite waveform, which names the wrong cause.
+void require_usable_peak(double peak, const char* key) {
+  constexpr double lo = 1e-150, hi = 1e150;
+  if (peak == 0.0 || (peak >= lo && peak <= hi)) return;
+  throw InputError(key, "the largest |value| is " + fmt(peak) + ", outside [1e-150, 1e150], where the waveform's moments " +
+                            (peak < lo ? "underflow to zero" : "overflow") +
+                            ": rescale the values (the normalisation sets the scale anyway)");
+}
 }  // namespace
 
 // ---- shared code for every shape ---------------------------------------------------------------
@@ -75,7 +85,13 @@ Waveform::Waveform(std::shared_ptr<const WaveformShape> shape, double scale) : s
 Waveform Waveform::sine() { return Waveform(std::make_shared<SineShape>()); }
 Waveform Waveform::triangle() { return Waveform(std::make_shared<TriangleShape>()); }
 Waveform Waveform::square() { return Waveform(std::make_shared<SquareShape>()); }
-Waveform Waveform::fourier(std::vector<double> b) { return Waveform(std::make_shared<FourierShape>(std::move(b))); }
+Waveform Waveform::fourier(std::vector<double> b) {
+  double largest = 0.0;
+  for (double x : b)
+    if (std::isfinite(x)) largest = std::max(largest, std::abs(x));
+  require_usable_peak(largest, "b");
+  return Waveform(std::make_shared<FourierShape>(std::move(b)));
+}
 Waveform Waveform::square_series(int K) {
   require(K >= 1 && K <= 100000, "harmonics", "must be in 1..100000");
   std::vector<double> b(static_cast<std::size_t>(K));
@@ -89,6 +105,7 @@ Waveform Waveform::sampled(std::vector<double> y, bool symmetrize) {
     require_finite(y[i], "samples[" + std::to_string(i) + "]");
     peak = std::max(peak, std::abs(y[i]));
   }
+  require_usable_peak(peak, "samples");
   const std::size_t n = y.size();
   if (symmetrize) y = symmetrized_half(std::move(y));
   else
@@ -105,7 +122,12 @@ Waveform Waveform::sampled(std::vector<double> y, bool symmetrize) {
 Waveform Waveform::sampled_period(const std::vector<double>& y, bool symmetrize, double tolerance) {
   const std::size_t n = y.size();
   require(n >= 4 && n % 2 == 0, "samples", "a full-period sample set needs an even count >= 4");
-  for (std::size_t i = 0; i < n; ++i) require_finite(y[i], "samples[" + std::to_string(i) + "]");
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    require_finite(y[i], "samples[" + std::to_string(i) + "]");
+    largest = std::max(largest, std::abs(y[i]));
+  }
+  require_usable_peak(largest, "samples");
   const std::size_t half = n / 2;
   auto at = [&](std::size_t i) { return y[i % n]; };
   auto time = [&](std::size_t i) { return 2.0 * pi * static_cast<double>(i) / static_cast<double>(n); };

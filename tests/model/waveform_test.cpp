@@ -186,3 +186,25 @@ TEST_CASE("bad waveform input throws InputError naming the key", "[waveform]") {
   CHECK_THROWS_AS(Waveform::square_series(0), InputError);
   CHECK_THROWS_AS(Waveform::sine().scaled(-1.0), InputError);
 }
+
+TEST_CASE("values too small or too large for the moments are refused with that reason", "[waveform]") {
+  // Before: samples of 1e-310 were "identically zero" and samples of 1e308 had "moments not finite".
+  std::vector<double> tiny(65), huge(65);
+  for (std::size_t i = 0; i < tiny.size(); ++i) {
+    const double s = std::sin(std::numbers::pi * static_cast<double>(i) / 64.0);
+    tiny[i] = 1e-310 * s;
+    huge[i] = 1e308 * s;
+  }
+  CHECK_THROWS_WITH(Waveform::sampled(tiny), Catch::Contains("samples: the largest |value| is 1e-310") &&
+                                                 Catch::Contains("underflow to zero"));
+  CHECK_THROWS_WITH(Waveform::sampled(huge), Catch::Contains("samples: the largest |value| is 1e+308") &&
+                                                 Catch::Contains("overflow"));
+  CHECK_THROWS_WITH(Waveform::fourier({1e200}), Catch::Contains("b: the largest |value| is 1e+200"));
+  std::vector<double> period(64);
+  for (std::size_t i = 0; i < period.size(); ++i) period[i] = 1e-200 * std::sin(2 * std::numbers::pi * static_cast<double>(i) / 64.0);
+  CHECK_THROWS_WITH(Waveform::sampled_period(period, false), Catch::Contains("samples: the largest |value|"));
+  // the edges of the range are usable, and give the same shape as unit values
+  for (std::size_t i = 0; i < tiny.size(); ++i) tiny[i] = 1e-140 * std::sin(std::numbers::pi * static_cast<double>(i) / 64.0);
+  // sine: G_max = 1 (paper Table 2), to the interpolant's 2e-4 at 65 samples
+  CHECK(Waveform::sampled(tiny).normalised(Normalisation::unit_peak).G_max() == Approx(1.0).epsilon(1e-3));
+}
