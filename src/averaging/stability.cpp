@@ -95,6 +95,8 @@ std::vector<Interval> StabilityProblem::negative_intervals(const std::function<d
 
 std::vector<Interval> StabilityProblem::unstable_v0(double a_T, double v_lo, double v_hi) const {
   require_nonnegative(a_T, "a_T");
+  require_finite(v_lo, "v0_range[0]");
+  require_finite(v_hi, "v0_range[1]");
   require(v_hi > v_lo, "v0_range", "needs lo < hi");
   const EffectiveFriction ef(*law_, waveform_, a_T, options_.averaging);
   auto D = [&](double v) { return 2.0 * system_.zeta + system_.F * ef.slope(v); };
@@ -107,7 +109,9 @@ std::vector<Interval> StabilityProblem::unstable_v0(double a_T, double v_lo, dou
 }
 
 std::vector<Interval> StabilityProblem::unstable_a_T(double v0, double a_lo, double a_hi) const {
+  require_finite(v0, "v0");
   require_nonnegative(a_lo, "a_T_range[0]");
+  require_finite(a_hi, "a_T_range[1]");  // an infinite search range has no finite cut points
   require(a_hi > a_lo, "a_T_range", "needs lo < hi");
   auto D = [&](double a) { return damping(a, v0); };
   std::vector<double> cuts{a_lo, a_hi};

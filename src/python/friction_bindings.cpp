@@ -69,7 +69,14 @@ void bind_friction(py::module_& m) {
   m.def(
       "make_friction_law",
       [](const std::string& name, std::map<std::string, double> params, const py::kwargs& kwargs) {
-        for (const auto& [k, v] : kwargs) params[k.cast<std::string>()] = v.cast<double>();
+        for (const auto& [k, v] : kwargs) {
+          const std::string key = k.cast<std::string>();
+          // a str or None would fail deep in the cast with a bare RuntimeError; a bool is no number
+          if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+            throw py::type_error("make_friction_law(): keyword '" + key + "' must be a number, got " +
+                                 std::string(py::str(py::type::of(v).attr("__name__"))));
+          params[key] = v.cast<double>();
+        }
         return std::shared_ptr<L>(make_friction_law(name, params));
       },
       py::arg("name"), py::arg("params") = std::map<std::string, double>{},

@@ -542,6 +542,8 @@ SimulationSummary simulate(const SimulationModel& model, const SimState& initial
   options.validate();
   require_finite(initial.x, "x0");
   require_finite(initial.y, "y0");
+  require_finite(initial.t, "t0");
+  require_finite(t_end, "t_end");  // NaN would read as "before the initial time"
   require(t_end >= initial.t, "t_end", "must not be before the initial time");
   // The RHS is chosen once from the requested effects.
   const bool d = model.zeta > 0.0, t = model.tangential.has_value() && model.tangential->amplitude > 0.0,

@@ -120,6 +120,8 @@ SmoothedSummary simulate_smoothed(const SimulationModel& model, const FrictionSm
   require(!options.energy_balance, "energy_balance", "is not available for the smoothed-friction model");
   require_finite(initial.x, "x0");
   require_finite(initial.y, "y0");
+  require_finite(initial.t, "t0");
+  require_finite(t_end, "t_end");  // NaN would read as "before the initial time"
   require(t_end >= initial.t, "t_end", "must not be before the initial time");
   const bool t = model.tangential.has_value() && model.tangential->amplitude > 0.0,
              n = model.normal.has_value() && model.normal->amplitude > 0.0;

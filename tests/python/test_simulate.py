@@ -112,3 +112,11 @@ def test_a_signal_handler_ends_a_long_run():
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+
+
+def test_a_nan_end_time_is_named_as_not_finite():
+    # before: "t_end: must not be before the initial time"
+    model = quench.SimulationModel(law=STRIBECK, v0=0.05)
+    with pytest.raises(quench.InputError, match=r"^t_end: .*finite") as e:
+        quench.simulate(model, quench.SimState(), float("nan"))
+    assert e.value.key == "t_end"

@@ -55,3 +55,19 @@ def test_map_is_D_on_the_cell_centres():
     D = problem.damping(m.a_T[:, None], m.v0[None, :])  # broadcasting, as numpy does
     assert np.array_equal(D, m.D)
     assert m.unstable_fraction == pytest.approx(np.mean(m.D < 0))
+
+
+def test_wrong_types_raise_type_error_and_bad_values_input_error():
+    # Before: a str parameter gave a bare RuntimeError, hi = inf was accepted and t_end = nan was
+    # "before the initial time".
+    with pytest.raises(TypeError, match="keyword 'mu_s' must be a number, got str"):
+        quench.make_friction_law("stribeck", mu_s="a")
+    with pytest.raises(TypeError):
+        quench.make_friction_law("stribeck", mu_s=True)
+    law = quench.make_friction_law("stribeck", mu_s=0.4)
+    problem = quench.StabilityProblem(law, quench.Waveform.sine(), quench.SystemParams())
+    with pytest.raises(quench.InputError, match=r"^a_T_range\[1\]: ") as e:
+        problem.unstable_a_T(0.1, 0.0, float("inf"))
+    assert e.value.key == "a_T_range[1]"
+    with pytest.raises(quench.InputError, match=r"^v0_range\[1\]: "):
+        problem.unstable_v0(0.05, 0.0, float("nan"))
