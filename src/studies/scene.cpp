@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace quench::studies {
@@ -94,6 +95,24 @@ std::string scene_number(double x) {
   os.precision(12);
   os << x;
   return os.str();
+}
+
+void check_dither_run(const Scene& scene, const std::string& key, double R_T, double t_end, const IntegratorOptions& integrator) {
+  if (!(std::isfinite(R_T) && R_T >= 1.0))
+    scene_fail(scene, key,
+               "R_T = " + scene_number(R_T) + " is below 1: a dither slower than the oscillator's own frequency is not "
+               "the fast dither quench models (averaging needs R_T >> 1; the simulated verdicts are about R_T > 1)");
+  const double h_max = integrator.h_max > 0.0 ? integrator.h_max : 0.25 * 2.0 * std::numbers::pi / R_T;
+  // Against the larger of max_steps and its default: a lowered max_steps is the user's own bound
+  // (its runs stop early and are reported undecided); past the default no run can be meant.
+  const double least_steps = t_end / h_max;
+  const long bound = std::max(integrator.max_steps, IntegratorOptions{}.max_steps);
+  if (least_steps > static_cast<double>(bound))
+    scene_fail(scene, key,
+               "t_end = " + scene_number(t_end) + " at R_T = " + scene_number(R_T) + " is " +
+                   scene_number(t_end * R_T / (2.0 * std::numbers::pi)) + " dither periods: at least " +
+                   scene_number(least_steps) + " steps (h_max = " + scene_number(h_max) + "), more than max_steps = " +
+                   std::to_string(bound) + " allows; shorten t_end or raise max_steps");
 }
 
 namespace {

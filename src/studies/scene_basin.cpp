@@ -71,6 +71,7 @@ void validate_basin(Scene& s) {
   } catch (const InputError& e) {
     rethrow_in_scene(s, "basin", e);
   }
+  if (spec.waveform) check_dither_run(s, "basin.tangential.R_T", spec.R_T, spec.options.t_end, spec.options.integrator);
   if (spec.sweep) validate_sweep(s, spec);
   if (spec.map) validate_map(s, spec);
 }

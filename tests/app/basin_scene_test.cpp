@@ -364,3 +364,9 @@ TEST_CASE("app: a [basin] too short for the long-run classifier is undecided wit
   CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("raise t_end") && Catch::Contains("too few verdicts"));
   CHECK(results_json(r)["outputs"]["basin"]["reached"]["fraction"].is_null());
 }
+
+TEST_CASE("app: a [basin] dither below R_T = 1 is refused naming its key", "[app][basin]") {
+  TempDir dir;
+  CHECK_THAT(scene_file.error(dir, map_head.substr(0, map_head.find("R_T = 10.0")) + "R_T = 0.5\nD_T = 4.0\n"),
+             Catch::Contains("key 'basin.tangential.R_T'") && Catch::Contains("is below 1"));
+}

@@ -38,10 +38,11 @@ TEST_CASE("app cost: the estimate grows with cells, simulated time and harmonics
   CHECK(estimate(map_scene(200, true)).bytes() < estimate(map_scene(400, true)).bytes());
   CHECK(estimate(simulate_scene(1e3)).seconds() < estimate(simulate_scene(1e4)).seconds());
   CHECK(estimate(series_scene(100)).seconds() < estimate(series_scene(1000)).seconds());
-  // The issue's cases are all above the thresholds: K = 10^5, t_end = 1e12 over a Fig. 11 sweep,
-  // a 4000 x 4000 map. (One run to 1e12 is not: max_steps stops it after ~1 min.)
+  // The issue's cases are all above the thresholds: K = 10^5, a 4000 x 4000 map; a dithered run to
+  // t_end = 1e12 is refused outright (no max_steps lets it finish: simulate_scene_test).
   CHECK(estimate(series_scene(100000)).above({}));
-  CHECK(estimate(simulate_scene(1e12, "D_T_range = [0.0, 16.0]\nD_T_points = 33")).above({}));
+  CHECK_THROWS_WITH(estimate(simulate_scene(1e12, "D_T_range = [0.0, 16.0]\nD_T_points = 33")),
+                    Catch::Contains("shorten t_end or raise max_steps"));
   CHECK(estimate(map_scene(4000, true)).above({}));
   CHECK_FALSE(estimate(map_scene(100)).above({}));
   // A 4000 x 4000 map with full data: 16e6 rows of about 48 bytes, the ~773 MB the issue

@@ -103,8 +103,8 @@ TEST_CASE("app: SIGINT during a [simulate] sweep stops its workers within second
 
 TEST_CASE("app: SIGINT during one long simulation (no progress callback) stops it too, exit 130", "[app][cli][interrupt]") {
   TempDir dir;
-  // One run to t = 1e9: hours of work, checked by the integrator's checkpoint.
-  const auto scene = write_file(dir / "long.toml", simulate_scene("long", "1e9", "D_T = [4.0]"));
+  // One run to t = 1e7 (6e7 steps at least: minutes of work), checked by the integrator's checkpoint.
+  const auto scene = write_file(dir / "long.toml", simulate_scene("long", "1e7", "D_T = [4.0]"));
   Child child({"run", scene.string(), "--out", (dir / "out").string(), "--yes"}, dir.path());
   std::this_thread::sleep_for(std::chrono::seconds(1));
   const auto t0 = std::chrono::steady_clock::now();

@@ -543,3 +543,20 @@ TEST_CASE("app: a [simulate] run too short for the long-run classifier is undeci
     marked = marked || (n.key == "simulate.verdict" && n.message.find("v0 = 1, D_T = 8: long-run state undecided (") == 0);
   CHECK(marked);
 }
+
+TEST_CASE("app: a dither a run cannot use is refused before anything runs, with the reason", "[app][simulate][cost]") {
+  // Before: R_T = 1e-6 ran silently (and ignored SIGTERM for minutes), R_T = 1e6 / 1e300 and
+  // t_end = 1e12 were estimated at seconds and ran for minutes without progress.
+  TempDir dir;
+  const auto scene = [&](const std::string& t_end, const std::string& R_T) {
+    return header + "[simulate]\nt_end = " + t_end + "\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T = 8.0\nR_T = " +
+           R_T + "\n";
+  };
+  CHECK_THAT(scene_file.error(dir, scene("100.0", "1e-6")),
+             Catch::Contains("key 'simulate.tangential.R_T'") && Catch::Contains("is below 1"));
+  CHECK_THAT(scene_file.error(dir, scene("100.0", "1e300")),
+             Catch::Contains("key 'simulate.tangential.R_T'") && Catch::Contains("more than max_steps = 200000000 allows"));
+  CHECK_THAT(scene_file.error(dir, scene("1e12", "10.0")),
+             Catch::Contains("t_end = 1e+12 at R_T = 10 is") && Catch::Contains("shorten t_end or raise max_steps"));
+  CHECK(scene_file.error(dir, scene("100.0", "10.0")).empty());
+}

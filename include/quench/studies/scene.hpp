@@ -388,4 +388,11 @@ ObjectiveContext objective_context(const Scene& scene, const OptimizeSpec& spec,
 /// A number as scene messages show it (12 significant digits).
 std::string scene_number(double x);
 
+/// Refuses, at `key`, a dither a run cannot use, before anything runs: R_T below 1 (slower than
+/// the oscillator itself, so not the fast dither the model and its verdicts are about), or a run
+/// of t_end that needs more steps than the larger of integrator.max_steps and its default allows
+/// (the step is at most h_max, by default a quarter of the dither period, so t_end / h_max steps
+/// at the least). A max_steps lowered below what a run needs is allowed: its runs are undecided.
+void check_dither_run(const Scene& scene, const std::string& key, double R_T, double t_end, const IntegratorOptions& integrator);
+
 }  // namespace quench::studies
