@@ -82,6 +82,16 @@ for n in 2 3; do
   echo "mpirun -np $n: every file identical to the single-process run"
 done
 
+# A scene every rank refuses alike: the error once (rank 0), exit 2, no abort and no interrupt
+# message (before: the error twice, "interrupted, stopping" and MPI_ABORT's banner).
+printf '[system]\nzetta = 0.01\n[[waveform]]\nshape = "sine"\n[table]\n' >"$work/bad.toml"
+status=0
+"$mpiexec" "${flags[@]}" -np 2 "$quench" run "$work/bad.toml" --out "$work/bad" >"$work/bad.log" 2>&1 || status=$?
+[ "$status" -eq 2 ] || { cat "$work/bad.log"; echo "bad scene under mpirun: exit $status, not 2"; exit 1; }
+[ "$(grep -c "^error: .*key 'system.zetta'" "$work/bad.log")" -eq 1 ] || { cat "$work/bad.log"; exit 1; }
+! grep -q -e "interrupted" -e "MPI_ABORT" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
+echo "mpirun -np 2, a bad scene: one error line, exit 2"
+
 # The integrator's and verifier's accuracy studies, whose runs are distributed too: the same
 # settings, values and errors (columns 1-4; the times and notes with times differ by nature).
 for layer in integrator verifier; do

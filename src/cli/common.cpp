@@ -60,7 +60,15 @@ int execute_scene(const app::Scene& scene, const ExecuteOptions& options) {
   run.parallel = app::distributed::parallel_options();
   run.stop = app::interrupt_token();
   run.progress = app::stderr_progress(progress);
-  const app::SceneResults results = app::run_scene(scene, run);
+  // A scene error raised while the work is shared out may be one rank's alone: it must end every
+  // rank (main's abort), unlike the refusals before this point, which every rank meets alike.
+  const app::SceneResults results = [&] {
+    try {
+      return app::run_scene(scene, run);
+    } catch (const app::SceneError& e) {
+      throw std::runtime_error(e.what());
+    }
+  }();
   app::throw_if_interrupted("the computation");  // a phase without progress checks ran to its end
   if (options.summary) std::cout << app::console_summary(results);
   if (options.extra) std::cout << "\n" << options.extra(results);

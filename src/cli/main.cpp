@@ -16,7 +16,13 @@
 #include "signals.hpp"
 
 namespace {
-int run(int argc, char** argv);
+/// How a run ended: its exit code, and whether every rank ends the same way on its own (the scene
+/// or command line is refused by every rank alike, before any work is shared out).
+struct Outcome {
+  int code = 0;
+  bool on_every_rank = false;
+};
+Outcome run(int argc, char** argv);
 }
 
 // Under mpirun every rank runs the same command; only rank 0 talks to the user, and all ranks
@@ -26,9 +32,10 @@ int main(int argc, char** argv) {
   quench::use_gsl_status_codes();
   quench::app::distributed::init(argc, argv);
   if (!quench::app::distributed::root()) std::freopen("/dev/null", "w", stdout);
-  int code = run(argc, argv);
+  const Outcome outcome = run(argc, argv);
+  int code = outcome.code;
   if (quench::app::distributed::size() > 1 && code != quench::app::exit_code::ok &&
-      code != quench::app::exit_code::incomplete)
+      code != quench::app::exit_code::incomplete && !outcome.on_every_rank)
     quench::app::distributed::abort(code);
   code = quench::app::distributed::agree(code);
   quench::app::distributed::finalize();
@@ -36,7 +43,7 @@ int main(int argc, char** argv) {
 }
 
 namespace {
-int run(int argc, char** argv) {
+Outcome run(int argc, char** argv) {
   // Line by line even into a pipe or file, so progress and summaries appear as they happen
   // (std::cout writes through stdout while synchronised with stdio, the default).
   std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
@@ -57,35 +64,37 @@ int run(int argc, char** argv) {
     std::vector<std::string> names;
     for (const auto& c : commands) names.push_back(c.app->get_name());
     if (std::find(names.begin(), names.end(), std::string_view(argv[1])) == names.end()) {
-      std::cerr << "error: " << quench::app::unknown_name_message("command", argv[1], names) << "\n"
-                << "Run with --help for more information.\n";
-      return quench::app::exit_code::bad_input;
+      if (quench::app::distributed::root())
+        std::cerr << "error: " << quench::app::unknown_name_message("command", argv[1], names) << "\n"
+                  << "Run with --help for more information.\n";
+      return {quench::app::exit_code::bad_input, true};
     }
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? quench::app::exit_code::ok : quench::app::exit_code::bad_input;
+    const int code = quench::app::distributed::root() ? app.exit(e) : e.get_exit_code();
+    return {code == 0 ? quench::app::exit_code::ok : quench::app::exit_code::bad_input, true};
   }
   try {
     for (const auto& c : commands)
-      if (c.app->parsed()) return c.run();
+      if (c.app->parsed()) return {c.run(), false};
   } catch (const quench::app::Interrupted& e) {
     std::cout.flush();
     std::cerr << "interrupted" << (e.where.empty() ? "" : " during " + e.where)
               << ": stopped; nothing written, earlier results left as they were\n";
-    return quench::app::exit_code::interrupted;
+    return {quench::app::exit_code::interrupted, false};
   } catch (const quench::app::SceneError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return quench::app::exit_code::bad_input;
+    // Every rank reads the same scene and refuses it alike: rank 0 says so, once, and no rank aborts.
+    if (quench::app::distributed::root()) std::cerr << "error: " << e.what() << "\n";
+    return {quench::app::exit_code::bad_input, true};
   } catch (const quench::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return quench::app::exit_code::bad_input;
+    return {quench::app::exit_code::bad_input, false};
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return quench::app::exit_code::bad_input;
+    return {quench::app::exit_code::bad_input, false};
   }
-  return quench::app::exit_code::bad_input;
+  return {quench::app::exit_code::bad_input, true};
 }
 }  // namespace
