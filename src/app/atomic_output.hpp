@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "app/interrupt.hpp"
+
 namespace quench::app {
 
 class AtomicOutput {
@@ -41,6 +43,7 @@ class AtomicOutput {
   static std::vector<std::string> remove_stale_siblings(const std::filesystem::path& destination);
 
  private:
+  OutputInProgress in_progress_;  // first: it outlives the destructor's removal of the staging folder
   std::filesystem::path destination_;
   std::filesystem::path staging_;
   bool committed_ = false;

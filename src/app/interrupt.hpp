@@ -23,6 +23,19 @@ StopToken interrupt_token() noexcept;
 /// Throws Interrupted{where} if an interrupt was requested.
 void throw_if_interrupted(const std::string& where);
 
+/// Marks an output being staged for as long as it lives (AtomicOutput holds one): a process that
+/// quits at once then would leave a staging folder behind. Process-wide for the same reason as
+/// the flag: the CLI's interrupt watchdog (a thread of its own) is handed no context.
+class OutputInProgress {
+ public:
+  OutputInProgress() noexcept;
+  ~OutputInProgress();
+  OutputInProgress(const OutputInProgress&) = delete;
+  OutputInProgress& operator=(const OutputInProgress&) = delete;
+};
+/// True while any OutputInProgress exists.
+bool output_in_progress() noexcept;
+
 /// Wraps a progress factory so that every callback it makes first checks for an interrupt (and
 /// still exists when `inner` is empty, so loops stay interruptible without progress bars): for
 /// the writers, which run outside any RunContext.

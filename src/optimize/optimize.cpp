@@ -41,6 +41,24 @@ double LocalProblem::objective_value(const double* b, double* grad) const {
   return f;
 }
 
+bool LocalProblem::guarded_objective(const double* b, double* grad, double& f) const noexcept {
+  f = 0.0;
+  if (thrown_) return false;
+  try {
+    if (checkpoint && Clock::now() - last_check_ >= std::chrono::milliseconds(10)) {
+      last_check_ = Clock::now();
+      checkpoint();
+    }
+    f = objective_value(b, grad);
+    return true;
+  } catch (...) {
+    thrown_ = std::current_exception();
+    if (grad != nullptr)
+      for (int j = 0; j < K; ++j) grad[j] = 0.0;
+    return false;
+  }
+}
+
 }  // namespace detail
 
 void OptimizerOptions::validate() const {
@@ -134,6 +152,7 @@ detail::LocalProblem local_problem(const OptimizerOptions& o, const Objective& o
   p.constraints = &o.constraints;
   p.evaluations = &evaluations;
   p.objective_seconds = &seconds;
+  p.checkpoint = o.checkpoint;
   const std::size_t K = static_cast<std::size_t>(o.harmonics);
   p.rows.resize(subset.size() * K);
   for (std::size_t i = 0; i < subset.size(); ++i)
@@ -195,6 +214,7 @@ detail::LocalResult solve_local(const detail::LocalProblem& p, const OptimizerOp
   if (!first_round) return best;
   detail::LocalProblem q = p;  // the same problem with what is left of the budget
   for (int s = 1; s < o.starts; ++s) {
+    if (o.checkpoint) o.checkpoint();
     q.seconds_left = p.seconds_left - std::chrono::duration<double>(Clock::now() - begin).count();
     if (q.seconds_left <= 0.0) {
       best.termination = Termination::time_limit;
@@ -293,6 +313,7 @@ ExchangeOutcome run_exchange(const OptimizerOptions& o, const Objective& objecti
   WaveformConstraints loop_constraints = o.constraints;
   if (objective.monotone_in_scale()) loop_constraints.normalisation = Normalisation::unit_peak;
   for (s.exchange_rounds = 1; s.exchange_rounds <= o.max_exchange_rounds; ++s.exchange_rounds) {
+    if (o.checkpoint) o.checkpoint();
     detail::LocalProblem p = local_problem(o, objective, cuts, working, s.evaluations, s.objective_seconds);
     p.seconds_left = o.max_seconds - seconds_since(t0);
     if (p.seconds_left <= 0.0) {

@@ -1,5 +1,7 @@
 #pragma once
 // Internal: one local solve on a finite set of constraint cuts, by NLopt or Ipopt.
+#include <chrono>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,11 +26,26 @@ struct LocalProblem {
   int* evaluations = nullptr;          ///< incremented per objective evaluation
   double* objective_seconds = nullptr; ///< time spent in the objective
   double seconds_left = 1e6;           ///< the solve's wall-time budget (OptimizerOptions::max_seconds)
+  Checkpoint checkpoint{};             ///< OptimizerOptions::checkpoint, run from the solver's callbacks
   std::size_t cuts() const { return rhs.size(); }
   /// Largest violation of the finite constraints at b.
   double violation(const std::vector<double>& b) const;
   /// Objective with the counters updated.
   double objective_value(const double* b, double* grad) const;
+  /// objective_value for a solver callback, which must not throw (NLopt is C; Ipopt swallows
+  /// what its callbacks throw): runs the checkpoint (at most every 10 ms), then the objective, and
+  /// returns false, keeping what was thrown, when the solve must stop. The backend then stops
+  /// its solver (NLopt's force_stop, Ipopt's intermediate callback) and rethrow_if_abandoned()
+  /// resumes the unwinding, so an interrupt ends a solve within one evaluation.
+  bool guarded_objective(const double* b, double* grad, double& f) const noexcept;
+  bool abandoned() const { return static_cast<bool>(thrown_); }
+  void rethrow_if_abandoned() const {
+    if (thrown_) std::rethrow_exception(thrown_);
+  }
+
+ private:
+  mutable std::exception_ptr thrown_;
+  mutable std::chrono::steady_clock::time_point last_check_{};
 };
 
 /// Ipopt's primal-dual point at the end of an exchange round, to start the next round from: the

@@ -75,12 +75,16 @@ class WaveformTNLP final : public Ipopt::TNLP {
   }
   bool exact_hessian() const { return p_.objective->linear(); }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
-    f = p_.objective_value(x, nullptr);
-    return std::isfinite(f);
+    return p_.guarded_objective(x, nullptr, f) && std::isfinite(f);
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
-    const double f = p_.objective_value(x, grad);
-    return std::isfinite(f);
+    double f = 0.0;
+    return p_.guarded_objective(x, grad, f) && std::isfinite(f);
+  }
+  // Ipopt's way to stop from outside: false ends the solve with User_Requested_Stop.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
+                             Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return !p_.abandoned();
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     for (std::size_t i = 0; i < p_.cuts(); ++i) {
@@ -204,6 +208,7 @@ LocalResult solve_ipopt(const LocalProblem& p, std::vector<double> x0, const Opt
     return r;
   }
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  p.rethrow_if_abandoned();
   auto [termination, message] = describe(status);
   r.termination = termination;
   r.message = message;

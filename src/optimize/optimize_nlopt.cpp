@@ -11,9 +11,17 @@ namespace quench::detail {
 
 namespace {
 
-double objective_cb(unsigned n, const double* x, double* grad, void* data) {
-  (void)n;
-  return static_cast<const LocalProblem*>(data)->objective_value(x, grad);
+// The objective's callback data: the problem, and the solver to stop when the evaluation says so.
+struct ObjectiveCall {
+  const LocalProblem* problem = nullptr;
+  nlopt_opt opt = nullptr;
+};
+
+double objective_cb(unsigned, const double* x, double* grad, void* data) {
+  const auto* call = static_cast<const ObjectiveCall*>(data);
+  double f = 0.0;
+  if (!call->problem->guarded_objective(x, grad, f)) nlopt_force_stop(call->opt);
+  return f;
 }
 
 void cuts_cb(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
@@ -69,7 +77,8 @@ nlopt_algorithm algorithm_of(NloptAlgorithm a) {
 LocalResult solve_nlopt(const LocalProblem& p, NloptAlgorithm algorithm, std::vector<double> x0, const OptimizerOptions& o) {
   const unsigned n = static_cast<unsigned>(p.K);
   nlopt_opt opt = nlopt_create(algorithm_of(algorithm), n);
-  nlopt_set_min_objective(opt, &objective_cb, const_cast<LocalProblem*>(&p));
+  ObjectiveCall call{&p, opt};
+  nlopt_set_min_objective(opt, &objective_cb, &call);
   const unsigned m = static_cast<unsigned>(p.cuts());
   // NLopt returns the best point it deems feasible; with a zero tolerance the rounding of an
   // active cut (~1e-16) disqualifies every improved point and the start comes back. The
@@ -101,6 +110,7 @@ LocalResult solve_nlopt(const LocalProblem& p, NloptAlgorithm algorithm, std::ve
   double f = 0.0;
   const nlopt_result code = nlopt_optimize(opt, x0.data(), &f);
   nlopt_destroy(opt);
+  p.rethrow_if_abandoned();
   auto [termination, message] = describe(code);
   r.termination = termination;
   r.message = message;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quench/model/friction.hpp"
+#include "quench/optimize/optimize.hpp"
 #include "quench/simulate/simulate.hpp"
 #include "quench/core/vocabulary.hpp"
 
@@ -56,6 +57,8 @@ void check_signals();
 /// Ctrl-C (KeyboardInterrupt) or any exception a handler raises ends a long run. The run is
 /// abandoned by that exception, as the CLI abandons one on SIGINT.
 IntegratorOptions interruptible(IntegratorOptions o);
+/// `o` whose solves check for Ctrl-C (check_signals) from their objective callbacks.
+OptimizerOptions interruptible(OptimizerOptions o);
 
 /// std::vector<double> as a new 1-D float64 array.
 py::array_t<double> to_array(const std::vector<double>& v);

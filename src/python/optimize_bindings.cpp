@@ -129,7 +129,8 @@ void bind_optimize(py::module_& m) {
 
   const auto release = py::call_guard<py::gil_scoped_release>();
   m.def(
-      "optimize_waveform", [](const O& options, const ObjectiveContext& context) { return optimize_waveform(options, context); },
+      "optimize_waveform",
+      [](const O& options, const ObjectiveContext& context) { return optimize_waveform(interruptible(options), context); },
       py::arg("options") = O{}, py::arg("context") = ObjectiveContext{}, release,
       "Runs the optimisation. Raises InputError only for misuse; numerical outcomes are in the summary.");
   m.def("start_coefficients", [](StartKind k, int K, Normalisation n, unsigned seed) { return to_array(start_coefficients(k, K, n, seed)); },
@@ -171,7 +172,11 @@ void bind_optimize(py::module_& m) {
                 .def_readonly("detail", &Ce::detail, "DualLpCertificate, FamilyScanCertificate or LocalEvidence")
                 .def("brief_report", &Ce::brief_report, "One line: kind, termination and message.");
   with_repr(ce);
-  m.def("certify", &certify, py::arg("options"), py::arg("context"), py::arg("b"), py::arg("objective"),
+  m.def(
+      "certify",
+      [](const O& options, const ObjectiveContext& context, const std::vector<double>& b, double objective,
+         const CertificateOptions& certificate) { return certify(interruptible(options), context, b, objective, certificate); },
+      py::arg("options"), py::arg("context"), py::arg("b"), py::arg("objective"),
         py::arg("certificate_options") = CertificateOptions{}, release,
         "The certificate of an optimum b (reported objective `objective`) of the problem `options`.");
 }

@@ -52,6 +52,11 @@ IntegratorOptions interruptible(IntegratorOptions o) {
   return o;
 }
 
+OptimizerOptions interruptible(OptimizerOptions o) {
+  o.checkpoint = &check_signals;
+  return o;
+}
+
 void bind_simulate(py::module_& m) {
   auto td = py::class_<TangentialDither>(m, "TangentialDither", "Tangential dither D_T g(R_T t).")
                 .def(py::init<>())

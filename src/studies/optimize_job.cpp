@@ -146,7 +146,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
   for (std::size_t i = 0; i < spec.harmonics.size(); ++i) {
     OptimizeRow row;
     row.harmonics = spec.harmonics[i];
-    OptimizerOptions o = spec.options;
+    OptimizerOptions o = ctx.checked(spec.options);
     o.harmonics = row.harmonics;
     row.primary = measure_run(o.solver, optimize_waveform(o, context), o.constraints);
     cross_check(row.primary, *objective, o);
@@ -176,7 +176,7 @@ OptimizeOutput run_optimize(const Scene& scene, const OptimizeSpec& spec, const 
     const ScenarioSet set(spec.options.objective, context, out.scenarios);
     const ProgressCallback rbar = ctx.progress_for("optimize robust");
     for (std::size_t i = 0; i < out.rows.size(); ++i) {
-      OptimizerOptions o = spec.options;
+      OptimizerOptions o = ctx.checked(spec.options);
       o.harmonics = out.rows[i].harmonics;
       const ScopedTiming timing(*ctx.stats, "optimize robust K=" + std::to_string(o.harmonics));
       out.robust.push_back(robust_row(o, set, *spec.robust, out.rows[i], *objective));

@@ -44,7 +44,9 @@ ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const Fricti
 
   for (int K : spec.harmonics) {
     const ScopedTiming timing(*ctx.stats, "pareto K=" + std::to_string(K));
-    out.fronts.push_back(pareto_front(K, spec.options, ctx.progress_for("pareto K=" + std::to_string(K))));
+    ParetoOptions options = spec.options;
+    options.optimizer = ctx.checked(options.optimizer);
+    out.fronts.push_back(pareto_front(K, options, ctx.progress_for("pareto K=" + std::to_string(K))));
   }
 
   if (spec.optima)
@@ -53,7 +55,7 @@ ParetoOutput run_pareto(const Scene& scene, const ParetoSpec& spec, const Fricti
         const ObjectiveKind k = out.objectives[ik];
         const int K = spec.harmonics[iK];
         ctx.stop.throw_if_stopped("pareto optima");
-        OptimizerOptions o = spec.options.optimizer;
+        OptimizerOptions o = ctx.checked(spec.options.optimizer);
         o.objective = k;
         o.harmonics = K;
         // under unit peak only gmax is a linear objective; the others get the seeded multistart

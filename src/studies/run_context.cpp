@@ -48,10 +48,16 @@ ProgressCallback RunContext::progress_for(const std::string& label) const {
 
 namespace {
 void check_in_simulation(const void* token) { static_cast<const StopToken*>(token)->throw_if_stopped("simulation"); }
+void check_in_optimisation(const void* token) { static_cast<const StopToken*>(token)->throw_if_stopped("optimisation"); }
 }  // namespace
 
 IntegratorOptions RunContext::checked(IntegratorOptions o) const {
   o.checkpoint = Checkpoint(&check_in_simulation, &stop);
+  return o;
+}
+
+OptimizerOptions RunContext::checked(OptimizerOptions o) const {
+  o.checkpoint = Checkpoint(&check_in_optimisation, &stop);
   return o;
 }
 

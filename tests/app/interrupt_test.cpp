@@ -1,6 +1,7 @@
 // Interrupts (SIGINT/SIGTERM) and what they leave behind: nothing half-written, exit 130; and
 // the staging folders of runs that were killed outright are removed at the next run.
 #include <catch2/catch.hpp>
+#include <random>
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_output.hpp"
@@ -112,12 +113,176 @@ TEST_CASE("app: SIGINT during one long simulation (no progress callback) stops i
   const int status = child.wait_exit(std::chrono::seconds(20));
   INFO(child.out() << child.err());
   REQUIRE(status != -1);
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
   CHECK_THAT(child.err(), Catch::Contains("interrupted during simulation"));
   CHECK_THAT(child.err(), !Catch::Contains("quitting at once"));  // the first signal was enough
   CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+namespace {
+/// A scene per long computation, each running for 10 s or more on two cores.
+struct LongSection {
+  const char* what;
+  const char* scene;
+};
+const LongSection long_sections[] = {
+    {"[optimize], NLopt multistart at K = 256 (inside SLSQP)",
+     R"([scene]
+name = "s"
+[optimize]
+objective = "g2"
+normalisation = "unit_peak"
+harmonics = [256]
+algorithm = "multistart"
+starts = 1000
+compare_solver = false
+evidence_starts = 0
+)"},
+    {"[optimize], Ipopt at K = 256",
+     R"([scene]
+name = "s"
+[optimize]
+objective = "g2"
+normalisation = "unit_peak"
+harmonics = [256]
+solver = "ipopt"
+compare_solver = false
+evidence_starts = 0
+)"},
+    {"[optimize]'s certificate evidence starts",
+     R"([scene]
+name = "s"
+[optimize]
+objective = "g2"
+normalisation = "unit_peak"
+harmonics = [16]
+compare_solver = false
+evidence_starts = 1000
+)"},
+    {"[optimize.robust], a worst case over 100 scenarios",
+     R"([scene]
+name = "s"
+[friction]
+law = "stribeck"
+[optimize]
+objective = "required_strength"
+harmonics = [64]
+normalisation = "unit_rms"
+belt_speed_range = [0.02, 0.17]
+belt_speed_points = 9
+a_T_max = 4.0
+compare_solver = false
+evidence_starts = 0
+[optimize.robust]
+laws = ["stribeck", "decreasing"]
+v_m_range = [0.1, 0.3]
+v_m_points = 50
+)"},
+    {"[pareto], K = 256 with 2001 points",
+     R"([scene]
+name = "s"
+[pareto]
+normalisation = "unit_peak"
+harmonics = [256]
+points = 2001
+)"},
+    {"[map] by the quadrature kernel at rel_tol 1e-13, 2000 x 2000 cells",
+     R"([scene]
+name = "s"
+[averaging]
+method = "quadrature"
+rel_tol = 1e-13
+[[waveform]]
+shape = "triangle"
+[map]
+a_T_range = [0.0, 0.25]
+v0_range = [0.0, 0.25]
+cells = [2000, 2000]
+boundary_points = 0
+)"},
+    {"[verify]'s scans and bisections",
+     R"([scene]
+name = "s"
+[friction]
+law = "decreasing"
+[[waveform]]
+shape = "sine"
+[verify]
+waveform = ["sine"]
+v0 = [1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7]
+R_T = [10, 20, 50, 100]
+a_T_range = [0.0, 1.5]
+duration = 150.0
+)"},
+    {"[simulate] Floquet orbit searches and bisections, 2000 runs",
+     R"([scene]
+name = "s"
+[friction]
+law = "decreasing"
+[[waveform]]
+shape = "triangle"
+[simulate]
+t_end = 100.0
+initial = "rest"
+v0 = 1.0
+[simulate.tangential]
+waveform = "triangle"
+D_T_range = [0.0, 16.0]
+D_T_points = 2000
+R_T = 10.0
+[simulate.outputs]
+floquet = true
+)"},
+    {"[basin], 50000 runs",
+     R"([scene]
+name = "s"
+[friction]
+law = "decreasing"
+mu_s = 1.0
+mu_m = 0.5
+v_m = 0.5
+[system]
+zeta = 0.05
+[basin]
+v0 = 1.5
+t_end = 1000.0
+x_range = [-2.0, 2.0]
+v_range = [0.0, 2.0]
+sampling = "random"
+points = 50000
+seed = 1
+reached = ["steady_sliding"]
+)"},
+};
+}  // namespace
+
+TEST_CASE("app: SIGINT at a random moment of every long section exits 130 within a second and leaves nothing",
+          "[app][cli][interrupt]") {
+  // The moment is drawn from Catch's seed (--rng-seed reproduces a failure), 0.3 ... 1.5 s in.
+  std::mt19937 rng(Catch::rngSeed());
+  std::uniform_int_distribution<int> moment_ms(300, 1500);
+  for (const LongSection& section : long_sections) {
+    TempDir dir;
+    const auto scene = write_file(dir / "s.toml", section.scene);
+    const auto out = dir / "out";
+    const int delay = moment_ms(rng);
+    INFO(section.what << ", SIGINT after " << delay << " ms");
+    Child child({"run", scene.string(), "--out", out.string(), "--yes", "--no-plots", "--quiet"}, dir.path());
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    const auto t0 = std::chrono::steady_clock::now();
+    child.signal(SIGINT);
+    const int status = child.wait_exit(std::chrono::seconds(20));
+    const auto took = std::chrono::steady_clock::now() - t0;
+    INFO(child.out() << child.err());
+    REQUIRE(status != -1);
+    CHECK(took < std::chrono::seconds(1));
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK_THAT(child.err(), Catch::Contains("nothing written"));
+    CHECK_FALSE(fs::exists(out));  // neither results nor a staging folder
+  }
 }
 
 TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit", "[app][cli][interrupt]") {

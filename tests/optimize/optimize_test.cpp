@@ -295,6 +295,46 @@ TEST_CASE("max_seconds ends a run with time_limit and its best point, for every 
   CHECK_THROWS_AS(bad.validate(), InputError);
 }
 
+namespace {
+struct StopHere {};  // what the checkpoint below throws: not a std::exception, as an interrupt is not
+struct CallCounter {
+  int calls = 0, throw_at = 0;
+};
+void count_and_stop(const void* state) {
+  auto* c = const_cast<CallCounter*>(static_cast<const CallCounter*>(state));
+  if (++c->calls == c->throw_at) throw StopHere{};
+}
+}  // namespace
+
+TEST_CASE("a checkpoint that throws inside a solver's callback ends the optimisation with that exception, for every solver",
+          "[optimize][interrupt]") {
+  // The first call is the exchange round's own; the second is the first objective evaluation,
+  // inside NLopt's C code or Ipopt's iteration, where an exception must not cross the solver.
+  const std::vector<std::pair<SolverKind, NloptAlgorithm>> solvers{
+      {SolverKind::nlopt, NloptAlgorithm::slsqp}, {SolverKind::nlopt, NloptAlgorithm::multistart},
+      {SolverKind::nlopt, NloptAlgorithm::cobyla}, {SolverKind::ipopt, NloptAlgorithm::slsqp}};
+  for (const auto& [solver, algorithm] : solvers) {
+    for (int throw_at : {1, 2, 5}) {
+      INFO(to_string(solver) << " " << to_string(algorithm) << ", throw at call " << throw_at);
+      OptimizerOptions o = options(ObjectiveKind::g2, Normalisation::unit_peak, 16, solver);
+      o.algorithm = algorithm;
+      CallCounter counter{0, throw_at};
+      o.checkpoint = Checkpoint(&count_and_stop, &counter);
+      CHECK_THROWS_AS(optimize_waveform(o), StopHere);
+      CHECK(counter.calls == throw_at);  // nothing ran the checkpoint after it threw
+    }
+  }
+  // Without a throw the checkpoint changes nothing: the same optimum as without it.
+  OptimizerOptions o = options(ObjectiveKind::g2, Normalisation::unit_peak, 8);
+  const auto plain = optimize_waveform(o);
+  CallCounter never{0, -1};
+  o.checkpoint = Checkpoint(&count_and_stop, &never);
+  const auto watched = optimize_waveform(o);
+  CHECK(never.calls >= 1);
+  CHECK(watched.b == plain.b);
+  CHECK(watched.summary.brief_report() == plain.summary.brief_report());
+}
+
 TEST_CASE("Ipopt's warm-started exchange rounds on a working set reach NLopt's optimum to 1e-9 (K = 16, 32)",
           "[optimize]") {
   // From round 2 Ipopt starts at the last round's primal-dual point and sees only the cuts near

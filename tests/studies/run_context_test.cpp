@@ -80,7 +80,7 @@ TEST_CASE("run context: checked integrator options stop a run on request and cha
   StopSource source;
   RunContext ctx;
   ctx.stop = source.token();
-  const IntegratorOptions checked = ctx.checked({});
+  const IntegratorOptions checked = ctx.checked(IntegratorOptions{});
   REQUIRE(checked.checkpoint);
   const SimulationSummary plain = simulate(dithered_model(), {}, 200.0);
   const SimulationSummary watched = simulate(dithered_model(), {}, 200.0, checked);

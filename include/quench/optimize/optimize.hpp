@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "quench/core/checkpoint.hpp"
 #include "quench/optimize/objectives.hpp"
 #include "quench/model/waveform_constraints.hpp"
 
@@ -95,6 +96,10 @@ struct OptimizerOptions {
   /// ε-constraint of a Pareto front (pareto.hpp): also require G_max = Σ b_k/k ≥ this. A finite
   /// linear constraint; NLopt only (Ipopt's warm start carries multipliers by cut). None by default.
   std::optional<double> min_G_max;
+  /// When set, called between exchange rounds and local solves and, at most every 10 ms, from
+  /// the solvers' objective callbacks; what it throws ends the optimisation and propagates
+  /// (Pareto fronts, robust designs and certificates run their solves with it too).
+  Checkpoint checkpoint{};
   void validate() const;                   ///< throws InputError
 };
 

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "quench/core/checkpoint.hpp"
 #include "quench/model/friction.hpp"
 #include "quench/simulate/runge_kutta.hpp"
 #include "quench/core/vocabulary.hpp"
@@ -47,28 +48,6 @@ struct SimulationModel {
   std::optional<TangentialDither> tangential;
   std::optional<NormalDither> normal;
   void validate() const;             ///< throws InputError
-};
-
-/// A hook a run calls every 1024 iterations; it may throw to abandon the run (the CLI's does on
-/// Ctrl-C). It only reads: results are the same with or without it. A function pointer and a
-/// pointer to the state it reads (a studies RunContext's stop token), so that a caller can stop one
-/// run without a global, and IntegratorOptions stays trivially copyable.
-struct Checkpoint {
-  Checkpoint() = default;
-  Checkpoint(void (*check)(const void* state), const void* state) : with_state_(check), state_(state) {}
-  /// A check without state (Python's signal check, tests). Implicit, as the hook was a plain
-  /// function pointer before it had state.
-  Checkpoint(void (*check)()) : plain_(check) {}
-  explicit operator bool() const { return plain_ != nullptr || with_state_ != nullptr; }
-  void operator()() const {
-    if (with_state_) with_state_(state_);
-    if (plain_) plain_();
-  }
-
- private:
-  void (*plain_)() = nullptr;
-  void (*with_state_)(const void*) = nullptr;
-  const void* state_ = nullptr;
 };
 
 struct IntegratorOptions {

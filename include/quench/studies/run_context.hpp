@@ -16,6 +16,7 @@
 
 #include "quench/averaging/stability.hpp"
 #include "quench/core/parallel.hpp"
+#include "quench/optimize/optimize.hpp"
 #include "quench/simulate/simulate.hpp"
 
 namespace quench::studies {
@@ -123,6 +124,10 @@ struct RunContext {
   /// `o` with its checkpoint reading this context's stop token (Interrupted{"simulation"}): the
   /// one place a job's integrators learn to stop. The options must not outlive the context.
   IntegratorOptions checked(IntegratorOptions o) const;
+  /// `o` with its checkpoint reading this context's stop token (Interrupted{"optimisation"}): the
+  /// solves of an optimisation, a Pareto front, a robust design or a certificate's evidence stop
+  /// within one objective evaluation. The options must not outlive the context.
+  OptimizerOptions checked(OptimizerOptions o) const;
   /// Records a wall time in this run's sink.
   void record(std::string name, double seconds) const { stats->record(std::move(name), seconds); }
 };
