@@ -24,6 +24,25 @@ inline constexpr double bytes_per_number = 13.0;          // shortest round-trip
 inline constexpr double bytes_per_label = 10.0;
 inline constexpr double bytes_per_reduced_number = 9.0;  // plot_digits and its sign, point and comma
 
+// One local solve of a moment objective (NLopt SLSQP or Ipopt on one exchange round's cuts) at
+// K = 64; its time grows like K³ (dense cut rows × coefficients, factorised per iteration),
+// plus a fixed set-up. Ipopt takes longer for a nonlinear objective (limited-memory Hessian).
+inline constexpr double seconds_per_nlopt_solve_64 = 0.6;
+inline constexpr double seconds_per_ipopt_linear_solve_64 = 1.5;
+inline constexpr double seconds_per_ipopt_solve_64 = 6.0;
+inline constexpr double seconds_per_solve_setup = 0.002;
+// A numerical objective's evaluation (required_strength, window_area): its boundary searches.
+inline constexpr double seconds_per_strength_search = 3e-4;  // required_strength, one belt speed
+inline constexpr double seconds_per_window_node = 3e-5;      // window_area, one quadrature node
+inline constexpr double evaluations_per_harmonic = 12.0;     // a numerical objective's evaluations per solve ∝ K
+// The averaging kernel by adaptive quadrature, one (a_T, v0) cell: at tolerances it can reach,
+// and where it cannot (below ~1e-14 relative) it subdivides to its limit, ~7 times as long.
+inline constexpr double seconds_per_quadrature_cell = 2.5e-6;
+inline constexpr double quadrature_limit_factor = 7.0;
+// One Floquet orbit search of a [simulate] run (Newton on the stroboscopic map with the
+// variational equations), and the bisection of every stability edge it brackets.
+inline constexpr double seconds_per_floquet_search = 0.5e-3;
+
 inline std::string count_text(double n) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.0f", n);
@@ -42,14 +61,11 @@ inline double steps_per_time(double R_T, const IntegratorOptions& o) {
   return (R_T > 0.0 ? steps_per_time_dithered * R_T : steps_per_time_undithered) * tolerance_factor(o);
 }
 
-/// Steps of one simulated run of length t (R_T = 0: undithered), at most max_steps.
+/// Steps of one simulated run of length t (R_T = 0: undithered). Not capped by max_steps: a run
+/// that needs more than its default is refused before it starts (studies/scene.cpp), and one that
+/// a lowered max_steps cuts short is estimated at the length it was asked for.
 inline double run_steps(double t, double R_T, const IntegratorOptions& integrator) {
-  return std::min(t * steps_per_time(R_T, integrator), static_cast<double>(integrator.max_steps));
-}
-
-/// The simulated time a run reaches: t_end, or less when max_steps stops it first.
-inline double reached_time(double t_end, double R_T, const IntegratorOptions& integrator) {
-  return run_steps(t_end, R_T, integrator) / steps_per_time(R_T, integrator);
+  return t * steps_per_time(R_T, integrator);
 }
 
 /// A simulated-boundary study ([verify], [optimize.verify]): per (waveform, v0, R_T) the scan
@@ -62,6 +78,28 @@ inline void convergence_cost(const std::string& name, const ConvergenceSpec& c, 
   for (double R_T : c.R_T) steps += searches * (c.scan_points + bisection) * run_steps(c.growth.duration, R_T, c.growth.integrator);
   out.parts.push_back({name + ": " + count_text(searches * static_cast<double>(c.R_T.size())) + " boundary searches",
                        steps * seconds_per_step / threads, 0.0, ""});
+}
+
+/// Wall time of one local solve at K for an objective; numerical objectives add their evaluations.
+inline double solve_seconds(const OptimizerOptions& o, int K, double evaluation_seconds) {
+  const double cubed = std::pow(K / 64.0, 3.0);
+  double per_64 = seconds_per_nlopt_solve_64;
+  if (o.solver == SolverKind::ipopt)
+    per_64 = o.objective == ObjectiveKind::gmax ? seconds_per_ipopt_linear_solve_64 : seconds_per_ipopt_solve_64;
+  return seconds_per_solve_setup + per_64 * cubed + evaluations_per_harmonic * K * evaluation_seconds;
+}
+
+/// Wall time of one optimisation (optimize_waveform) at K: its multistart's starts in the first
+/// exchange round, then refinements from the best, one solve each.
+inline double optimisation_seconds(const OptimizerOptions& o, int K, double evaluation_seconds) {
+  const double starts = o.solver == SolverKind::nlopt && o.algorithm == NloptAlgorithm::multistart ? o.starts : 1.0;
+  return (starts + 1.0) * solve_seconds(o, K, evaluation_seconds);
+}
+
+/// Averaging's cost per map cell by the quadrature kernel at relative tolerance rel_tol.
+inline double quadrature_cell_seconds(double rel_tol) {
+  const double beyond = std::clamp(std::log10(1e-13 / rel_tol) / 2.0, 0.0, 1.0);  // 0 at 1e-13, 1 from 1e-15
+  return seconds_per_quadrature_cell * std::pow(quadrature_limit_factor, beyond);
 }
 
 }  // namespace quench::app::cost_model

@@ -33,6 +33,37 @@ CostEstimate estimate(const std::string& toml) { return estimate_cost(parse_scen
 
 }  // namespace
 
+namespace {
+/// A scene's measured wall time on one thread against its one-thread estimate.
+struct Timed {
+  double measured = 0.0, estimated = 0.0;
+};
+Timed timed(const std::string& toml) {
+  const Scene s = parse_scene_string(toml, "cost.toml");
+  RunContext ctx;
+  ctx.parallel.threads = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  run_scene(s, ctx);
+  return {seconds_since(t0), estimate_cost(s, 1).seconds()};
+}
+
+std::string optimize_scene(const std::string& keys) {
+  return "[scene]\nname = \"costly\"\n[optimize]\ncompare_solver = false\n" + keys;
+}
+std::string pareto_scene(int K, int points) {
+  return "[scene]\nname = \"costly\"\n[pareto]\nnormalisation = \"unit_peak\"\nharmonics = [" + std::to_string(K) +
+         "]\npoints = " + std::to_string(points) + "\nstarts = 2\noptima = false\n";
+}
+std::string floquet_scene(int runs) {
+  return "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n[simulate]\nt_end = 20.0\nv0 = 1.0\n"
+         "[simulate.tangential]\nwaveform = \"triangle\"\nD_T_range = [0.0, 16.0]\nD_T_points = " + std::to_string(runs) +
+         "\n[simulate.outputs]\nfloquet = true\n";
+}
+std::string quadrature_map_scene(int cells, const std::string& rel_tol) {
+  return "[averaging]\nmethod = \"quadrature\"\nrel_tol = " + rel_tol + "\n" + map_scene(cells);
+}
+}  // namespace
+
 TEST_CASE("app cost: the estimate grows with cells, simulated time and harmonics", "[app][cost]") {
   CHECK(estimate(map_scene(200)).seconds() < estimate(map_scene(400)).seconds());
   CHECK(estimate(map_scene(200, true)).bytes() < estimate(map_scene(400, true)).bytes());
@@ -45,6 +76,16 @@ TEST_CASE("app cost: the estimate grows with cells, simulated time and harmonics
                     Catch::Contains("shorten t_end or raise max_steps"));
   CHECK(estimate(map_scene(4000, true)).above({}));
   CHECK_FALSE(estimate(map_scene(100)).above({}));
+  // The issue's Pareto front at K = 256 with 2001 points (minutes, no estimate) is now above;
+  // its quadrature map of 4000 x 4000 cells at rel_tol = 1e-300, measured there at 118 s on two
+  // cores, was estimated at ~20 s: now within 3x of that.
+  CHECK(estimate(pareto_scene(256, 2001)).above({}));
+  const double quadrature_map = estimate_cost(parse_scene_string(quadrature_map_scene(4000, "1e-300"), "cost.toml"), 2).seconds();
+  CHECK(quadrature_map > 118.0 / 3.0);
+  CHECK(quadrature_map < 118.0 * 3.0);
+  // The estimate does not depend on max_steps: a run it would cut short is estimated at its length.
+  const std::string capped = simulate_scene(1e4) + "[simulate.integrator]\nmax_steps = 1000\n";
+  CHECK(estimate(capped).seconds() == Approx(estimate(simulate_scene(1e4)).seconds()));
   // A 4000 x 4000 map with full data: 16e6 rows of about 48 bytes, the ~773 MB the issue
   // measured; by default map.csv holds 20 x 20 of its cells.
   CHECK(estimate(map_scene(4000, true)).bytes() == Approx(773e6).epsilon(0.25));
@@ -155,4 +196,37 @@ TEST_CASE("app cost: a basin map is estimated, within a small factor of its meas
   INFO("measured " << measured << " s per run, estimated " << predicted << " s");
   CHECK(predicted > measured / 8.0);
   CHECK(predicted < measured * 8.0);
+}
+
+
+TEST_CASE("app cost: every section's estimate is within 3x of its measured time at a few sizes", "[app][cost]") {
+  // The constants were measured on the development machine; this one may be faster or slower, so
+  // its speed is measured first in the same process, on a baseline the model has long covered (a
+  // simulated run), and every estimate is scaled by it before it is compared.
+  const Timed baseline = timed(simulate_scene(20000.0));
+  const double speed = baseline.measured / baseline.estimated;
+  INFO("machine: baseline measured " << baseline.measured << " s, estimated " << baseline.estimated << " s");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"optimize nlopt K = 32", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [32]\nevidence_starts = 0\n")},
+      {"optimize nlopt K = 64", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [64]\nevidence_starts = 0\n")},
+      {"optimize ipopt K = 16, 32", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nsolver = \"ipopt\"\nharmonics = [16, 32]\nevidence_starts = 0\n")},
+      {"optimize ipopt gmax K = 48", optimize_scene("objective = \"gmax\"\nnormalisation = \"unit_peak\"\nsolver = \"ipopt\"\nharmonics = [48]\n")},
+      {"optimize evidence 8 starts K = 16", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [16]\nevidence_starts = 8\n")},
+      {"optimize evidence 32 starts K = 16", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [16]\nevidence_starts = 32\n")},
+      {"optimize required_strength K = 8", optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [8]\nbelt_speed_range = [0.02, 0.17]\nbelt_speed_points = 9\nevidence_starts = 0\n")},
+      {"optimize robust K = 8, 6 scenarios", optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [8]\nbelt_speed_range = [0.02, 0.17]\nbelt_speed_points = 9\nevidence_starts = 0\n[optimize.robust]\nlaws = [\"stribeck\", \"decreasing\"]\nv_m = [0.15, 0.2, 0.25]\n")},
+      {"pareto K = 16, 11 points", pareto_scene(16, 11)},
+      {"pareto K = 32, 11 points", pareto_scene(32, 11)},
+      {"floquet 40 runs", floquet_scene(40)},
+      {"floquet 160 runs", floquet_scene(160)},
+      {"quadrature map 200 x 200 at 1e-10", quadrature_map_scene(200, "1e-10")},
+      {"quadrature map 100 x 100 at 1e-300", quadrature_map_scene(100, "1e-300")}};
+  for (const auto& [what, toml] : cases) {
+    const Timed t = timed(toml);
+    const double ratio = t.measured / (t.estimated * speed);
+    INFO(what << ": measured " << t.measured << " s, estimated " << t.estimated << " s x speed " << speed);
+    WARN(what << ": measured / estimated = " << ratio << " (machine speed " << speed << ")");
+    CHECK(ratio > 1.0 / 3.0);
+    CHECK(ratio < 3.0);
+  }
 }

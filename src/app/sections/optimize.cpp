@@ -163,6 +163,53 @@ void optimize_incomplete(const OptimizeOutput& out, const SceneResults&, Notices
   }
 }
 
+/// The time of one evaluation of the scene's objective: the boundary searches of a numerical one.
+double evaluation_seconds(const OptimizeSpec& spec) {
+  using namespace cost_model;
+  const int nodes = spec.window_nodes;
+  switch (spec.options.objective) {
+    case ObjectiveKind::required_strength: return seconds_per_strength_search * static_cast<double>(spec.belt_speeds.size());
+    case ObjectiveKind::window_area: return seconds_per_window_node * nodes * nodes;
+    default: return 0.0;
+  }
+}
+
+/// Whether certify() backs the optimum by evidence starts (no dual LP or front-family bound).
+bool local_certificate(const OptimizerOptions& o) {
+  if (o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak) return false;
+  const ObjectiveKind k = o.objective;
+  const bool moments = k == ObjectiveKind::gmax || k == ObjectiveKind::g2 || k == ObjectiveKind::stribeck_area ||
+                       k == ObjectiveKind::full_quench;
+  return !(moments && o.constraints.normalisation == Normalisation::unit_rms);
+}
+
+void optimize_cost(const OptimizeSpec& spec, const Scene&, const CostContext& ctx, CostEstimate& out) {
+  using namespace cost_model;
+  const double eval = evaluation_seconds(spec);
+  double nominal = 0.0, evidence = 0.0, compare = 0.0, robust = 0.0;
+  OptimizerOptions single = spec.options;  // an evidence start: one local solve from a random point
+  if (single.algorithm == NloptAlgorithm::multistart) single.algorithm = NloptAlgorithm::slsqp;
+  OptimizerOptions other = spec.options;
+  other.solver = spec.options.solver == SolverKind::nlopt ? SolverKind::ipopt : SolverKind::nlopt;
+  const double scenarios = spec.robust ? static_cast<double>(spec.robust->options.scenarios.size()) : 0.0;
+  OptimizerOptions worst_case = spec.options;
+  worst_case.objective = ObjectiveKind::window_area;  // a smooth maximum: nonlinear for Ipopt
+  for (int K : spec.harmonics) {
+    nominal += optimisation_seconds(spec.options, K, eval);
+    if (local_certificate(spec.options)) evidence += spec.certificate.evidence_starts * optimisation_seconds(single, K, eval);
+    if (spec.compare_solver && (spec.compare_max_harmonics == 0 || K <= spec.compare_max_harmonics))
+      compare += optimisation_seconds(other, K, eval);
+    if (spec.robust) robust += spec.robust->options.stages * optimisation_seconds(worst_case, K, eval * scenarios);
+  }
+  const std::string per = count_text(static_cast<double>(spec.harmonics.size())) + " K value(s)";
+  out.parts.push_back({"optimize: " + per, nominal, 0.0, ""});
+  if (evidence > 0.0)
+    out.parts.push_back({"optimize evidence: " + std::to_string(spec.certificate.evidence_starts) + " starts per K", evidence, 0.0, ""});
+  if (compare > 0.0) out.parts.push_back({"optimize compare_solver", compare, 0.0, ""});
+  if (robust > 0.0) out.parts.push_back({"optimize.robust: " + count_text(scenarios) + " scenarios", robust, 0.0, ""});
+  if (spec.verify) convergence_cost("optimize.verify", *spec.verify, 4.0, ctx.threads, out);
+}
+
 }  // namespace
 
 SectionModule optimize_section() {
@@ -189,9 +236,7 @@ SectionModule optimize_section() {
   s.csv_files = optimize_csv;
   s.plot_scripts = optimize_plots;
   s.console = optimize_console;
-  s.cost = [](const OptimizeSpec& spec, const Scene&, const CostContext& ctx, CostEstimate& out) {
-    if (spec.verify) cost_model::convergence_cost("optimize.verify", *spec.verify, 4.0, ctx.threads, out);
-  };
+  s.cost = optimize_cost;
   s.incomplete = optimize_incomplete;
   return make_section(std::move(s));
 }

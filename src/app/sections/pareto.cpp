@@ -1,5 +1,6 @@
 // [pareto]: the (G_max, <G^2>) Pareto front per K, with the exact shapes and the moment
 // objectives' optima marked on it (report_pareto.cpp).
+#include "app/cost_model.hpp"
 #include "app/output_detail.hpp"
 #include "app/scene_sections.hpp"
 
@@ -28,6 +29,37 @@ KeyTable<ParetoSpec> pareto_keys() {
                    checked_by_validation("in (0, 1e6]"))};
 }
 
+/// A front by ε-constraints: the ⟨G²⟩ end (four times the points' starts), the G_max end, and a
+/// multistart per inner point; under unit rms without extra bounds the front is a closed-form
+/// family (moment_front.hpp), nearly free. The moment optima add one optimisation each.
+void pareto_cost(const ParetoSpec& spec, const Scene& scene, const CostContext&, CostEstimate& out) {
+  using namespace cost_model;
+  const OptimizerOptions& base = spec.options.optimizer;
+  const WaveformConstraints& c = base.constraints;
+  const bool family = c.normalisation == Normalisation::unit_rms && !c.slew_rate && !c.coefficient_bound;
+  OptimizerOptions g2 = base;
+  g2.solver = SolverKind::nlopt;
+  g2.objective = ObjectiveKind::g2;
+  g2.algorithm = NloptAlgorithm::multistart;
+  g2.starts = spec.options.starts;
+  const double inner = std::max(0, spec.options.points - 2);
+  const double objectives = scene.friction.law == "stribeck" ? 4.0 : 2.0;
+  double front = 0.0, optima = 0.0;
+  for (int K : spec.harmonics) {
+    if (!family) {
+      OptimizerOptions left = g2;
+      left.starts = 4 * spec.options.starts;
+      front += optimisation_seconds(left, K, 0.0) + inner * optimisation_seconds(g2, K, 0.0) + solve_seconds(base, K, 0.0);
+    }
+    OptimizerOptions o = base;
+    if (c.normalisation == Normalisation::unit_peak) o.algorithm = NloptAlgorithm::multistart;  // all but gmax
+    if (spec.optima) optima += objectives * optimisation_seconds(o, K, 0.0);
+  }
+  const std::string Ks = count_text(static_cast<double>(spec.harmonics.size())) + " K value(s)";
+  if (front > 0.0) out.parts.push_back({"pareto: " + Ks + " x " + std::to_string(spec.options.points) + " points", front, 0.0, ""});
+  if (optima > 0.0) out.parts.push_back({"pareto optima: " + Ks, optima, 0.0, ""});
+}
+
 }  // namespace
 
 SectionModule pareto_section() {
@@ -50,6 +82,7 @@ SectionModule pareto_section() {
   };
   s.plot_scripts = [](const ParetoOutput&, const SceneResults& r, std::vector<PlotScript>& scripts) { pareto_plot_scripts(r, scripts); };
   s.console = [](const ParetoOutput&, const SceneResults& r) { return pareto_console(r); };
+  s.cost = pareto_cost;
   return make_section(std::move(s));
 }
 

@@ -129,6 +129,20 @@ void simulate_check(const Section& s, SimulateSpec& spec) {
   spec.initial = SimInitial::given;
 }
 
+/// An orbit search per run, and per stability edge of a D_T sweep about log2(spacing / tol)
+/// searches more (two edges assumed: the common stable-unstable-stable pattern).
+void floquet_cost(const SimulateSpec& s, double runs, const CostContext& ctx, CostEstimate& out) {
+  using namespace cost_model;
+  double searches = runs;
+  const std::size_t amplitudes = s.tangential ? s.tangential->D_T.size() : 1;
+  if (amplitudes > 1 && s.floquet.bisection_tol > 0.0) {
+    const double spacing = (s.tangential->D_T.back() - s.tangential->D_T.front()) / static_cast<double>(amplitudes - 1);
+    searches += 2.0 * runs / static_cast<double>(amplitudes) * std::max(1.0, std::log2(std::abs(spacing) / s.floquet.bisection_tol));
+  }
+  const double seconds = searches * seconds_per_floquet_search * tolerance_factor(s.integrator);
+  out.parts.push_back({"simulate floquet: ~" + count_text(searches) + " orbit searches", seconds / std::min<double>(ctx.threads, runs), 0.0, ""});
+}
+
 void simulate_cost(const SimulateSpec& s, const Scene& scene, const CostContext& ctx, CostEstimate& out) {
   using namespace cost_model;
   const double R_T = s.tangential ? s.tangential->R_T : 0.0;
@@ -143,7 +157,7 @@ void simulate_cost(const SimulateSpec& s, const Scene& scene, const CostContext&
                            " steps",
                        steps * (observed ? seconds_per_step : seconds_per_bare_step) / std::min<double>(ctx.threads, runs), 0.0, ""});
   const double row = bytes_per_label + 6 * bytes_per_number + 2;
-  const double t_reached = reached_time(s.t_end, R_T, s.integrator);
+  const double t_reached = s.t_end;
   if (s.outputs.series) {
     const double per_run = std::max(0.0, t_reached - s.outputs.series_from) / s.outputs.series_interval;
     // reduced: the (at most 6) panel runs, each decimated (output_detail.hpp)
@@ -158,6 +172,7 @@ void simulate_cost(const SimulateSpec& s, const Scene& scene, const CostContext&
   };
   if (s.outputs.poincare) section("poincare.csv", s.outputs.poincare_from);
   if (s.outputs.envelope) section("envelope.csv", 0.0);
+  if (s.outputs.floquet) floquet_cost(s, runs, ctx, out);
 }
 
 }  // namespace
