@@ -14,6 +14,7 @@ StribeckThresholds stribeck_thresholds(const StribeckLaw& law, const Waveform& w
   t.v2 = radicand > 0.0 ? law.v_m() * std::sqrt(radicand) : 0.0;                          // (36)
   t.aL = t.v2 / std::sqrt(w.G_max() * w.G_max() + w.mean_G2());                          // (37)
   t.v1 = t.aL * w.G_max();
+  t.condition_32 = stribeck_condition_32(law, w, s, t.aL, HUGE_VAL);
   return t;
 }
 

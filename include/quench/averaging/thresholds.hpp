@@ -5,6 +5,7 @@
 #include <string>
 
 #include "quench/averaging/stability.hpp"
+#include "quench/averaging/stribeck_band.hpp"
 
 namespace quench {
 
@@ -14,10 +15,15 @@ struct StribeckThresholds {
   double v2 = 0.0;   ///< v_2^S (36): undithered sliding unstable for 0 < v0 < v_2^S
   double aL = 0.0;   ///< a_T^L (37): every belt speed stable for a_T > a_T^L
   double v1 = 0.0;   ///< v_1^S = a_T^L G_max: the belt speed that needs the largest a_T
+  /// (32) checked for a_T ≥ a_T^L, what aL and v1 rely on (v2 is undithered and needs no check).
+  /// When it fails, sliding is unstable somewhere below a_T G_max beyond a_T^L: aL and v1 are not
+  /// the thresholds, and numerical_thresholds gives them.
+  StribeckBandCheck condition_32;
 };
 StribeckThresholds stribeck_thresholds(const StribeckLaw& law, const Waveform& waveform, const SystemParams& system);
 /// Upper boundary (35) of the Stribeck unstable band at a_T (NaN-free: returns nullopt when the
-/// radicand is negative, i.e. no band).
+/// radicand is negative, i.e. no band). The band is the whole unstable set at a_T only while
+/// stribeck_condition_32(law, waveform, system, a_T, a_T).holds().
 std::optional<double> stribeck_upper_boundary(const StribeckLaw& law, const Waveform& waveform,
                                               const SystemParams& system, double a_T);
 
