@@ -77,6 +77,11 @@ nlohmann::json moments_json(const WaveformMoments& m) {
           {"rms", json_number(m.rms)}};
 }
 
+nlohmann::json condition_32_json(const StribeckBandCheck& c) {
+  return {{"holds", c.holds()}, {"min_D", json_number(c.min_D)}, {"a_T", json_number(c.a_T)}, {"v0", json_number(c.v)},
+          {"g_tau1", json_number(c.g_tau)}};
+}
+
 void put_maybe(nlohmann::json& j, const std::string& key, const MaybeValue& m) {
   if (m.value) {
     j[key] = json_number(*m.value);

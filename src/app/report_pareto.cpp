@@ -97,6 +97,8 @@ json pareto_json(const ParetoOutput& o) {
                       {"at_gmax_end", json_number(p.at_gmax_end)},
                       {"at_g2_end", json_number(p.at_g2_end)},
                       {"b", json_numbers(run.result.b)}});
+    // only when (32) fails, so the results of optima that satisfy it keep their bytes
+    if (const auto& c = run.result.condition_32; c && !c->holds()) optima.back()["condition_32"] = condition_32_json(*c);
   }
   for (const auto& s : o.shapes) shapes.push_back(mark_json(s));
   for (const auto& l : o.limits) limits.push_back(mark_json(l));

@@ -175,6 +175,8 @@ std::size_t label_width(const SceneResults& results);
 /// [lo, hi] and a waveform's moments as result.json shows them.
 nlohmann::json json_range(const Range& r);
 nlohmann::json moments_json(const WaveformMoments& m);
+/// A failed (32) check: holds = false, the least D and where (a_T, v0, g(tau1)).
+nlohmann::json condition_32_json(const StribeckBandCheck& c);
 /// A value or its absence: key = number, or key = null with key_reason.
 void put_maybe(nlohmann::json& j, const std::string& key, const MaybeValue& m);
 /// The scene's title, or its name when it has none (plot titles).

@@ -33,6 +33,7 @@ class BandDamping {
     BandPoint p;
     p.g = w_.g_half(tau);
     p.G = w_.H(tau) - w_.G_max();
+    if (std::abs(p.G) <= 1e-14 * w_.G_max()) p.G = 0.0;  // rounding of H at τ = π/2, where G = 0 by symmetry
     const double c = 2.0 * law_.mu_s() / (pi * p.g);
     p.a_T = hi_;
     if (!(p.g > 0.0) || !std::isfinite(c)) return p;  // the jump term is unbounded: no instability here
@@ -90,7 +91,7 @@ StribeckBandCheck stribeck_condition_32(const StribeckLaw& law, const Waveform& 
   out.tau = best.t;
   out.a_T = p.a_T;
   out.g_tau = p.g;
-  out.v = std::isinf(p.a_T) ? HUGE_VAL : -p.a_T * p.G;
+  out.v = std::isinf(p.a_T) ? HUGE_VAL : std::max(0.0, -p.a_T * p.G);  // G ≤ 0 on [0, π/2]; no -0
   out.evaluations = damping.evaluations;
   return out;
 }

@@ -75,10 +75,28 @@ class G2Objective final : public MomentObjective {
 
 // A = v2² atan(√m/G)/(2√m): ∂A/∂G = −v2²/(2(G² + m)),
 // ∂A/∂m = (v2²/(4m)) [ G/(G² + m) − atan(√m/G)/√m ].
-class StribeckAreaObjective final : public MomentObjective {
+// The Stribeck closed forms need (32) positive; the base holds the law for that check.
+class StribeckMomentObjective : public MomentObjective {
  public:
-  explicit StribeckAreaObjective(double v2) : v2sq_(v2 * v2) {}
+  StribeckMomentObjective(const StribeckLaw& law, const SystemParams& system) : law_(&law), system_(system) {}
+
+ protected:
+  StribeckBandCheck check(const Waveform& w, double a_T_lo) const {
+    return stribeck_condition_32(*law_, w, system_, a_T_lo, HUGE_VAL);
+  }
+
+ private:
+  const StribeckLaw* law_;
+  SystemParams system_;
+};
+
+class StribeckAreaObjective final : public StribeckMomentObjective {
+ public:
+  StribeckAreaObjective(const StribeckLaw& law, const SystemParams& system, double v2)
+      : StribeckMomentObjective(law, system), v2sq_(v2 * v2) {}
   ObjectiveKind kind() const override { return ObjectiveKind::stribeck_area; }
+  // The area counts the band above a_T G_max at every a_T: (32) must hold for all a_T > 0.
+  std::optional<StribeckBandCheck> closed_form_condition(const Waveform& w) const override { return check(w, 0.0); }
   double phi(double G, double m, double& dG, double& dm) const override {
     const double s = std::sqrt(std::max(m, 1e-300));
     const double at = std::atan2(s, G);  // atan(√m/G) for G > 0, continuous through G ≤ 0
@@ -93,10 +111,15 @@ class StribeckAreaObjective final : public MomentObjective {
 };
 
 // a_T^L = v2 / √(G² + m).
-class FullQuenchObjective final : public MomentObjective {
+class FullQuenchObjective final : public StribeckMomentObjective {
  public:
-  explicit FullQuenchObjective(double v2) : v2_(v2) {}
+  FullQuenchObjective(const StribeckLaw& law, const SystemParams& system, double v2)
+      : StribeckMomentObjective(law, system), v2_(v2) {}
   ObjectiveKind kind() const override { return ObjectiveKind::full_quench; }
+  // a_T^L is the least strength beyond which all is stable: (32) must hold for a_T ≥ a_T^L.
+  std::optional<StribeckBandCheck> closed_form_condition(const Waveform& w) const override {
+    return check(w, v2_ / std::sqrt(w.G_max() * w.G_max() + w.mean_G2()));
+  }
   double phi(double G, double m, double& dG, double& dm) const override {
     const double r = G * G + m;
     const double p = v2_ / (r * std::sqrt(r));
@@ -109,9 +132,14 @@ class FullQuenchObjective final : public MomentObjective {
   double v2_;
 };
 
-double stribeck_v2(const ObjectiveContext& c, const char* objective) {
+const StribeckLaw& stribeck_law(const ObjectiveContext& c, const char* objective) {
   const auto* law = dynamic_cast<const StribeckLaw*>(c.law);
   require(law != nullptr, "friction.law", std::string(objective) + " is defined for the Stribeck law (35)-(37)");
+  return *law;
+}
+
+double stribeck_v2(const ObjectiveContext& c, const char* objective) {
+  const StribeckLaw* law = &stribeck_law(c, objective);
   const double v2 = stribeck_thresholds(*law, Waveform::sine(), c.system).v2;  // v2 does not depend on g
   if (v2 > 0.0) return v2;
   // Name the cause: a flat law has no velocity weakening at all; otherwise damping outweighs it.
@@ -147,8 +175,14 @@ std::unique_ptr<Objective> make_objective(ObjectiveKind kind, const ObjectiveCon
   switch (kind) {
     case ObjectiveKind::gmax: return std::make_unique<GmaxObjective>();
     case ObjectiveKind::g2: return std::make_unique<G2Objective>();
-    case ObjectiveKind::stribeck_area: return std::make_unique<StribeckAreaObjective>(stribeck_v2(context, "stribeck_area"));
-    case ObjectiveKind::full_quench: return std::make_unique<FullQuenchObjective>(stribeck_v2(context, "full_quench"));
+    case ObjectiveKind::stribeck_area: {
+      const double v2 = stribeck_v2(context, "stribeck_area");
+      return std::make_unique<StribeckAreaObjective>(stribeck_law(context, "stribeck_area"), context.system, v2);
+    }
+    case ObjectiveKind::full_quench: {
+      const double v2 = stribeck_v2(context, "full_quench");
+      return std::make_unique<FullQuenchObjective>(stribeck_law(context, "full_quench"), context.system, v2);
+    }
     case ObjectiveKind::required_strength: return detail::make_required_strength(context);
     case ObjectiveKind::window_area: return detail::make_window_area(context);
   }

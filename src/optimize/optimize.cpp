@@ -409,6 +409,7 @@ OptimizationResult optimize_waveform(const OptimizerOptions& o, const Objective&
   result.b = x;
   result.objective = objective.reported(objective.evaluate(x, {}));
   result.moments = Waveform::fourier(x).moments();
+  result.condition_32 = objective.closed_form_condition(Waveform::fourier(x));
   set_termination(o, e, worst, s);
   s.seconds = seconds_since(t0);
   return result;

@@ -123,6 +123,8 @@ void bind_optimize(py::module_& m) {
                .def_property_readonly("b", [](const R& x) { return to_array(x.b); }, "b_1, b_3, ... (empty if no point)")
                .def_readonly("objective", &R::objective, "reported (natural-sign) value at b")
                .def_readonly("moments", &R::moments, "WaveformMoments of the waveform b describes")
+               .def_readonly("condition_32", &R::condition_32,
+                             "StribeckBandCheck of the closed form (stribeck_area, full_quench) at b, else None")
                .def_readonly("summary", &R::summary, "OptimizerSummary")
                .def("optimal", &R::optimal, "summary.termination == 'converged'");
   with_repr(r);

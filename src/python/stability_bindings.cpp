@@ -89,11 +89,30 @@ void bind_stability(py::module_& m) {
       .def("system", &S::system, "SystemParams")
       .def("options", &S::options, "StabilityOptions");
 
+  // --- stribeck_band.hpp ---
+  using B = StribeckBandCheck;
+  auto sb = py::class_<B>(m, "StribeckBandCheck", "The least D below a_T G_max ((32) positive when it is > 0), and where.")
+                .def_readonly("min_D", &B::min_D, "least D over the sign-changing region")
+                .def_readonly("a_T", &B::a_T, "where: dither strength")
+                .def_readonly("tau", &B::tau, "sign change tau1 in [0, pi/2]")
+                .def_readonly("v", &B::v, "belt speed v0 = -a_T G(tau1)")
+                .def_readonly("g_tau", &B::g_tau, "g(tau1)")
+                .def_readonly("a_T_lo", &B::a_T_lo, "range checked: lower end")
+                .def_readonly("a_T_hi", &B::a_T_hi, "range checked: upper end (may be inf)")
+                .def_readonly("evaluations", &B::evaluations, "evaluations of g and G")
+                .def("holds", &B::holds, "min_D > 0: the Stribeck closed forms hold over the range");
+  with_repr(sb);
+  m.def("stribeck_condition_32", &stribeck_condition_32, py::arg("law"), py::arg("waveform"), py::arg("system"),
+        py::arg("a_T_lo"), py::arg("a_T_hi"),
+        "Checks the paper's (32): least D for 0 <= v0 < a_T G_max over a_T_lo <= a_T <= a_T_hi (a_T_hi may be inf).");
+
   // --- thresholds.hpp ---
   auto st = py::class_<StribeckThresholds>(m, "StribeckThresholds", "Closed forms of the Stribeck case (35)-(37).")
                 .def_readonly("v2", &StribeckThresholds::v2, "v_2^S (36): undithered sliding unstable for 0 < v0 < v_2^S")
                 .def_readonly("aL", &StribeckThresholds::aL, "a_T^L (37): every belt speed stable for a_T > a_T^L")
-                .def_readonly("v1", &StribeckThresholds::v1, "v_1^S = a_T^L G_max");
+                .def_readonly("v1", &StribeckThresholds::v1, "v_1^S = a_T^L G_max")
+                .def_readonly("condition_32", &StribeckThresholds::condition_32,
+                              "StribeckBandCheck for a_T >= a_T^L: aL and v1 hold only when it holds()");
   with_repr(st);
   m.def("stribeck_thresholds", &stribeck_thresholds, py::arg("law"), py::arg("waveform"), py::arg("system"),
         "v_2^S, a_T^L and v_1^S in closed form (35)-(37), valid when the band |v0| < a_T G_max is stable.");

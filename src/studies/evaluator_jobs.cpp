@@ -113,6 +113,7 @@ ThresholdsOutput run_thresholds(const Scene& scene, const ThresholdsSpec& spec, 
       t.v2S = maybe(c.v2, why);
       t.aL = maybe(c.aL, why);
       t.v1S = maybe(c.v1, why);
+      t.condition_32 = c.condition_32;
     } else if (const auto* d = dynamic_cast<const DecreasingLaw*>(built.law.get())) {
       t.closed_form_law = "decreasing";
       t.v2D = maybe(decreasing_v2(*d, scene.system),

@@ -277,3 +277,31 @@ TEST_CASE("app: an infeasible slew bound gives the same verdict and reason at ev
   CHECK(ok.optimize->rows.front().primary.optimal());
   CHECK(ok.notices.complete());
 }
+
+TEST_CASE("app: an optimum that breaks (32) is INCOMPLETE, and one that keeps it is not", "[app][optimize][condition_32]") {
+  TempDir dir;
+  // K = 1 at unit peak is the sine. With mu_m = 0 (a1 = -3, a3 = 25) its least D below a_T G_max
+  // is 0.01 + 0.8/(pi a) - 3 + 37.5 a^2 at a^3 = 0.8/(75 pi): -0.449 (by hand, v0 = 0).
+  const std::string scene = "[friction]\nlaw = \"stribeck\"\nmu_s = 0.4\nmu_m = 0.0\nv_m = 0.2\n"
+                            "[optimize]\nobjective = \"stribeck_area\"\nharmonics = 1\n";
+  const SceneResults r = scene_file.run(dir, scene);
+  REQUIRE(r.optimize.has_value());
+  const auto& c = r.optimize->rows.at(0).primary.result.condition_32;
+  REQUIRE(c.has_value());
+  CHECK(c->min_D == Approx(-0.449).margin(1e-3));
+  CHECK(c->v == Approx(0.0).margin(1e-12));
+  CHECK(results_json(r)["outputs"]["optimize"]["runs"][0]["result"]["condition_32"]["holds"] == false);
+  REQUIRE_FALSE(r.notices.complete());
+  const auto it = std::find_if(r.notices.incomplete.begin(), r.notices.incomplete.end(),
+                               [](const Notice& n) { return n.key == "optimize.objective"; });
+  REQUIRE(it != r.notices.incomplete.end());
+  CHECK_THAT(it->message, Catch::Contains("breaks (32)") && Catch::Contains("at a_T = ") && Catch::Contains("stribeck_area"));
+
+  // the paper's mu_m = 0.29: the sine keeps (32) (least D 0.8377), no notice and no field
+  const SceneResults ok = scene_file.run(dir, "[optimize]\nobjective = \"stribeck_area\"\nharmonics = 1\n");
+  REQUIRE(ok.optimize->rows.at(0).primary.result.condition_32.has_value());
+  CHECK(ok.optimize->rows.at(0).primary.result.condition_32->holds());
+  CHECK_FALSE(results_json(ok)["outputs"]["optimize"]["runs"][0]["result"].contains("condition_32"));
+  CHECK(std::none_of(ok.notices.incomplete.begin(), ok.notices.incomplete.end(),
+                     [](const Notice& n) { return n.key == "optimize.objective"; }));
+}

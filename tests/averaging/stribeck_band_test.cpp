@@ -8,6 +8,7 @@
 #include "quench/averaging/stribeck_band.hpp"
 #include "quench/averaging/thresholds.hpp"
 #include "paper_system.hpp"
+#include "spiky_waveform.hpp"
 
 using namespace quench;
 using std::numbers::pi;
@@ -47,16 +48,8 @@ GridMin brute_band_min(const Waveform& w, double a_lo, double a_hi) {
   return best;
 }
 
-/// sin^p t (p odd) as its odd-harmonic series: sin^p t = 2^{1−p} Σ_k (−1)^{(p−1)/2−k} C(p,k) sin((p−2k)t).
 Waveform sine_power(int p) {
-  std::vector<double> b(static_cast<std::size_t>((p + 1) / 2), 0.0);
-  double binom = 1.0;  // C(p, k)
-  for (int k = 0; k <= (p - 1) / 2; ++k) {
-    const double sign = (((p - 1) / 2 - k) % 2 == 0) ? 1.0 : -1.0;
-    b[static_cast<std::size_t>((p - 2 * k - 1) / 2)] = sign * binom * std::pow(2.0, 1 - p);
-    binom = binom * (p - k) / (k + 1);
-  }
-  return Waveform::fourier(b).normalised(Normalisation::unit_rms);
+  return Waveform::fourier(test::sine_power_coefficients(p)).normalised(Normalisation::unit_rms);
 }
 
 }  // namespace

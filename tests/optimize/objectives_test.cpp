@@ -4,7 +4,9 @@
 #include <numbers>
 
 #include "paper_system.hpp"
+#include "spiky_waveform.hpp"
 #include "quench/optimize/objectives.hpp"
+#include "quench/optimize/optimize.hpp"
 #include "quench/averaging/thresholds.hpp"
 #include "tolerances.hpp"
 
@@ -143,4 +145,34 @@ TEST_CASE("objectives: a Stribeck system without an unstable band names the caus
     CHECK(std::string(e.key()) == "system.zeta");
     CHECK_THAT(e.what(), Catch::Contains("4 zeta v_m = 0.4 >= 3 F (mu_s - mu_m) = 0.33"));
   }
+}
+
+TEST_CASE("stribeck_area and full_quench check (32) over the a_T their closed forms cover", "[objectives][condition_32]") {
+  const ObjectiveContext c = stribeck_context();
+  const auto area = make_objective(ObjectiveKind::stribeck_area, c);
+  const auto fq = make_objective(ObjectiveKind::full_quench, c);
+  CHECK_FALSE(make_objective(ObjectiveKind::gmax, c)->closed_form_condition(Waveform::square()).has_value());
+  CHECK_FALSE(make_objective(ObjectiveKind::required_strength, c)->closed_form_condition(Waveform::square()).has_value());
+  // The square wave keeps (32) at every a_T (least D 1.135887 at a_T = 0.1958, v0 = 0, by hand).
+  REQUIRE(area->closed_form_condition(Waveform::square()).has_value());
+  CHECK(area->closed_form_condition(Waveform::square())->min_D == Approx(1.135887).margin(1e-6));
+  CHECK(fq->closed_form_condition(Waveform::square())->holds());
+  // Unit-rms sin^81 t: least D over a_T > 0 is -0.271909 at a_T = 0.1760; over a_T >= a_T^L =
+  // 0.25849 it is -0.177873 at a_T^L (both at v0 = 0; an independent numpy scan of the series).
+  const Waveform spike = Waveform::fourier(test::sine_power_coefficients(81)).normalised(Normalisation::unit_rms);
+  const auto a = area->closed_form_condition(spike);
+  const auto q = fq->closed_form_condition(spike);
+  REQUIRE(a.has_value());
+  REQUIRE(q.has_value());
+  CHECK(a->min_D == Approx(-0.271909).margin(1e-6));
+  CHECK(a->a_T == Approx(0.17596).margin(1e-5));
+  CHECK(q->min_D == Approx(-0.177873).margin(1e-6));
+  CHECK(q->a_T == Approx(stribeck_thresholds(test::stribeck, spike, test::paper).aL).epsilon(1e-15));
+  // optimize_waveform records the check at its result
+  OptimizerOptions o;
+  o.objective = ObjectiveKind::stribeck_area;
+  o.harmonics = 1;
+  const OptimizationResult r = optimize_waveform(o, c);
+  REQUIRE(r.condition_32.has_value());
+  CHECK(r.condition_32->min_D == Approx(0.837657).margin(1e-6));  // the sine (tests/averaging/stribeck_band_test.cpp)
 }

@@ -1,5 +1,7 @@
 """Stability of steady sliding: thresholds against closed forms (tests/averaging/stability_test.cpp,
 tests/averaging/thresholds_test.cpp) and the Fig. 9a interval's exact end."""
+import math
+
 import numpy as np
 import pytest
 
@@ -32,6 +34,22 @@ def test_undithered_stribeck_boundary_v2S():
     expected = np.sqrt((-2 * SYSTEM.zeta / SYSTEM.F - a1) / (3 * a3))
     th = quench.stribeck_thresholds(law, quench.Waveform.square(), SYSTEM)
     assert th.v2 == pytest.approx(expected, rel=BOUNDARY_REL)
+
+
+def test_condition_32_holds_for_the_square_and_fails_for_a_narrow_peak():
+    # Square: least D below a_T G_max is at v0 = 0 and a_T^3 = mu_s/(3 pi a3 <G^2>), 1.135887 by
+    # hand (tests/averaging/stribeck_band_test.cpp); sin^81 t at unit rms fails, -0.119448 at a_T = 0.1.
+    law = quench.StribeckLaw(MU_S, MU_M, V_M)
+    sq = quench.stribeck_condition_32(law, quench.Waveform.square(), SYSTEM, 0.0, float("inf"))
+    assert sq.holds() and sq.min_D == pytest.approx(1.135887, abs=1e-6)
+    assert quench.stribeck_thresholds(law, quench.Waveform.square(), SYSTEM).condition_32.holds()
+    p = 81
+    b = [0.0] * ((p + 1) // 2)
+    for k in range((p + 1) // 2):
+        b[(p - 2 * k - 1) // 2] = 2.0 ** (1 - p) * (-1) ** ((p - 1) // 2 - k) * math.comb(p, k)
+    spike = quench.Waveform.fourier(b).normalised("unit_rms")
+    c = quench.stribeck_condition_32(law, spike, SYSTEM, 0.1, 0.1)
+    assert not c.holds() and c.min_D == pytest.approx(-0.119448, abs=1e-6) and c.v == 0.0
 
 
 def test_fig9a_triangle_interval_ends_on_the_lower_boundary():

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "quench/averaging/stability.hpp"
+#include "quench/averaging/stribeck_band.hpp"
 
 namespace quench {
 
@@ -64,6 +65,12 @@ class Objective {
   virtual bool linear() const { return false; }
   /// The reported value for any waveform (exact shapes included), for comparison tables.
   virtual double reported_for(const Waveform& w) const = 0;
+  /// The condition its closed form needs, checked for w (stribeck_area: (32) for every a_T > 0;
+  /// full_quench: for a_T ≥ a_T^L of w); empty for objectives that assume none.
+  virtual std::optional<StribeckBandCheck> closed_form_condition(const Waveform& w) const {
+    (void)w;
+    return std::nullopt;
+  }
   /// The reported value as a function of (G_max, ⟨G²⟩) alone, for the moment objectives (gmax,
   /// g2, stribeck_area, full_quench); empty for the others.
   virtual std::optional<double> reported_for_moments(double G_max, double mean_G2) const {

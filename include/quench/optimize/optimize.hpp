@@ -121,6 +121,9 @@ struct OptimizationResult {
   std::vector<double> b;       ///< b_1, b_3, … of the result (empty if no point was produced)
   double objective = 0.0;      ///< reported (natural-sign) value at b
   WaveformMoments moments{};   ///< of the waveform b describes
+  /// The objective's closed-form condition checked at the result (stribeck_area, full_quench:
+  /// (32), Objective::closed_form_condition); when it fails the value is not the physical figure.
+  std::optional<StribeckBandCheck> condition_32;
   OptimizerSummary summary;
   bool optimal() const { return summary.termination == Termination::converged; }
 };

@@ -75,6 +75,9 @@ struct WaveformThresholds {
   // closed forms (law-specific; absent entries carry reasons)
   std::string closed_form_law;  ///< "stribeck", "decreasing" or "" (none for this law)
   MaybeValue v2S, aL, v1S;      ///< Stribeck (36), (37), v_1^S
+  /// Stribeck: (32) for a_T ≥ a_T^L (StribeckThresholds::condition_32); when it fails, aL and v1S
+  /// are not the thresholds and the numerical ones are to be trusted.
+  std::optional<StribeckBandCheck> condition_32;
   MaybeValue v2D;               ///< decreasing (45)
   // numerical, from D by the general machinery
   MaybeValue v_upper_undithered, a_full_quench, v_nose;

@@ -150,12 +150,17 @@ std::string not_optimal_text(const OptimizeRun& run) {
   return std::string(to_string(s.termination)) + ": " + s.message;
 }
 
-void optimize_incomplete(const OptimizeOutput& out, const SceneResults&, Notices& notices) {
+void optimize_incomplete(const OptimizeOutput& out, const SceneResults& r, Notices& notices) {
   if (out.verify) convergence_incomplete(*out.verify, "optimize.verify", notices);
   for (const auto& row : out.rows) {
     const std::string K = "K = " + std::to_string(row.harmonics) + " (";
     if (!row.primary.optimal())
       notices.mark_incomplete("optimize", K + std::string(to_string(row.primary.solver)) + "): " + not_optimal_text(row.primary));
+    if (const auto& c = row.primary.result.condition_32; c && !c->holds())
+      notices.mark_incomplete("optimize.objective", K + std::string(to_string(row.primary.solver)) + "): the optimum breaks (32): " +
+                                                        condition_32_failure_text(*c) + " below a_T G_max, so its " +
+                                                        std::string(to_string(r.scene.optimize->options.objective)) +
+                                                        " closed form is not its unstable region's figure");
     // the comparison only checks the primary run: its failure leaves the answer standing
     if (row.other && !row.other->optimal())
       notices.warn("optimize.compare_solver",

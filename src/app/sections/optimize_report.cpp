@@ -55,7 +55,7 @@ json certificate_json(const Certificate& c) {
 
 json run_json(const OptimizeRun& run) {
   const OptimizationResult& r = run.result;
-  return {{"solver", std::string(to_string(run.solver))},
+  json j{{"solver", std::string(to_string(run.solver))},
           {"optimal", run.optimal()},
           {"worse_than_sine", run.worse_than_sine},
           {"below_unit_peak", run.below_unit_peak},
@@ -70,6 +70,9 @@ json run_json(const OptimizeRun& run) {
           {"gap", run.certificate.gap ? json_number(*run.certificate.gap) : json(nullptr)},
           {"certificate_detail", certificate_json(run.certificate)},
           {"summary", summary_json(r.summary)}};
+  // only when (32) fails, so the results of optima that satisfy it keep their bytes
+  if (r.condition_32 && !r.condition_32->holds()) j["condition_32"] = condition_32_json(*r.condition_32);
+  return j;
 }
 
 json optimize_json(const OptimizeOutput& o) {

@@ -28,6 +28,15 @@ KeyTable<ParetoSpec> pareto_keys() {
                    checked_by_validation("in (0, 1e6]"))};
 }
 
+/// A stribeck_area or full_quench optimum whose closed form does not hold ((32) fails).
+void pareto_incomplete(const ParetoOutput& out, const SceneResults&, Notices& notices) {
+  for (const auto& p : out.optima)
+    if (const auto& c = p.run.result.condition_32; c && !c->holds())
+      notices.mark_incomplete("pareto.optima", std::string(to_string(p.objective)) + " at K = " + std::to_string(p.harmonics) +
+                                                   ": the optimum breaks (32): " + condition_32_failure_text(*c) +
+                                                   " below a_T G_max, so its closed form is not its unstable region's figure");
+}
+
 }  // namespace
 
 SectionModule pareto_section() {
@@ -50,6 +59,7 @@ SectionModule pareto_section() {
   };
   s.plot_scripts = [](const ParetoOutput&, const SceneResults& r, std::vector<PlotScript>& scripts) { pareto_plot_scripts(r, scripts); };
   s.console = [](const ParetoOutput&, const SceneResults& r) { return pareto_console(r); };
+  s.incomplete = pareto_incomplete;
   return make_section(std::move(s));
 }
 
