@@ -60,6 +60,15 @@ void pareto_cost(const ParetoSpec& spec, const Scene& scene, const CostContext&,
   if (optima > 0.0) out.parts.push_back({"pareto optima: " + Ks, optima, 0.0, ""});
 }
 
+/// A stribeck_area or full_quench optimum whose closed form does not hold ((32) fails).
+void pareto_incomplete(const ParetoOutput& out, const SceneResults&, Notices& notices) {
+  for (const auto& p : out.optima)
+    if (const auto& c = p.run.result.condition_32; c && !c->holds())
+      notices.mark_incomplete("pareto.optima", std::string(to_string(p.objective)) + " at K = " + std::to_string(p.harmonics) +
+                                                   ": the optimum breaks (32): " + condition_32_failure_text(*c) +
+                                                   " below a_T G_max, so its closed form is not its unstable region's figure");
+}
+
 }  // namespace
 
 SectionModule pareto_section() {
@@ -83,6 +92,7 @@ SectionModule pareto_section() {
   s.plot_scripts = [](const ParetoOutput&, const SceneResults& r, std::vector<PlotScript>& scripts) { pareto_plot_scripts(r, scripts); };
   s.console = [](const ParetoOutput&, const SceneResults& r) { return pareto_console(r); };
   s.cost = pareto_cost;
+  s.incomplete = pareto_incomplete;
   return make_section(std::move(s));
 }
 
