@@ -54,7 +54,7 @@ Scene parse_scene_string(const std::string& text, const std::filesystem::path& f
   for (const auto& t : input_tables()) sections.push_back(t.name);
   for (const auto& m : section_modules()) sections.push_back(m.name);
   for (auto&& [k, v] : root) {
-    const std::string name(k.str());
+    const std::string name = key_text(k.str());
     scene.lines[name] = line_of(k.source());
     if (std::find(sections.begin(), sections.end(), name) == sections.end())
       throw SceneError(scene.where(name), name, unknown_name_message("section", name, sections));

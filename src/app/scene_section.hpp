@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -33,6 +34,10 @@ inline std::string type_name(const toml::node& n) {
   }
 }
 
+/// A key as a scene spells it: TOML allows the empty key `""`, which an error must still name
+/// (SceneError reads an empty key as "no key" and would print none).
+inline std::string key_text(std::string_view k) { return k.empty() ? std::string("\"\"") : std::string(k); }
+
 inline int line_of(const toml::source_region& r) { return static_cast<int>(r.begin.line); }
 
 inline std::string value_text(const toml::node& n) {
@@ -51,7 +56,7 @@ class Section {
     for (auto&& [k, v] : table_) scene_.lines[key(std::string(k.str()))] = line_of(k.source());
   }
 
-  std::string key(const std::string& k) const { return path_ + "." + k; }
+  std::string key(const std::string& k) const { return path_ + "." + key_text(k); }
 
   [[noreturn]] void fail(const std::string& k, const std::string& problem) const {
     throw SceneError(scene_.where(key(k)), key(k), problem);
@@ -59,7 +64,7 @@ class Section {
 
   void allow(const std::vector<std::string>& valid) const {
     for (auto&& [k, v] : table_) {
-      const std::string name(k.str());
+      const std::string name = key_text(k.str());
       if (std::find(valid.begin(), valid.end(), name) == valid.end())
         fail(name, unknown_name_message("key", name, valid));
     }

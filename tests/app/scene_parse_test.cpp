@@ -110,6 +110,13 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
     CHECK_THAT(msg, Catch::StartsWith(f + ":6: key 'mapp'"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'map'?"));
   }
+  SECTION("the empty key \"\" (legal TOML) is named as the scene spells it") {
+    // SceneError takes an empty key for "no key": the message would name none
+    const auto top = scene_parse_error(dir, sine_and_table + "[\"\"]\n");
+    CHECK_THAT(top, Catch::StartsWith(f + ":5: key '\"\"': unknown section '\"\"'"));
+    const auto inner = scene_parse_error(dir, "[system]\n\"\" = 1\n" + sine_and_table);
+    CHECK_THAT(inner, Catch::StartsWith(f + ":2: key 'system.\"\"': unknown key '\"\"'"));
+  }
   SECTION("unknown law parameter") {
     const auto msg = scene_parse_error(dir, "[friction]\nlaw = \"decreasing\"\nvm = 0.2\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'friction.vm'"));
