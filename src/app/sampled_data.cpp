@@ -50,8 +50,12 @@ struct Row {
   std::vector<std::string> fields;
 };
 
-// Content rows: blank and '#' lines skipped.
+// Content rows: blank and '#' lines skipped. Only a regular file: a device or a pipe
+// (/dev/zero, a FIFO) may never end, and reading one held `quench check` for minutes.
 std::vector<Row> content_rows(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path.string() + ": not a regular file (a directory, device or pipe); give a data file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open data file");
   std::vector<Row> rows;

@@ -126,3 +126,15 @@ TEST_CASE("app: symmetrize = true on half-period samples says which pairs it ave
              Catch::Contains("by up to 0.1 (10 % of their peak 1): averaged each pair g(t), g(pi - t)"));
   CHECK(run("0, 0.5, 1, 0.5, 0").notices.warnings.empty());  // already symmetric: nothing to say
 }
+
+TEST_CASE("app: a data file that is a device or a directory is refused at once, naming the file key",
+          "[app][scene][sampled]") {
+  // /dev/zero has no end and no newline: reading it as rows held `quench check` for minutes
+  TempDir dir;
+  for (const std::string path : {"/dev/zero", "."}) {
+    const std::string scene = "[[waveform]]\nshape = \"sampled\"\nfile = \"" + path + "\"\n[table]\n";
+    const std::string msg = scene_parse_error(dir, scene);
+    CHECK_THAT(msg, Catch::StartsWith((dir / "scene.toml").string() + ":3: key 'waveform[1].file': "));
+    CHECK_THAT(msg, Catch::Contains("not a regular file"));
+  }
+}
