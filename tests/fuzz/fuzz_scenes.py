@@ -185,15 +185,17 @@ def pick(seq, frac):
 
 
 def new_value(table, key, value, bounds, frac):
-    """A new value for `key = value`: another type (a tenth of the time), a special number (a
-    quarter), or one derived from the value and the range the reference states: at and beyond its
-    ends, scaled, an array of another shape or size (most of the time: such values pass the type
-    checks and reach the validation and the run)."""
-    if frac < 0.1:
-        return pick(OTHER_TYPES, frac / 0.1)
-    if frac < 0.35:
-        return pick(SPECIAL_NUMBERS, (frac - 0.1) / 0.25)
-    return pick(derived_values(table, key, value, bounds) or SPECIAL_NUMBERS, (frac - 0.35) / 0.65)
+    """A new value for `key = value`: another type, a special number, or (most of the time for a
+    number: such values pass the type checks and reach the validation and the run) one derived
+    from the value and the range the reference states: at and beyond its ends, scaled, an array
+    of another shape or size."""
+    numeric = bool(numbers_in(value)) and not value.startswith('"')
+    types, special = (0.05, 0.25) if numeric else (0.2, 0.45)
+    if frac < types:
+        return pick(OTHER_TYPES, frac / types)
+    if frac < special:
+        return pick(SPECIAL_NUMBERS, (frac - types) / (special - types))
+    return pick(derived_values(table, key, value, bounds) or SPECIAL_NUMBERS, (frac - special) / (1 - special))
 
 
 def derived_values(table, key, value, bounds):
@@ -205,7 +207,8 @@ def derived_values(table, key, value, bounds):
         out += array_variants(value, nums)
     elif nums:
         x = nums[0]
-        out += [toml_number(y) for y in (x * 1e10, x / 1e10, -x, x * 1000, float(x)) if abs(y) < 1e308]
+        scaled = (x * 1e10, x / 1e10, -x, x * 1000, x / 1000, x * 1e300, x * 1e-300, float(x), x + 1e-9)
+        out += [toml_number(y) for y in scaled if abs(y) < 1e308]
         out += [str(int(x)) if abs(x) < 1e18 else "1", toml_number(x) + "0"]
     if key == "file":
         out += ['"/dev/null"', '"/dev/zero"', '"."', '"missing.csv"', '""', '"/"']
@@ -232,6 +235,9 @@ def mutate_scene(kind, text, picks, bounds):
     a, b = picks[0], picks[1]
     site = pick(sites, a)
     if kind == "set_value" and site:
+        numeric = [x for x in sites if numbers_in(x[3]) and not x[3].startswith('"')]
+        if numeric and picks[2] % 10 < 7:  # numbers mostly: they reach the validation and the run
+            site = pick(numeric, a)
         i, table, key, value = site
         m = ASSIGN.match(lines[i])
         lines[i] = m.group(1) + m.group(2) + m.group(3) + new_value(table, key, value, bounds, b)
@@ -493,7 +499,9 @@ class Outcome:
     note: str = ""   # the first error line, for --verbose
 
     def label(self):
-        return f"check {self.check}" + ("" if self.run is None else f", run {self.run}")
+        if self.run is None:
+            return f"check {self.check}" + (", not run (uncosted)" if self.check == 0 else "")
+        return f"check {self.check}, run {self.run}"
 
 
 def quench_env(opts):
@@ -534,14 +542,23 @@ def run_case(opts, scene_name, text, files):
 # failure remains.
 
 def signature(outcome):
-    return outcome.failures[0].split(":")[0] + " " + outcome.failures[0].split(":")[1].split()[0] \
-        if outcome.failures else None
+    """The kind of the first failure and the step it was met in: "crash check", "hang run", ..."""
+    if not outcome.failures:
+        return None
+    kind, rest = outcome.failures[0].split(":", 1)
+    return kind + " " + rest.split()[0]
 
 
 def shrink(opts, case, outcome, bounds):
-    want = signature(outcome)
-    fails = lambda text, files: signature(run_case(opts, case.scene_name, text, files)) == want
+    want, deadline = signature(outcome), time.monotonic() + opts.shrink_seconds
     budget = [opts.shrink_runs if not want.startswith("hang") else 2]
+
+    def fails(text, files):
+        if time.monotonic() > deadline:  # a bounded CI run ends in time, with a less shrunk case
+            budget[0] = 0
+            return False
+        return signature(run_case(opts, case.scene_name, text, files)) == want
+
     muts = list(case.mutations)
     for m in list(muts):
         if len(muts) > 1 and budget[0] > 0:
@@ -579,6 +596,7 @@ def save_case(found_dir, case, muts, text, files, outcome):
     kind = outcome.failures[0].split(":")[0].replace(" ", "_")
     ident = f"{kind}-{os.path.splitext(case.seed.name)[0]}-s{case.run_seed}-c{case.number}"
     renamed = {}
+    files = {n: d for n, d in files.items() if n in text}  # the shrunk scene may no longer read it
     for name, data in files.items():
         new = f"{ident}{os.path.splitext(name)[1] or '.dat'}" if len(files) == 1 else f"{ident}-{name}"
         text = re.sub(r'(file\s*=\s*")' + re.escape(name) + '"', lambda m: m.group(1) + new + '"', text)
@@ -694,8 +712,8 @@ def parse_args(argv):
     p.add_argument("--problems", action="append", help="folder of seed scenes (repeatable; default: the "
                    "repository's problems/ and tests/fuzz/seeds/)")
     p.add_argument("--seed", type=int, default=env_default("QUENCH_FUZZ_SEED", 1, int))
-    p.add_argument("--cases", type=int, default=env_default("QUENCH_FUZZ_CASES", 150, int), help="at most this many cases")
-    p.add_argument("--seconds", type=float, default=env_default("QUENCH_FUZZ_SECONDS", 120.0, float),
+    p.add_argument("--cases", type=int, default=env_default("QUENCH_FUZZ_CASES", 600, int), help="at most this many cases")
+    p.add_argument("--seconds", type=float, default=env_default("QUENCH_FUZZ_SECONDS", 150.0, float),
                    help="stop starting cases after this many seconds")
     p.add_argument("--replay", action="append", default=[], help="corpus folder whose every scene is run first "
                    "(repeatable; default: tests/fuzz/corpus/)")
@@ -705,6 +723,7 @@ def parse_args(argv):
     p.add_argument("--max-seconds", type=float, default=2.0, help="QUENCH_MAX_SECONDS for the runs (cost refusal)")
     p.add_argument("--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("--shrink-runs", type=int, default=80, help="runs the shrinker may spend on one case")
+    p.add_argument("--shrink-seconds", type=float, default=60.0, help="time the shrinker may spend on one case")
     p.add_argument("--run-uncosted", action="store_true", help="also run scenes with [optimize] or [pareto], "
                    "whose optimisation the cost estimate does not bound (they may run for minutes)")
     p.add_argument("--plots", action="store_true", help="let the runs draw their plots (gnuplot; slower)")
