@@ -120,6 +120,7 @@ namespace {
 constexpr int max_cells = 4000;
 constexpr int max_points = 100000;
 constexpr int max_harmonics = 100000;
+constexpr double max_curve_points = 1e7;  // [friction_curves] in all: 100 curves of max_points
 
 [[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
 
@@ -286,6 +287,13 @@ void validate_friction_curves(Scene& s) {
   for (double a : fc->a_T) check_a_T(s, key, a);
   check_range(s, "friction_curves.v_range", fc->v_range, false);
   check_count(s, "friction_curves.points", fc->points, 2, max_points);
+  // Every curve is held whole (waveforms x a_T x points): a long a_T list ran out of memory in the
+  // run (std::bad_alloc, no key named) after check had accepted it.
+  const double total = static_cast<double>(s.waveforms.size()) * static_cast<double>(fc->a_T.size()) * fc->points;
+  if (total > max_curve_points)
+    fail(s, key, std::to_string(fc->a_T.size()) + " dither strengths x " + std::to_string(s.waveforms.size()) +
+                     " waveform(s) x " + std::to_string(fc->points) + " points = " + num(total) + " curve points, over " +
+                     num(max_curve_points) + ": use fewer a_T values or points");
 }
 
 void validate_thresholds(Scene& s) {

@@ -170,6 +170,13 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
                Catch::StartsWith(f + ":6: key 'points.at'"));
     CHECK_THAT(scene_parse_error(dir, sine_and_table + "[friction_curves]\npoints = 1\n"),
                Catch::StartsWith(f + ":6: key 'friction_curves.points'"));
+    // 10^7 curve points in all: 100 curves of 100000 points pass, 101 are refused at check (they
+    // ran out of memory in the run)
+    std::string curves = "[friction_curves]\npoints = 100000\na_T = [0.0";
+    for (int i = 1; i < 100; ++i) curves += ", 0.1";
+    CHECK(scene_parse_error(dir, sine_and_table + curves + "]\n").empty());
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + curves + ", 0.2]\n"),
+               Catch::StartsWith(f + ":7: key 'friction_curves.a_T': 101 dither strengths x 1 waveform(s) x 100000 points"));
   }
   SECTION("enum values use the library vocabulary") {
     const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\nnormalisation = \"unit_pk\"\n[table]\n");

@@ -104,13 +104,13 @@ KeyTable<FrictionCurvesSpec> curves_keys() {
   using F = FrictionCurvesSpec;
   return {custom_key<F>(
               "a_T_over_v_m", detail::KeyCodec<std::vector<double>>::type, "dither strengths a_T as multiples of the law's velocity scale v_m",
-              "each a_T >= 0; exclusive with a_T",
+              "each a_T >= 0; exclusive with a_T; waveforms x a_T x points <= 10^7",
               [](const Section& s, F& f) {
                 if (auto v = s.number_list("a_T_over_v_m")) f.a_T_over_v_m = *v;
               },
               [](const F& f) { return detail::KeyCodec<std::vector<double>>::text(f.a_T_over_v_m); }),
           custom_key<F>(
-              "a_T", detail::KeyCodec<std::vector<double>>::type, "dither strengths a_T themselves", "each >= 0; exclusive with a_T_over_v_m",
+              "a_T", detail::KeyCodec<std::vector<double>>::type, "dither strengths a_T themselves", "each >= 0; exclusive with a_T_over_v_m; waveforms x a_T x points <= 10^7",
               [](const Section& s, F& f) {
                 if (auto v = s.number_list("a_T")) {
                   f.a_T_given_over_v_m = false;
