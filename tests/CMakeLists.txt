@@ -67,8 +67,8 @@ endif()
 add_test(NAME results_size COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results_size.sh ${PROJECT_SOURCE_DIR})
 
 # The scene fuzzer (tests/fuzz/fuzz_scenes.py, docs/guide/errors.md): replays tests/fuzz/corpus/,
-# then mutates the committed scenes and sampled files for seed 1 within a bounded budget (600
-# cases, at most 150 s of starting new ones). QUENCH_FUZZ_SEED, QUENCH_FUZZ_CASES and
+# then mutates the committed scenes and sampled files for seed 1 within a bounded budget (1500
+# cases, about 140 s on 2 idle cores; at most 150 s of starting new ones). QUENCH_FUZZ_SEED, QUENCH_FUZZ_CASES and
 # QUENCH_FUZZ_SECONDS in the environment make it another or a longer run (raise
 # QUENCH_FUZZ_TIMEOUT, the ctest limit, with them); failing cases are shrunk into fuzz_found/.
 set(QUENCH_FUZZ_TIMEOUT 420 CACHE STRING "ctest time limit (s) of the fuzz_scenes test")

@@ -712,7 +712,7 @@ def parse_args(argv):
     p.add_argument("--problems", action="append", help="folder of seed scenes (repeatable; default: the "
                    "repository's problems/ and tests/fuzz/seeds/)")
     p.add_argument("--seed", type=int, default=env_default("QUENCH_FUZZ_SEED", 1, int))
-    p.add_argument("--cases", type=int, default=env_default("QUENCH_FUZZ_CASES", 600, int), help="at most this many cases")
+    p.add_argument("--cases", type=int, default=env_default("QUENCH_FUZZ_CASES", 1500, int), help="at most this many cases")
     p.add_argument("--seconds", type=float, default=env_default("QUENCH_FUZZ_SECONDS", 150.0, float),
                    help="stop starting cases after this many seconds")
     p.add_argument("--replay", action="append", default=[], help="corpus folder whose every scene is run first "
