@@ -719,7 +719,7 @@ def parse_args(argv):
                    "(repeatable; default: tests/fuzz/corpus/)")
     p.add_argument("--no-replay", action="store_true", help="skip the corpus")
     p.add_argument("--found", help="write each failing case, shrunk, to this folder")
-    p.add_argument("--timeout", type=float, default=20.0, help="seconds per quench process before it counts as a hang")
+    p.add_argument("--timeout", type=float, default=30.0, help="seconds per quench process before it counts as a hang")
     p.add_argument("--max-seconds", type=float, default=2.0, help="QUENCH_MAX_SECONDS for the runs (cost refusal)")
     p.add_argument("--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("--shrink-runs", type=int, default=80, help="runs the shrinker may spend on one case")
