@@ -110,6 +110,13 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
     CHECK_THAT(msg, Catch::StartsWith(f + ":6: key 'mapp'"));
     CHECK_THAT(msg, Catch::Contains("did you mean 'map'?"));
   }
+  SECTION("the empty key \"\" (legal TOML) is named as the scene spells it") {
+    // SceneError takes an empty key for "no key": the message would name none
+    const auto top = scene_parse_error(dir, sine_and_table + "[\"\"]\n");
+    CHECK_THAT(top, Catch::StartsWith(f + ":5: key '\"\"': unknown section '\"\"'"));
+    const auto inner = scene_parse_error(dir, "[system]\n\"\" = 1\n" + sine_and_table);
+    CHECK_THAT(inner, Catch::StartsWith(f + ":2: key 'system.\"\"': unknown key '\"\"'"));
+  }
   SECTION("unknown law parameter") {
     const auto msg = scene_parse_error(dir, "[friction]\nlaw = \"decreasing\"\nvm = 0.2\n" + sine_and_table);
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'friction.vm'"));
@@ -163,6 +170,13 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
                Catch::StartsWith(f + ":6: key 'points.at'"));
     CHECK_THAT(scene_parse_error(dir, sine_and_table + "[friction_curves]\npoints = 1\n"),
                Catch::StartsWith(f + ":6: key 'friction_curves.points'"));
+    // 10^7 curve points in all: 100 curves of 100000 points pass, 101 are refused at check (they
+    // ran out of memory in the run)
+    std::string curves = "[friction_curves]\npoints = 100000\na_T = [0.0";
+    for (int i = 1; i < 100; ++i) curves += ", 0.1";
+    CHECK(scene_parse_error(dir, sine_and_table + curves + "]\n").empty());
+    CHECK_THAT(scene_parse_error(dir, sine_and_table + curves + ", 0.2]\n"),
+               Catch::StartsWith(f + ":7: key 'friction_curves.a_T': 101 dither strengths x 1 waveform(s) x 100000 points"));
   }
   SECTION("enum values use the library vocabulary") {
     const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\nnormalisation = \"unit_pk\"\n[table]\n");
