@@ -31,10 +31,14 @@ inline constexpr double seconds_per_nlopt_solve_64 = 0.6;
 inline constexpr double seconds_per_ipopt_linear_solve_64 = 1.5;
 inline constexpr double seconds_per_ipopt_solve_64 = 6.0;
 inline constexpr double seconds_per_solve_setup = 0.002;
+inline constexpr double random_start_factor = 1.5;  // a solve from a random start takes more iterations
 // A numerical objective's evaluation (required_strength, window_area): its boundary searches.
+// The Stribeck law's D is closed-form; other laws' take quadrature, about five times as long.
 inline constexpr double seconds_per_strength_search = 3e-4;  // required_strength, one belt speed
 inline constexpr double seconds_per_window_node = 3e-5;      // window_area, one quadrature node
-inline constexpr double evaluations_per_harmonic = 12.0;     // a numerical objective's evaluations per solve ∝ K
+inline constexpr double quadrature_law_factor = 5.0;
+inline constexpr double evaluations_per_solve = 40.0;        // a numerical objective's evaluations per solve:
+inline constexpr double evaluations_per_harmonic = 12.0;     //   a fixed part and one ∝ K
 // The averaging kernel by adaptive quadrature, one (a_T, v0) cell: at tolerances it can reach,
 // and where it cannot (below ~1e-14 relative) it subdivides to its limit, ~7 times as long.
 inline constexpr double seconds_per_quadrature_cell = 2.5e-6;
@@ -86,14 +90,14 @@ inline double solve_seconds(const OptimizerOptions& o, int K, double evaluation_
   double per_64 = seconds_per_nlopt_solve_64;
   if (o.solver == SolverKind::ipopt)
     per_64 = o.objective == ObjectiveKind::gmax ? seconds_per_ipopt_linear_solve_64 : seconds_per_ipopt_solve_64;
-  return seconds_per_solve_setup + per_64 * cubed + evaluations_per_harmonic * K * evaluation_seconds;
+  return seconds_per_solve_setup + per_64 * cubed + (evaluations_per_solve + evaluations_per_harmonic * K) * evaluation_seconds;
 }
 
 /// Wall time of one optimisation (optimize_waveform) at K: its multistart's starts in the first
-/// exchange round, then refinements from the best, one solve each.
+/// exchange round, then the later rounds' warm-started refinements, about a third of a solve.
 inline double optimisation_seconds(const OptimizerOptions& o, int K, double evaluation_seconds) {
   const double starts = o.solver == SolverKind::nlopt && o.algorithm == NloptAlgorithm::multistart ? o.starts : 1.0;
-  return (starts + 1.0) * solve_seconds(o, K, evaluation_seconds);
+  return (starts + 0.3) * solve_seconds(o, K, evaluation_seconds);
 }
 
 /// Averaging's cost per map cell by the quadrature kernel at relative tolerance rel_tol.

@@ -120,6 +120,7 @@ namespace {
 constexpr int max_cells = 4000;
 constexpr int max_points = 100000;
 constexpr int max_harmonics = 100000;
+constexpr std::size_t max_fourier_coefficients = 4096;
 constexpr double max_curve_points = 1e7;  // [friction_curves] in all: 100 curves of max_points
 
 [[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
@@ -190,6 +191,10 @@ void validate_waveforms(Scene& s) {
       case ShapeKeyword::fourier:
         value_key = section + ".b";
         if (w.b.empty()) fail(s, value_key, "a fourier waveform needs b = [b_1, b_3, ...] (at least one)");
+        // building the waveform (its breakpoints and moments) costs ~n² before any cost estimate
+        if (w.b.size() > max_fourier_coefficients)
+          fail(s, value_key, "at most " + std::to_string(max_fourier_coefficients) + " coefficients, got " +
+                                 std::to_string(w.b.size()) + " (every use costs ~n^2; a finer shape is shape = \"sampled\")");
         for (double b : w.b) check_finite(s, value_key, b);
         break;
       case ShapeKeyword::square_series:

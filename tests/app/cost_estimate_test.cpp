@@ -214,6 +214,7 @@ TEST_CASE("app cost: every section's estimate is within 3x of its measured time 
       {"optimize evidence 8 starts K = 16", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [16]\nevidence_starts = 8\n")},
       {"optimize evidence 32 starts K = 16", optimize_scene("objective = \"g2\"\nnormalisation = \"unit_peak\"\nharmonics = [16]\nevidence_starts = 32\n")},
       {"optimize required_strength K = 8", optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [8]\nbelt_speed_range = [0.02, 0.17]\nbelt_speed_points = 9\nevidence_starts = 0\n")},
+      {"optimize required_strength, decreasing law, K = 2", "[friction]\nlaw = \"decreasing\"\n" + optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [2]\nbelt_speed_range = [0.4, 1.2]\nbelt_speed_points = 9\nevidence_starts = 0\n")},
       {"optimize robust K = 8, 6 scenarios", optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [8]\nbelt_speed_range = [0.02, 0.17]\nbelt_speed_points = 9\nevidence_starts = 0\n[optimize.robust]\nlaws = [\"stribeck\", \"decreasing\"]\nv_m = [0.15, 0.2, 0.25]\n")},
       {"pareto K = 16, 11 points", pareto_scene(16, 11)},
       {"pareto K = 32, 11 points", pareto_scene(32, 11)},

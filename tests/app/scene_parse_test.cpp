@@ -156,6 +156,18 @@ TEST_CASE("app: scene errors name file, line, key and what is wrong", "[app][sce
     CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'waveform[1].b'"));
     CHECK_THAT(msg, Catch::Contains("assumption 5"));
   }
+  SECTION("a fourier waveform of more coefficients than a check can build in seconds") {
+    // 20000 coefficients held `quench check` for minutes (the fuzzer's finding); 4096 pass
+    const auto series = [](int n) {
+      std::string b = "[[waveform]]\nshape = \"fourier\"\nb = [1.0";
+      for (int i = 1; i < n; ++i) b += ", 0.0";
+      return b + "]\n[table]\n";
+    };
+    const auto msg = scene_parse_error(dir, series(20000));
+    CHECK_THAT(msg, Catch::StartsWith(f + ":3: key 'waveform[1].b'"));
+    CHECK_THAT(msg, Catch::Contains("at most 4096 coefficients, got 20000"));
+    CHECK_NOTHROW(parse_scene_string(series(4096), "ok.toml"));
+  }
   SECTION("duplicate labels") {
     const auto msg = scene_parse_error(dir, "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nlabel = \"sine\"\nshape = \"triangle\"\n[table]\n");
     CHECK_THAT(msg, Catch::StartsWith(f + ":4: key 'waveform[2].label'"));

@@ -33,11 +33,10 @@ KEY_NAMED = re.compile(r"key '[^']+'")
 SYNTAX_AT = re.compile(r":\d+: TOML syntax error")
 COST_NAMED = re.compile(r"is estimated at .*rerun with --yes")
 NOTHING_ASKED = "the scene asks for nothing: add at least one of"
-# Sections whose computing time the cost estimate does not model (src/app/sections/*.cpp have no
-# cost hook for it), so QUENCH_MAX_SECONDS does not bound their runs: a mutated harmonics or
-# evidence_starts runs for minutes. Their scenes are only checked unless --run-uncosted
-# (tests/fuzz/found/ has the case; the fuzzer's own time limit would call each one a hang).
-UNCOSTED = re.compile(r"^\s*\[\s*(optimize|pareto)\s*\]", re.MULTILINE)
+# Sections whose computing time the cost estimate does not model, so that QUENCH_MAX_SECONDS would
+# not bound their runs; their scenes are only checked unless --run-uncosted. None now: every
+# section has a cost hook (src/app/sections/*.cpp). Kept so that a new section can be listed.
+UNCOSTED = re.compile(r"(?!x)x")
 
 
 # ---------------------------------------------------------------------------------------------

@@ -169,12 +169,13 @@ void optimize_incomplete(const OptimizeOutput& out, const SceneResults& r, Notic
 }
 
 /// The time of one evaluation of the scene's objective: the boundary searches of a numerical one.
-double evaluation_seconds(const OptimizeSpec& spec) {
+double evaluation_seconds(const OptimizeSpec& spec, const Scene& scene) {
   using namespace cost_model;
+  const double law = scene.friction.law == "stribeck" ? 1.0 : quadrature_law_factor;
   const int nodes = spec.window_nodes;
   switch (spec.options.objective) {
-    case ObjectiveKind::required_strength: return seconds_per_strength_search * static_cast<double>(spec.belt_speeds.size());
-    case ObjectiveKind::window_area: return seconds_per_window_node * nodes * nodes;
+    case ObjectiveKind::required_strength: return law * seconds_per_strength_search * static_cast<double>(spec.belt_speeds.size());
+    case ObjectiveKind::window_area: return law * seconds_per_window_node * nodes * nodes;
     default: return 0.0;
   }
 }
@@ -188,9 +189,9 @@ bool local_certificate(const OptimizerOptions& o) {
   return !(moments && o.constraints.normalisation == Normalisation::unit_rms);
 }
 
-void optimize_cost(const OptimizeSpec& spec, const Scene&, const CostContext& ctx, CostEstimate& out) {
+void optimize_cost(const OptimizeSpec& spec, const Scene& scene, const CostContext& ctx, CostEstimate& out) {
   using namespace cost_model;
-  const double eval = evaluation_seconds(spec);
+  const double eval = evaluation_seconds(spec, scene);
   double nominal = 0.0, evidence = 0.0, compare = 0.0, robust = 0.0;
   OptimizerOptions single = spec.options;  // an evidence start: one local solve from a random point
   if (single.algorithm == NloptAlgorithm::multistart) single.algorithm = NloptAlgorithm::slsqp;
@@ -201,7 +202,7 @@ void optimize_cost(const OptimizeSpec& spec, const Scene&, const CostContext& ct
   worst_case.objective = ObjectiveKind::window_area;  // a smooth maximum: nonlinear for Ipopt
   for (int K : spec.harmonics) {
     nominal += optimisation_seconds(spec.options, K, eval);
-    if (local_certificate(spec.options)) evidence += spec.certificate.evidence_starts * optimisation_seconds(single, K, eval);
+    if (local_certificate(spec.options)) evidence += spec.certificate.evidence_starts * random_start_factor * optimisation_seconds(single, K, eval);
     if (spec.compare_solver && (spec.compare_max_harmonics == 0 || K <= spec.compare_max_harmonics))
       compare += optimisation_seconds(other, K, eval);
     if (spec.robust) robust += spec.robust->options.stages * optimisation_seconds(worst_case, K, eval * scenarios);
