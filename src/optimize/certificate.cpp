@@ -91,6 +91,16 @@ double bound_on(const std::vector<ConstraintCut>& points, const std::vector<doub
   return dual + dual_lp.residual_term;
 }
 
+// A bound holds for the waveforms of the class; an optimum that breaks the constraints by the
+// solver's tolerance is just outside it and may pass the bound by as much. Say so, rather than
+// let "no waveform does better" stand beside one that seems to.
+void explain_negative_gap(Certificate& cert, double violation) {
+  if (!cert.gap || *cert.gap >= 0.0) return;
+  cert.message += "; the optimum passes this bound by " + format_number(-*cert.gap, 2) +
+                  " because it breaks the constraints by " + format_number(violation, 2) +
+                  " (within feasibility_tol): it lies just outside the class the bound is for";
+}
+
 Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, double objective) {
   const std::size_t K = b.size();
   std::vector<double> c(K);
@@ -131,6 +141,7 @@ Certificate dual_lp(const OptimizerOptions& o, const std::vector<double>& b, dou
     }
   }
   best.gap = *best.bound - objective;
+  explain_negative_gap(best, check.worst);
   return best;
 }
 
@@ -152,6 +163,7 @@ Certificate family_scan(const OptimizerOptions& o, const Objective& objective, c
   scan.s = best.t;
   cert.bound = objective.reported(best.value);
   cert.gap = objective.evaluate(b, {}) - best.value;  // both minimised: the gap in natural units
+  explain_negative_gap(cert, std::max(check_continuum(b, o.constraints).worst, finite_constraint_violation(b, o.constraints)));
   const std::vector<double> member = rms_front_coefficients(K, best.t);
   const double violation =
       std::max(check_continuum(member, o.constraints).worst, finite_constraint_violation(member, o.constraints));
@@ -228,6 +240,11 @@ void CertificateOptions::validate() const {
 Certificate certify(const OptimizerOptions& o, const ObjectiveContext& context, const std::vector<double>& b,
                     double objective, const CertificateOptions& options) {
   options.validate();
+  if (b.empty()) {
+    Certificate none;
+    none.message = "no optimum to certify: the optimisation ended without a point (see its termination)";
+    return none;
+  }
   if (!b.empty() && o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak)
     return dual_lp(o, b, objective);
   const auto f = make_objective(o.objective, context);

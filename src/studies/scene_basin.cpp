@@ -72,6 +72,7 @@ void validate_basin(Scene& s) {
     rethrow_in_scene(s, "basin", e);
   }
   if (spec.waveform) check_dither_run(s, "basin.tangential.R_T", spec.R_T, spec.options.t_end, spec.options.integrator);
+  check_stiffness(s, "basin.t_end", spec.options.t_end, spec.options.integrator);
   if (spec.sweep) validate_sweep(s, spec);
   if (spec.map) validate_map(s, spec);
 }

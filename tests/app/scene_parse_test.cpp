@@ -223,3 +223,27 @@ TEST_CASE("app: scenes built in code are validated like parsed ones", "[app][sce
   s.system.zeta = -1.0;
   CHECK_THROWS_AS(validate_scene(s), SceneError);
 }
+
+TEST_CASE("app: a slip motion too stiff for any run to reach t_end is refused at check, naming the cause",
+          "[app][scene]") {
+  // The fuzzer's cases that ran for minutes where the estimate said ~0 s (tests/fuzz/corpus/).
+  // The rate 2 zeta + F max|mu'| of the Stribeck law is 2 zeta + 1.5 F (mu_s - mu_m) / v_m at zero
+  // slip; an explicit step needs h <= 3.3 / rate, so t_end = 300 needs t_end * rate / 3.3 steps.
+  TempDir dir;
+  const auto scene = [](const std::string& system, const std::string& friction) {
+    return "[system]\n" + system + "\n[friction]\nlaw = \"stribeck\"\n" + friction +
+           "\n[simulate]\nt_end = 300.0\nv0 = 0.05\neffects = [\"damping\", \"friction\"]\n";
+  };
+  // zeta = 5e7: 2 zeta = 1e8 outweighs the friction's 0.825
+  std::string msg = scene_parse_error(dir, scene("zeta = 5e7", ""));
+  CHECK_THAT(msg, Catch::Contains("key 'system.zeta'") && Catch::Contains("2 zeta = 100000000,"));
+  CHECK_THAT(msg, Catch::Contains("more than max_steps = 200000000"));
+  // mu_s = 4e9: F max|mu'| = 1.5 (4e9 - 0.29) / 0.2 = 29999999997.825
+  msg = scene_parse_error(dir, scene("zeta = 0.005", "mu_s = 4e9"));
+  CHECK_THAT(msg, Catch::Contains("key 'friction'") && Catch::Contains("F max|mu'| = 29999999997.8 "));
+  // v_m = 5e-324: a slope without bound
+  msg = scene_parse_error(dir, scene("zeta = 0.005", "v_m = 5e-324"));
+  CHECK_THAT(msg, Catch::Contains("key 'friction'") && Catch::Contains("velocity scale"));
+  // the paper's system: rate 0.835, 76 steps at least; accepted
+  CHECK_NOTHROW(parse_scene_string(scene("zeta = 0.005", ""), "paper.toml"));
+}

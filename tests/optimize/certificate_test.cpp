@@ -199,3 +199,30 @@ TEST_CASE("certificate: without a bound, local with multistart evidence", "[cert
   CHECK(from_string<CertificateKind>("family scan") == CertificateKind::family_scan);
   CHECK(from_string<CertificateKind>("local") == CertificateKind::local);
 }
+
+TEST_CASE("certificate: an optimum that passes its bound says why, and no point is never called a local optimum",
+          "[certificate]") {
+  // Unit peak with |g'| <= 0.64 at K = 4: the solver's point breaks the slew constraints by ~5e-12
+  // (within feasibility_tol), so it lies just outside the class the dual bound is for and its
+  // G_max exceeds the bound by about as much.
+  OptimizerOptions o = peak_gmax(4);
+  o.constraints.slew_rate = 0.64;
+  const OptimizationResult r = optimize_waveform(o);
+  const Certificate c = certify(o, {}, r.b, r.objective);
+  REQUIRE(c.gap);
+  INFO(c.brief_report() << "; worst violation " << r.summary.worst_violation);
+  REQUIRE(*c.gap < 0.0);
+  CHECK(-*c.gap <= 10.0 * o.feasibility_tol);
+  CHECK_THAT(c.message, Catch::Contains("passes this bound by") && Catch::Contains("breaks the constraints by"));
+  // Where the optimisation produced no point (an infeasible slew bound under unit rms), there is
+  // nothing to certify: not "the optimum is local".
+  OptimizerOptions rms = o;
+  rms.constraints.normalisation = Normalisation::unit_rms;
+  rms.objective = ObjectiveKind::g2;
+  const OptimizationResult none = optimize_waveform(rms);
+  REQUIRE(none.summary.termination == Termination::infeasible);
+  const Certificate nothing = certify(rms, {}, none.b, none.objective);
+  CHECK_THAT(nothing.message, Catch::Contains("no optimum to certify"));
+  CHECK_THAT(nothing.message, !Catch::Contains("local"));
+  CHECK_FALSE(nothing.bound);
+}

@@ -394,5 +394,9 @@ std::string scene_number(double x);
 /// (the step is at most h_max, by default a quarter of the dither period, so t_end / h_max steps
 /// at the least). A max_steps lowered below what a run needs is allowed: its runs are undecided.
 void check_dither_run(const Scene& scene, const std::string& key, double R_T, double t_end, const IntegratorOptions& integrator);
+/// SceneError (key `friction` or `system.zeta`) when the slip motion is so stiff (2 zeta + F
+/// max|mu'| huge, or the law's velocity scale zero) that a run to t_end (key `key`) needs more
+/// steps than max_steps, or its default, allows.
+void check_stiffness(const Scene& scene, const std::string& key, double t_end, const IntegratorOptions& integrator);
 
 }  // namespace quench::studies

@@ -334,7 +334,11 @@ void optimize_summary(std::ostream& os, const SceneResults& r) {
     if (c.bound) {
       const auto* scan = std::get_if<FamilyScanCertificate>(&c.detail);
       os << "  " << pad("", 6) << "certificate (" << to_string(c.kind()) << "): no waveform of the class does better than "
-         << general_text(12, *c.bound) << ", gap " << sci_text(1, *c.gap) << (scan && scan->attained ? " (attained)" : "") << "\n";
+         << general_text(12, *c.bound) << ", gap " << sci_text(1, *c.gap) << (scan && scan->attained ? " (attained)" : "");
+      // a point just outside the class (the solver's tolerance) may pass a bound for the class
+      if (*c.gap < 0.0)
+        os << " (the optimum breaks the constraints by " << sci_text(1, p.worst_violation) << ", within feasibility_tol, and passes the bound)";
+      os << "\n";
     } else {
       os << "  " << pad("", 6) << "certificate: " << c.message << "\n";
     }
