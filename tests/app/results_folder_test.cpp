@@ -286,3 +286,24 @@ TEST_CASE("app: make_plot with the real gnuplot: a script that fails leaves no i
   CHECK(make_plot(gnuplot, dir.path(), "x.gp", "x.png") == "");
   CHECK(fs::file_size(dir / "x.png") > 0);
 }
+
+TEST_CASE("app: a results parent that cannot be written is refused before anything is computed, exit 2",
+          "[app][cli][output]") {
+  // Permission bits do not stop root (as CI runs); the immutable attribute does, where chattr is
+  // permitted (CAP_LINUX_IMMUTABLE).
+  TempDir dir;
+  const auto scene = write_file(dir / "tiny.toml", without_map);
+  const auto parent = dir / "locked";
+  fs::create_directories(parent);
+  if (std::system(("chattr +i " + shell_quote(parent.string()) + " 2>/dev/null").c_str()) != 0) {
+    WARN("chattr +i is not permitted here: the immutable-parent case is not exercised");
+    return;
+  }
+  const auto r = run_quench(run_args(scene, parent / "out"), dir.path());
+  [[maybe_unused]] const int unlocked = std::system(("chattr -i " + shell_quote(parent.string())).c_str());
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("is not writable") && Catch::Contains("choose another --out"));
+  CHECK_THAT(r.output, !Catch::Contains("scene tiny"));  // refused before computing
+  CHECK(fs::is_empty(parent));
+}
