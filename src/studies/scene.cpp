@@ -115,28 +115,34 @@ void check_dither_run(const Scene& scene, const std::string& key, double R_T, do
                    std::to_string(bound) + " allows; shorten t_end or raise max_steps");
 }
 
-void check_stiffness(const Scene& scene, const std::string& key, double t_end, const IntegratorOptions& integrator) {
+void check_stiffness(const Scene& scene, const std::string& key, double t_end, const std::string& speed_key,
+                     double slip_speed, const IntegratorOptions& integrator) {
   std::unique_ptr<FrictionLaw> law;
   try {
     law = make_friction_law(scene.friction.law, scene.friction.parameter_map());
   } catch (const InputError&) {
     return;  // the friction section's own validation names what is wrong
   }
-  // The steepest slope of the law over its velocity scale, where slip phases start and end (the
-  // built-in laws are steepest at zero slip).
+  // The steepest slope of the law over its velocity scale, where slip phases start and end, and
+  // up to the slip speeds the run starts at (the Stribeck cubic steepens like v0²).
   const double scale = law->velocity_scale();
-  double slope = std::isfinite(scale) && scale > 0.0 ? 0.0 : HUGE_VAL;
-  for (int i = 0; i <= 64 && std::isfinite(slope); ++i) slope = std::max(slope, std::abs(law->dmu_plus(scale * i / 64.0)));
+  const auto steepest = [&](double top) {
+    double m = std::isfinite(scale) && scale > 0.0 && std::isfinite(top) ? 0.0 : HUGE_VAL;
+    for (int i = 0; i <= 64 && std::isfinite(m); ++i) m = std::max(m, std::abs(law->dmu_plus(top * i / 64.0)));
+    return m;
+  };
+  const double at_scale = steepest(scale), slope = std::max(at_scale, steepest(std::max(scale, std::abs(slip_speed))));
   // An explicit Runge-Kutta step is stable only for h * rate <= ~3.3 (DOP853 on the negative real
   // axis); in a slip phase the velocity relaxes at the rate 2 zeta + F |mu'|.
   const double damping = 2.0 * scene.system.zeta, friction = scene.system.F * slope;
   const double rate = damping + friction, least_steps = t_end * rate / 3.3;
   const long bound = std::max(integrator.max_steps, IntegratorOptions{}.max_steps);
   if (std::isfinite(least_steps) && least_steps <= static_cast<double>(bound)) return;
-  scene_fail(scene, friction >= damping ? "friction" : "system.zeta",
+  scene_fail(scene, friction < damping ? "system.zeta" : slope > at_scale ? speed_key : "friction",
              "the slip motion relaxes at the rate 2 zeta + F max|mu'| = " + scene_number(rate) + " (2 zeta = " +
                  scene_number(damping) + ", F max|mu'| = " + scene_number(friction) + " for the law's velocity scale " +
-                 scene_number(scale) + "): an explicit step must stay below 3.3 / rate, so " + key + " = " +
+                 scene_number(scale) + " and slip speeds up to " + scene_number(std::max(scale, std::abs(slip_speed))) +
+                 "): an explicit step must stay below 3.3 / rate, so " + key + " = " +
                  scene_number(t_end) + " needs at least " + scene_number(least_steps) + " steps, more than max_steps = " +
                  std::to_string(bound) + " allows; these are not the scales of a brake or stick-slip oscillator");
 }

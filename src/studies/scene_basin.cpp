@@ -72,7 +72,10 @@ void validate_basin(Scene& s) {
     rethrow_in_scene(s, "basin", e);
   }
   if (spec.waveform) check_dither_run(s, "basin.tangential.R_T", spec.R_T, spec.options.t_end, spec.options.integrator);
-  check_stiffness(s, "basin.t_end", spec.options.t_end, spec.options.integrator);
+  // a run starts at slip speed v0 - x'(0), x'(0) anywhere in the region's v range
+  const BasinRegion& region = spec.options.region;
+  const double fastest = std::max(std::abs(spec.v0 - region.v_lo), std::abs(spec.v0 - region.v_hi));
+  check_stiffness(s, "basin.t_end", spec.options.t_end, "basin.v0", fastest, spec.options.integrator);
   if (spec.sweep) validate_sweep(s, spec);
   if (spec.map) validate_map(s, spec);
 }

@@ -153,7 +153,9 @@ void validate_simulate(Scene& s) {
     check_positive(s, "simulate.normal.R_N", spec.normal->R_N);
   }
   if (spec.tangential) check_dither_run(s, "simulate.tangential.R_T", spec.tangential->R_T, spec.t_end, spec.integrator);
-  check_stiffness(s, "simulate.t_end", spec.t_end, spec.integrator);
+  double fastest = 0.0;
+  for (double v0 : spec.v0) fastest = std::max(fastest, std::abs(v0));
+  check_stiffness(s, "simulate.t_end", spec.t_end, "simulate.v0", fastest, spec.integrator);
   const SimOutputsSpec& o = spec.outputs;  // no output at all is allowed: the run summary is always reported
   check_positive(s, "simulate.outputs.series_interval", o.series_interval);
   if (o.series && (spec.t_end - std::max(0.0, o.series_from)) / o.series_interval > max_samples)

@@ -244,6 +244,13 @@ TEST_CASE("app: a slip motion too stiff for any run to reach t_end is refused at
   // v_m = 5e-324: a slope without bound
   msg = scene_parse_error(dir, scene("zeta = 0.005", "v_m = 5e-324"));
   CHECK_THAT(msg, Catch::Contains("key 'friction'") && Catch::Contains("velocity scale"));
+  // v0 = 5e8 (the scene's v0 = 0.05 replaced): the cubic's slope at that slip speed,
+  // 1.5 (mu_s - mu_m) / v_m ((v0 / v_m)^2 - 1) = 0.825 (6.25e18 - 1) = 5.15625e18
+  std::string fast = scene("zeta = 0.005", "");
+  fast.replace(fast.find("v0 = 0.05"), 9, "v0 = 5e8");
+  msg = scene_parse_error(dir, fast);
+  CHECK_THAT(msg, Catch::Contains("key 'simulate.v0'") && Catch::Contains("F max|mu'| = 5.15625e+18"));
+  CHECK_THAT(msg, Catch::Contains("slip speeds up to 500000000"));
   // the paper's system: rate 0.835, 76 steps at least; accepted
   CHECK_NOTHROW(parse_scene_string(scene("zeta = 0.005", ""), "paper.toml"));
 }

@@ -394,9 +394,12 @@ std::string scene_number(double x);
 /// (the step is at most h_max, by default a quarter of the dither period, so t_end / h_max steps
 /// at the least). A max_steps lowered below what a run needs is allowed: its runs are undecided.
 void check_dither_run(const Scene& scene, const std::string& key, double R_T, double t_end, const IntegratorOptions& integrator);
-/// SceneError (key `friction` or `system.zeta`) when the slip motion is so stiff (2 zeta + F
-/// max|mu'| huge, or the law's velocity scale zero) that a run to t_end (key `key`) needs more
-/// steps than max_steps, or its default, allows.
-void check_stiffness(const Scene& scene, const std::string& key, double t_end, const IntegratorOptions& integrator);
+/// SceneError (key `system.zeta`, `friction`, or `speed_key` when the slip speed makes the law
+/// steep) when the slip motion is so stiff (2 zeta + F
+/// max|mu'| huge over the law's velocity scale and slip speeds up to slip_speed, or the velocity
+/// scale zero) that a run to t_end (key `key`) needs more steps than max_steps, or its default,
+/// allows.
+void check_stiffness(const Scene& scene, const std::string& key, double t_end, const std::string& speed_key,
+                     double slip_speed, const IntegratorOptions& integrator);
 
 }  // namespace quench::studies
