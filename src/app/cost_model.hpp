@@ -25,9 +25,9 @@ inline constexpr double bytes_per_label = 10.0;
 inline constexpr double bytes_per_reduced_number = 9.0;  // plot_digits and its sign, point and comma
 
 // One local solve of a moment objective (NLopt SLSQP or Ipopt on one exchange round's cuts) at
-// K = 64; its time grows like K³ (dense cut rows × coefficients, factorised per iteration),
-// plus a fixed set-up. Ipopt takes longer for a nonlinear objective (limited-memory Hessian).
-inline constexpr double seconds_per_nlopt_solve_64 = 0.6;
+// K = 64; its time grows like K^2.5 between K = 16 and 128 (dense cut rows × coefficients,
+// factorised per iteration, and fewer iterations than that suggests), plus a fixed set-up. Ipopt takes longer for a nonlinear objective (limited-memory Hessian).
+inline constexpr double seconds_per_nlopt_solve_64 = 0.9;
 inline constexpr double seconds_per_ipopt_linear_solve_64 = 1.5;
 inline constexpr double seconds_per_ipopt_solve_64 = 6.0;
 inline constexpr double seconds_per_solve_setup = 0.002;
@@ -86,11 +86,11 @@ inline void convergence_cost(const std::string& name, const ConvergenceSpec& c, 
 
 /// Wall time of one local solve at K for an objective; numerical objectives add their evaluations.
 inline double solve_seconds(const OptimizerOptions& o, int K, double evaluation_seconds) {
-  const double cubed = std::pow(K / 64.0, 3.0);
+  const double growth = std::pow(K / 64.0, 2.5);
   double per_64 = seconds_per_nlopt_solve_64;
   if (o.solver == SolverKind::ipopt)
     per_64 = o.objective == ObjectiveKind::gmax ? seconds_per_ipopt_linear_solve_64 : seconds_per_ipopt_solve_64;
-  return seconds_per_solve_setup + per_64 * cubed + (evaluations_per_solve + evaluations_per_harmonic * K) * evaluation_seconds;
+  return seconds_per_solve_setup + per_64 * growth + (evaluations_per_solve + evaluations_per_harmonic * K) * evaluation_seconds;
 }
 
 /// Wall time of one optimisation (optimize_waveform) at K: its multistart's starts in the first

@@ -2,6 +2,7 @@
 // fixed v0, per waveform (intervals.csv).
 #include <sstream>
 
+#include "app/cost_model.hpp"
 #include "app/csv_builder.hpp"
 #include "app/scene_sections.hpp"
 
@@ -68,6 +69,13 @@ SectionModule intervals_section() {
   s.outputs_json = [](const IntervalsOutput& iv, const SceneResults&) { return intervals_json(iv); };
   s.csv_files = intervals_csv;
   s.console = intervals_console;
+  // one boundary search per waveform and listed a_T or v0; laws without a closed-form D take quadrature
+  s.cost = [](const IntervalsSpec& spec, const Scene& scene, const CostContext&, CostEstimate& out) {
+    using namespace cost_model;
+    const double searches = static_cast<double>(scene.waveforms.size() * (spec.a_T.size() + spec.v0.size()));
+    const double law = scene.friction.law == "stribeck" ? 1.0 : quadrature_law_factor;
+    out.parts.push_back({"intervals: " + count_text(searches) + " boundary searches", searches * law * seconds_per_boundary, 0.0, ""});
+  };
   return make_section(std::move(s));
 }
 

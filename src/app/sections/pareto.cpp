@@ -49,7 +49,9 @@ void pareto_cost(const ParetoSpec& spec, const Scene& scene, const CostContext&,
     if (!family) {
       OptimizerOptions left = g2;
       left.starts = 4 * spec.options.starts;
-      front += optimisation_seconds(left, K, 0.0) + inner * optimisation_seconds(g2, K, 0.0) + solve_seconds(base, K, 0.0);
+      // an inner point starts from its neighbour's optimum: its solves are short, ~a third of a cold one
+      front += optimisation_seconds(left, K, 0.0) + inner * spec.options.starts * 0.35 * solve_seconds(g2, K, 0.0) +
+               solve_seconds(base, K, 0.0);
     }
     OptimizerOptions o = base;
     if (c.normalisation == Normalisation::unit_peak) o.algorithm = NloptAlgorithm::multistart;  // all but gmax
