@@ -84,6 +84,11 @@ inline void convergence_cost(const std::string& name, const ConvergenceSpec& c, 
                        steps * seconds_per_step / threads, 0.0, ""});
 }
 
+/// The built-in laws' D has closed-form or structured kernels; any other law's is quadrature.
+inline bool structured_law(const Scene& scene) { return scene.friction.law == "stribeck" || scene.friction.law == "decreasing"; }
+/// Boundary searches cost this much more under a law whose D is not closed-form (all but Stribeck's).
+inline double boundary_law_factor(const Scene& scene) { return scene.friction.law == "stribeck" ? 1.0 : quadrature_law_factor; }
+
 /// Wall time of one local solve at K for an objective; numerical objectives add their evaluations.
 inline double solve_seconds(const OptimizerOptions& o, int K, double evaluation_seconds) {
   const double growth = std::pow(K / 64.0, 2.5);

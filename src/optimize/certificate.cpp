@@ -245,12 +245,17 @@ Certificate certify(const OptimizerOptions& o, const ObjectiveContext& context, 
     none.message = "no optimum to certify: the optimisation ended without a point (see its termination)";
     return none;
   }
-  if (!b.empty() && o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak)
-    return dual_lp(o, b, objective);
+  const CertificateKind kind = certificate_kind(o);
+  if (kind == CertificateKind::dual_lp) return dual_lp(o, b, objective);
   const auto f = make_objective(o.objective, context);
-  if (!b.empty() && moment_objective(o.objective) && o.constraints.normalisation == Normalisation::unit_rms)
-    return family_scan(o, *f, b, options);
+  if (kind == CertificateKind::family_scan) return family_scan(o, *f, b, options);
   return multistart_evidence(o, context, *f, b, options);
+}
+
+CertificateKind certificate_kind(const OptimizerOptions& o) {
+  if (o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak) return CertificateKind::dual_lp;
+  if (moment_objective(o.objective) && o.constraints.normalisation == Normalisation::unit_rms) return CertificateKind::family_scan;
+  return CertificateKind::local;
 }
 
 }  // namespace quench

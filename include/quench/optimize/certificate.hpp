@@ -106,5 +106,8 @@ struct Certificate {
 /// `context` is the objective's (objectives.hpp). Throws InputError for bad options.
 Certificate certify(const OptimizerOptions& o, const ObjectiveContext& context, const std::vector<double>& b,
                     double objective, const CertificateOptions& options = {});
+/// The kind of certificate certify() gives an optimum of the problem `o` (local: the evidence
+/// starts, which cost one optimisation each).
+CertificateKind certificate_kind(const OptimizerOptions& o);
 
 }  // namespace quench

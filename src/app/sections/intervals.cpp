@@ -73,7 +73,7 @@ SectionModule intervals_section() {
   s.cost = [](const IntervalsSpec& spec, const Scene& scene, const CostContext&, CostEstimate& out) {
     using namespace cost_model;
     const double searches = static_cast<double>(scene.waveforms.size() * (spec.a_T.size() + spec.v0.size()));
-    const double law = scene.friction.law == "stribeck" ? 1.0 : quadrature_law_factor;
+    const double law = boundary_law_factor(scene);
     out.parts.push_back({"intervals: " + count_text(searches) + " boundary searches", searches * law * seconds_per_boundary, 0.0, ""});
   };
   return make_section(std::move(s));

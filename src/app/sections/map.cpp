@@ -155,10 +155,8 @@ void map_cost(const MapSpec& m, const Scene& scene, const CostContext& ctx, Cost
   };
   const double rows = waveforms * written(m.cells[0]) * written(m.cells[1]);
   const double row = bytes_per_label + 3 * (scene.full_data ? bytes_per_number : bytes_per_reduced_number) + 2;
-  // the built-in laws have closed-form or structured kernels; any other law, or the method asked
-  // for, is the adaptive quadrature
-  const bool structured = scene.friction.law == "stribeck" || scene.friction.law == "decreasing";
-  const double per_cell = structured && scene.averaging.method == AveragingMethod::automatic
+  // any other law, or the method asked for, is the adaptive quadrature
+  const double per_cell = structured_law(scene) && scene.averaging.method == AveragingMethod::automatic
                               ? seconds_per_map_cell
                               : quadrature_cell_seconds(scene.averaging.quadrature.rel_tol);
   out.parts.push_back({"map: " + count_text(waveforms) + " waveform(s) x " + count_text(1.0 * m.cells[0] * m.cells[1]) + " cells",

@@ -171,22 +171,13 @@ void optimize_incomplete(const OptimizeOutput& out, const SceneResults& r, Notic
 /// The time of one evaluation of the scene's objective: the boundary searches of a numerical one.
 double evaluation_seconds(const OptimizeSpec& spec, const Scene& scene) {
   using namespace cost_model;
-  const double law = scene.friction.law == "stribeck" ? 1.0 : quadrature_law_factor;
+  const double law = boundary_law_factor(scene);
   const int nodes = spec.window_nodes;
   switch (spec.options.objective) {
     case ObjectiveKind::required_strength: return law * seconds_per_strength_search * static_cast<double>(spec.belt_speeds.size());
     case ObjectiveKind::window_area: return law * seconds_per_window_node * nodes * nodes;
     default: return 0.0;
   }
-}
-
-/// Whether certify() backs the optimum by evidence starts (no dual LP or front-family bound).
-bool local_certificate(const OptimizerOptions& o) {
-  if (o.objective == ObjectiveKind::gmax && o.constraints.normalisation == Normalisation::unit_peak) return false;
-  const ObjectiveKind k = o.objective;
-  const bool moments = k == ObjectiveKind::gmax || k == ObjectiveKind::g2 || k == ObjectiveKind::stribeck_area ||
-                       k == ObjectiveKind::full_quench;
-  return !(moments && o.constraints.normalisation == Normalisation::unit_rms);
 }
 
 void optimize_cost(const OptimizeSpec& spec, const Scene& scene, const CostContext& ctx, CostEstimate& out) {
@@ -202,7 +193,7 @@ void optimize_cost(const OptimizeSpec& spec, const Scene& scene, const CostConte
   worst_case.objective = ObjectiveKind::window_area;  // a smooth maximum: nonlinear for Ipopt
   for (int K : spec.harmonics) {
     nominal += optimisation_seconds(spec.options, K, eval);
-    if (local_certificate(spec.options)) evidence += spec.certificate.evidence_starts * random_start_factor * optimisation_seconds(single, K, eval);
+    if (certificate_kind(spec.options) == CertificateKind::local) evidence += spec.certificate.evidence_starts * random_start_factor * optimisation_seconds(single, K, eval);
     if (spec.compare_solver && (spec.compare_max_harmonics == 0 || K <= spec.compare_max_harmonics))
       compare += optimisation_seconds(other, K, eval);
     if (spec.robust) robust += spec.robust->options.stages * optimisation_seconds(worst_case, K, eval * scenarios);
