@@ -106,7 +106,7 @@ std::pair<double, double> reference_run(double tol, long& steps) {
 /// The best (fastest) quench run of a set: time, error and where it was found.
 struct QuenchRun {
   double ms = HUGE_VAL, error = 0.0, tol = 0.0;
-  RkMethod method = RkMethod::dop853;
+  IntegrationMethod method = IntegrationMethod::dop853;
 };
 /// The best reference run that reached an accuracy.
 struct ReferenceRun {
@@ -118,7 +118,7 @@ struct ReferenceRun {
 std::pair<QuenchRun, QuenchRun> quench_runs(const SimulationModel& m, const std::function<double(double, double)>& error,
                                             double target_err) {
   QuenchRun at_default, target;
-  for (RkMethod method : {RkMethod::dopri5, RkMethod::dop853}) {
+  for (IntegrationMethod method : {IntegrationMethod::dopri5, IntegrationMethod::dop853}) {
     for (double tol : {1e-8, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11}) {
       IntegratorOptions o;
       o.method = method;
@@ -193,7 +193,7 @@ int main() {
   m.v0 = 1.0;
   m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
   IntegratorOptions exact;
-  exact.method = RkMethod::dop853;
+  exact.method = IntegrationMethod::dop853;
   exact.rel_tol = 1e-13;
   exact.abs_tol = 1e-15;
   const SimState truth = simulate(m, {}, 2000.0, exact).final_state;

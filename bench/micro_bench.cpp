@@ -234,7 +234,7 @@ void register_integrator() {
       benchmark::DoNotOptimize(x);
     }
   });
-  for (RkMethod method : {RkMethod::dop853, RkMethod::dopri5})
+  for (IntegrationMethod method : {IntegrationMethod::dop853, IntegrationMethod::dopri5})
     add("integrator/slip_step/" + std::string(to_string(method)) + "/per_step_vs_rhs", "integrator/baseline_rhs/decreasing_sine",
         Ratio::per_step, [method](benchmark::State& s) {
           IntegratorOptions o;

@@ -58,7 +58,7 @@ inline std::string count_text(double n) {
 // 4 for DOPRI5, which takes 1.6 times DOP853's steps at 1e-10 on the Fig. 11 run).
 inline double tolerance_factor(const IntegratorOptions& o) {
   const double ratio = 1e-10 / o.rel_tol;
-  return o.method == RkMethod::dopri5 ? 1.6 * std::pow(ratio, 0.2) : std::pow(ratio, 1.0 / 6.0);
+  return o.method == IntegrationMethod::dopri5 ? 1.6 * std::pow(ratio, 0.2) : std::pow(ratio, 1.0 / 6.0);
 }
 
 inline double steps_per_time(double R_T, const IntegratorOptions& o) {

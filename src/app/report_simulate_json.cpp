@@ -27,6 +27,8 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
          {"message", s.message},
          {"final_state", {{"t", json_number(s.final_state.t)}, {"x", json_number(s.final_state.x)},
                           {"v", json_number(s.final_state.y)}, {"phase", to_string(s.final_state.phase)}}},
+         {"method", to_string(s.method)},
+         {"method_note", s.method_note},
          {"steps", s.steps},
          {"rejected", s.rejected},
          {"stick_events", s.stick_events},

@@ -10,7 +10,7 @@ namespace quench {
 
 namespace {
 
-constexpr std::size_t kMaxCoeffs = 16;
+constexpr std::size_t kMaxCoeffs = 32;
 using Coeffs = std::array<double, kMaxCoeffs>;
 
 // Bernstein coefficients on [0, 1] of a power-basis polynomial of degree n:
@@ -116,7 +116,7 @@ double polynomial_value(std::span<const double> coeffs, double theta) {
 }
 
 double lower_bound_on_unit_interval(std::span<const double> coeffs) {
-  require(!coeffs.empty() && coeffs.size() <= kMaxCoeffs, "coeffs", "needs 1 to 16 coefficients");
+  require(!coeffs.empty() && coeffs.size() <= kMaxCoeffs, "coeffs", "needs 1 to 32 coefficients");
   const std::size_t n = coeffs.size() - 1;
   if (n == 0) return coeffs[0];
   const Coeffs b = to_bernstein(coeffs, n);
@@ -126,7 +126,7 @@ double lower_bound_on_unit_interval(std::span<const double> coeffs) {
 }
 
 std::optional<double> first_down_crossing(std::span<const double> coeffs, double theta_tol, double isolation_tol) {
-  require(!coeffs.empty() && coeffs.size() <= kMaxCoeffs, "coeffs", "needs 1 to 16 coefficients");
+  require(!coeffs.empty() && coeffs.size() <= kMaxCoeffs, "coeffs", "needs 1 to 32 coefficients");
   require(theta_tol > 0.0 && theta_tol < 1.0, "theta_tol", "must be in (0, 1)");
   require(!(isolation_tol < 0.0), "isolation_tol", "must be >= 0");
   const std::size_t n = coeffs.size() - 1;

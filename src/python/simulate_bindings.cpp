@@ -98,7 +98,7 @@ void bind_simulate(py::module_& m) {
   using I = IntegratorOptions;
   auto io = py::class_<I>(m, "IntegratorOptions", "Integrator settings. (The C++ checkpoint hook is not a field here: every run from Python\nchecks for Ctrl-C and other signals, so KeyboardInterrupt ends it.)")
                 .def(py::init<>())
-                .def_readwrite("method", &I::method, "'dop853' or 'dopri5'")
+                .def_readwrite("method", &I::method, "'dop853', 'dopri5' or 'taylor' (dop853 where a law or waveform has no Taylor kernel)")
                 .def_readwrite("energy_balance", &I::energy_balance, "integrate the work of damping, friction and dither")
                 .def_readwrite("variational", &I::variational, "integrate the variational equations (not with energy_balance)")
                 .def_readwrite("rel_tol", &I::rel_tol, "local error control, relative, (0, 1e-2]")
@@ -149,6 +149,8 @@ void bind_simulate(py::module_& m) {
                 .def_readonly("termination", &Su::termination, "'completed', 'max_steps', 'zeno' or 'failed'")
                 .def_readonly("message", &Su::message, "why a run stopped early, naming the bound (empty when completed)")
                 .def_readonly("final_state", &Su::final_state, "SimState at the end")
+                .def_readonly("method", &Su::method, "the method that integrated the slip phases: 'taylor' falls back to 'dop853' where it has no kernel")
+                .def_readonly("method_note", &Su::method_note, "why the requested method was not used (empty when it was)")
                 .def_readonly("steps", &Su::steps, "accepted steps")
                 .def_readonly("rejected", &Su::rejected, "rejected steps")
                 .def_readonly("stick_events", &Su::stick_events, "slip -> stick events")

@@ -40,6 +40,12 @@ struct Forcing {
     if constexpr (Tangential) tangential.advance(dt, limited && dt == tangential.to_piece_end());
     if constexpr (Normal) normal.advance(dt, limited && dt == normal.to_piece_end());
   }
+  /// Moves now on by dt to the compensated time t + t_lo (the run's clock after the move), so
+  /// that the phases follow the run's time exactly (PiecewiseWave::move_to); `limited` as in advance.
+  void move_to(double t, double t_lo, double dt, bool limited) {
+    if constexpr (Tangential) tangential.move_to(t, t_lo, limited && dt == tangential.to_piece_end());
+    if constexpr (Normal) normal.move_to(t, t_lo, limited && dt == normal.to_piece_end());
+  }
   /// D_T g at offset τ (0 without tangential dither).
   double dither(double tau) const {
     if constexpr (Tangential) return D * tangential.value(tau);

@@ -20,7 +20,8 @@ std::string ended_at(SimTermination termination, const std::string& message, con
 std::string SimulationSummary::brief_report() const {
   return brief_line("simulation", termination, ended_at(termination, message, final_state)) + "; " +
          std::to_string(steps) + " steps, " + std::to_string(rejected) + " rejected, " + std::to_string(stick_events) +
-         " sticks, " + std::to_string(unstick_events) + " unsticks, " + std::to_string(reversal_events) + " reversals";
+         " sticks, " + std::to_string(unstick_events) + " unsticks, " + std::to_string(reversal_events) + " reversals; " +
+         std::string(to_string(method)) + (method_note.empty() ? "" : " (" + method_note + ")");
 }
 
 std::string SmoothedSummary::brief_report() const {

@@ -5,6 +5,7 @@
 
 #include "quench/core/error.hpp"
 #include "forcing.hpp"
+#include "run_time.hpp"
 #include "quench/simulate/runge_kutta.hpp"
 #include "step_control.hpp"
 
@@ -61,6 +62,8 @@ SmoothedSummary run(const SimulationModel& m, const FrictionSmoothing& sm, const
   const double creep = sm.creep_velocity > 0.0 ? sm.creep_velocity : 10.0 * sm.epsilon;
   SmoothedSummary sum;
   std::array<double, 2> s{start.x, start.y}, out{};
+  detail::RunTime clock;  // the forcing follows this clock exactly (PiecewiseWave::move_to)
+  clock.set(start.t);
   double t = start.t;
   f.forcing.start(t);
   while (t < t_end) {
@@ -70,7 +73,8 @@ SmoothedSummary run(const SimulationModel& m, const FrictionSmoothing& sm, const
                     " with epsilon = " + format_number(sm.epsilon, 3) + " (explicit steps are bounded by ~epsilon)";
       break;
     }
-    const auto trial = control.next(t_end - t, f.forcing.to_break());
+    const double remaining = clock.remaining(t_end);
+    const auto trial = control.next(remaining, f.forcing.to_break());
     const double hh = trial.h;
     const double err = stepper.step(f, 0.0, s, hh, o.rel_tol, o.abs_tol, control.first_stage(), out);  // in the offset from t
     if (!(err <= 1.0)) {
@@ -93,8 +97,10 @@ SmoothedSummary run(const SimulationModel& m, const FrictionSmoothing& sm, const
     sum.creep_time += 0.5 * hh * ends_in_creep;
     s = out;
     control.accepted(err, hh, trial.on_break);
-    f.forcing.advance(hh, trial.on_break);
-    t = hh == t_end - t ? t_end : t + hh;
+    if (hh == remaining) clock.set(t_end);
+    else clock.advance(hh);
+    f.forcing.move_to(clock.t, clock.lo, hh, trial.on_break);
+    t = clock.t;
     ++sum.steps;
   }
   sum.final_state = {t, s[0], s[1], slip_phase_of(m.v0, s[1])};
@@ -105,7 +111,7 @@ template <bool T, bool N>
 SmoothedSummary run_with(const SimulationModel& m, const FrictionSmoothing& sm, const SimState& s, double t_end,
                          const IntegratorOptions& o, SimObserver* obs) {
   using F = SmoothRhs<T, N>;
-  if (o.method == RkMethod::dopri5) return run<F, rk::Dopri5<2>>(m, sm, s, t_end, o, obs);
+  if (o.method == IntegrationMethod::dopri5) return run<F, rk::Dopri5<2>>(m, sm, s, t_end, o, obs);
   return run<F, rk::Dop853<2>>(m, sm, s, t_end, o, obs);
 }
 

@@ -260,11 +260,11 @@ ToleranceReference tolerance_reference(bool quick, const RunWindow& w) {
   r.run = observe_fig11(reference_options(), w);
   r.threshold = sine_threshold(reference_options());
   if (quick) return r;
-  const Fig11Run alt = observe_fig11(reference_options(RkMethod::dopri5), w);
+  const Fig11Run alt = observe_fig11(reference_options(IntegrationMethod::dopri5), w);
   const SwitchingError e = switching_error(r.run.events, alt.events, w.t_end);
   r.check_events = "; DOPRI5 at the same tolerances agrees to " + sci(e.max_dt) + " (median " + sci(e.median_dt) + ")";
   r.check_amplitude = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt.amplitude - r.run.amplitude));
-  const Threshold alt_t = sine_threshold(reference_options(RkMethod::dopri5));
+  const Threshold alt_t = sine_threshold(reference_options(IntegrationMethod::dopri5));
   r.check_threshold = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt_t.value - r.threshold.value));
   const auto iv = simulated_unstable_a_T(decreasing_law(), Waveform::sine(), kSystem, 1.0, kThresholdLo, kThresholdHi,
                                          threshold_options(reference_options()), 2, 1e-9);
@@ -305,7 +305,7 @@ std::array<AccuracyStudy, 3> tolerance_studies(const ToleranceReference& ref, co
 }
 
 /// One (method, tol) of study 1: its switching, amplitude and threshold points, in that order.
-StudyItem tolerance_item(RkMethod method, double tol, const ToleranceReference& ref, const RunWindow& w) {
+StudyItem tolerance_item(IntegrationMethod method, double tol, const ToleranceReference& ref, const RunWindow& w) {
   const IntegratorOptions o = bounded(at_rel_tol(method, tol));
   const Fig11Run run = observe_fig11(o, w);
   const double seconds = time_fig11(o, w);
@@ -359,7 +359,7 @@ void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<Accur
   const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
   const std::vector<double> tols =
       quick ? std::vector<double>{1e-5, 1e-8, 1e-11} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
-  const std::vector<RkMethod> methods{RkMethod::dopri5, RkMethod::dop853};
+  const std::vector<IntegrationMethod> methods{IntegrationMethod::dopri5, IntegrationMethod::dop853};
   const ToleranceReference ref = tolerance_reference(quick, w);
   const auto avg = StabilityProblem(decreasing_law(), Waveform::sine(), kSystem).unstable_a_T(1.0, 0.3, 0.6);
   const double avg_lo = avg.empty() ? std::nan("") : avg.front().lo;
@@ -396,7 +396,7 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
       .tighter = -1};
   const auto items = study_items(tols.size() * rel_tols.size(), [&](std::size_t i) {
     const double rel = rel_tols[i / tols.size()], et = tols[i % tols.size()];
-    IntegratorOptions o = bounded(at_rel_tol(RkMethod::dop853, rel));
+    IntegratorOptions o = bounded(at_rel_tol(IntegrationMethod::dop853, rel));
     if (rel == kRefRelTol) o.abs_tol = kRefAbsTol;
     o.event_tol = et;
     const Fig11Run run = observe_fig11(o, w);
@@ -479,7 +479,7 @@ struct DitherSetting {
 };
 /// A series of the dither study: an integrator pair at a tolerance.
 struct DitherSeries {
-  RkMethod method;
+  IntegrationMethod method;
   double rel_tol;
   std::string name;
 };
@@ -558,8 +558,8 @@ void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracySt
   // The pairs at the default tolerances, and (full set) DOPRI5 at rel_tol 1e-12: where the error
   // leaves c/R_T², the two tolerances tell averaging's error from the integrator's.
   const IntegratorOptions defaults;
-  std::vector<DitherSeries> series{{RkMethod::dopri5, defaults.rel_tol, "dopri5"}, {RkMethod::dop853, defaults.rel_tol, "dop853"}};
-  if (!quick) series.push_back({RkMethod::dopri5, 1e-12, "dopri5_rel_tol_1e-12"});
+  std::vector<DitherSeries> series{{IntegrationMethod::dopri5, defaults.rel_tol, "dopri5"}, {IntegrationMethod::dop853, defaults.rel_tol, "dop853"}};
+  if (!quick) series.push_back({IntegrationMethod::dopri5, 1e-12, "dopri5_rel_tol_1e-12"});
   AccuracyStudy s{
       .name = "integrator_dither_frequency",
       .title = "Cost of resolving the dither: slow motion at fixed a_T = 0.8 as R_T grows",

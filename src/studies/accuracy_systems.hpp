@@ -31,7 +31,7 @@ inline SimulationModel fig11_model(double D_T = kFig11DT) {
 
 /// The reference: DOP853 at tolerances 1000× below the default's (within 30× of rounding).
 constexpr double kRefRelTol = 1e-13, kRefAbsTol = 1e-15, kRefEventTol = 1e-15;
-inline IntegratorOptions reference_options(RkMethod method = RkMethod::dop853) {
+inline IntegratorOptions reference_options(IntegrationMethod method = IntegrationMethod::dop853) {
   IntegratorOptions o;
   o.method = method;
   o.rel_tol = kRefRelTol;
@@ -40,7 +40,7 @@ inline IntegratorOptions reference_options(RkMethod method = RkMethod::dop853) {
   return o;
 }
 /// rel_tol with abs_tol in the default's ratio to it (the knob moves both).
-inline IntegratorOptions at_rel_tol(RkMethod method, double rel_tol) {
+inline IntegratorOptions at_rel_tol(IntegrationMethod method, double rel_tol) {
   const IntegratorOptions defaults;
   IntegratorOptions o;
   o.method = method;

@@ -104,7 +104,7 @@ void floquet_study(const FloquetKnob& k, const RunContext& ctx, std::vector<Accu
   out.push_back(std::move(s));
 }
 
-IntegratorOptions by_rel_tol(double rel_tol) { return at_rel_tol(RkMethod::dop853, rel_tol); }
+IntegratorOptions by_rel_tol(double rel_tol) { return at_rel_tol(IntegrationMethod::dop853, rel_tol); }
 IntegratorOptions by_event_tol(double event_tol) {
   IntegratorOptions o;
   o.event_tol = event_tol;

@@ -43,7 +43,7 @@ TEST_CASE("app: a [simulate] scene parses with defaults filled in", "[app][simul
   // the embedded pair is chosen by name, from the one vocabulary
   const Scene d = scene_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                       "[simulate.integrator]\nmethod = \"dopri5\"\n");
-  CHECK(d.simulate->integrator.method == RkMethod::dopri5);
+  CHECK(d.simulate->integrator.method == IntegrationMethod::dopri5);
   CHECK_THAT(scene_file.error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                        "[simulate.integrator]\nmethod = \"rk4\"\n"),
              Catch::Contains(":11: key 'simulate.integrator.method'") && Catch::Contains("dopri5, dop853"));

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <numbers>
 
 #include "quench/model/waveform_breaks.hpp"
@@ -87,4 +89,41 @@ TEST_CASE("curvature bounds bound the second derivative of every built-in shape"
   const double d = 1e-4, t = pi / 2;
   const Waveform f = Waveform::fourier(b);
   CHECK(std::abs(f.g(t + d) - 2 * f.g(t) + f.g(t - d)) / (d * d) == Approx(sum).epsilon(1e-6));
+}
+
+TEST_CASE("PiecewiseWave::taylor: the series is the waveform on its piece, for every built-in shape") {
+  // the reference is value(τ) itself (the shapes' formulas): a linear piece must match exactly
+  // to rounding, a sine series to the truncation (R h)^(p+1)/(p+1)! Σ n^(p+1)|b_n| of order 20
+  const std::vector<std::pair<std::string, Waveform>> shapes{
+      {"sine", Waveform::sine()},
+      {"triangle", Waveform::triangle()},
+      {"square", Waveform::square()},
+      {"fourier", Waveform::fourier({1.0, 0.3, -0.1})},
+      {"sampled", Waveform::sampled({0.0, 0.8, 1.0, 0.8, 0.0})}};
+  const double R = 10.0;
+  const std::size_t order = 20;
+  for (const auto& [name, w] : shapes) {
+    PiecewiseWave wave(w, R);
+    REQUIRE(wave.has_taylor());
+    for (double t : {0.0, 0.013, 0.2, 0.47}) {
+      wave.start(t);
+      std::vector<double> c(order + 1, 0.0);
+      const std::size_t terms = wave.taylor(order, c.data());
+      REQUIRE(terms <= order + 1);
+      const double span = std::min(wave.to_piece_end(), 0.05);  // R·0.05 = 0.5 rad of phase
+      for (int i = 0; i <= 10; ++i) {
+        const double tau = span * i / 10.0;
+        double poly = 0.0;
+        for (std::size_t k = order + 1; k-- > 0;) poly = poly * tau + c[k];
+        // Lagrange's remainder of each harmonic: |b_n| (n R τ)^(p+1)/(p+1)!, times 2 for safety
+        double truncation = 0.0;
+        const auto b = w.sine_coefficients();
+        for (std::size_t j = 0; j < b.size(); ++j)
+          truncation += 2.0 * std::abs(b[j]) * std::pow((2.0 * static_cast<double>(j) + 1.0) * R * tau, static_cast<double>(order) + 1.0) /
+                        std::tgamma(static_cast<double>(order) + 2.0);
+        INFO(name << " from t = " << t << " at τ = " << tau);
+        CHECK(std::abs(poly - wave.value(tau)) < 1e-14 + truncation);
+      }
+    }
+  }
 }

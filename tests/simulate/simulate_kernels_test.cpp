@@ -15,27 +15,12 @@
 #include "quench/simulate/simulate.hpp"
 #include "quench/model/waveform_shapes.hpp"
 #include "law_kernel.hpp"
+#include "test_laws.hpp"
 #include "tolerances.hpp"
 
 using namespace quench;
 
 namespace {
-
-// Forwards every call to another law: not a DecreasingLaw or StribeckLaw to the kernel.
-class OpaqueLaw final : public FrictionLaw {
- public:
-  explicit OpaqueLaw(const FrictionLaw& inner) : inner_(inner) {}
-  std::string name() const override { return inner_.name(); }
-  double mu_plus(double w) const override { return inner_.mu_plus(w); }
-  double dmu_plus(double w) const override { return inner_.dmu_plus(w); }
-  double mu_plus_continued(double w) const override { return inner_.mu_plus_continued(w); }
-  double dmu_plus_continued(double w) const override { return inner_.dmu_plus_continued(w); }
-  double velocity_scale() const override { return inner_.velocity_scale(); }
-  std::vector<LawParameter> parameters() const override { return inner_.parameters(); }
-
- private:
-  const FrictionLaw& inner_;
-};
 
 // Forwards every call to another shape: not a built-in shape to PiecewiseWave.
 class OpaqueShape final : public WaveformShape {
@@ -106,7 +91,7 @@ TEST_CASE("inlined friction laws give the virtual path's runs to rounding", "[si
   const DecreasingLaw decreasing(0.4, 0.29, 0.2);
   const StribeckLaw stribeck(0.4, 0.29, 0.5);
   for (const FrictionLaw* law : {static_cast<const FrictionLaw*>(&decreasing), static_cast<const FrictionLaw*>(&stribeck)}) {
-    const OpaqueLaw opaque(*law);
+    const test::OpaqueLaw opaque(*law);
     for (bool variational : {false, true}) {
       IntegratorOptions o;
       o.variational = variational;

@@ -211,8 +211,8 @@ TEST_CASE("DOPRI5 and DOP853 agree on square-wave stick-slip at late times (jump
   SimulationModel m = fig11_model(8.0);
   m.tangential->waveform = Waveform::square();
   IntegratorOptions a, b;
-  a.method = RkMethod::dopri5;
-  b.method = RkMethod::dop853;
+  a.method = IntegrationMethod::dopri5;
+  b.method = IntegrationMethod::dop853;
   a.rel_tol = b.rel_tol = 1e-10;  // both within ~1e-10 of a 1e-13 run on the triangle (integrator_bench)
   const auto sa = simulate(m, {}, 2000.0, a), sb = simulate(m, {}, 2000.0, b);
   REQUIRE(sa.termination == SimTermination::completed);

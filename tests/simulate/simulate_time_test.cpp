@@ -20,7 +20,7 @@ SimulationModel fig11() {  // decreasing law, v0 = 1, triangle dither D_T = 8 at
   return m;
 }
 
-SimState final_state(const SimState& start, RkMethod method, double rel_tol) {
+SimState final_state(const SimState& start, IntegrationMethod method, double rel_tol) {
   IntegratorOptions o;
   o.method = method;
   o.rel_tol = rel_tol;
@@ -38,11 +38,11 @@ TEST_CASE("a long run's final state does not depend on its step sequence", "[sim
   // moved by 1e-12 and another method must end where the reference ends, to the integrators'
   // accuracy. Both change every step; the uncompensated time made their final states differ by
   // 2.7e-10 and 6.5e-10.
-  const SimState reference = final_state({}, RkMethod::dop853, 1e-13);
+  const SimState reference = final_state({}, IntegrationMethod::dop853, 1e-13);
   SimState moved;
   moved.x = 1e-12;
-  const SimState from_moved = final_state(moved, RkMethod::dop853, 1e-13);
-  const SimState by_dopri5 = final_state({}, RkMethod::dopri5, 1e-11);
+  const SimState from_moved = final_state(moved, IntegrationMethod::dop853, 1e-13);
+  const SimState by_dopri5 = final_state({}, IntegrationMethod::dopri5, 1e-11);
   CHECK(from_moved.t == 2000.0);
   CHECK(std::abs(from_moved.x - reference.x) <= test::long_run_final_abs);
   CHECK(std::abs(from_moved.y - reference.y) <= test::long_run_final_abs);

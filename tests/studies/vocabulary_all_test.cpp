@@ -41,7 +41,7 @@ TEST_CASE("vocabulary: every library enum round-trips through its names", "[voca
   check_round_trip<ParetoMethod>("ParetoMethod");
   check_round_trip<Phase>("Phase");
   check_round_trip<QuadratureTermination>("QuadratureTermination");
-  check_round_trip<RkMethod>("RkMethod");
+  check_round_trip<IntegrationMethod>("IntegrationMethod");
   check_round_trip<RootTermination>("RootTermination");
   check_round_trip<SimEventKind>("SimEventKind");
   check_round_trip<SimTermination>("SimTermination");

@@ -10,6 +10,22 @@
 
 namespace quench::test {
 
+// Forwards every call to another law: not a DecreasingLaw or StribeckLaw to the kernel.
+class OpaqueLaw final : public FrictionLaw {
+ public:
+  explicit OpaqueLaw(const FrictionLaw& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  double mu_plus(double w) const override { return inner_.mu_plus(w); }
+  double dmu_plus(double w) const override { return inner_.dmu_plus(w); }
+  double mu_plus_continued(double w) const override { return inner_.mu_plus_continued(w); }
+  double dmu_plus_continued(double w) const override { return inner_.dmu_plus_continued(w); }
+  double velocity_scale() const override { return inner_.velocity_scale(); }
+  std::vector<LawParameter> parameters() const override { return inner_.parameters(); }
+
+ private:
+  const FrictionLaw& inner_;
+};
+
 /// μ₊(w) = μ0 + c w: in pure slip the ODE is linear, with a closed-form (matrix-exponential)
 /// solution; its continuation past w = 0 is the same line.
 class LinearLaw final : public FrictionLaw {

@@ -20,7 +20,7 @@
 
 namespace quench {
 
-/// p(θ) = Σ_k coeffs[k] θ^k, degree ≤ 15. Returns the smallest θ ∈ (0, 1] such that p(θ) ≤ 0
+/// p(θ) = Σ_k coeffs[k] θ^k, degree ≤ 31. Returns the smallest θ ∈ (0, 1] such that p(θ) ≤ 0
 /// and p > 0 on an interval just left of θ, located to theta_tol (in (0, 1)); nullopt if there is
 /// none. Crossings are isolated down to min(isolation_tol, theta_tol) (0 = theta_tol).
 /// If p(0) ≤ 0 the search starts where p first becomes positive.

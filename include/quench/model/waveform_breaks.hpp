@@ -47,14 +47,28 @@ class PiecewiseWave {
     return first_half_ ? g_half(r) : -g_half(std::clamp(r - kPi, 0.0, kPi));
   }
   /// Moves now on by dt ≥ 0. `onto_end`: the move ends exactly on the current piece's end (dt is
-  /// to_piece_end()); the phase is set to the break and the next piece is selected.
+  /// to_piece_end()); the phase is set to the break and the next piece is selected. The phase
+  /// is a running sum, so it drifts from R·t by rounding (use move_to where that matters).
   void advance(double dt, bool onto_end);
+  /// Moves now on to the time t + t_lo (a compensated time, |t_lo| ≤ ulp(t)), not before now and
+  /// not past the current piece's end: the phase is R·(t + t_lo) − 2πn reduced exactly for the
+  /// current period n, so it cannot drift from the run's time however many steps it takes.
+  /// `onto_end`: the move ends on the current piece's end (as in advance).
+  void move_to(double t, double t_lo, bool onto_end);
   /// The phase now, in [0, 2π].
   double phase() const { return phase_; }
   /// A bound on |d²/dτ² g(φ + R·τ)| inside any piece: R² times the shape's curvature bound.
   double curvature_bound() const { return waveform_ ? R_ * R_ * waveform_->curvature_bound() : 0.0; }
   double frequency() const { return R_; }
   bool smooth() const { return breaks_.empty(); }
+  /// Whether taylor() applies: the built-in shapes, whose pieces are linear (triangle, square,
+  /// sampled data) or a finite odd sine series (sine, Fourier).
+  bool has_taylor() const { return taylor_kind_ != TaylorKind::none; }
+  /// The Taylor coefficients in τ of g(φ + R·τ) on the current piece, orders 0 … order: value
+  /// and slope on a linear piece; R^k n^k b_n sin(nφ + kπ/2)/k! summed over the harmonics of a
+  /// sine series. Writes out[0 … n−1] and returns n, the number that may be nonzero (2 on a
+  /// linear piece, order + 1 for a sine series); the higher ones are zero. Requires has_taylor().
+  std::size_t taylor(std::size_t order, double* out) const;
 
  private:
   static constexpr double kPi = 3.14159265358979323846;
@@ -78,6 +92,15 @@ class PiecewiseWave {
     return waveform_->g_half(r);
   }
   void select_piece();  // the piece holding phase_ (forward side at a break)
+  void next_piece();    // the piece after the current one, phase on its start
+  // R·(t + t_lo) − 2π·n, to a few ulps of 2π: R·t split exactly by an fma, 2π in two parts
+  double reduced_phase(double t, double t_lo, double n) const;
+  double cycle_ = 0.0;  // n: the phase is R·t − 2πn
+  void set_piece_slope();  // dg/dφ on the current piece, for a piecewise-linear waveform
+  enum class TaylorKind { none, linear_pieces, sine_series };
+  TaylorKind taylor_kind_ = TaylorKind::none;
+  std::vector<double> sine_series_;  // scale·b_j of the harmonics 2j+1, for TaylorKind::sine_series
+  double piece_slope_ = 0.0;          // dg/dφ on the current piece, for TaylorKind::linear_pieces
   const Waveform* waveform_ = nullptr;
   Shape shape_ = Shape::other;
   double scale_ = 1.0;  // the waveform's scale, for the inlined shapes

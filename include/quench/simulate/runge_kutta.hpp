@@ -25,13 +25,6 @@
 
 namespace quench {
 
-enum class RkMethod { dopri5, dop853 };
-template <>
-struct EnumNames<RkMethod> {
-  static constexpr std::array<std::pair<RkMethod, std::string_view>, 2> table{
-      {{RkMethod::dopri5, "dopri5"}, {RkMethod::dop853, "dop853"}}};
-};
-
 namespace rk {
 
 /// Offsets (time units, ≥ 0, ≪ h) of the stages at c = 0 and c = 1 into the step: nonzero where

@@ -29,6 +29,16 @@
 
 namespace quench {
 
+/// How slip phases are integrated: an embedded Runge–Kutta pair (runge_kutta.hpp) or the
+/// Taylor-series method (src/simulate/taylor_stepper.hpp), which needs a Taylor kernel for the law
+/// and the waveforms and otherwise falls back to DOP853 (SimulationSummary::method says which ran).
+enum class IntegrationMethod { dopri5, dop853, taylor };
+template <>
+struct EnumNames<IntegrationMethod> {
+  static constexpr std::array<std::pair<IntegrationMethod, std::string_view>, 3> table{
+      {{IntegrationMethod::dopri5, "dopri5"}, {IntegrationMethod::dop853, "dop853"}, {IntegrationMethod::taylor, "taylor"}}};
+};
+
 struct TangentialDither {
   Waveform waveform = Waveform::sine();
   double amplitude = 0.0;  ///< D_T (units of length), ≥ 0
@@ -51,7 +61,9 @@ struct SimulationModel {
 };
 
 struct IntegratorOptions {
-  RkMethod method = RkMethod::dop853;  ///< embedded pair for slip phases
+  /// How slip phases are integrated (IntegrationMethod); taylor falls back to dop853 where it has
+  /// no kernel (SimulationSummary::method).
+  IntegrationMethod method = IntegrationMethod::dop853;
   /// Integrate the work of damping, friction and dither alongside the motion (3 more states);
   /// SimulationSummary::energy is set only then.
   bool energy_balance = false;
@@ -151,6 +163,11 @@ struct SimulationSummary {
   /// Why a run stopped early, naming the bound it hit and where (t); empty when completed.
   std::string message;
   SimState final_state;
+  /// The method that integrated the slip phases: IntegratorOptions::method, except that taylor
+  /// falls back to dop853 for a friction law or waveform without a Taylor kernel (method_note
+  /// then says which).
+  IntegrationMethod method = IntegrationMethod::dop853;
+  std::string method_note;
   long steps = 0, rejected = 0;
   long stick_events = 0, unstick_events = 0, reversal_events = 0;
   double stick_time = 0.0;  ///< total time in stick

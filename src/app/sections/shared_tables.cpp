@@ -4,7 +4,7 @@ namespace quench::app {
 
 KeyTable<IntegratorOptions> integrator_keys() {
   using I = IntegratorOptions;
-  return {scene_key<I>("method", [](I& i) -> auto& { return i.method; }, "the embedded Runge-Kutta pair"),
+  return {scene_key<I>("method", [](I& i) -> auto& { return i.method; }, "how slip phases are integrated: an embedded Runge-Kutta pair (dopri5, dop853) or the Taylor series (taylor; dop853 where a law or waveform has no Taylor kernel)"),
           scene_key<I>("rel_tol", [](I& i) -> auto& { return i.rel_tol; }, "relative error tolerance per step",
                        checked_by_validation("in (0, 1e-2]")),
           scene_key<I>("abs_tol", [](I& i) -> auto& { return i.abs_tol; }, "absolute error tolerance per step",
