@@ -77,8 +77,9 @@ target_include_directories(quench_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY
 quench_layer(model USES quench_core PRIVATE_LIBS GSL::gsl)
 # averaging: effective friction, stability of steady sliding, thresholds
 quench_layer(averaging USES quench_model PRIVATE_LIBS GSL::gsl)
-# simulate: the event-driven integrator, observers, Floquet, verdicts, basin sampling
-quench_layer(simulate USES quench_model PRIVATE_LIBS Threads::Threads)
+# simulate: the event-driven integrator, observers, Floquet, verdicts, basin sampling, and the
+# independent reference integrator (reference.cpp: __float128 through libquadmath, part of g++)
+quench_layer(simulate USES quench_model PRIVATE_LIBS Threads::Threads quadmath)
 # optimize: objectives on averaging, the NLopt and Ipopt back-ends, certificates, Pareto, robust
 quench_layer(optimize USES quench_averaging PRIVATE_LIBS GSL::gsl NLopt::nlopt PkgConfig::IPOPT)
 # studies: compositions of the layers above (scenes as plain structs, each section's job,

@@ -28,6 +28,16 @@ inline constexpr double envelope_ratio_rel = 0.02;
 /// ten times the 1e-12 spread the compensated run time leaves (the uncompensated t drifted 3e-10).
 inline constexpr double long_run_final_abs = 2e-11;
 
+/// The reference integrator (reference.hpp) in long double against itself in __float128: the
+/// final state and every event time (the bound the brief set; measured ≤ 1e-16 on every run tested).
+inline constexpr double reference_self_abs = 1e-14;
+/// The reference's final state against a closed form evaluated in long double: ten units of double
+/// rounding (the reference reports doubles) of max(1, |value|).
+inline constexpr double reference_closed_form_abs = 10 * 2.220446049250313e-16;
+/// A stick's end by the reference against its closed form: its time (a double-double) and x, far
+/// below one ulp of a double at t ≈ 8 (1.8e-15), so the reference's time is resolved beyond double.
+inline constexpr double reference_stick_abs = 1e-16;
+
 /// The integrators' inlined friction forces against FrictionLaw's expressions: 32 units of
 /// double rounding (2^-52) of the law's scale; folding a direction's constants into the exponent
 /// moves exp's argument by a few ulps, which exp multiplies by |argument| (≤ 21 in the test).
