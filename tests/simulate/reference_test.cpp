@@ -4,6 +4,7 @@
 // equations (docs/model.md, equation (1)); none comes from a run of quench.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -234,6 +235,30 @@ TEST_CASE("reference: long double and __float128 agree on sine and Fourier runs 
     check_agreement(a);
     CHECK(a.quad.stick_events > 20);
   }
+}
+
+TEST_CASE("reference: a run restarted from its own state at t1 goes on as the whole run", "[simulate][reference]") {
+  // a start t0 ≠ 0 is placed on the forcing's pieces by k = floor(t0/Δ): the restarted run must
+  // see the same forcing, in slip (t1 = 100.3) and in a stick (a stick's start)
+  const ReferenceRun whole = reference_simulate(fig11(), {}, 200.0, ReferencePrecision::extended);
+  const ReferenceRun first = reference_simulate(fig11(), {}, 100.3, ReferencePrecision::extended);
+  REQUIRE(first.final_state.phase != Phase::stick);
+  const ReferenceRun rest = reference_simulate(fig11(), first.final_state, 200.0, ReferencePrecision::extended);
+  // the restart starts from the state rounded to double: 1e-16, which the motion does not grow
+  CHECK(std::abs(rest.final_state.x - whole.final_state.x) <= 1e-15);
+  CHECK(std::abs(rest.final_state.y - whole.final_state.y) <= 1e-15);
+  CHECK(first.events.size() + rest.events.size() == whole.events.size());
+  // from a stick's start: the mass at belt speed with f_req inside the band sticks there too
+  const auto last_stick = std::find_if(first.events.rbegin(), first.events.rend(),
+                                       [](const ReferenceEvent& e) { return e.kind == SimEventKind::stick; });
+  REQUIRE(last_stick != first.events.rend());
+  const ReferenceEvent& stick = *last_stick;
+  const ReferenceRun from_stick =
+      reference_simulate(fig11(), {stick.t, stick.x, stick.y, Phase::stick}, 200.0, ReferencePrecision::extended);
+  REQUIRE(!from_stick.events.empty());
+  CHECK(from_stick.events[0].kind == SimEventKind::unstick);
+  CHECK(std::abs(from_stick.final_state.x - whole.final_state.x) <= 1e-15);
+  CHECK(std::abs(from_stick.final_state.y - whole.final_state.y) <= 1e-15);
 }
 
 TEST_CASE("reference: refuses what it does not integrate", "[simulate][reference]") {
