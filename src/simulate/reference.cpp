@@ -146,7 +146,7 @@ struct Model {
 };
 
 template <class T>
-Model<T> make_model(const SimulationModel& m, bool pi_as_double) {
+Model<T> make_model(const SimulationModel& m) {
   Model<T> out;
   if (const auto* d = dynamic_cast<const DecreasingLaw*>(m.law)) {
     out.law = Model<T>::Law::decreasing;
@@ -162,7 +162,7 @@ Model<T> make_model(const SimulationModel& m, bool pi_as_double) {
   out.zeta = m.zeta;
   out.F = m.F;
   out.v0 = m.v0;
-  const T pi = pi_as_double ? T(3.14159265358979323846) : Real<T>::pi();
+  const T pi = Real<T>::pi();
   if (!m.tangential || !(m.tangential->amplitude > 0.0)) return out;
   const Waveform& w = m.tangential->waveform;
   const T R = m.tangential->frequency;
@@ -609,9 +609,8 @@ class Runner {
 };
 
 template <class T>
-ReferenceRun run_in(const SimulationModel& model, const SimState& initial, double t_end, int order, long max_steps,
-                    bool pi_as_double) {
-  const Model<T> m = make_model<T>(model, pi_as_double);
+ReferenceRun run_in(const SimulationModel& model, const SimState& initial, double t_end, int order, long max_steps) {
+  const Model<T> m = make_model<T>(model);
   Runner<T> runner(m, order, max_steps);
   return runner.run(initial, t_end);
 }
@@ -640,8 +639,8 @@ ReferenceRun reference_simulate(const SimulationModel& model, const SimState& in
   require(options.max_steps >= 1, "max_steps", "must be >= 1, got " + std::to_string(options.max_steps));
   const int order = options.order != 0 ? options.order : (precision == ReferencePrecision::extended ? 28 : 44);
   ReferenceRun run = precision == ReferencePrecision::extended
-                         ? run_in<long double>(model, initial, t_end, order, options.max_steps, options.forcing_pi_as_double)
-                         : run_in<Quad>(model, initial, t_end, order, options.max_steps, options.forcing_pi_as_double);
+                         ? run_in<long double>(model, initial, t_end, order, options.max_steps)
+                         : run_in<Quad>(model, initial, t_end, order, options.max_steps);
   run.precision = precision;
   run.order = order;
   return run;

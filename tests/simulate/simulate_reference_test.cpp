@@ -33,35 +33,32 @@ SimulationModel fig11() { return test::fig11_model(8.0); }  // triangle dither D
 
 }  // namespace
 
-TEST_CASE("a long run's time stays on its forcing through its sticks: Fig. 11 against the reference (issue 22)",
+TEST_CASE("a long run's time stays on its forcing through its sticks: Fig. 11 against the reference",
           "[simulate][time][reference]") {
-  // A stick's end was found on a plain double sum of the forcing's pieces and then set as the run's
-  // time, dropping the compensation RunTime carries: the rounding of each stick's start and end
-  // times to double was lost, 615 times on this run, and the time drifted off the forcing's phase by
-  // 4.9e-12 at t = 2000 (x' off by 1.4e-11, the same for DOP853 and DOPRI5 at any tolerance).
-  Events events;
-  const SimulationSummary q = simulate(fig11(), {}, 2000.0, tight(), &events);
-  REQUIRE(q.termination == SimTermination::completed);
-  const ReferenceRun exact = reference_simulate(fig11(), {}, 2000.0, ReferencePrecision::extended);
-  REQUIRE(exact.termination == ReferenceTermination::completed);
-  INFO(q.brief_report() << "\n" << exact.brief_report());
-  // the exact model: quench's forcing runs 3.9e-17 fast (its phase is reduced modulo 2·fl(π)),
-  // 7.8e-14 in time at t = 2000, 2.2e-13 in x'; the bound is that plus the integrator's error
-  CHECK(std::abs(q.final_state.x - exact.final_state.x) <= test::fig11_vs_reference_abs);
-  CHECK(std::abs(q.final_state.y - exact.final_state.y) <= test::fig11_vs_reference_abs);
-
-  // every event against the reference with quench's own forcing period: the run's time only
-  ReferenceOptions same_pi;
-  same_pi.forcing_pi_as_double = true;
-  const ReferenceRun ref = reference_simulate(fig11(), {}, 2000.0, ReferencePrecision::extended, same_pi);
-  REQUIRE(ref.events.size() == events.events.size());
-  long double worst = 0;
-  for (std::size_t i = 0; i < ref.events.size(); ++i) {
-    REQUIRE(ref.events[i].kind == events.events[i].kind);
-    const long double dt = (static_cast<long double>(events.events[i].t) - ref.events[i].t) - ref.events[i].t_lo;
-    worst = std::max(worst, std::fabs(dt));
+  // The forcing's phase was once a running sum of its own, and the run's clock lost its
+  // compensation at every stick end (set to an absolute double time): over this run's 615 sticks
+  // the two drifted 1.6e-11 apart in time, and x' at t = 2000 was 1.4e-11 off at every tolerance.
+  // Now the phase is computed from the clock, so only the integrator's error remains.
+  for (IntegrationMethod method : {IntegrationMethod::dop853, IntegrationMethod::taylor}) {
+    Events events;
+    IntegratorOptions o = tight();
+    o.method = method;
+    const SimulationSummary q = simulate(fig11(), {}, 2000.0, o, &events);
+    REQUIRE(q.termination == SimTermination::completed);
+    const ReferenceRun exact = reference_simulate(fig11(), {}, 2000.0, ReferencePrecision::extended);
+    REQUIRE(exact.termination == ReferenceTermination::completed);
+    INFO(q.brief_report() << "\n" << exact.brief_report());
+    CHECK(std::abs(q.final_state.x - exact.final_state.x) <= test::fig11_vs_reference_abs);
+    CHECK(std::abs(q.final_state.y - exact.final_state.y) <= test::fig11_vs_reference_abs);
+    REQUIRE(exact.events.size() == events.events.size());
+    long double worst = 0;
+    for (std::size_t i = 0; i < exact.events.size(); ++i) {
+      REQUIRE(exact.events[i].kind == events.events[i].kind);
+      const long double dt = (static_cast<long double>(events.events[i].t) - exact.events[i].t) - exact.events[i].t_lo;
+      worst = std::max(worst, std::fabs(dt));
+    }
+    CHECK(worst <= test::fig11_event_vs_reference_abs);
   }
-  CHECK(worst <= test::fig11_event_vs_reference_abs);
 }
 
 TEST_CASE("simulate at tight tolerance agrees with the reference on stick-slip runs of every built-in waveform",

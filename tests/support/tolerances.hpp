@@ -38,14 +38,12 @@ inline constexpr double reference_closed_form_abs = 10 * 2.220446049250313e-16;
 /// below one ulp of a double at t ≈ 8 (1.8e-15), so the reference's time is resolved beyond double.
 inline constexpr double reference_stick_abs = 1e-16;
 
-/// simulate() (DOP853, rel_tol 1e-13) against the reference on the Fig. 11 run at t = 2000: its
-/// forcing's phase is reduced modulo 2·fl(π), 3.9e-17 fast, 2.2e-13 in x' there, plus its own
-/// error (measured 1.4e-13 in x'); before issue 22's fix the run's time drift made it 1.4e-11.
-inline constexpr double fig11_vs_reference_abs = 1e-12;
-/// Its event times against the reference with the same forcing period: one ulp of t at t ≈ 2000
-/// (2.3e-13; quench's times are doubles) and the integrator's error (measured 1.4e-13 worst; 5e-12
-/// before the fix).
-inline constexpr double fig11_event_vs_reference_abs = 3e-13;
+/// simulate() (DOP853 and Taylor, rel_tol 1e-13) against the reference on the Fig. 11 run at
+/// t = 2000 (measured 9e-16 and 7e-15; 1.4e-11 when the forcing's phase drifted from the clock).
+inline constexpr double fig11_vs_reference_abs = 5e-14;
+/// Its event times against the reference: one ulp of t at t ≈ 2000 (2.3e-13; quench's times are
+/// doubles), measured 1.2e-13 worst (5e-12 with the drift).
+inline constexpr double fig11_event_vs_reference_abs = 2.3e-13;
 /// simulate() (rel_tol 1e-13) against the reference on runs of 60–400 time units (measured
 /// 1e-15 … 1e-14): ten times the largest.
 inline constexpr double short_run_vs_reference_abs = 1e-13;

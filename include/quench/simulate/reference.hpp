@@ -63,11 +63,6 @@ struct EnumNames<ReferenceTermination> {
 struct ReferenceOptions {
   int order = 0;               ///< Taylor order, 8 … 80; 0: 28 for extended, 44 for quad
   long max_steps = 50000000;   ///< bound on slip steps over the run
-  /// The forcing's period taken as 2·fl(π)/R, π rounded to double, as simulate() has it (its
-  /// waveforms reduce the phase R·t modulo 2·fl(π), so its forcing runs fast by
-  /// (π − fl(π))/π = 3.9e-17, 7.8e-14 in time at t = 2000). Off: the exact model. On: a
-  /// comparison with simulate() measures its integration alone.
-  bool forcing_pi_as_double = false;
 };
 
 /// An event of a reference run. Its time is t + t_lo (a double-double: at t = 2000 one ulp of a
