@@ -15,15 +15,15 @@ set xrange [0.287683528318304:0.293778628080018]
 set yrange [-0.002969735766728436:0.002950381764631943]
 plot 'poincare.csv' using (($1 == 0 && $5 >= 1600) ? $6 : NaN):(($1 == 0 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 4.5, v0 = 1' noenhanced
-set xrange [-0.4203854224231275:1.0110108880391042]
-set yrange [-1.1089242305786442:0.3959091999161453]
+set xrange [-0.4203854224188921:1.0110108880525468]
+set yrange [-1.1089242305788154:0.39590919991610257]
 plot 'poincare.csv' using (($1 == 1 && $5 >= 1600) ? $6 : NaN):(($1 == 1 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 8, v0 = 1' noenhanced
-set xrange [-0.1187088366743645:0.7070199406811895]
-set yrange [-1.0654231466496142:-0.20305417226293251]
+set xrange [-0.11870883667163609:0.7070199406840795]
+set yrange [-1.06542314664962:-0.20305417226302347]
 plot 'poincare.csv' using (($1 == 2 && $5 >= 1600) ? $6 : NaN):(($1 == 2 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 14, v0 = 1' noenhanced
-set xrange [0.1951510088652302:0.19715100886574394]
-set yrange [-1.1113819902032571:-1.109161446766229]
+set xrange [0.19515100886548029:0.19715100886574344]
+set yrange [-1.111381990203257:-1.1091614467662494]
 plot 'poincare.csv' using (($1 == 3 && $5 >= 1600) ? $6 : NaN):(($1 == 3 && $5 >= 1600) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot
