@@ -164,9 +164,11 @@ class TaylorStepper {
     }
   }
 
-  // The controlled components: x and x', and Φ under the variational equations (its accuracy is
-  // an output); the work integrals follow from x and x'.
-  static constexpr std::size_t kControlled = R::Var ? 6 : 2;
+  // The controlled components: x and x', Φ under the variational equations and the work
+  // integrals with the energy balance (both outputs whose accuracy is the point: a work series is
+  // a product of series and needs shorter steps than x and x' alone, 1.1e-7 of the work instead
+  // of 1e-7 over 6000 time units when it was left out).
+  static constexpr std::size_t kControlled = R::Var ? 6 : (R::Work ? 5 : 2);
   double norm(std::size_t k) const {
     double m = 0.0;
     for (std::size_t i = 0; i < kControlled; ++i) m = std::max(m, std::abs(c_[i][k]));

@@ -276,3 +276,22 @@ TEST_CASE("taylor falls back to DOP853 for a law or waveform without a Taylor ke
   CHECK(simulate(m, {}, 5.0, o).method == IntegrationMethod::taylor);
   CHECK(simulate(m, {}, 5.0, o).method_note.empty());
 }
+
+TEST_CASE("taylor runs: the energy balance closes over a long run at the default tolerance") {
+  // The hard case of tests/studies/hard_cases_test.cpp (decreasing law, v0 = 1, sine dither
+  // a_T = 0.3 at R_T = 10, pure slip) to t ≈ 6000: E(t) − E(0) against the works of damping,
+  // friction and dither to 1e-7 of their sum. The work integrals are products of series; with
+  // only x and x' under the step control the Taylor steps left them at 1.1e-7.
+  SimulationModel m;
+  m.law = &kDecreasing;
+  m.v0 = 1.0;
+  m.tangential = TangentialDither{Waveform::sine(), 3.0, 10.0};
+  IntegratorOptions o;
+  o.method = IntegrationMethod::taylor;
+  o.energy_balance = true;
+  const SimulationSummary s = simulate(m, {0.0, 0.3, 0.0}, 2 * std::numbers::pi / 10.0 * 9549, o);
+  REQUIRE(s.termination == SimTermination::completed);
+  REQUIRE(s.method == IntegrationMethod::taylor);
+  REQUIRE(s.energy);
+  CHECK(std::abs(s.energy->residual()) <= 1e-7 * s.energy->scale());
+}
