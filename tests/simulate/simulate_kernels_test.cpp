@@ -46,6 +46,14 @@ SimulationModel model(const FrictionLaw& law, const Waveform& w) {
   return m;
 }
 
+// The Runge–Kutta kernels are compared here (a law or shape without a Taylor kernel would run
+// DOP853 under method = taylor, so both sides must use the pair).
+IntegratorOptions rk_pair() {
+  IntegratorOptions o;
+  o.method = IntegrationMethod::dop853;
+  return o;
+}
+
 // bit_exact: states equal to the last bit; otherwise within `tol` (relative to max(1, |value|)).
 void require_same(const SimulationSummary& a, const SimulationSummary& b, double tol = 0.0) {
   auto close = [tol](double u, double v) { return std::abs(u - v) <= tol * std::max(1.0, std::abs(u)); };
@@ -93,7 +101,7 @@ TEST_CASE("inlined friction laws give the virtual path's runs to rounding", "[si
   for (const FrictionLaw* law : {static_cast<const FrictionLaw*>(&decreasing), static_cast<const FrictionLaw*>(&stribeck)}) {
     const test::OpaqueLaw opaque(*law);
     for (bool variational : {false, true}) {
-      IntegratorOptions o;
+      IntegratorOptions o = rk_pair();
       o.variational = variational;
       const Waveform w = Waveform::triangle();
       const auto fast = simulate(model(*law, w), {}, 60.0, o);
@@ -112,8 +120,8 @@ TEST_CASE("inlined waveform shapes give the virtual path's runs to the last bit"
     const Waveform opaque(std::make_shared<OpaqueShape>(std::shared_ptr<const WaveformShape>(
                               &scaled.shape(), [](const WaveformShape*) {})),
                           scaled.scale());
-    const auto fast = simulate(model(law, scaled), {}, 60.0);
-    const auto slow = simulate(model(law, opaque), {}, 60.0);
+    const auto fast = simulate(model(law, scaled), {}, 60.0, rk_pair());
+    const auto slow = simulate(model(law, opaque), {}, 60.0, rk_pair());
     require_same(fast, slow);
   }
 }
