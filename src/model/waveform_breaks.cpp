@@ -39,6 +39,40 @@ PiecewiseWave::PiecewiseWave(const Waveform& w, double R)
     sine_series_ = shape.sine_coefficients();
     for (double& b : sine_series_) b *= scale_;
   }
+  find_one_line_breaks();
+}
+
+void PiecewiseWave::find_one_line_breaks() {
+  one_line_at_.assign(breaks_.size(), 0);
+  if (taylor_kind_ != TaylorKind::linear_pieces) return;
+  const std::size_t n = breaks_.size();
+  // g and dg/dφ at one end of piece i, from its formula (first or second half)
+  const auto end_of = [&](std::size_t i, bool at_hi, double& value, double& slope) {
+    const double lo = breaks_[i], hi = i + 1 < n ? breaks_[i + 1] : 2 * pi;
+    const bool first = hi <= pi;
+    const double a = first ? lo : lo - pi, b = first ? hi : hi - pi, sign = first ? 1.0 : -1.0;
+    slope = sign * (g_half(b) - g_half(a)) / (b - a);
+    value = sign * g_half(at_hi ? b : a);
+  };
+  for (std::size_t i = 0; i < n; ++i) {  // break i: the end of piece i − 1, the start of piece i
+    double left_value, left_slope, right_value, right_slope;
+    end_of(i == 0 ? n - 1 : i - 1, true, left_value, left_slope);
+    end_of(i, false, right_value, right_slope);
+    const double eps = 8.0 * std::numeric_limits<double>::epsilon();
+    one_line_at_[i] = std::abs(left_value - right_value) <= eps * std::max(1.0, std::abs(left_value)) &&
+                      std::abs(left_slope - right_slope) <= eps * std::max(1.0, std::abs(left_slope));
+  }
+}
+
+double PiecewiseWave::to_kink() const {
+  if (breaks_.empty()) return HUGE_VAL;
+  const std::size_t n = breaks_.size();
+  double span = hi_ - phase_;
+  for (std::size_t k = 1, next = (piece_ + 1) % n; k < n && one_line_at_[next]; ++k, next = (next + 1) % n) {
+    const double end = next + 1 < n ? breaks_[next + 1] : 2 * pi;
+    span += end - breaks_[next];
+  }
+  return span / R_;
 }
 
 void PiecewiseWave::set_piece_slope() {
@@ -163,8 +197,15 @@ void PiecewiseWave::move_to(double t, double t_lo, bool onto_end) {
     return;
   }
   if (onto_end) return next_piece();
-  const double phase = reduced_phase(t, t_lo, cycle_);
-  if (phase >= hi_ - kEndSlack) return next_piece();
+  double phase = reduced_phase(t, t_lo, cycle_);
+  // onto a piece's end within rounding: on its break, as advance() lands; past it (a Taylor step
+  // over a one-line break): on through the pieces it went over
+  for (std::size_t k = 0; phase >= hi_ - kEndSlack && k < breaks_.size(); ++k) {
+    const bool past = phase > hi_ + kEndSlack;
+    next_piece();
+    if (!past) return;
+    phase = reduced_phase(t, t_lo, cycle_);
+  }
   phase_ = std::max(phase, phase_);  // never back: a move of dt ≥ 0 rounded below now
 }
 

@@ -35,6 +35,14 @@ struct Forcing {
   }
   /// Time from now to the next break of either forcing (HUGE_VAL: none).
   double to_break() const { return std::min(tangential.to_piece_end(), normal.to_piece_end()); }
+  /// Time from now to the next kink or jump of either forcing (HUGE_VAL: none): where a Taylor
+  /// series of the forcing stops holding (PiecewiseWave::to_kink).
+  double to_kink() const {
+    double k = HUGE_VAL;
+    if constexpr (Tangential) k = std::min(k, tangential.to_kink());
+    if constexpr (Normal) k = std::min(k, normal.to_kink());
+    return k;
+  }
   /// Moves now on by dt; `limited`: dt is to_break(), so the forcing(s) whose break it is land on it.
   void advance(double dt, bool limited) {
     if constexpr (Tangential) tangential.advance(dt, limited && dt == tangential.to_piece_end());

@@ -266,9 +266,10 @@ class Integrator {
       stop(SimTermination::failed, "the Taylor series is not finite at t = " + format_number(now_.t, 12));
       return false;
     }
-    const double remaining = now_.remaining(t_end_), to_break = f_.forcing.to_break();
-    const double hh = std::min({h, h_cap_, remaining, to_break});
-    const bool on_break = hh == to_break;
+    // the series holds up to the next kink: breaks where the forcing stays one line are passed
+    const double remaining = now_.remaining(t_end_), to_kink = f_.forcing.to_kink();
+    const double hh = std::min({h, h_cap_, remaining, to_kink});
+    const bool on_break = hh == f_.forcing.to_break();
     if (const std::optional<double> tau = taylor_event(sign, hh)) {
       if (obs_) taylor_segment(*tau);
       s_ = stepper_.at(*tau);

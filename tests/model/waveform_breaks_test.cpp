@@ -127,3 +127,27 @@ TEST_CASE("PiecewiseWave::taylor: the series is the waveform on its piece, for e
     }
   }
 }
+
+TEST_CASE("PiecewiseWave::to_kink passes the breaks where the waveform stays one line, and move_to crosses them") {
+  // The triangle is the line 2φ/π through φ = 0 (and its mirror through π): its breaks at 0 and π
+  // are where the formula changes half, not kinks; its kinks are at π/2 and 3π/2 (closed form).
+  const double R = 10.0;
+  PiecewiseWave tri(Waveform::triangle(), R);
+  tri.start(0.1 * pi / R);  // phase 0.1π: the next kink is π/2, one piece on
+  CHECK(tri.to_kink() == Approx(0.4 * pi / R).epsilon(1e-14));
+  tri.start(1.6 * pi / R);  // phase 1.6π: the piece ends at 2π, the next kink is at 2π + π/2
+  CHECK(tri.to_piece_end() == Approx(0.4 * pi / R).epsilon(1e-14));
+  CHECK(tri.to_kink() == Approx(0.9 * pi / R).epsilon(1e-14));
+  // moving past the one-line break at 2π onto phase 0.3π: the value is the line's, 2·0.3 = 0.6
+  tri.move_to(2.3 * pi / R, 0.0, false);
+  CHECK(tri.phase() == Approx(0.3 * pi).epsilon(1e-14));
+  CHECK(tri.value(0.0) == Approx(0.6).epsilon(1e-14));
+  CHECK(tri.to_kink() == Approx(0.2 * pi / R).epsilon(1e-13));
+  // the square jumps at every break, and so do samples that start off zero at 0 and π
+  PiecewiseWave sq(Waveform::square(), R);
+  sq.start(0.5 * pi / R);
+  CHECK(sq.to_kink() == sq.to_piece_end());
+  PiecewiseWave skew(Waveform::sampled({0.5, 1.0, 0.5}), R);  // g(0+) = 0.5, g(2π−) = −0.5
+  skew.start(1.9 * pi / R);
+  CHECK(skew.to_kink() == skew.to_piece_end());
+}

@@ -37,6 +37,10 @@ class PiecewiseWave {
   void start(double t);
   /// Time from now to the end of the current piece, > 0; HUGE_VAL for a smooth waveform.
   double to_piece_end() const { return breaks_.empty() ? HUGE_VAL : (hi_ - phase_) / R_; }
+  /// Time from now to the next break across which a linear-pieces waveform is not one line (a
+  /// kink or a jump), ≥ to_piece_end(): the triangle is one line through phases 0 and π, so its
+  /// Taylor series holds over two pieces. HUGE_VAL for a smooth waveform.
+  double to_kink() const;
   /// g at time offset τ ≥ 0 from now: the current piece's formula at the phase φ + R·τ clamped
   /// into the piece (for a smooth waveform: anywhere).
   [[gnu::always_inline]] double value(double tau) const {
@@ -51,7 +55,7 @@ class PiecewiseWave {
   /// is a running sum, so it drifts from R·t by rounding (use move_to where that matters).
   void advance(double dt, bool onto_end);
   /// Moves now on to the time t + t_lo (a compensated time, |t_lo| ≤ ulp(t)), not before now and
-  /// not past the current piece's end: the phase is R·(t + t_lo) − 2πn reduced exactly for the
+  /// not past the next kink (pieces it passes over are left behind): the phase is R·(t + t_lo) − 2πn reduced exactly for the
   /// current period n, so it cannot drift from the run's time however many steps it takes.
   /// `onto_end`: the move ends on the current piece's end (as in advance).
   void move_to(double t, double t_lo, bool onto_end);
@@ -96,6 +100,8 @@ class PiecewiseWave {
   // R·(t + t_lo) − 2π·n, to a few ulps of 2π: R·t split exactly by an fma, 2π in two parts
   double reduced_phase(double t, double t_lo, double n) const;
   double cycle_ = 0.0;  // n: the phase is R·t − 2πn
+  std::vector<char> one_line_at_;  // per break: the pieces either side are one line (linear pieces)
+  void find_one_line_breaks();
   void set_piece_slope();  // dg/dφ on the current piece, for a piecewise-linear waveform
   enum class TaylorKind { none, linear_pieces, sine_series };
   TaylorKind taylor_kind_ = TaylorKind::none;
