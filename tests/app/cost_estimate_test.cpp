@@ -4,6 +4,7 @@
 #include "app/cost_estimate.hpp"
 #include "app/reports.hpp"
 #include "app_test_util.hpp"
+#include <ctime>
 
 using namespace quench;
 using namespace quench::app;
@@ -34,7 +35,9 @@ CostEstimate estimate(const std::string& toml) { return estimate_cost(parse_scen
 }  // namespace
 
 namespace {
-/// A scene's measured wall time on one thread against its one-thread estimate.
+/// A scene's measured time on one thread against its one-thread estimate. The time is the
+/// process's CPU time, not the wall clock: ctest runs other tests beside this one, and a core
+/// shared with them stretches the wall time of a run but not the CPU time it spends.
 struct Timed {
   double measured = 0.0, estimated = 0.0;
 };
@@ -42,9 +45,19 @@ Timed timed(const std::string& toml) {
   const Scene s = parse_scene_string(toml, "cost.toml");
   RunContext ctx;
   ctx.parallel.threads = 1;
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t start = std::clock();
   run_scene(s, ctx);
-  return {seconds_since(t0), estimate_cost(s, 1).seconds()};
+  const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+  return {cpu, estimate_cost(s, 1).seconds()};
+}
+/// The fastest of a few runs: the machine's speed, with caches warm and no other load counted.
+Timed fastest_of(int runs, const std::string& toml) {
+  Timed best = timed(toml);
+  for (int i = 1; i < runs; ++i) {
+    const Timed t = timed(toml);
+    if (t.measured < best.measured) best = t;
+  }
+  return best;
 }
 
 std::string optimize_scene(const std::string& keys) {
@@ -203,7 +216,7 @@ TEST_CASE("app cost: every section's estimate is within 3x of its measured time 
   // The constants were measured on the development machine; this one may be faster or slower, so
   // its speed is measured first in the same process, on a baseline the model has long covered (a
   // simulated run), and every estimate is scaled by it before it is compared.
-  const Timed baseline = timed(simulate_scene(20000.0));
+  const Timed baseline = fastest_of(3, simulate_scene(20000.0));
   const double speed = baseline.measured / baseline.estimated;
   INFO("machine: baseline measured " << baseline.measured << " s, estimated " << baseline.estimated << " s");
   const std::vector<std::pair<std::string, std::string>> cases{
