@@ -261,16 +261,16 @@ class Integrator {
   // Never rejected. False: the run ends.
   bool taylor_step() {
     const double sign = phase_ == Phase::slip_positive ? 1.0 : -1.0;
-    const double h = stepper_.expand(f_, s_, f_.friction(sign));
-    if (!(h > 0.0)) {
+    // the series holds up to the next kink: breaks where the forcing stays one line are passed
+    const double remaining = now_.remaining(t_end_), to_kink = f_.forcing.to_kink();
+    const auto step = stepper_.step(f_, s_, f_.friction(sign), std::min({h_cap_, remaining, to_kink}));
+    if (!(step.allowed > 0.0)) {
       stop(SimTermination::failed, "the Taylor series is not finite at t = " + format_number(now_.t, 12));
       return false;
     }
-    // the series holds up to the next kink: breaks where the forcing stays one line are passed
-    const double remaining = now_.remaining(t_end_), to_kink = f_.forcing.to_kink();
-    const double hh = std::min({h, h_cap_, remaining, to_kink});
+    const double hh = step.h;
     const bool on_break = hh == f_.forcing.to_break();
-    if (const std::optional<double> tau = taylor_event(sign, hh)) {
+    if (const std::optional<double> tau = taylor_event(sign, hh, step.y_tail)) {
       if (obs_) taylor_segment(*tau);
       s_ = stepper_.at(*tau);
       ++sum_.steps;
@@ -279,7 +279,7 @@ class Integrator {
       return land_on_belt_speed(sign);
     }
     if (obs_) taylor_segment(hh);
-    s_ = stepper_.at(hh);
+    s_ = step.end;
     move_on(hh, remaining, on_break);
     ++sum_.steps;
     return true;
@@ -287,18 +287,19 @@ class Integrator {
 
   // The first zero of the slip velocity w = sign·(v0 − y) in (0, hh] on the Taylor polynomial,
   // refined by Newton on it to rounding. Most steps are cleared by w(0) > Σ_{k≥1} |w_k| hh^k.
-  std::optional<double> taylor_event(double sign, double hh) const {
+  // y_tail = Σ_{k≥1} |y_k| hh^k.
+  std::optional<double> taylor_event(double sign, double hh, double y_tail) const {
     const std::size_t p = stepper_.order();
     const auto& y = stepper_.series(1);
-    std::array<double, detail::kMaxTaylorOrder + 1> w{};
-    double power = 1.0, tail = 0.0;
-    for (std::size_t k = 0; k <= p; ++k) {
-      w[k] = -sign * y[k] * power;
-      if (k > 0) tail += std::abs(w[k]);
+    const double w0 = sign * (m_.v0 - y[0]);
+    if (w0 > y_tail) return std::nullopt;
+    std::array<double, detail::kMaxTaylorOrder + 1> w;  // w(θ hh) = Σ w_k θ^k
+    w[0] = w0;
+    double power = 1.0;
+    for (std::size_t k = 1; k <= p; ++k) {
       power *= hh;
+      w[k] = -sign * y[k] * power;
     }
-    w[0] += sign * m_.v0;
-    if (w[0] > tail) return std::nullopt;
     const double scale = std::max(1.0, std::abs(now_.t)) / std::max(hh, 1e-300);
     const double theta_tol = std::min(0.5, o_.event_tol * scale);
     const double isolation = std::max(1e-14, 16.0 * std::numeric_limits<double>::epsilon() * scale);

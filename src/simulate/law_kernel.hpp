@@ -127,6 +127,11 @@ class SlipFriction {
     }
   }
   Kind kind() const { return kind_; }
+  /// The decreasing law's folded constants: f = base + span·exp(c0 + c1·y).
+  struct ExponentialForm {
+    double c0, c1, base, span;
+  };
+  ExponentialForm exponential_form() const { return {c0_, c1_, base_, span_}; }
   /// Σ_{j<n} a_j b_{n−1−j}, the Cauchy-product term of the series recurrences, with four partial
   /// sums: the recurrences are a chain of such sums, and one accumulator would make its latency
   /// n multiply-adds long.

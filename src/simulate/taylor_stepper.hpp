@@ -7,13 +7,15 @@
 // (PiecewiseWave::taylor) and L = F(t)/F's from the normal dither's; the variational equations
 // Φ' = JΦ and the work integrals follow from the same series by Cauchy products.
 //
-// Order and step come from the coefficients (Jorba & Zou, Experiment. Math. 14 (2005) 99–117, in
-// the form heyoka uses): p = ⌈−ln ε / 2 + 1⌉ for ε = rel_tol, and h = ρ·ε^{1/(p−1)}·e^{−0.7/(p−1)}
+// The step comes from the coefficients (Jorba & Zou, Experiment. Math. 14 (2005) 99–117, in the
+// form heyoka uses): h = ρ·ε^{1/(p−1)}·e^{−0.7/(p−1)} for ε = rel_tol,
 // with ρ = min over k ∈ {p−1, p} of (δ / ‖c_k‖∞)^{1/k}, δ = abs_tol/rel_tol + ‖c_0‖∞ (the mixed
 // absolute/relative scale of the Runge–Kutta error norm). A step is never rejected: its size is
 // the estimate of where the series stops being accurate to ε. Between two breaks of the forcing
 // the right-hand side is analytic, so a step ends on a break exactly and the next one starts a new
-// series there; the polynomial itself is the dense output on which events are searched.
+// series there; the polynomial itself is the dense output on which events are searched. The
+// order is the one of least work per unit time (taylor_order). The decreasing law's plain runs
+// take a fused kernel of fixed order (taylor_exponential.hpp), everything else the loop here.
 //
 // Written here: heyoka (LLVM-compiled Taylor integrators) is the general tool, but it is not
 // packaged for Debian 12 and building it from source against LLVM takes over half an hour; for
@@ -29,15 +31,35 @@
 #include <numbers>
 
 #include "law_kernel.hpp"
+#include "taylor_exponential.hpp"
+#include "taylor_step_size.hpp"
 
 namespace quench::detail {
 
 inline constexpr std::size_t kMaxTaylorOrder = SlipFriction::kJetSize - 2;
+inline constexpr std::size_t kMinTaylorOrder = 4;
+using ExponentialKernelTable = ExponentialKernels<kMinTaylorOrder, kMaxTaylorOrder>;
 
-/// The order for a relative tolerance: ⌈−ln ε / 2 + 1⌉, at least 4, at most kMaxTaylorOrder.
+/// The order for a relative tolerance ε: the p ∈ [kMinTaylorOrder, kMaxTaylorOrder] of least
+/// work per unit time. A step of order p covers ρ·ε^{1/(p−1)}·e^{−0.7/(p−1)} (the step rule
+/// below) and costs ~p² for its series plus a fixed part (the forcing, the clock, the event
+/// check), measured at ~50 p²-units on the Fig. 11 run (callgrind instruction counts of orders 14
+/// to 20 at 1e-11). Jorba and Zou's ⌈−ln ε/2 + 1⌉ minimises the series' work alone, so it takes
+/// more steps than pay: at 1e-11 it gives 14, this 17, and the run 9 % fewer instructions.
 inline std::size_t taylor_order(double rel_tol) {
-  const double p = std::ceil(-std::log(rel_tol) / 2.0 + 1.0);
-  return static_cast<std::size_t>(std::clamp(p, 4.0, static_cast<double>(kMaxTaylorOrder)));
+  constexpr double kFixedPart = 50.0;
+  const double log_inv = -std::log(rel_tol) + 0.7;
+  std::size_t best = kMinTaylorOrder;
+  double best_cost = HUGE_VAL;
+  for (std::size_t p = kMinTaylorOrder; p <= kMaxTaylorOrder; ++p) {
+    const double q = static_cast<double>(p);
+    const double cost = (kFixedPart + q * q) * std::exp(log_inv / (q - 1.0));
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = p;
+    }
+  }
+  return best;
 }
 
 /// R: the right-hand side (simulate.cpp's Rhs), for its constants, friction and forcing.
@@ -53,7 +75,8 @@ class TaylorStepper {
       : order_(taylor_order(rel_tol)),
         rel_tol_(rel_tol),
         abs_scale_(abs_tol / rel_tol),
-        safety_(std::exp(std::log(rel_tol) / static_cast<double>(order_ - 1) - 0.7 / static_cast<double>(order_ - 1))) {}
+        safety_(std::exp(std::log(rel_tol) / static_cast<double>(order_ - 1) - 0.7 / static_cast<double>(order_ - 1))),
+        exponential_kernel_(ExponentialKernelTable::get(order_)) {}
 
   /// Computes the series at state s (offset 0 = the run's current time) with the slip direction's
   /// friction; returns the step the tolerance allows (HUGE_VAL if the series is a polynomial of
@@ -63,6 +86,41 @@ class TaylorStepper {
     if (friction.kind() == K::decreasing) return expand<K::decreasing>(rhs, s, friction);
     if (friction.kind() == K::stribeck) return expand<K::stribeck>(rhs, s, friction);
     return std::numeric_limits<double>::quiet_NaN();  // no kernel: the caller checks has_jet()
+  }
+
+  /// One step from state s: the series (as expand()), the step h = min(allowed, limit) where
+  /// `allowed` is the step the tolerance allows (not > 0: the series failed, as expand()), the
+  /// state at h, and y_tail = Σ_{k≥1} |y_k| h^k, a bound on how far x' moves within the step.
+  /// The decreasing law's x and x' alone take a fused kernel of fixed order
+  /// (taylor_exponential.hpp); everything else expands here and evaluates at_end().
+  struct Step {
+    double allowed = 0.0, h = 0.0;
+    Vec end{};
+    double y_tail = 0.0;
+  };
+  Step step(const R& rhs, const Vec& s, const SlipFriction& friction, double limit) {
+    Step out;
+    if constexpr (!R::kNormal && !R::Var && !R::Work) {
+      if (friction.kind() == SlipFriction::Kind::decreasing) {
+        const std::size_t terms = load_series(rhs);
+        std::fill(g_.begin() + static_cast<std::ptrdiff_t>(terms), g_.begin() + static_cast<std::ptrdiff_t>(order_ + 1), 0.0);
+        const auto law = friction.exponential_form();
+        const ExponentialStepInput in{g_.data(), R::kDamping ? 2.0 * rhs.zeta : 0.0, {law.c0, law.c1, law.base, law.span},
+                                      s[0], s[1], abs_scale_, safety_, limit};
+        const ExponentialStepResult r = exponential_kernel_(in, c_[0].data(), c_[1].data());
+        out.allowed = r.allowed;
+        out.h = r.h;
+        out.end = {r.x_end, r.y_end};
+        out.y_tail = r.y_tail;
+        return out;
+      }
+    }
+    out.allowed = expand(rhs, s, friction);
+    if (!(out.allowed > 0.0)) return out;
+    out.h = std::min(out.allowed, limit);
+    out.end = at_end(out.h);
+    out.y_tail = abs_tail(1);
+    return out;
   }
 
   /// The state at offset τ from the expansion point (Horner).
@@ -83,10 +141,46 @@ class TaylorStepper {
     for (std::size_t k = order_; k-- > 1;) v = v * tau + static_cast<double>(k) * c_[i][k];
     return v;
   }
+  /// The state at offset h, the end of a step, with the powers of h kept for abs_tail(). Horner's rule would be a chain of p dependent multiply-adds on the run's critical
+  /// path; here the powers come by squaring (a chain of ⌈log₂ p⌉ products) and the terms are
+  /// independent. Terms of order ≥ 1 are summed first, c_0 last.
+  Vec at_end(double h) {
+    power_[0] = 1.0;
+    power_[1] = h;
+    for (std::size_t k = 2; k <= order_; ++k) power_[k] = power_[k / 2] * power_[k - k / 2];
+    Vec out;
+    for (std::size_t i = 0; i < N; ++i) out[i] = c_[i][0] + dot_from_one(c_[i].data(), order_);
+    return out;
+  }
+  /// Σ_{k≥1} |c_ik| h^k for the h of the last at_end(): a bound on how far component i moves in it.
+  double abs_tail(std::size_t i) const {
+    double s0 = 0.0, s1 = 0.0;
+    std::size_t k = 1;
+    for (; k + 1 <= order_; k += 2) {
+      s0 += std::abs(c_[i][k]) * power_[k];
+      s1 += std::abs(c_[i][k + 1]) * power_[k + 1];
+    }
+    if (k == order_) s0 += std::abs(c_[i][k]) * power_[k];
+    return s0 + s1;
+  }
   const Series& series(std::size_t i) const { return c_[i]; }
   std::size_t order() const { return order_; }
 
  private:
+  // Σ_{1≤k≤p} c_k h^k with the kept powers, in four partial sums
+  double dot_from_one(const double* c, std::size_t p) const {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t k = 1;
+    for (; k + 3 <= p; k += 4) {
+      s0 += c[k] * power_[k];
+      s1 += c[k + 1] * power_[k + 1];
+      s2 += c[k + 2] * power_[k + 2];
+      s3 += c[k + 3] * power_[k + 3];
+    }
+    for (; k <= p; ++k) s0 += c[k] * power_[k];
+    return (s0 + s1) + (s2 + s3);
+  }
+
   // order k of the product of two series
   static double cauchy(const Series& a, const Series& b, std::size_t k) {
     return SlipFriction::dot_reversed(a.data(), b.data(), k + 1);
@@ -176,41 +270,15 @@ class TaylorStepper {
   }
 
   double step_size() const {
-    const double scale = abs_scale_ + norm(0);
-    double log_rho = HUGE_VAL;  // ln ρ = min_k ln(scale/‖c_k‖)/k
-    for (std::size_t k : {order_ - 1, order_}) {
-      const double nk = norm(k);
-      if (!std::isfinite(nk)) return std::numeric_limits<double>::quiet_NaN();
-      if (nk > 0.0) log_rho = std::min(log_rho, rough_log(scale / nk) * SlipFriction::reciprocal(k));
-    }
-    return log_rho == HUGE_VAL ? HUGE_VAL : safety_ * rough_exp(log_rho);
-  }
-
-  // ln x and e^x to ~1e-6 relative, for the step size only (a step 1e-6 shorter or longer is as
-  // good): libm's pow, one per step, was a tenth of a Taylor run. x = m·2^e with m ∈ [1, 2),
-  // ln m = 2 atanh((m−1)/(m+1)) by its series to s^9; e^x = 2^n e^r, |r| ≤ ln2/2, to r^7.
-  static double rough_log(double x) {
-    const auto bits = std::bit_cast<std::uint64_t>(x);  // x > 0, finite, normal or not
-    int e = static_cast<int>((bits >> 52) & 0x7ff) - 1023;
-    double m = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull);  // [1, 2)
-    if (e == -1023) return std::log(x);  // subnormal: rare, exact path
-    const double t = (m - 1.0) / (m + 1.0), t2 = t * t;
-    const double ln_m = 2.0 * t * (1.0 + t2 * (1.0 / 3 + t2 * (1.0 / 5 + t2 * (1.0 / 7 + t2 / 9))));
-    return ln_m + static_cast<double>(e) * std::numbers::ln2;
-  }
-  static double rough_exp(double x) {
-    if (x > 700.0) return HUGE_VAL;
-    if (x < -700.0) return 0.0;
-    const double n = std::nearbyint(x * (1.0 / std::numbers::ln2)), r = x - n * std::numbers::ln2;
-    const double p = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (1.0 / 720 + r / 5040))))));
-    const auto scale = std::bit_cast<double>(static_cast<std::uint64_t>(static_cast<std::int64_t>(n) + 1023) << 52);
-    return p * scale;  // 2^n, |n| ≤ 1010
+    return taylor_step_size(abs_scale_ + norm(0), norm(order_ - 1), norm(order_), SlipFriction::reciprocal(order_ - 1),
+                            SlipFriction::reciprocal(order_), safety_);
   }
 
   std::size_t order_;
   double rel_tol_, abs_scale_, safety_;
+  ExponentialKernelTable::Kernel exponential_kernel_;
   std::array<Series, N> c_{};
-  Series g_{}, load_{}, f_{}, slope_{}, lf_{}, jacobian_{}, accel_{};
+  Series g_{}, load_{}, f_{}, slope_{}, lf_{}, jacobian_{}, accel_{}, power_{};
 };
 
 }  // namespace quench::detail

@@ -179,6 +179,58 @@ TEST_CASE("taylor stepper: its series satisfies the pointwise right-hand side fo
   }
 }
 
+namespace {
+
+// The fused fixed-order kernel of the decreasing law (taylor_exponential.hpp) against the generic
+// loop (expand, at_end, abs_tail), a separate implementation whose sums run in another order:
+// each coefficient's contribution at the step's end, |Δc_k| h^k, and the end state agree to
+// rounding, and the steps to a few ulps of the step rule.
+template <bool Tangential>
+void check_fused_against_generic(const SimulationModel& m, double tol) {
+  using R = detail::Rhs<Tangential, true, false, detail::Extra::none>;
+  R rhs(m);
+  rhs.forcing.start(0.013);
+  for (double sign : {1.0, -1.0}) {
+    detail::TaylorStepper<R> fused(tol, tol * 1e-2), generic(tol, tol * 1e-2);
+    const typename R::Vec s{0.2, -0.4};
+    const double limit = Tangential ? rhs.forcing.to_kink() : 1.0;
+    const auto step = fused.step(rhs, s, rhs.friction(sign), limit);
+    const double allowed = generic.expand(rhs, s, rhs.friction(sign));
+    REQUIRE(allowed > 0.0);
+    const double h = std::min(allowed, limit);
+    const auto end = generic.at_end(h);
+    CHECK(step.allowed == Approx(allowed).epsilon(1e-12));
+    CHECK(step.h == Approx(h).epsilon(1e-12));
+    CHECK(step.y_tail == Approx(generic.abs_tail(1)).epsilon(1e-12));
+    for (std::size_t i = 0; i < 2; ++i) {
+      CHECK(std::abs(step.end[i] - end[i]) <= 1e-14 * (1.0 + std::abs(end[i])));
+      double worst = 0.0, power = 1.0;
+      for (std::size_t k = 0; k <= generic.order(); ++k, power *= h)
+        worst = std::max(worst, std::abs(fused.series(i)[k] - generic.series(i)[k]) * power);
+      CHECK(worst <= 1e-14 * (1.0 + std::abs(s[i])));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("taylor stepper: the decreasing law's fused kernel agrees with the generic loop at every order") {
+  SimulationModel m = dithered(kDecreasing, Waveform::sine(), false);
+  m.zeta = 0.05;
+  // 1e-4 … 1e-16: orders from the least to past 20; 1e-300 gives the largest, kMaxTaylorOrder
+  for (double tol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-11, 1e-12, 1e-14, 1e-16, 1e-300}) {
+    INFO("rel_tol " << tol << ", order " << detail::taylor_order(tol));
+    for (const auto& [name, w] : all_waveforms()) {
+      INFO(name);
+      m.tangential = TangentialDither{w, 3.0, 10.0};
+      check_fused_against_generic<true>(m, tol);
+    }
+    m.tangential.reset();
+    check_fused_against_generic<false>(m, tol);
+  }
+  CHECK(detail::taylor_order(1e-300) == detail::kMaxTaylorOrder);
+}
+
 TEST_CASE("taylor stepper: low orders equal finite differences of the right-hand side") {
   // k! (k+1) y_{k+1} = d^k/dτ^k x''(τ) along the solution; the solution itself comes from
   // DOP853 at 1e-13 over [0, 4δ], and the derivatives from central differences of its x''.
