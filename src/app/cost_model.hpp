@@ -56,9 +56,16 @@ inline std::string count_text(double n) {
 // Steps per unit time at the integrator's tolerance, relative to DOP853 at its default 1e-10
 // (the figures above): h ∝ rel_tol^(1/(q+1)) with q the error estimate's order (5 for DOP853,
 // 4 for DOPRI5, which takes 1.6 times DOP853's steps at 1e-10 on the Fig. 11 run).
+// The Taylor method's steps hardly depend on the tolerance (its order grows with it): 41k on the
+// Fig. 11 run at rel_tol 1e-10 against DOP853's 114k, at about the same time a step.
 inline double tolerance_factor(const IntegratorOptions& o) {
   const double ratio = 1e-10 / o.rel_tol;
-  return o.method == IntegrationMethod::dopri5 ? 1.6 * std::pow(ratio, 0.2) : std::pow(ratio, 1.0 / 6.0);
+  switch (o.method) {
+    case IntegrationMethod::dopri5: return 1.6 * std::pow(ratio, 0.2);
+    case IntegrationMethod::taylor: return 0.36 * std::pow(ratio, 0.04);
+    case IntegrationMethod::dop853: break;
+  }
+  return std::pow(ratio, 1.0 / 6.0);
 }
 
 inline double steps_per_time(double R_T, const IntegratorOptions& o) {

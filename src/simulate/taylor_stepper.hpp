@@ -71,11 +71,18 @@ class TaylorStepper {
   using Vec = std::array<double, N>;
   using Series = std::array<double, kSize>;
 
+  /// The series are held to kTolScale·rel_tol per step (and abs_tol in the same ratio), so that a
+  /// rel_tol means about the same global error for this method as for DOP853: DOP853's error
+  /// estimate is of a lower order than its solution and overstates its error, so at a given
+  /// rel_tol its runs are more accurate than the tolerance says. On the Fig. 11 run at rel_tol
+  /// 1e-10 DOP853 ends 8.4e-13 from the independent reference; a Taylor series held to 1e-10 per
+  /// step ended 1.2e-11 from it, held to 1e-12 it ends 3e-13 (bench/integrator_bench.cpp).
+  static constexpr double kTolScale = 1e-2;
   TaylorStepper(double rel_tol, double abs_tol)
-      : order_(taylor_order(rel_tol)),
-        rel_tol_(rel_tol),
+      : order_(taylor_order(kTolScale * rel_tol)),
+        rel_tol_(kTolScale * rel_tol),
         abs_scale_(abs_tol / rel_tol),
-        safety_(std::exp(std::log(rel_tol) / static_cast<double>(order_ - 1) - 0.7 / static_cast<double>(order_ - 1))),
+        safety_(std::exp(std::log(rel_tol_) / static_cast<double>(order_ - 1) - 0.7 / static_cast<double>(order_ - 1))),
         exponential_kernel_(ExponentialKernelTable::get(order_)) {}
 
   /// Computes the series at state s (offset 0 = the run's current time) with the slip direction's

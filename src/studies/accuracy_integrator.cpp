@@ -19,10 +19,12 @@
 #include "quench/studies/accuracy.hpp"
 #include "quench/studies/accuracy_common.hpp"
 #include "accuracy_systems.hpp"
+#include "accuracy_work_precision.hpp"
 #include "quench/studies/scene.hpp"
 #include "quench/averaging/averaging.hpp"
 #include "quench/model/friction.hpp"
 #include "quench/simulate/growth_rate.hpp"
+#include "quench/simulate/reference.hpp"
 #include "quench/core/roots.hpp"
 #include "quench/simulate/sim_observers.hpp"
 #include "quench/simulate/simulate.hpp"
@@ -251,18 +253,32 @@ AccuracyPoint switching_point(double setting, std::string series, double seconds
 /// tolerances, and the threshold by bisection.
 struct ToleranceReference {
   Fig11Run run;
+  std::vector<SimEvent> events;  // the independent reference's (reference.hpp)
   Threshold threshold;
-  std::string text, check_events, check_amplitude, check_threshold;
+  std::string text, events_text, check_amplitude, check_threshold;
 };
+// The switching times come from the independent reference (long double Taylor, no code shared
+// with the integrator), its event times rounded to double; the amplitude and the threshold need
+// dense output and growth-rate fits, which only quench's runs give, so they are measured against
+// DOP853 at tolerances 1000x below the default, cross-checked with DOPRI5.
+std::vector<SimEvent> independent_events(const RunWindow& w) {
+  const ReferenceRun ref = reference_simulate(fig11_model(), {}, w.t_end, ReferencePrecision::extended);
+  std::vector<SimEvent> out;
+  for (const ReferenceEvent& e : ref.events) out.push_back({e.t + e.t_lo, e.kind, e.x, e.y});
+  return out;
+}
 ToleranceReference tolerance_reference(bool quick, const RunWindow& w) {
   ToleranceReference r;
   r.text = "DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) + ", event_tol " + sci(kRefEventTol);
   r.run = observe_fig11(reference_options(), w);
+  r.events = independent_events(w);
+  const SwitchingError dop = switching_error(r.events, r.run.events, w.t_end);
+  r.events_text = "the independent reference (long double Taylor series, time as forcing piece and offset, no code shared with "
+                  "the integrator; reference.hpp), whose event times DOP853 at rel_tol " + sci(kRefRelTol) + " matches to " +
+                  sci(dop.max_dt);
   r.threshold = sine_threshold(reference_options());
   if (quick) return r;
   const Fig11Run alt = observe_fig11(reference_options(IntegrationMethod::dopri5), w);
-  const SwitchingError e = switching_error(r.run.events, alt.events, w.t_end);
-  r.check_events = "; DOPRI5 at the same tolerances agrees to " + sci(e.max_dt) + " (median " + sci(e.median_dt) + ")";
   r.check_amplitude = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt.amplitude - r.run.amplitude));
   const Threshold alt_t = sine_threshold(reference_options(IntegrationMethod::dopri5));
   r.check_threshold = "; DOPRI5 at the same tolerances agrees to " + sci(std::abs(alt_t.value - r.threshold.value));
@@ -283,7 +299,7 @@ std::array<AccuracyStudy, 3> tolerance_studies(const ToleranceReference& ref, co
       .knob = "rel_tol (abs_tol = rel_tol x " + sci(defaults.abs_tol / defaults.rel_tol) + ")",
       .quantity = "max |t - t_ref| over all switching events (time units)",
       .reference = fig11_text + "; its stick, unstick and reversal events matched event by event to the reference's. Reference: " +
-                   ref.text + " (" + std::to_string(ref.run.events.size()) + " events)" + ref.check_events + ". Time: one run.",
+                   ref.events_text + " (" + std::to_string(ref.events.size()) + " events). Time: one run.",
       .default_setting = defaults.rel_tol,
       .tighter = -1};
   const std::string amp_reference = fig11_text + "; A over t = [" + short_number(w.late_from, 4) + ", " + short_number(w.t_end, 4) +
@@ -309,7 +325,7 @@ StudyItem tolerance_item(IntegrationMethod method, double tol, const ToleranceRe
   const IntegratorOptions o = bounded(at_rel_tol(method, tol));
   const Fig11Run run = observe_fig11(o, w);
   const double seconds = time_fig11(o, w);
-  const SwitchingError e = switching_error(ref.run.events, run.events, w.t_end);
+  const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
   StudyItem item;
   AccuracyPoint p = switching_point(tol, std::string(to_string(method)), seconds, e);
   p.note = events_note(e, run.summary);
@@ -334,13 +350,16 @@ void finish_tolerance_studies(std::array<AccuracyStudy, 3>& studies, const Toler
   auto at_default = [&](const AccuracyStudy& s) {
     const AccuracyPoint* a = find_point(s, "dopri5", defaults.rel_tol);
     const AccuracyPoint* b = find_point(s, "dop853", defaults.rel_tol);
-    if (!a || !b) return std::string();
-    return "At the default rel_tol " + sci(defaults.rel_tol) + " DOP853 gives " + sci(b->error) + " in " + time_text(b->seconds) +
-           ", DOPRI5 " + sci(a->error) + " in " + time_text(a->seconds) + ".";
+    const AccuracyPoint* c = find_point(s, "taylor", defaults.rel_tol);
+    if (!a || !b || !c) return std::string();
+    return "At the default rel_tol " + sci(defaults.rel_tol) + " Taylor gives " + sci(c->error) + " in " + time_text(c->seconds) +
+           ", DOP853 " + sci(b->error) + " in " + time_text(b->seconds) + ", DOPRI5 " + sci(a->error) + " in " +
+           time_text(a->seconds) + ".";
   };
   auto slopes = [&](const AccuracyStudy& s) {
     return "Log-log slope of error against rel_tol over rel_tol >= 1e-9: DOPRI5 " + short_number(log_log_slope(s, "dopri5", 1e-9)) +
-           ", DOP853 " + short_number(log_log_slope(s, "dop853", 1e-9)) + ".";
+           ", DOP853 " + short_number(log_log_slope(s, "dop853", 1e-9)) + ", Taylor " +
+           short_number(log_log_slope(s, "taylor", 1e-9)) + ".";
   };
   finish_study(sw, {at_default(sw), slopes(sw),
                     "The largest error sits at a grazing event (the slip velocity touching zero with small acceleration), "
@@ -359,7 +378,7 @@ void step_tolerance_studies(bool quick, const RunContext& ctx, std::vector<Accur
   const RunWindow w = quick ? RunWindow{200.0, 100.0} : RunWindow{500.0, 300.0};
   const std::vector<double> tols =
       quick ? std::vector<double>{1e-5, 1e-8, 1e-11} : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
-  const std::vector<IntegrationMethod> methods{IntegrationMethod::dopri5, IntegrationMethod::dop853};
+  const std::vector<IntegrationMethod> methods{IntegrationMethod::dopri5, IntegrationMethod::dop853, IntegrationMethod::taylor};
   const ToleranceReference ref = tolerance_reference(quick, w);
   const auto avg = StabilityProblem(decreasing_law(), Waveform::sine(), kSystem).unstable_a_T(1.0, 0.3, 0.6);
   const double avg_lo = avg.empty() ? std::nan("") : avg.front().lo;
@@ -381,7 +400,8 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
   const std::vector<double> tols = quick ? std::vector<double>{1e-6, 1e-10, 1e-14}
                                          : std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14};
   const std::vector<double> rel_tols = quick ? std::vector<double>{defaults.rel_tol} : std::vector<double>{defaults.rel_tol, kRefRelTol};
-  const Fig11Run ref = observe_fig11(reference_options(), w);
+  const Fig11Run ref = observe_fig11(reference_options(), w);  // for the amplitude
+  const std::vector<SimEvent> ref_events = independent_events(w);
 
   AccuracyStudy s{
       .name = "integrator_event_tol",
@@ -390,8 +410,9 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
       .quantity = "max |t - t_ref| over all switching events (time units)",
       .reference = "Fig. 11 run: decreasing law, v0 = 1, triangle, R_T = 10, D_T = 8, from rest, t = [0, " +
                    short_number(w.t_end, 4) + "], events matched event by event; one series per rel_tol (the amplitude error is "
-                   "in the notes). Reference: DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) +
-                   ", event_tol " + sci(kRefEventTol) + " (" + std::to_string(ref.events.size()) + " events). Time: one run.",
+                   "in the notes). Reference: the independent reference (reference.hpp; " + std::to_string(ref_events.size()) +
+                   " events); the amplitude's: DOP853 at rel_tol " + sci(kRefRelTol) + ", abs_tol " + sci(kRefAbsTol) +
+                   ", event_tol " + sci(kRefEventTol) + ". Time: one run.",
       .default_setting = defaults.event_tol,
       .tighter = -1};
   const auto items = study_items(tols.size() * rel_tols.size(), [&](std::size_t i) {
@@ -400,7 +421,7 @@ void event_tolerance_study(bool quick, const RunContext& ctx, std::vector<Accura
     if (rel == kRefRelTol) o.abs_tol = kRefAbsTol;
     o.event_tol = et;
     const Fig11Run run = observe_fig11(o, w);
-    const SwitchingError e = switching_error(ref.events, run.events, w.t_end);
+    const SwitchingError e = switching_error(ref_events, run.events, w.t_end);
     StudyItem item;
     AccuracyPoint p = switching_point(et, "dop853_rel_tol_" + short_number(rel, 2), time_fig11(o, w), e);
     p.note = events_note(e, run.summary) + "; amplitude error " + sci(std::abs(run.amplitude - ref.amplitude));
@@ -721,6 +742,7 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContex
 
 std::vector<AccuracyStudy> integrator_accuracy_studies(bool quick, const RunContext& ctx) {
   std::vector<AccuracyStudy> out;
+  work_precision_study(quick, ctx, out);
   step_tolerance_studies(quick, ctx, out);
   event_tolerance_study(quick, ctx, out);
   dither_cost_study(quick, ctx, out);

@@ -38,7 +38,7 @@ std::string encode_sim_run(const SimRun& run) {
   w.put(run.v0).put(run.waveform).put(run.D_T).put(run.a_T).put(run.initial);
   const SimulationSummary& s = run.summary;
   w.put(s.termination).put(s.message).put(s.final_state).put(s.steps).put(s.rejected).put(s.stick_events);
-  w.put(s.unstick_events).put(s.reversal_events).put(s.stick_time);
+  w.put(s.unstick_events).put(s.reversal_events).put(s.stick_time).put(s.method).put(s.method_note);
   put_optional(w, s.energy, [&](const EnergyBalance& e) { w.put(e); });
   put_optional(w, s.variational, [&](const VariationalSummary& v) { w.put(v); });
   w.put(run.seconds);
@@ -59,7 +59,7 @@ SimRun decode_sim_run(const std::string& bytes) {
   r.get(run.v0), r.get(run.waveform), r.get(run.D_T), r.get(run.a_T), r.get(run.initial);
   SimulationSummary& s = run.summary;
   r.get(s.termination), r.get(s.message), r.get(s.final_state), r.get(s.steps), r.get(s.rejected), r.get(s.stick_events);
-  r.get(s.unstick_events), r.get(s.reversal_events), r.get(s.stick_time);
+  r.get(s.unstick_events), r.get(s.reversal_events), r.get(s.stick_time), r.get(s.method), r.get(s.method_note);
   get_optional(r, s.energy, [&](EnergyBalance& e) { r.get(e); });
   get_optional(r, s.variational, [&](VariationalSummary& v) { r.get(v); });
   r.get(run.seconds);

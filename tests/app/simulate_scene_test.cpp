@@ -410,15 +410,15 @@ TEST_CASE("app: a run stopped by max_steps is undecided in console, CSV and JSON
 
 TEST_CASE("app: the Fig. 11 sweep with max_steps = 2000 claims no range and says how many runs stopped and where",
           "[app][simulate][incomplete]") {
-  // Every run of Fig. 11 needs ~10^4 steps per 300 time units (more at larger D_T): 2000 stop them
-  // all before t = 100 of 2000. The committed result (oscillating from rest on [3.67, 12.60]) must
-  // not turn into "none".
+  // Under DOP853 every run of Fig. 11 needs ~10^4 steps per 300 time units (more at larger D_T):
+  // 2000 stop them all before t = 100 of 2000. The committed result (oscillating from rest on
+  // [3.67, 12.60]) must not turn into "none". (The step counts are DOP853's: the method is pinned.)
   TempDir dir;
   const SceneResults r = run_scene(scene_file.parse(dir, header +
                                                   "[simulate]\nt_end = 2000.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T_range = [0.0, 16.0]\nD_T_points = 33\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nbisection_tol = 1e-3\n"
-                                                  "[simulate.integrator]\nmax_steps = 2000\n"));
+                                                  "[simulate.integrator]\nmethod = \"dop853\"\nmax_steps = 2000\n"));
   REQUIRE(r.simulate->sweeps.size() == 1);
   const SimSweep& sw = r.simulate->sweeps[0];
   CHECK_FALSE(sw.complete());
@@ -448,7 +448,8 @@ TEST_CASE("app: the Fig. 11 sweep with max_steps = 2000 claims no range and says
 TEST_CASE("app: a bisection step on a run that stopped early ends there and is reported undecided",
           "[app][simulate][incomplete]") {
   // Fig. 11 system, t_end = 300: the runs at D_T = 12 and 12.6 oscillate (stick-slip), the one at
-  // 12.8 slides; each needs at most ~21 550 integrator steps (accepted + rejected). The bisection's
+  // 12.8 slides; under DOP853 (pinned: the counts are its) each needs at most ~21 550 integrator
+  // steps (accepted + rejected). The bisection's
   // first step, 12.7, needs ~22 430 (the grazing orbit rejects many steps): with max_steps = 22000
   // the grid is decided and that step is not, so the change stays bracketed by [12.6, 12.8].
   TempDir dir;
@@ -456,7 +457,7 @@ TEST_CASE("app: a bisection step on a run that stopped early ends there and is r
                                                   "[simulate]\nt_end = 300.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T = [12.0, 12.6, 12.8]\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nduration = 60.0\n"
-                                                  "bisection_tol = 0.05\n[simulate.integrator]\nmax_steps = 22000\n"));
+                                                  "bisection_tol = 0.05\n[simulate.integrator]\nmethod = \"dop853\"\nmax_steps = 22000\n"));
   for (const auto& run : r.simulate->runs) REQUIRE(run.summary.termination == SimTermination::completed);
   const SimSweep& sw = r.simulate->sweeps.at(0);
   REQUIRE(sw.stopped.size() == 1);

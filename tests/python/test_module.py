@@ -44,7 +44,7 @@ def test_options_start_from_the_cpp_defaults():
     assert o.constraints.normalisation == "unit_peak" and o.min_G_max is None
     s = quench.SystemParams()
     assert (s.zeta, s.F) == (0.005, 1.0)
-    assert quench.IntegratorOptions().method == "dop853"
+    assert quench.IntegratorOptions().method == "taylor"
     # positional fields in declaration order, like the C++ aggregate
     assert (quench.Window(0, 1.5, 0, 3).a_hi, quench.Window(0, 1.5, 0, 3).v_hi) == (1.5, 3)
     # nested options are references: setting a member changes the owner

@@ -225,15 +225,26 @@ TEST_CASE("DOPRI5 and DOP853 agree on square-wave stick-slip at late times (jump
 
 TEST_CASE("an energy balance is computed only when asked for", "[simulate]") {
   const SimulationModel m = fig11_model(8.0);
-  IntegratorOptions o;
-  const auto without = simulate(m, {}, 50.0, o);
-  o.energy_balance = true;
-  const auto with = simulate(m, {}, 50.0, o);
-  CHECK_FALSE(without.energy.has_value());
-  REQUIRE(with.energy.has_value());
-  // the work integrals ride along but do not steer the steps: the motion is the same
-  CHECK(without.steps == with.steps);
-  CHECK(without.final_state.x == with.final_state.x);
+  for (IntegrationMethod method : {IntegrationMethod::dop853, IntegrationMethod::taylor}) {
+    INFO(to_string(method));
+    IntegratorOptions o;
+    o.method = method;
+    const auto without = simulate(m, {}, 50.0, o);
+    o.energy_balance = true;
+    const auto with = simulate(m, {}, 50.0, o);
+    CHECK_FALSE(without.energy.has_value());
+    REQUIRE(with.energy.has_value());
+    if (method == IntegrationMethod::dop853) {
+      // the work integrals ride along but do not steer DOP853's steps: the motion is the same
+      CHECK(without.steps == with.steps);
+      CHECK(without.final_state.x == with.final_state.x);
+    } else {
+      // Taylor steps are sized on every series they carry, the works' included (a work series is
+      // a product and needs shorter steps): the motion is the same to the tolerance
+      CHECK(std::abs(without.final_state.x - with.final_state.x) < 1e-9);
+      CHECK(std::abs(without.final_state.y - with.final_state.y) < 1e-9);
+    }
+  }
 }
 
 TEST_CASE("a run that hits max_steps says so, naming the limit and where it stopped", "[simulate][summary]") {

@@ -25,7 +25,7 @@ const AccuracyStudy& study(const std::string& name) { return test::quick_study<A
 
 TEST_CASE("integrator accuracy studies: every point is a finite error with a positive time", "[accuracy][integrator]") {
   const auto& studies = test::quick_studies<AccuracyLayer::integrator>();
-  REQUIRE(studies.size() == 7);
+  REQUIRE(studies.size() == 8);
   // the quick settings leave some defaults out (a tolerance between two of them)
   test::check_well_formed(studies, AccuracyLayer::integrator, test::DefaultPoint::optional);
   for (const auto& s : studies) CHECK(s.tighter != 0);
@@ -39,12 +39,34 @@ TEST_CASE("integrator accuracy studies: the defaults are the library's", "[accur
   CHECK(study("integrator_event_tol").default_setting == defaults.event_tol);
   CHECK(study("integrator_dither_frequency").default_setting == TangentialDither{}.frequency);
   CHECK(study("integrator_smoothed_friction").default_setting == FrictionSmoothing{}.epsilon);
+  CHECK(study("integrator_work_precision").default_setting == defaults.rel_tol);
+}
+
+TEST_CASE("integrator accuracy studies: the work-precision diagram has every run x method, errors against the reference",
+          "[accuracy][integrator]") {
+  const AccuracyStudy& s = study("integrator_work_precision");
+  std::vector<std::string> want;
+  for (const char* run : {"fig11", "stribeck", "square"})
+    for (const char* method : {"taylor", "dop853", "dopri5"}) want.push_back(std::string(run) + "_" + method);
+  want.emplace_back("fig11_gsl_rk8pd");
+  CHECK(series_of(s) == want);
+  CHECK_THAT(s.reference, Catch::Matchers::Contains("independent reference"));
+  for (const auto& series : series_of(s)) {
+    if (series == "fig11_gsl_rk8pd") continue;  // one tolerance in the quick study
+    const auto pts = loose_to_tight(s, series);
+    INFO(series);
+    REQUIRE(pts.size() == 2);
+    // rel_tol 1e-6 → 1e-10: every method gains at least two decades against the independent
+    // reference, which agrees with its own __float128 run far below these errors
+    CHECK(pts.back().error < 1e-2 * pts.front().error);
+    CHECK(pts.back().error < 1e-9);
+  }
 }
 
 TEST_CASE("integrator accuracy studies: the tightest step tolerance beats the loosest", "[accuracy][integrator]") {
   for (const char* name : {"integrator_rel_tol_switching", "integrator_rel_tol_amplitude", "integrator_rel_tol_threshold"}) {
     const AccuracyStudy& s = study(name);
-    CHECK(series_of(s) == std::vector<std::string>{"dopri5", "dop853"});
+    CHECK(series_of(s) == std::vector<std::string>{"dopri5", "dop853", "taylor"});
     for (const auto& series : series_of(s)) {
       const auto pts = loose_to_tight(s, series);
       INFO(name << " " << series);

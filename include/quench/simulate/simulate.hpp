@@ -62,8 +62,10 @@ struct SimulationModel {
 
 struct IntegratorOptions {
   /// How slip phases are integrated (IntegrationMethod); taylor falls back to dop853 where it has
-  /// no kernel (SimulationSummary::method).
-  IntegrationMethod method = IntegrationMethod::dop853;
+  /// no kernel (SimulationSummary::method). The default, taylor at rel_tol 1e-10, is the fastest
+  /// of the three at the accuracy DOP853's default gave, ~1e-12 on the Fig. 11 run (the
+  /// integrator's work-precision study, docs/guide/verifying-by-simulation.md).
+  IntegrationMethod method = IntegrationMethod::taylor;
   /// Integrate the work of damping, friction and dither alongside the motion (3 more states);
   /// SimulationSummary::energy is set only then.
   bool energy_balance = false;
