@@ -20,4 +20,6 @@ plot 'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'dopri5' ? err($4)
      'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'dopri5' ? err($4) : NaN):7 with labels offset char 0.8,0.6 left font ',7' textcolor rgb '#1f77b4' noenhanced notitle, \
      'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'dop853' ? err($4) : NaN) with linespoints lw 1.5 pt 5 ps 0.9 lc rgb '#d62728' title 'dop853', \
      'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'dop853' ? err($4) : NaN):7 with labels offset char 0.8,0.6 left font ',7' textcolor rgb '#d62728' noenhanced notitle, \
+     'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'taylor' ? err($4) : NaN) with linespoints lw 1.5 pt 9 ps 0.9 lc rgb '#2ca02c' title 'taylor', \
+     'integrator_rel_tol_switching.csv' using 5:(strcol(2) eq 'taylor' ? err($4) : NaN):7 with labels offset char 0.8,0.6 left font ',7' textcolor rgb '#2ca02c' noenhanced notitle, \
      'integrator_rel_tol_switching.csv' using 5:(strcol(1) eq '1e-10' ? err($4) : NaN) with points pt 6 ps 2.4 lw 2 lc rgb 'black' title 'quench default (1e-10)'

@@ -11,19 +11,19 @@ set ylabel "{/:Italic x}'_n"
 unset key
 set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10: section t = 2 pi n / R_T (R_T = 10), t >= 240 (transient skipped)' noenhanced
 set title 'undithered, v0 = 0.05' noenhanced
-set xrange [0.14654766501536737:0.4562478008716948]
-set yrange [-0.1503054047449386:0.05953835260690184]
+set xrange [0.14654766501525016:0.456247800871721]
+set yrange [-0.15030540474494908:0.05953835260690234]
 plot 'poincare.csv' using (($1 == 0 && $5 >= 240) ? $6 : NaN):(($1 == 0 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'triangle, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.2585903727067771:0.3977725553790886]
-set yrange [-0.09939768737186729:0.025072179115131626]
+set xrange [0.2585903727068274:0.3977725553793076]
+set yrange [-0.09939768737183374:0.02507217911702371]
 plot 'poincare.csv' using (($1 == 1 && $5 >= 240) ? $6 : NaN):(($1 == 1 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'sine, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.3042135180069479:0.38056211869520873]
-set yrange [-0.07718337252957666:-0.008197117158617675]
+set xrange [0.30421351800691:0.38056211869526285]
+set yrange [-0.0771833725296203:-0.008197117158542693]
 plot 'poincare.csv' using (($1 == 2 && $5 >= 240) ? $6 : NaN):(($1 == 2 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 set title 'square, D_T = 0.4, v0 = 0.05' noenhanced
-set xrange [0.3100476199501174:0.31204761995012154]
-set yrange [-0.06307832648760053:-0.06107832648757777]
+set xrange [0.3100476199500788:0.3120476199500891]
+set yrange [-0.06307832648761266:-0.06107832648757579]
 plot 'poincare.csv' using (($1 == 3 && $5 >= 240) ? $6 : NaN):(($1 == 3 && $5 >= 240) ? $7 : NaN) with points pt 7 ps 0.3 lc 2
 unset multiplot

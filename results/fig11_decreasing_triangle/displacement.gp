@@ -9,7 +9,7 @@ set grid
 set xlabel '{/:Italic t} (units of 1/{/Symbol w}_0)'
 set ylabel '{/:Italic x}'
 unset key
-set yrange [-0.3662920100789289:0.9545804173454937]
+set yrange [-0.36629201008026435:0.9545804173448187]
 set autoscale xfix
 set multiplot layout 3,2 title 'Fig. 11: decreasing law, v0 = 1, triangle, R_T = 10, D_T sweep (one x scale for all panels)' noenhanced
 set title 'undithered, v0 = 1' noenhanced

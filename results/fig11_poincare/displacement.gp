@@ -9,7 +9,7 @@ set grid
 set xlabel '{/:Italic t} (units of 1/{/Symbol w}_0)'
 set ylabel '{/:Italic x}'
 unset key
-set yrange [-0.5607861827693272:1.084065248531175]
+set yrange [-0.5607861827744374:1.0840652485311857]
 set autoscale xfix
 set multiplot layout 2,2 title 'Fig. 11: histories and Poincare sections, D_T = 0, 4.5, 8, 14 (one x scale for all panels)' noenhanced
 set title 'undithered, v0 = 1' noenhanced
