@@ -187,7 +187,7 @@ namespace {
 // rounding, and the steps to a few ulps of the step rule.
 template <bool Tangential>
 void check_fused_against_generic(const SimulationModel& m, double tol) {
-  using R = detail::Rhs<Tangential, true, false, detail::Extra::none>;
+  using R = detail::Rhs<true, Tangential, false, detail::Extra::none>;  // damping on
   R rhs(m);
   rhs.forcing.start(0.013);
   for (double sign : {1.0, -1.0}) {
