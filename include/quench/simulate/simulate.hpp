@@ -1,10 +1,12 @@
 #pragma once
 // Event-driven simulation of equation (1) with exact stick-slip:
 //   x'' + 2ζ x' + x = F(t) μ(v0 − x') + D_T g(R_T t),   F(t) = F (1 + a_N g_N(R_N t)),
-// time in units of 1/ω0. Slip phases are integrated by an embedded Dormand–Prince pair with dense
-// output (DOP853 by default, DOPRI5 on request; runge_kutta.hpp); events are located on the dense
-// polynomial (first down-crossing by Bernstein bounds, polynomial_roots.hpp), refined by Brent,
-// then reached by a real step, so the state at an event is an integrator state:
+// time in units of 1/ω0. Slip phases are integrated by a Taylor series (the default, where the law
+// and waveform have a Taylor kernel; src/simulate/taylor_stepper.hpp) or by an embedded
+// Dormand–Prince pair with dense output (DOP853, also the Taylor method's fallback, or DOPRI5;
+// runge_kutta.hpp); events are located on the step's polynomial (first down-crossing by
+// Bernstein bounds, polynomial_roots.hpp), refined to rounding, so the state at an event is an
+// integrator state:
 //   slip → zero slip velocity: stick if |f_req| ≤ μ_s F(t), else reversal of the slip direction;
 //   stick → slip when |f_req(t)| = μ_s F(t), f_req = 2ζ v0 + x − D_T g(R_T t) (stick phases are
 //   solved exactly: x = x_s + v0 (t − t_s), the end found by Brent on the explicit f_req(t));
