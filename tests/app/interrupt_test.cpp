@@ -30,6 +30,12 @@ bool staged(const fs::path& out, const std::string& name, const std::string& fil
 std::string sleeping_gnuplot(const TempDir& dir, int seconds = 60) {
   return fake_gnuplot_path(dir, "sleep" + std::to_string(seconds), "exec sleep " + std::to_string(seconds));
 }
+
+/// The same stand-in, which first creates `started`: a script staged is not yet gnuplot running
+/// (quench still writes its other files in between), so a test of "during plotting" waits for this.
+std::string marking_gnuplot(const TempDir& dir, const fs::path& started) {
+  return fake_gnuplot_path(dir, "marking", "touch '" + started.string() + "'\nexec sleep 60");
+}
 /// Scene NAME: the decreasing law at v0 = 1 from rest with triangle dither, R_T = 10, to T_END;
 /// `d_t` gives the D_T values ([simulate.tangential] lines).
 std::string simulate_scene(const std::string& name, const std::string& t_end, const std::string& d_t) {
@@ -49,9 +55,10 @@ TEST_CASE("app: SIGINT while `quench run` plots stops gnuplot, leaves no staging
   const std::string before = read_file(out / "tiny" / "result.json");
   for (int sig : {SIGINT, SIGTERM}) {
     INFO("signal " << sig);
-    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), sleeping_gnuplot(dir));
-    // map.gp is written just before gnuplot starts on it.
-    REQUIRE(eventually([&] { return staged(out, "tiny", "map.gp"); }));
+    const fs::path started = dir / "gnuplot-started";
+    fs::remove(started);
+    Child child({"run", scene.string(), "--out", out.string()}, dir.path(), marking_gnuplot(dir, started));
+    REQUIRE(eventually([&] { return fs::exists(started); }));
     const auto t0 = std::chrono::steady_clock::now();
     child.signal(sig);
     const int status = child.wait_exit(std::chrono::seconds(10));
@@ -214,9 +221,9 @@ waveform = ["sine"]
 v0 = [1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7]
 R_T = [10, 20, 50, 100]
 a_T_range = [0.0, 1.5]
-duration = 150.0
+duration = 600.0
 )"},
-    {"[simulate] Floquet orbit searches and bisections, 2000 runs",
+    {"[simulate] Floquet orbit searches and bisections, 10000 runs",
      R"([scene]
 name = "s"
 [friction]
@@ -230,7 +237,7 @@ v0 = 1.0
 [simulate.tangential]
 waveform = "triangle"
 D_T_range = [0.0, 16.0]
-D_T_points = 2000
+D_T_points = 10000
 R_T = 10.0
 [simulate.outputs]
 floquet = true
