@@ -10,7 +10,14 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # As a subproject (add_subdirectory(quench)) only the library and the CLI are built by default.
-option(QUENCH_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+# At top level the tests are AUTO: built when Catch2 is found (`bash scripts/setup.sh` installs
+# what the program needs only, `--tests` adds Catch2 and asks for ON).
+set(quench_tests_default OFF)
+if(PROJECT_IS_TOP_LEVEL)
+  set(quench_tests_default AUTO)
+endif()
+set(QUENCH_BUILD_TESTS ${quench_tests_default} CACHE STRING "Build the Catch2 test suite: AUTO (when Catch2 is found), ON or OFF")
+set_property(CACHE QUENCH_BUILD_TESTS PROPERTY STRINGS AUTO ON OFF)
 option(QUENCH_BUILD_BENCH "Build benchmarks and accuracy studies" ${PROJECT_IS_TOP_LEVEL})
 
 # --- dependencies: Debian packages only (scripts/setup.sh installs them) ---
@@ -165,7 +172,28 @@ if(TARGET quench)
   install(TARGETS quench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-if(QUENCH_BUILD_TESTS)
+# quench_suite: everything the test suite runs (the test programs, the program, the Python module),
+# not the benchmarks; `bash scripts/setup.sh --tests` builds it, `cmake --build build` builds all.
+add_custom_target(quench_suite)
+if(TARGET quench)
+  add_dependencies(quench_suite quench)
+endif()
+if(TARGET quench_python)
+  add_dependencies(quench_suite quench_python)
+endif()
+if(QUENCH_BUILD_TESTS STREQUAL "AUTO")
+  find_package(Catch2 2 QUIET)
+  set(QUENCH_TESTS ${Catch2_FOUND})
+  if(NOT Catch2_FOUND)
+    message(STATUS "quench: tests off (need catch2; bash scripts/setup.sh --tests installs it)")
+  endif()
+elseif(QUENCH_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  set(QUENCH_TESTS ON)
+else()
+  set(QUENCH_TESTS OFF)
+endif()
+if(QUENCH_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,20 +1,39 @@
 #!/usr/bin/env bash
 # One-step set-up for quench on Debian 12: install the Debian packages that are missing
 # (idempotent: apt runs only when something is absent), configure in Release and build.
-# Used by both README commands and by .ci/run.
+#   bash scripts/setup.sh           the program build/quench and the libraries it links
+#   bash scripts/setup.sh --tests   also everything the test suite runs: the test programs and the
+#                                   Python module (target quench_suite); .ci/run uses this
+# Both README commands use it. The build shows one line per compiled file on stderr; its full
+# output is in build/build.log (shown from the end when the build fails).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+tests=0
+case "${1-}" in
+  "") ;;
+  --tests) tests=1 ;;
+  *) echo "usage: bash scripts/setup.sh [--tests]" >&2; exit 2 ;;
+esac
+
+# What the program needs to build, link and run: the compiler and CMake, the numerical libraries,
+# the header-only parsers, and at run time gnuplot (plots) and pngquant (plots are re-encoded with
+# a 256-colour palette, same look, ~35% of the file, which keeps the committed results/ under
+# 5 MB: tests/results_size.sh). libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a
+# dense block per iteration; Debian's reference BLAS made that 2-3x slower
+# (docs/guide/optimal-waveforms.md). Serial, so results do not depend on a thread count.
+# OpenMPI: the program links it for sweeps over ranks (docs/guide/cluster.md); coinor-libipopt-dev
+# pulls it in anyway (through MUMPS).
 packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
-          coinor-libipopt-dev catch2 libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
-          liblapack-dev libblas-dev libopenblas0-serial libbenchmark-dev gnuplot-nox pngquant libopenmpi-dev openmpi-bin
-          python3 python3-dev pybind11-dev python3-pybind11 python3-numpy python3-matplotlib python3-pytest)
-# libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a dense block per iteration;
-# Debian's reference BLAS made that 2-3x slower (docs/guide/optimal-waveforms.md). Serial, so results do
-# not depend on a thread count. python3-* and pybind11-dev: the Python module (src/python/), its
-# tests and example; a fresh Debian 12 has no python3 at all.
-# pngquant: plots are re-encoded with a 256-colour palette (same look, ~35% of the file), which
-# keeps the committed results/ under 5 MB (tests/results_size.sh).
+          coinor-libipopt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+          liblapack-dev libblas-dev libopenblas0-serial gnuplot-nox pngquant libopenmpi-dev openmpi-bin)
+# The test suite adds Catch2, the Python module's build and its tests (python3-*, pybind11-dev; a
+# fresh Debian 12 has no python3 at all: the scene fuzzer needs it too) and Google Benchmark for
+# bench/micro_bench (built by `cmake --build build`, not by the suite).
+if [ "$tests" -eq 1 ]; then
+  packages+=(catch2 libbenchmark-dev python3 python3-dev pybind11-dev python3-pybind11 python3-numpy
+             python3-matplotlib python3-pytest)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -27,14 +46,37 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+started=$SECONDS
+mkdir -p build
+echo "setup: configuring build/ (Release)" >&2
+configure=(-DCMAKE_BUILD_TYPE=Release)
+[ "$tests" -eq 1 ] && configure+=(-DQUENCH_BUILD_TESTS=ON)  # AUTO would too, now that Catch2 is in
+if ! cmake -S . -B build "${configure[@]}" >build/configure.log 2>&1; then
+  tail -n 40 build/configure.log >&2
+  echo "setup: configure failed (full log: build/configure.log)" >&2
+  exit 1
+fi
+
+target=quench
+[ "$tests" -eq 1 ] && target=quench_suite
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-if ! cmake --build build -j"$jobs" >build/build.log 2>&1; then
+echo "setup: building $target with $jobs jobs" >&2
+# make's own progress lines, shortened: "[ 42%] src/studies/map_job.cpp", "[ 97%] linking quench"
+set +e
+cmake --build build --target "$target" -j"$jobs" 2>&1 | tee build/build.log | sed -u -n \
+  -e 's#^\(\[ *[0-9]*%\]\) Building CXX object .*\.dir/\(.*\)\.o$#setup: \1 \2#p' \
+  -e 's#^\(\[ *[0-9]*%\]\) Linking CXX [a-z ]* \([^ ]*\)$#setup: \1 linking \2#p' >&2
+status=${PIPESTATUS[0]}
+set -e
+if [ "$status" -ne 0 ]; then
   tail -n 60 build/build.log >&2
   echo "setup: build failed (full log: build/build.log)" >&2
   exit 1
 fi
-echo "setup: build ok (build/quench)" >&2
+warnings=$(grep -c "warning:" build/build.log || true)
+[ "$warnings" -eq 0 ] || echo "setup: $warnings compiler warnings (build/build.log)" >&2
+elapsed=$((SECONDS - started))
+echo "setup: build ok in $((elapsed / 60))m$((elapsed % 60))s (build/quench$([ "$tests" -eq 1 ] && echo ", the test programs"))" >&2
 
 # `import quench` without PYTHONPATH: a quench.pth in the user site-packages of the interpreter
 # the module was built for (CMake's Python3_EXECUTABLE, Debian's /usr/bin/python3 unless another

@@ -1,4 +1,4 @@
-find_package(Catch2 2 REQUIRED)
+# Catch2 is found by the top-level CMakeLists.txt (QUENCH_BUILD_TESTS).
 include(Catch)
 
 # One test program per layer, tests/<layer>/*_test.cpp, linked to that layer's target only: a test
@@ -15,6 +15,7 @@ function(quench_layer_tests layer target)
   target_link_libraries(${exe} PRIVATE ${target} Catch2::Catch2 quench_warnings Eigen3::Eigen GSL::gsl ${ARGN})
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/src/${layer})
   catch_discover_tests(${exe})
+  add_dependencies(quench_suite ${exe})
 endfunction()
 
 quench_layer_tests(core quench_core)
