@@ -10,7 +10,7 @@ namespace quench::app {
 
 namespace {
 
-std::string g(double x) { return text_number(x, 5); }
+std::string g5(double x) { return text_number(x, 5); }
 
 /// "max_steps" or "max_steps/zeno": the distinct statuses, in enum order.
 template <class Range, class Status>
@@ -53,7 +53,7 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
     }
     notices.mark_incomplete(stop_key(status),
                             std::to_string(runs.size()) + " of " + std::to_string(out.runs.size()) + " runs stopped before t_end = " +
-                                g(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + value_list_text(t) +
+                                g5(r.scene.simulate->t_end) + " (" + std::string(to_string(status)) + ", at t = " + value_list_text(t) +
                                 ") at v0 = " + value_list_text(v0) + ", D_T = " + value_list_text(D_T) +
                                 ": their outputs end there and their long-run states are undecided");
   }
@@ -62,7 +62,7 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
   for (const auto& run : out.runs) {
     if (!run.verdict || run.summary.termination != SimTermination::completed) continue;
     const SimVerdict& v = *run.verdict;
-    const std::string at = "v0 = " + g(run.v0) + ", D_T = " + g(run.D_T) + ": ";
+    const std::string at = "v0 = " + g5(run.v0) + ", D_T = " + g5(run.D_T) + ": ";
     if (v.long_run.state == LongRunState::undecided) undecided.push_back(at + "long-run state undecided (" + v.long_run.message + ")");
   }
   if (!undecided.empty()) {
@@ -76,7 +76,7 @@ void simulate_notices(const SceneResults& r, Notices& notices) {
     for (bool growth : {false, true})
       if (const std::string s = stopped_grid_text(sw, growth); !s.empty()) parts.append(parts.empty() ? "" : "; ").append(s);
     for (const auto& s : stopped_bisection_texts(sw)) parts.append(parts.empty() ? "" : "; ").append(s);
-    notices.mark_incomplete("simulate.tangential", "D_T sweep at v0 = " + g(sw.v0) + ", " + sw.waveform + ": " + parts +
+    notices.mark_incomplete("simulate.tangential", "D_T sweep at v0 = " + g5(sw.v0) + ", " + sw.waveform + ": " + parts +
                                                        "; its changes and ranges are undecided there");
   }
 }
@@ -103,9 +103,9 @@ void floquet_notices(const SimulateOutput& out, Notices& notices) {
     for (const auto& e : sw.edges)
       if (e.undecided_at)
         notices.mark_incomplete("simulate.floquet.bisection_tol",
-                                "v0 = " + g(sw.v0) + ", " + sw.waveform + ": the bisection of the edge near D_T = " + g(e.D_T) +
+                                "v0 = " + g5(sw.v0) + ", " + sw.waveform + ": the bisection of the edge near D_T = " + g5(e.D_T) +
                                     " met an orbit not found (" + std::string(to_string(e.undecided_termination)) + ") at D_T = " +
-                                    g(*e.undecided_at) + ": bracket " + g(e.bracket) + ", not refined to bisection_tol");
+                                    g5(*e.undecided_at) + ": bracket " + g5(e.bracket) + ", not refined to bisection_tol");
 }
 
 void basin_notices(const SceneResults& r, Notices& notices) {
@@ -152,9 +152,9 @@ void basin_notices(const SceneResults& r, Notices& notices) {
 
 
 std::string value_list_text(const std::vector<double>& v) {
-  if (v.size() > 4) return g(v.front()) + " … " + g(v.back());
+  if (v.size() > 4) return g5(v.front()) + " … " + g5(v.back());
   std::string out;
-  for (double x : v) out.append(out.empty() ? "" : ", ").append(g(x));
+  for (double x : v) out.append(out.empty() ? "" : ", ").append(g5(x));
   return out;
 }
 
@@ -174,7 +174,7 @@ std::vector<std::string> stopped_bisection_texts(const SimSweep& sweep) {
   for (const auto& s : sweep.stopped)
     if (s.bisection)
       out.push_back(std::string(s.growth ? "growth-rate" : "long-run") + " bisection met a run stopped early (" +
-                    std::string(to_string(s.termination)) + ") at D_T = " + g(s.D_T) + ": the change lies in " +
+                    std::string(to_string(s.termination)) + ") at D_T = " + g5(s.D_T) + ": the change lies in " +
                     intervals_text({s.bracket}, 5));
   return out;
 }

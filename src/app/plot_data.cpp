@@ -28,7 +28,7 @@ bool poincare_too_long(const SceneResults& r) {
   return false;
 }
 
-OutputFile points_csv(const SceneResults& r, const std::string& name, bool series) {
+OutputFile plot_points_csv(const SceneResults& r, const std::string& name, bool series) {
   const double from = poincare_plot_from(*r.scene.simulate);
   Csv c("run,v0,waveform,D_T,t,x,v", data_digits(r.scene));
   for (std::size_t i : simulate_panel_runs(*r.simulate, series, !series)) {
@@ -94,8 +94,8 @@ std::string series_plot_file(const SceneResults& r) { return series_too_long(r) 
 std::string poincare_plot_file(const SceneResults& r) { return poincare_too_long(r) ? "poincare_plot.csv" : "poincare.csv"; }
 
 void simulate_plot_data_files(const SceneResults& r, std::vector<OutputFile>& files) {
-  if (series_too_long(r)) files.push_back(points_csv(r, "time_series_plot.csv", true));
-  if (poincare_too_long(r)) files.push_back(points_csv(r, "poincare_plot.csv", false));
+  if (series_too_long(r)) files.push_back(plot_points_csv(r, "time_series_plot.csv", true));
+  if (poincare_too_long(r)) files.push_back(plot_points_csv(r, "poincare_plot.csv", false));
 }
 
 }  // namespace quench::app

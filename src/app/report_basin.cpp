@@ -96,7 +96,7 @@ PlotScript basin_script(const SceneResults& r) {
   return {"basin.gp", "basin.png", os.str()};
 }
 
-PlotScript sweep_script(const SceneResults& r) {
+PlotScript basin_sweep_script(const SceneResults& r) {
   const BasinOutput& out = *r.basin;
   const BasinSpec& spec = *r.scene.basin;
   std::ostringstream os;
@@ -122,7 +122,7 @@ PlotScript sweep_script(const SceneResults& r) {
   return {"basin_sweep.gp", "basin_sweep.png", os.str()};
 }
 
-PlotScript map_script(const SceneResults& r) {
+PlotScript basin_map_script(const SceneResults& r) {
   const BasinMapOutput& map = *r.basin->map;
   const BasinMapSpec& ms = *r.scene.basin->map;
   const double dD = (ms.D_T.back() - ms.D_T.front()) / static_cast<double>(ms.D_T.size() - 1);
@@ -171,7 +171,7 @@ std::string duration_text(double s) {
 
 constexpr double publication_runs() { return publication_map_runs; }
 
-json map_json(const BasinMapOutput& map) {
+json basin_map_json(const BasinMapOutput& map) {
   json cells = json::array();
   for (const auto& c : map.cells) {
     // reached and stopped only: every state's fraction is in basin_map.csv (keeps result.json small)
@@ -216,7 +216,7 @@ void state_columns(Csv& c, const BasinStability& b, bool with_standard_error) {
   }
 }
 
-std::string map_console(const SceneResults& r) {
+std::string basin_map_console(const SceneResults& r) {
   const BasinMapOutput& map = *r.basin->map;
   const BasinMapSpec& ms = *r.scene.basin->map;
   const std::size_t n = r.scene.basin->options.count();
@@ -304,7 +304,7 @@ json basin_json(const SceneResults& r) {
     files.push_back("basin_sweep.csv");
   }
   if (out.map) {
-    j["map"] = map_json(*out.map);
+    j["map"] = basin_map_json(*out.map);
     files.push_back("basin_map.csv");
     files.push_back("basin_map_averaging.csv");
   }
@@ -358,8 +358,8 @@ void basin_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
 
 void basin_plot_scripts(const SceneResults& r, std::vector<PlotScript>& scripts) {
   if (!r.basin->basin.outcomes.empty()) scripts.push_back(basin_script(r));
-  if (!r.basin->sweep.empty()) scripts.push_back(sweep_script(r));
-  if (r.basin->map) scripts.push_back(map_script(r));
+  if (!r.basin->sweep.empty()) scripts.push_back(basin_sweep_script(r));
+  if (r.basin->map) scripts.push_back(basin_map_script(r));
 }
 
 std::string basin_console(const SceneResults& r) {
@@ -390,7 +390,7 @@ std::string basin_console(const SceneResults& r) {
       os << "    " << pad(text_number(p.value, 5), 10) << reached_text(p.basin)
          << "\n";
   }
-  if (out.map) os << map_console(r);
+  if (out.map) os << basin_map_console(r);
   return os.str();
 }
 

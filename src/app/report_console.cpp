@@ -9,15 +9,15 @@
 namespace quench::app {
 
 namespace {
-std::string g(double x) { return text_number(x, 6); }
+std::string g6(double x) { return text_number(x, 6); }
 }  // namespace
 
 std::string console_summary(const SceneResults& r) {
   std::ostringstream os;
   const Scene& s = r.scene;
   os << "scene " << s.name << (s.title.empty() ? "" : ": " + s.title) << "\n";
-  os << "  system zeta = " << g(s.system.zeta) << ", F = " << g(s.system.F) << "; friction " << s.friction.law;
-  for (const auto& p : s.friction.parameters) os << " " << p.name << " = " << g(p.value);
+  os << "  system zeta = " << g6(s.system.zeta) << ", F = " << g6(s.system.F) << "; friction " << s.friction.law;
+  for (const auto& p : s.friction.parameters) os << " " << p.name << " = " << g6(p.value);
   os << "\n  computed: ";
   const auto sections = output_sections(s);
   for (std::size_t i = 0; i < sections.size(); ++i) os << (i ? ", " : "") << sections[i];
@@ -45,7 +45,7 @@ std::string friction_table(const SceneResults& r) {
   std::ostringstream os;
   if (!r.friction_curves) return {};
   for (const auto& c : r.friction_curves->curves) {
-    os << "# " << c.waveform << ", a_T = " << g(c.a_T) << ", law " << r.scene.friction.law << " (kernel " << c.kernel
+    os << "# " << c.waveform << ", a_T = " << g6(c.a_T) << ", law " << r.scene.friction.law << " (kernel " << c.kernel
        << ")\n"
        << pad("v", 16) << pad("mu_bar", 22) << "slope\n";
     for (const auto& p : c.points)

@@ -13,7 +13,7 @@ namespace {
 
 std::string g(double x, int precision = 4) { return text_number(x, precision); }
 
-std::string maybe(const std::optional<MaybeValue>& m) {
+std::string maybe_text(const std::optional<MaybeValue>& m) {
   if (!m) return "";
   return m->value ? g(*m->value) : std::string("-");
 }
@@ -52,7 +52,7 @@ std::string simulate_console(const SceneResults& r) {
   for (const auto& run : out.runs) {
     os << "  " << pad(g(run.v0), 8) << pad(g(run.D_T), 8) << pad(run_waveform(run), lw) << pad(std::string(to_string(run.summary.termination)), 11);
     if (run.stick_fraction) os << pad(g(*run.stick_fraction, 3), 8);
-    if (o.frequency) os << pad(maybe(run.frequency), 8);
+    if (o.frequency) os << pad(maybe_text(run.frequency), 8);
     if (run.dither_power) os << pad(g(*run.dither_power, 3), 10);
     if (o.energy) {
       const EnergyBalance& e = run.summary.energy.value();

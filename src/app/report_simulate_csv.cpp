@@ -14,7 +14,7 @@ namespace quench::app {
 namespace {
 
 
-std::string maybe(const std::optional<MaybeValue>& m) {
+std::string maybe_field(const std::optional<MaybeValue>& m) {
   return m && m->value ? csv_number(*m->value) : std::string();
 }
 std::string opt(const std::optional<double>& x) { return x ? csv_number(*x) : std::string(); }
@@ -56,7 +56,7 @@ void simulate_csv_files(const SceneResults& r, std::vector<OutputFile>& files) {
     run_prefix(runs, i, run);
     runs.num(run.a_T).field(std::string(to_string(s.termination))).integer(s.steps).integer(s.rejected);
     runs.integer(s.stick_events).integer(s.unstick_events).integer(s.reversal_events).num(s.stick_time);
-    runs.field(opt(run.stick_fraction)).field(maybe(run.frequency)).field(maybe(run.frequency_unstick));
+    runs.field(opt(run.stick_fraction)).field(maybe_field(run.frequency)).field(maybe_field(run.frequency_unstick));
     runs.field(opt(run.dither_power));
     if (o.energy) {
       const EnergyBalance& e = s.energy.value();

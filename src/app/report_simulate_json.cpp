@@ -11,7 +11,7 @@ std::string run_waveform(const SimRun& run) { return run.waveform.empty() ? std:
 
 namespace {
 
-json maybe(const MaybeValue& m) {
+json maybe_json(const MaybeValue& m) {
   if (m.value) return json_number(*m.value);
   return nullptr;
 }
@@ -45,9 +45,9 @@ json run_json(const SimRun& r, const SimOutputsSpec& o) {
   if (r.stick_fraction) j["stick_fraction"] = json_number(*r.stick_fraction);
   if (r.dither_power) j["dither_power"] = json_number(*r.dither_power);
   if (r.frequency) {
-    j["frequency"] = maybe(*r.frequency);
+    j["frequency"] = maybe_json(*r.frequency);
     if (!r.frequency->value) j["frequency_reason"] = r.frequency->reason;
-    j["frequency_unstick"] = maybe(*r.frequency_unstick);
+    j["frequency_unstick"] = maybe_json(*r.frequency_unstick);
     if (!r.frequency_unstick->value) j["frequency_unstick_reason"] = r.frequency_unstick->reason;
   }
   if (o.series) j["series_points"] = r.series.size();

@@ -110,7 +110,7 @@ PlotScript poincare_script(const SceneResults& r, const std::vector<std::size_t>
   return {"poincare.gp", "poincare.png", os.str()};
 }
 
-PlotScript sweep_script(const SceneResults& r) {
+PlotScript simulate_sweep_script(const SceneResults& r) {
   const SimulateOutput& out = *r.simulate;
   std::ostringstream os;
   os << header(r, "D_T sweep: growth rate of steady sliding (simulation) against averaging's -D/2; long-run Poincare "
@@ -154,7 +154,7 @@ void simulate_plot_scripts(const SceneResults& r, std::vector<PlotScript>& scrip
     const auto runs = simulate_panel_runs(*r.simulate, false, true);
     if (!runs.empty()) scripts.push_back(poincare_script(r, runs));
   }
-  if (!r.simulate->sweeps.empty()) scripts.push_back(sweep_script(r));
+  if (!r.simulate->sweeps.empty()) scripts.push_back(simulate_sweep_script(r));
   floquet_plot_scripts(r, scripts);
 }
 

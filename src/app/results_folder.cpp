@@ -16,17 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 /// A plain file name (no directory part), as a manifest line must be.
 bool plain_name(const std::string& name) {
   return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos && name != manifest_name;
 }
 
 bool legacy_quench_name(const std::string& name) {
-  return name == "result.json" || ends_with(name, ".csv") || ends_with(name, ".gp") || ends_with(name, ".png");
+  return name == "result.json" || name.ends_with(".csv") || name.ends_with(".gp") || name.ends_with(".png");
 }
 
 /// The names, at most 10 of them (a folder of a thousand files makes one line, not a page).

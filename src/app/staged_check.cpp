@@ -11,16 +11,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::string png_problem(const std::string& bytes) {
   static const std::string signature("\x89PNG\r\n\x1a\n", 8);
   // the last chunk: length 0, type IEND, its CRC (fixed, since the chunk has no data)
   static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
   if (bytes.compare(0, signature.size(), signature) != 0) return "not a PNG image";
-  if (!ends_with(bytes, iend)) return "a truncated PNG image (no IEND chunk at its end)";
+  if (!bytes.ends_with(iend)) return "a truncated PNG image (no IEND chunk at its end)";
   return "";
 }
 

@@ -32,7 +32,7 @@ gsl_integration_workspace* workspace(std::size_t n) {
   return ws.get();
 }
 
-double trampoline(double x, void* params) {
+double quadrature_trampoline(double x, void* params) {
   const auto* f = static_cast<const std::function<double(double)>*>(params);
   return (*f)(x);
 }
@@ -57,7 +57,7 @@ QuadratureResult integrate(const std::function<double(double)>& f, double a, dou
     ++calls;
     return f(x);
   };
-  gsl_function F{&trampoline, &counted};
+  gsl_function F{&quadrature_trampoline, &counted};
   const auto n = static_cast<std::size_t>(options.max_subintervals);
   const int status = gsl_integration_qag(&F, a, b, options.abs_tol, options.rel_tol, n, GSL_INTEG_GAUSS21,
                                          workspace(n), &result.value, &result.abs_error);
@@ -129,7 +129,7 @@ Extremum find_extremum(const std::function<double(double)>& f, double a, double 
   if (best == 0 || best == scan_points - 1) return out;  // at an end of the interval
   // Golden-section/Brent refinement in the bracket around the best node.
   std::function<double(double)> objective = [&](double t) { return sign * f(t); };
-  gsl_function F{&trampoline, &objective};
+  gsl_function F{&quadrature_trampoline, &objective};
   gsl_min_fminimizer* m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
   const double lo = a + (best - 1) * h, hi = a + (best + 1) * h;
   if (gsl_min_fminimizer_set_with_values(m, &F, out.t, best_value, lo, sign * f(lo), hi, sign * f(hi)) == GSL_SUCCESS) {

@@ -18,7 +18,7 @@ void RootOptions::validate() const {
 }
 
 namespace {
-double trampoline(double x, void* params) { return (*static_cast<const std::function<double(double)>*>(params))(x); }
+double root_trampoline(double x, void* params) { return (*static_cast<const std::function<double(double)>*>(params))(x); }
 }  // namespace
 
 RootResult find_root(const std::function<double(double)>& f, double lo, double hi, const RootOptions& options) {
@@ -31,7 +31,7 @@ RootResult find_root(const std::function<double(double)>& f, double lo, double h
     return result;
   }
   require(std::signbit(f_lo) != std::signbit(f_hi), "find_root", "bracket does not contain a sign change");
-  gsl_function F{&trampoline, const_cast<std::function<double(double)>*>(&f)};
+  gsl_function F{&root_trampoline, const_cast<std::function<double(double)>*>(&f)};
   gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   gsl_root_fsolver_set(s, &F, lo, hi);
   result.root = 0.5 * (lo + hi);

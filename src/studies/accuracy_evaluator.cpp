@@ -235,14 +235,14 @@ Measured measure(Quantity q, const Waveform& w, const StabilityOptions& options)
 }
 
 // Reference value and the relative error of a measured value against it.
-struct ReferenceValue {
+struct QuantityReference {
   double value = 0.0;
   double size = 0.0;       ///< what the error is relative to
   double own_error = 0.0;  ///< |fine − coarse| / size: the reference's own accuracy
 };
 
-ReferenceValue reference_value(Quantity q, const ReferencePair& r, const Waveform& w, bool quick) {
-  ReferenceValue out;
+QuantityReference reference_value(Quantity q, const ReferencePair& r, const Waveform& w, bool quick) {
+  QuantityReference out;
   switch (q) {
     case Quantity::slope_low:
     case Quantity::slope_high:
@@ -275,7 +275,7 @@ ReferenceValue reference_value(Quantity q, const ReferencePair& r, const Wavefor
 class References {
  public:
   explicit References(bool quick) : quick_(quick) {}
-  const ReferenceValue& get(const NamedWaveform& w, Quantity q) {
+  const QuantityReference& get(const NamedWaveform& w, Quantity q) {
     const std::string key = w.name + "/" + quantity_label(q);
     for (const auto& [k, v] : cache_)
       if (k == key) return v;
@@ -295,7 +295,7 @@ class References {
  private:
   bool quick_;
   std::vector<std::pair<std::string, std::shared_ptr<ReferencePair>>> pairs_;
-  std::vector<std::pair<std::string, ReferenceValue>> cache_;
+  std::vector<std::pair<std::string, QuantityReference>> cache_;
   double worst_own_ = 0.0;
 };
 
@@ -327,7 +327,7 @@ AccuracyStudy sweep(AccuracyStudy study, const std::vector<SeriesSpec>& series, 
   std::size_t done = 0;
   report_progress(ctx, study.name, 0, total);
   for (const auto& s : series) {
-    const ReferenceValue ref = refs.get(s.waveform, s.quantity);
+    const QuantityReference ref = refs.get(s.waveform, s.quantity);
     own.emplace_back(series_name(s), ref.own_error);
     for (double x : settings) {
       StabilityOptions o;

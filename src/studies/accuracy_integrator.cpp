@@ -49,8 +49,8 @@ SimulationModel stribeck_model() {
   return m;
 }
 
-std::string sci(double x) { return short_number(x, 2); }
-std::string time_text(double s) {
+/// A run's time in the notes, from µs up to days (accuracy_common.cpp's time_text stops at seconds).
+std::string run_time_text(double s) {
   if (s >= 86400.0) return short_number(s / 86400.0, 3) + " days";
   if (s >= 3600.0) return short_number(s / 3600.0, 3) + " h";
   if (s >= 1.0) return short_number(s, 3) + " s";
@@ -352,9 +352,9 @@ void finish_tolerance_studies(std::array<AccuracyStudy, 3>& studies, const Toler
     const AccuracyPoint* b = find_point(s, "dop853", defaults.rel_tol);
     const AccuracyPoint* c = find_point(s, "taylor", defaults.rel_tol);
     if (!a || !b || !c) return std::string();
-    return "At the default rel_tol " + sci(defaults.rel_tol) + " Taylor gives " + sci(c->error) + " in " + time_text(c->seconds) +
-           ", DOP853 " + sci(b->error) + " in " + time_text(b->seconds) + ", DOPRI5 " + sci(a->error) + " in " +
-           time_text(a->seconds) + ".";
+    return "At the default rel_tol " + sci(defaults.rel_tol) + " Taylor gives " + sci(c->error) + " in " + run_time_text(c->seconds) +
+           ", DOP853 " + sci(b->error) + " in " + run_time_text(b->seconds) + ", DOPRI5 " + sci(a->error) + " in " +
+           run_time_text(a->seconds) + ".";
   };
   auto slopes = [&](const AccuracyStudy& s) {
     return "Log-log slope of error against rel_tol over rel_tol >= 1e-9: DOPRI5 " + short_number(log_log_slope(s, "dopri5", 1e-9)) +
@@ -568,7 +568,7 @@ std::string dither_series_verdict(const AccuracyStudy& s, const DitherSeries& se
          short_number(pts[i]->error * pts[i]->setting * pts[i]->setting / c, 2) + "x c/R_T^2: the integrator's error dominates";
   const AccuracyPoint &lo = *pts.front(), &hi = *pts.back();
   v += "; the time grows like R_T^" + short_number(std::log(hi.seconds / lo.seconds) / std::log(hi.setting / lo.setting), 2) + " (" +
-       time_text(lo.seconds) + " -> " + time_text(hi.seconds) + ").";
+       run_time_text(lo.seconds) + " -> " + run_time_text(hi.seconds) + ").";
   return v;
 }
 
@@ -590,7 +590,7 @@ void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracySt
                    "triangle, v0 = 1, from x = Z_bar + 0.05 on the fast orbit; default tolerances unless the series says "
                    "otherwise). Reference Z(t): the averaged equation (12) from the same start, with the closed-form mu_bar "
                    "(1e-10) as the friction law, integrated by DOP853 at rel_tol " + sci(kRefRelTol) + " (" +
-                   std::to_string(d.avg_steps) + " steps; at the defaults it takes " + time_text(d.avg_seconds) +
+                   std::to_string(d.avg_steps) + " steps; at the defaults it takes " + run_time_text(d.avg_seconds) +
                    "). Time: one simulated run.",
       .default_setting = TangentialDither{}.frequency,
       .tighter = +1};
@@ -606,7 +606,7 @@ void dither_cost_study(bool quick, const RunContext& ctx, std::vector<AccuracySt
     s.verdict += " At R_T = " + short_number(Rs.back(), 5) + " the step is bounded by h_max (a quarter of the dither period), "
                  "the triangle's kinks and the rounding of the phase R_T t, not by the order, and DOPRI5 takes " +
                  short_number(d5->seconds / d8->seconds, 2) + "x DOP853's time.";
-  s.verdict += " The averaged equation gives the slow motion in " + time_text(d.avg_seconds) +
+  s.verdict += " The averaged equation gives the slow motion in " + run_time_text(d.avg_seconds) +
                " whatever R_T: resolving fast dither costs time in proportion to R_T for an error that averaging "
                "already makes small.";
   out.push_back(std::move(s));
@@ -695,7 +695,7 @@ std::string smoothing_verdict(const AccuracyStudy& s, const std::vector<double>&
   v += ".";
   if (last)
     v += " At eps = " + short_number(eps.back(), 2) + " the run costs " + short_number(last->seconds / r.exact_seconds, 3) +
-         "x the exact model's time (" + time_text(last->seconds) + " vs " + time_text(r.exact_seconds) +
+         "x the exact model's time (" + run_time_text(last->seconds) + " vs " + run_time_text(r.exact_seconds) +
          ") for an amplitude error of " + sci(last->error) + "; the exact model at its defaults reaches " + sci(r.exact_error) + ".";
   if (last && prev && p_amp > 0.0 && r.exact_error > 0.0 && last->error > r.exact_error) {
     // cost model t = a + c/ε (the creep's stability-bounded steps) through the last two points
@@ -703,7 +703,7 @@ std::string smoothing_verdict(const AccuracyStudy& s, const std::vector<double>&
     const double eps_needed = eps.back() * std::pow(r.exact_error / last->error, 1.0 / p_amp);
     const double t_needed = last->seconds + slope_c * (1.0 / eps_needed - 1.0 / eps.back());
     v += " Extrapolated (error ~ eps^" + short_number(p_amp, 2) + ", time ~ a + c/eps through the last two points), matching "
-         "the exact model's " + sci(r.exact_error) + " would need eps ~ " + sci(eps_needed) + " and ~" + time_text(t_needed) + ".";
+         "the exact model's " + sci(r.exact_error) + " would need eps ~ " + sci(eps_needed) + " and ~" + run_time_text(t_needed) + ".";
   }
   v += " Near w = 0 the smoothed friction's slope in x' is -F mu_s/eps, so an explicit step is bounded by ~eps there: the cost "
        "grows like (time spent creeping)/eps.";
@@ -728,7 +728,7 @@ void smoothed_friction_study(const SmoothingCase& c, bool quick, const RunContex
                    short_number(c.t_end, 4) + "] with |w| <= 10 eps against the exact model's stick fraction. Time: one run. "
                    "Reference: exact event-driven stick-slip, DOP853 at rel_tol " + sci(kRefRelTol) + ", event_tol " +
                    sci(kRefEventTol) + ": A = " + short_number(r.A_ref, 10) + ", stick fraction " + short_number(r.stick_ref, 8) +
-                   "; the exact model at its defaults gives A to " + sci(r.exact_error) + " in " + time_text(r.exact_seconds) +
+                   "; the exact model at its defaults gives A to " + sci(r.exact_error) + " in " + run_time_text(r.exact_seconds) +
                    " (" + std::to_string(r.def.steps) + " steps)",
       .default_setting = FrictionSmoothing{}.epsilon,
       .tighter = -1};

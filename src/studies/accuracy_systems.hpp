@@ -1,11 +1,18 @@
 #pragma once
 // The paper's systems the integrator and verifier accuracy studies share (docs/model.md section 1:
-// ζ = 0.005, F = 1, μ_s = 0.4, μ_m = 0.29, v_m = 0.2), and their reference integrator settings.
+// ζ = 0.005, F = 1, μ_s = 0.4, μ_m = 0.29, v_m = 0.2), their reference integrator settings and
+// the number format of their notes.
+#include <string>
+
 #include "quench/model/friction.hpp"
 #include "quench/simulate/simulate.hpp"
 #include "quench/averaging/stability.hpp"
+#include "quench/studies/accuracy_common.hpp"
 
 namespace quench::studies::accuracy {
+
+/// A number in the studies' notes: two significant digits.
+inline std::string sci(double x) { return short_number(x, 2); }
 
 inline const SystemParams kSystem{0.005, 1.0};
 inline const DecreasingLaw& decreasing_law() {

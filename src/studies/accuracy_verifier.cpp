@@ -22,8 +22,6 @@ namespace {
 
 using namespace accuracy;
 
-std::string sci(double x) { return short_number(x, 2); }
-
 struct Orbit {
   std::string series;
   double D_T;

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "scene_checks.hpp"
+
 namespace quench::studies {
 
 // ---- small pieces of the Scene API -----------------------------------------------------------
@@ -149,19 +151,13 @@ void check_stiffness(const Scene& scene, const std::string& key, double t_end, c
 
 namespace {
 
+using namespace scene_checks;
+
 constexpr int max_cells = 4000;
 constexpr int max_points = 100000;
 constexpr int max_harmonics = 100000;
 constexpr std::size_t max_fourier_coefficients = 4096;
 constexpr double max_curve_points = 1e7;  // [friction_curves] in all: 100 curves of max_points
-
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
-
-std::string num(double x) { return scene_number(x); }
-
-void check_finite(const Scene& s, const std::string& key, double x) {
-  if (!std::isfinite(x)) fail(s, key, "must be a finite number, got " + num(x));
-}
 
 void check_range(const Scene& s, const std::string& key, const Range& r, bool nonnegative) {
   check_finite(s, key, r[0]);

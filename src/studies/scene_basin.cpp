@@ -3,21 +3,16 @@
 
 #include "quench/studies/jobs.hpp"
 #include "quench/studies/scene.hpp"
+#include "scene_checks.hpp"
 
 namespace quench::studies {
 
 namespace {
 
+using namespace scene_checks;
+
 constexpr int max_sweep_values = 1000;
 constexpr double max_runs = 1e8;  ///< initial conditions × sweep values
-
-std::string num(double x) { return scene_number(x); }
-
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
-
-void check_finite(const Scene& s, const std::string& key, double x) {
-  if (!std::isfinite(x)) fail(s, key, "must be a finite number, got " + num(x));
-}
 
 void validate_sweep(Scene& s, BasinSpec& spec) {
   BasinSweepSpec& sw = *spec.sweep;

@@ -4,17 +4,16 @@
 #include <sstream>
 
 #include "quench/studies/scene.hpp"
+#include "scene_checks.hpp"
 #include "quench/studies/jobs.hpp"
 
 namespace quench::studies {
 
 namespace {
 
+using namespace scene_checks;
+
 constexpr int max_belt_speed_points = 10000;
-
-std::string num(double x) { return scene_number(x); }
-
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
 
 /// The scene key that set what the library calls `lib_key`.
 std::string scene_key(const Scene& s, const std::string& lib_key) {

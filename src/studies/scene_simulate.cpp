@@ -5,21 +5,16 @@
 
 #include "quench/studies/jobs.hpp"
 #include "quench/studies/scene.hpp"
+#include "scene_checks.hpp"
 
 namespace quench::studies {
 
 namespace {
 
+using namespace scene_checks;
+
 constexpr int max_D_T_points = 10000;
 constexpr double max_samples = 5e7;  ///< series / Poincaré points per run
-
-std::string num(double x) { return scene_number(x); }
-
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
-
-void check_positive(const Scene& s, const std::string& key, double x) {
-  if (!(std::isfinite(x) && x > 0.0)) fail(s, key, "must be > 0, got " + num(x));
-}
 
 void check_label(const Scene& s, const std::string& key, const std::string& label) { check_waveform_label(s, key, label); }
 

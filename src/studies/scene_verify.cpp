@@ -3,21 +3,16 @@
 #include <cmath>
 
 #include "quench/studies/scene.hpp"
+#include "scene_checks.hpp"
 
 namespace quench::studies {
 
 namespace {
 
+using namespace scene_checks;
+
 constexpr int max_scan_points = 10000;  ///< simulated_unstable_a_T's bound
 constexpr double max_R_T = 10000.0;     ///< the cost of a run grows like R_T
-
-std::string num(double x) { return scene_number(x); }
-
-[[noreturn]] void fail(const Scene& s, const std::string& key, const std::string& problem) { scene_fail(s, key, problem); }
-
-void check_positive(const Scene& s, const std::string& key, double x) {
-  if (!(std::isfinite(x) && x > 0.0)) fail(s, key, "must be > 0, got " + num(x));
-}
 
 void check_distinct(const Scene& s, const std::string& key, const std::vector<double>& v) {
   for (std::size_t i = 0; i < v.size(); ++i)

@@ -27,7 +27,7 @@ SceneKey<BasinSpec> region_key(const std::string& name, double BasinRegion::*lo,
                   why);
 }
 
-KeyTable<BasinSpec> tangential_keys() {
+KeyTable<BasinSpec> basin_tangential_keys() {
   using B = BasinSpec;
   return {required(custom_key<B>(
                        "waveform", "string", "[[waveform]] label of the tangential dither", "a label of the scene",
@@ -64,7 +64,7 @@ void sweep_check(const Section& s, BasinSweepSpec&) {
   if (s.has("range_points") && !s.has("range")) s.fail("range_points", "only applies with range = [lo, hi]");
 }
 
-KeyTable<BasinMapSpec> map_keys() {
+KeyTable<BasinMapSpec> basin_map_keys() {
   using M = BasinMapSpec;
   return {required(scene_key<M>("D_T_range", [](M& m) -> auto& { return m.D_T_range; }, "dither amplitudes of the map",
                                 checked_by_validation("0 <= lo < hi")),
@@ -104,7 +104,7 @@ KeyTable<BasinSpec> basin_keys() {
           [](const B& b) { return "[" + std::to_string(b.options.nx) + ", " + std::to_string(b.options.ny) + "]"; }),
       scene_key<B>("reached", [](B& b) -> auto& { return b.options.reached; }, "the long-run states that count as reached",
                    checked_by_validation("at least one; not undecided")),
-      sub_table_key<B, BasinSpec>("tangential", [](B& b) -> B& { return b; }, tangential_keys(),
+      sub_table_key<B, BasinSpec>("tangential", [](B& b) -> B& { return b; }, basin_tangential_keys(),
                                   "The tangential dither of every run (none: undithered)."),
       sub_table_key<B, LongRunOptions>("verdict", [](B& b) -> auto& { return b.options.long_run; },
                                        long_run_rows<LongRunOptions>([](LongRunOptions& o) -> LongRunOptions& { return o; }),
@@ -115,7 +115,7 @@ KeyTable<BasinSpec> basin_keys() {
                                        "The basin at each value of one parameter, the same initial conditions at each. Writes "
                                        "basin_sweep.csv and basin_sweep.png.",
                                        sweep_check),
-      sub_table_key<B, BasinMapSpec>("map", [](B& b) -> auto& { return b.map; }, map_keys(),
+      sub_table_key<B, BasinMapSpec>("map", [](B& b) -> auto& { return b.map; }, basin_map_keys(),
                                      "The basin at every (D_T, v0) of a grid (needs [basin.tangential]). Writes basin_map.csv and "
                                      "basin_map.png.")};
 }

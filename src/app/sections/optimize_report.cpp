@@ -53,7 +53,7 @@ json certificate_json(const Certificate& c) {
   return j;
 }
 
-json run_json(const OptimizeRun& run) {
+json optimize_run_json(const OptimizeRun& run) {
   const OptimizationResult& r = run.result;
   json j{{"solver", std::string(to_string(run.solver))},
           {"optimal", run.optimal()},
@@ -78,9 +78,9 @@ json run_json(const OptimizeRun& run) {
 json optimize_json(const OptimizeOutput& o) {
   json rows = json::array();
   for (const auto& row : o.rows) {
-    json entry{{"harmonics", row.harmonics}, {"result", run_json(row.primary)}};
+    json entry{{"harmonics", row.harmonics}, {"result", optimize_run_json(row.primary)}};
     if (row.other) {
-      entry["compare"] = run_json(*row.other);
+      entry["compare"] = optimize_run_json(*row.other);
       entry["solver_difference"] = json_number(row.solver_difference);
     } else {
       entry["compare"] = nullptr;

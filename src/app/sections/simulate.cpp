@@ -11,7 +11,7 @@ namespace quench::app {
 
 namespace {
 
-KeyTable<SimTangentialSpec> tangential_keys() {
+KeyTable<SimTangentialSpec> simulate_tangential_keys() {
   using T = SimTangentialSpec;
   return {required(scene_key<T>("waveform", [](T& t) -> auto& { return t.waveforms; },
                                 "[[waveform]] labels of the tangential dither g_T (one run per label)",
@@ -107,7 +107,7 @@ KeyTable<SimulateSpec> simulate_keys() {
       scene_key<S>("initial_x", [](S& s) -> auto& { return s.initial_x; }, "initial displacement (initial = \"given\")"),
       scene_key<S>("initial_v", [](S& s) -> auto& { return s.initial_v; }, "initial velocity (initial = \"given\")"),
       scene_key<S>("v0", [](S& s) -> auto& { return s.v0; }, "belt speeds (one run per value)", checked_by_validation("at least one")),
-      sub_table_key<S, SimTangentialSpec>("tangential", [](S& s) -> auto& { return s.tangential; }, tangential_keys(),
+      sub_table_key<S, SimTangentialSpec>("tangential", [](S& s) -> auto& { return s.tangential; }, simulate_tangential_keys(),
                                           "The tangential dither D_T g_T(R_T t): waveform, amplitudes and frequency.",
                                           tangential_check),
       sub_table_key<S, SimNormalSpec>("normal", [](S& s) -> auto& { return s.normal; }, normal_keys(),
