@@ -20,7 +20,7 @@ const std::string system_text =
     "[system]\nzeta = 0.05\nF = 1.0\n\n[friction]\nlaw = \"decreasing\"\nmu_s = 1.0\nmu_m = 0.5\nv_m = 0.5\n\n";
 const std::string basin_head = "[basin]\nv0 = 1.5\nx_range = [-2.0, 2.0]\nv_range = [0.0, 2.0]\n";
 
-const SceneFile scene_file{"basin.toml"};
+const SceneFile basin_file{"basin.toml"};
 
 // A 2 x 2 grid around steady sliding at v0 = 1.5 (x* = mu(1.5) = 0.525), 800 time units each.
 const std::string small_grid =
@@ -33,7 +33,7 @@ std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::c
 
 TEST_CASE("app: a [basin] scene parses with every default filled in", "[app][basin]") {
   TempDir dir;
-  const Scene s = scene_file.parse(dir, system_text + basin_head);
+  const Scene s = basin_file.parse(dir, system_text + basin_head);
   REQUIRE(s.basin);
   CHECK(output_sections(s) == std::vector<std::string>{"basin"});
   const BasinOptions& o = s.basin->options;
@@ -47,7 +47,7 @@ TEST_CASE("app: a [basin] scene parses with every default filled in", "[app][bas
   CHECK(o.t_end == BasinOptions{}.t_end);
   CHECK(o.reached == BasinOptions{}.reached);
   CHECK(o.long_run.decay_ratio == LongRunOptions{}.decay_ratio);
-  const Scene g = scene_file.parse(dir, system_text + basin_head +
+  const Scene g = basin_file.parse(dir, system_text + basin_head +
                                  "sampling = \"grid\"\ncells = [4, 3]\nreached = [\"steady_sliding\", \"decaying\"]\n"
                                  "[basin.verdict]\nspread_floor = 1e-8\n[basin.sweep]\nparameter = \"v0\"\nrange = [1.0, 2.0]\n"
                                  "range_points = 5\n");
@@ -63,51 +63,51 @@ TEST_CASE("app: [basin] and verdict errors name file, line and key", "[app][basi
   TempDir dir;
   const std::string base = system_text + basin_head;  // [basin] opens on line 11
   SECTION("a missing region") {
-    CHECK_THAT(scene_file.error(dir, system_text + "[basin]\nv0 = 1.5\nv_range = [0.0, 2.0]\n"),
+    CHECK_THAT(basin_file.error(dir, system_text + "[basin]\nv0 = 1.5\nv_range = [0.0, 2.0]\n"),
                Catch::Contains("basin.toml:11: key 'basin.x_range'") && Catch::Contains("missing"));
   }
   SECTION("an empty region") {
-    CHECK_THAT(scene_file.error(dir, system_text + "[basin]\nx_range = [1.0, 1.0]\nv_range = [0.0, 2.0]\n"),
+    CHECK_THAT(basin_file.error(dir, system_text + "[basin]\nx_range = [1.0, 1.0]\nv_range = [0.0, 2.0]\n"),
                Catch::Contains(":12: key 'basin.x_range'") && Catch::Contains("lo < hi"));
   }
   SECTION("grid keys with random sampling and random keys with a grid") {
-    CHECK_THAT(scene_file.error(dir, base + "cells = [3, 3]\n"), Catch::Contains(":15: key 'basin.cells'") && Catch::Contains("grid"));
-    CHECK_THAT(scene_file.error(dir, base + "sampling = \"grid\"\nseed = 3\n"),
+    CHECK_THAT(basin_file.error(dir, base + "cells = [3, 3]\n"), Catch::Contains(":15: key 'basin.cells'") && Catch::Contains("grid"));
+    CHECK_THAT(basin_file.error(dir, base + "sampling = \"grid\"\nseed = 3\n"),
                Catch::Contains(":16: key 'basin.seed'") && Catch::Contains("random"));
   }
   SECTION("a point count out of range") {
-    CHECK_THAT(scene_file.error(dir, base + "points = 0\n"), Catch::Contains(":15: key 'basin.points'"));
+    CHECK_THAT(basin_file.error(dir, base + "points = 0\n"), Catch::Contains(":15: key 'basin.points'"));
   }
   SECTION("an unknown or repeated long-run state") {
-    CHECK_THAT(scene_file.error(dir, base + "reached = [\"steady_slidng\"]\n"),
+    CHECK_THAT(basin_file.error(dir, base + "reached = [\"steady_slidng\"]\n"),
                Catch::Contains(":15: key 'basin.reached'") && Catch::Contains("did you mean 'steady_sliding'"));
-    CHECK_THAT(scene_file.error(dir, base + "reached = [\"decaying\", \"decaying\"]\n"), Catch::Contains("listed twice"));
-    CHECK_THAT(scene_file.error(dir, base + "reached = [\"steady_sliding\", \"undecided\"]\n"),
+    CHECK_THAT(basin_file.error(dir, base + "reached = [\"decaying\", \"decaying\"]\n"), Catch::Contains("listed twice"));
+    CHECK_THAT(basin_file.error(dir, base + "reached = [\"steady_sliding\", \"undecided\"]\n"),
                Catch::Contains(":15: key 'basin.reached'") && Catch::Contains("cannot hold undecided"));
   }
   SECTION("a dither waveform that does not exist, and a D_T sweep without dither") {
-    CHECK_THAT(scene_file.error(dir, base + "[basin.tangential]\nwaveform = \"sine\"\n"),
+    CHECK_THAT(basin_file.error(dir, base + "[basin.tangential]\nwaveform = \"sine\"\n"),
                Catch::Contains(":16: key 'basin.tangential.waveform'"));
-    CHECK_THAT(scene_file.error(dir, base + "[basin.sweep]\nparameter = \"D_T\"\nvalues = [1.0]\n"),
+    CHECK_THAT(basin_file.error(dir, base + "[basin.sweep]\nparameter = \"D_T\"\nvalues = [1.0]\n"),
                Catch::Contains(":16: key 'basin.sweep.parameter'") && Catch::Contains("[basin.tangential]"));
   }
   SECTION("sweep values given twice, and range_points without a range") {
-    CHECK_THAT(scene_file.error(dir, base + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0]\nrange = [1.0, 2.0]\n"),
+    CHECK_THAT(basin_file.error(dir, base + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0]\nrange = [1.0, 2.0]\n"),
                Catch::Contains(":18: key 'basin.sweep.range'") && Catch::Contains("exactly one"));
-    CHECK_THAT(scene_file.error(dir, base + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0]\nrange_points = 3\n"),
+    CHECK_THAT(basin_file.error(dir, base + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0]\nrange_points = 3\n"),
                Catch::Contains(":18: key 'basin.sweep.range_points'"));
   }
   SECTION("every classifier option, in [basin.verdict] and [simulate.verdict]") {
     for (const std::string key : {"late_fraction = 1.0", "steady_spread = -1.0", "spread_floor = 0.0", "decay_ratio = 2.0"}) {
       const std::string name = key.substr(0, key.find(' '));
       INFO(key);
-      CHECK_THAT(scene_file.error(dir, base + "[basin.verdict]\n" + key + "\n"),
+      CHECK_THAT(basin_file.error(dir, base + "[basin.verdict]\n" + key + "\n"),
                  Catch::Contains(":16: key 'basin.verdict." + name + "'"));
       const std::string sim = "[[waveform]]\nshape = \"sine\"\n" + system_text +
                               "[simulate]\n[simulate.tangential]\nwaveform = \"sine\"\n[simulate.verdict]\n" + key + "\n";
-      CHECK_THAT(scene_file.error(dir, sim), Catch::Contains(":17: key 'simulate.verdict." + name + "'"));
+      CHECK_THAT(basin_file.error(dir, sim), Catch::Contains(":17: key 'simulate.verdict." + name + "'"));
     }
-    CHECK_THAT(scene_file.error(dir, base + "[basin.verdict]\nsprad_floor = 1.0\n"), Catch::Contains("did you mean 'spread_floor'"));
+    CHECK_THAT(basin_file.error(dir, base + "[basin.verdict]\nsprad_floor = 1.0\n"), Catch::Contains("did you mean 'spread_floor'"));
   }
 }
 
@@ -116,7 +116,7 @@ TEST_CASE("app: a small [basin] scene with a sweep writes its CSVs, JSON, plots 
   // sweep over belt speeds 1.0 (steady sliding unstable, D = 0.1 - e^-2 < 0: nothing can reach it)
   // and 1.5.
   TempDir dir;
-  const Scene s = scene_file.parse(dir, system_text + small_grid + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
+  const Scene s = basin_file.parse(dir, system_text + small_grid + "[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
   const SceneResults r = run_scene(s);
   REQUIRE(r.basin);
   CHECK(r.basin->basin.reached.fraction == 1.0);
@@ -148,7 +148,7 @@ TEST_CASE("app: a [basin] with dither sweeps D_T through the dither-locked orbit
   // centre is x = x' = 0: at D_T = 12.65 the orbit sticks once per dither period on a converged
   // section (long_run_test), at D_T = 14 it slides (restabilised from about 13).
   TempDir dir;
-  const Scene s = scene_file.parse(dir, "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n"
+  const Scene s = basin_file.parse(dir, "[friction]\nlaw = \"decreasing\"\n[[waveform]]\nshape = \"triangle\"\n"
                              "[basin]\nv0 = 1.0\nt_end = 400.0\nx_range = [-0.001, 0.001]\nv_range = [-0.001, 0.001]\n"
                              "sampling = \"grid\"\ncells = [1, 1]\n[basin.tangential]\nwaveform = \"triangle\"\n"
                              "D_T = 12.65\nR_T = 10.0\n[basin.sweep]\nparameter = \"D_T\"\nvalues = [12.65, 14.0]\n");
@@ -171,7 +171,7 @@ TEST_CASE("app: basin runs that stop before t_end are undecided, counted apart, 
   // The scene above with max_steps = 50: none of the 800-time-unit runs (thousands of steps) ends.
   // Their states are unknown, so the fraction reached is only bounded: [0, 0 + 4/4].
   TempDir dir;
-  const Scene s = scene_file.parse(dir, system_text + small_grid +
+  const Scene s = basin_file.parse(dir, system_text + small_grid +
                                  "[basin.integrator]\nmax_steps = 50\n[basin.sweep]\nparameter = \"v0\"\nvalues = [1.0, 1.5]\n");
   const SceneResults r = run_scene(s);
   CHECK(r.basin->basin.stopped == 4);
@@ -199,7 +199,7 @@ TEST_CASE("app: basin runs that stop before t_end are undecided, counted apart, 
 
 TEST_CASE("app: a basin whose runs all reach t_end reports no stopped runs and no notice", "[app][basin][incomplete]") {
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, system_text + small_grid));
+  const SceneResults r = run_scene(basin_file.parse(dir, system_text + small_grid));
   CHECK(r.basin->basin.stopped == 0);
   CHECK(r.notices.complete());
   CHECK_THAT(console_summary(r), !Catch::Contains("undecided:"));
@@ -220,29 +220,29 @@ const std::string small_map = "[basin.map]\nD_T_range = [4.0, 14.0]\nD_T_points 
 
 TEST_CASE("app: [basin.map] parses its ranges; its errors name file, line and key", "[app][basin]") {
   TempDir dir;
-  const Scene s = scene_file.parse(dir, map_head + small_map);
+  const Scene s = basin_file.parse(dir, map_head + small_map);
   REQUIRE(s.basin->map);
   CHECK(s.basin->map->D_T == std::vector<double>{4.0, 14.0});
   CHECK(s.basin->map->v0 == std::vector<double>{0.8, 1.2});
-  CHECK_THAT(scene_file.error(dir, map_head + "[basin.map]\nv0_range = [0.8, 1.2]\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + "[basin.map]\nv0_range = [0.8, 1.2]\n"),
              Catch::Contains("basin.toml:15: key 'basin.map.D_T_range'") && Catch::Contains("missing"));
-  CHECK_THAT(scene_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\n"),
              Catch::Contains("basin.toml:15: key 'basin.map.v0_range'") && Catch::Contains("missing"));
-  CHECK_THAT(scene_file.error(dir, map_head + small_map + "v0_pionts = 3\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + small_map + "v0_pionts = 3\n"),
              Catch::Contains("basin.toml:20: key 'basin.map.v0_pionts'") && Catch::Contains("did you mean 'v0_points'"));
-  CHECK_THAT(scene_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nD_T_points = 1\nv0_range = [0.8, 1.2]\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nD_T_points = 1\nv0_range = [0.8, 1.2]\n"),
              Catch::Contains("basin.toml:17: key 'basin.map.D_T_points'") && Catch::Contains("between 2 and"));
-  CHECK_THAT(scene_file.error(dir, map_head + "[basin.map]\nD_T_range = [-1.0, 14.0]\nv0_range = [0.8, 1.2]\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + "[basin.map]\nD_T_range = [-1.0, 14.0]\nv0_range = [0.8, 1.2]\n"),
              Catch::Contains("basin.toml:16: key 'basin.map.D_T_range'") && Catch::Contains(">= 0"));
-  CHECK_THAT(scene_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nv0_range = [1.2, 0.8]\n"),
+  CHECK_THAT(basin_file.error(dir, map_head + "[basin.map]\nD_T_range = [4.0, 14.0]\nv0_range = [1.2, 0.8]\n"),
              Catch::Contains("basin.toml:17: key 'basin.map.v0_range'") && Catch::Contains("lo < hi"));
-  CHECK_THAT(scene_file.error(dir, system_text + basin_head + small_map),
+  CHECK_THAT(basin_file.error(dir, system_text + basin_head + small_map),
              Catch::Contains("basin.toml:15: key 'basin.map'") && Catch::Contains("[basin.tangential]"));
 }
 
 TEST_CASE("app: every [basin.map] cell equals the single [basin] at its (D_T, v0) with the cell's seed", "[app][basin]") {
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, map_head + small_map));
+  const SceneResults r = run_scene(basin_file.parse(dir, map_head + small_map));
   REQUIRE(r.basin->map);
   const BasinMapOutput& map = *r.basin->map;
   REQUIRE(map.cells.size() == 4);
@@ -257,7 +257,7 @@ TEST_CASE("app: every [basin.map] cell equals the single [basin] at its (D_T, v0
                                "\nt_end = 150.0\nx_range = [-1.0, 1.0]\nv_range = [-1.0, 1.0]\npoints = 3\nseed = " +
                                std::to_string(basin_cell_seed(5, c)) + "\n[basin.tangential]\nwaveform = \"triangle\"\nD_T = " +
                                scene_number(at[c].first) + "\nR_T = 10.0\n";
-    const SceneResults alone = run_scene(scene_file.parse(dir, single));
+    const SceneResults alone = run_scene(basin_file.parse(dir, single));
     for (std::size_t s = 0; s < alone.basin->basin.states.size(); ++s)
       CHECK(map.cells[c].basin.states[s].count == alone.basin->basin.states[s].count);
     CHECK(map.cells[c].basin.reached.count == alone.basin->basin.reached.count);
@@ -270,7 +270,7 @@ TEST_CASE("app: every [basin.map] cell equals the single [basin] at its (D_T, v0
 
 TEST_CASE("app: a [basin.map] writes basin_map.csv, the heat map, JSON and the projected cost", "[app][basin]") {
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, map_head + small_map));
+  const SceneResults r = run_scene(basin_file.parse(dir, map_head + small_map));
   const BasinMapOutput& map = *r.basin->map;
   std::string csv, averaging;
   for (const auto& f : csv_files(r)) {
@@ -318,7 +318,7 @@ TEST_CASE("app: a [basin.map] writes basin_map.csv, the heat map, JSON and the p
 
 TEST_CASE("app: map runs that stop before t_end mark basin.map incomplete", "[app][basin][incomplete]") {
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, map_head + "[basin.integrator]\nmax_steps = 50\n" + small_map));
+  const SceneResults r = run_scene(basin_file.parse(dir, map_head + "[basin.integrator]\nmax_steps = 50\n" + small_map));
   long stopped = 0;
   for (const auto& c : r.basin->map->cells) stopped += c.basin.stopped;
   CHECK(stopped == 12);
@@ -348,7 +348,7 @@ TEST_CASE("app: a [basin] too short for the long-run classifier is undecided wit
   // tail holds too few section points for a verdict. Before, basin.csv said reached = 0 and the
   // console "reached 0 +- 0", with nothing incomplete.
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, system_text + basin_head + "t_end = 100.0\npoints = 10\n");
+  const SceneResults r = basin_file.run(dir, system_text + basin_head + "t_end = 100.0\npoints = 10\n");
   const BasinStability& b = r.basin->basin;
   CHECK(b.stopped == 0);
   CHECK(b.undecided == 10);
@@ -367,6 +367,6 @@ TEST_CASE("app: a [basin] too short for the long-run classifier is undecided wit
 
 TEST_CASE("app: a [basin] dither below R_T = 1 is refused naming its key", "[app][basin]") {
   TempDir dir;
-  CHECK_THAT(scene_file.error(dir, map_head.substr(0, map_head.find("R_T = 10.0")) + "R_T = 0.5\nD_T = 4.0\n"),
+  CHECK_THAT(basin_file.error(dir, map_head.substr(0, map_head.find("R_T = 10.0")) + "R_T = 0.5\nD_T = 4.0\n"),
              Catch::Contains("key 'basin.tangential.R_T'") && Catch::Contains("is below 1"));
 }

@@ -16,7 +16,7 @@ using namespace quench::app::test;
 namespace fs = std::filesystem;
 
 namespace {
-const char* const tiny_scene = quick_map_scene;
+const char* const interrupted_scene = quick_map_scene;
 
 /// True once the staging folder of scene `name` in `out` holds `file`.
 bool staged(const fs::path& out, const std::string& name, const std::string& file) {
@@ -48,7 +48,7 @@ std::string simulate_scene(const std::string& name, const std::string& t_end, co
 TEST_CASE("app: SIGINT while `quench run` plots stops gnuplot, leaves no staging folder, keeps the old results, exits 130",
           "[app][cli][interrupt]") {
   TempDir dir;
-  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto scene = write_file(dir / "tiny.toml", interrupted_scene);
   const auto out = dir / "out";
   REQUIRE(run_quench("run " + shell_quote(scene.string()) + " --no-plots --out " + shell_quote(out.string()), dir.path())
               .status == 0);
@@ -294,7 +294,7 @@ TEST_CASE("app: SIGINT at a random moment of every long section exits 130 within
 
 TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit", "[app][cli][interrupt]") {
   TempDir dir;
-  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto scene = write_file(dir / "tiny.toml", interrupted_scene);
   const auto out = dir / "out";
   // stdout is a file here, which C would buffer fully; killed outright while plotting, the
   // process flushes nothing at exit, so what the file holds was written line by line.
@@ -309,7 +309,7 @@ TEST_CASE("app: the console summary reaches a pipe as it is printed, not at exit
 TEST_CASE("app: staging folders of killed runs are removed at the next run of that scene, and said so",
           "[app][cli][interrupt]") {
   TempDir dir;
-  const auto scene = write_file(dir / "tiny.toml", tiny_scene);
+  const auto scene = write_file(dir / "tiny.toml", interrupted_scene);
   const auto out = dir / "out";
   std::string killed;
   {

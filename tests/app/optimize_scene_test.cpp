@@ -15,7 +15,7 @@ using namespace quench::app::test;
 
 namespace {
 
-const SceneFile scene_file{"opt.toml"};
+const SceneFile optimize_file{"opt.toml"};
 
 const std::string decreasing = "[friction]\nlaw = \"decreasing\"\n\n";
 
@@ -50,23 +50,23 @@ TEST_CASE("app: an [optimize] scene without waveforms parses with defaults fille
 TEST_CASE("app: [optimize] errors name file, line and key", "[app][optimize]") {
   TempDir dir;
   const std::string file = (dir / "opt.toml").string();
-  CHECK(scene_file.error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
+  CHECK(optimize_file.error(dir, "[optimize]\nobjective = \"gmax\"\nharmonic = [1, 2]\n") ==
         file + ":3: key 'optimize.harmonic': unknown key 'harmonic', did you mean 'harmonics'? (valid: objective, "
                "harmonics, normalisation, solver, algorithm, compare_solver, compare_max_harmonics, start, seed, starts, "
                "x_tol_rel, f_tol_rel, max_evaluations, feasibility_tol, max_exchange_rounds, initial_cuts, max_seconds, evidence_starts, "
                "slew_rate, coefficient_bound, belt_speeds, belt_speed_range, belt_speed_points, a_T_max, window_a_T, window_v0, "
                "window_nodes, verify, robust)");
-  const std::string area = scene_file.error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
+  const std::string area = optimize_file.error(dir, decreasing + "[optimize]\nharmonics = [2]\nobjective = \"stribeck_area\"\n");
   CHECK_THAT(area, Catch::StartsWith(file + ":6: key 'optimize.objective': "));
   CHECK_THAT(area, Catch::Contains("Stribeck"));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nx_tol_rel = 0.0\n"), Catch::StartsWith(file + ":2: key 'optimize.x_tol_rel': "));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nharmonics = [1, 300]\n"), Catch::StartsWith(file + ":2: key 'optimize.harmonics': "));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
-  CHECK_THAT(scene_file.error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nmax_seconds = -1.0\n"), Catch::StartsWith(file + ":2: key 'optimize.max_seconds': "));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nx_tol_rel = 0.0\n"), Catch::StartsWith(file + ":2: key 'optimize.x_tol_rel': "));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nharmonics = [1, 300]\n"), Catch::StartsWith(file + ":2: key 'optimize.harmonics': "));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nsolver = \"ipop\"\n"), Catch::Contains("did you mean 'ipopt'?"));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nstarts = \"many\"\n"), Catch::Contains("key 'optimize.starts': expected an integer"));
+  CHECK_THAT(optimize_file.error(dir, "[table]\n"), Catch::Contains("needs at least one [[waveform]]"));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nmax_seconds = -1.0\n"), Catch::StartsWith(file + ":2: key 'optimize.max_seconds': "));
   // MMA cannot do unit-peak problems: refused with the reason before anything is computed
-  const std::string mma = scene_file.error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
+  const std::string mma = optimize_file.error(dir, "[optimize]\nnormalisation = \"unit_peak\"\nalgorithm = \"mma\"\n");
   CHECK_THAT(mma, Catch::StartsWith(file + ":3: key 'optimize.algorithm': "));
   CHECK_THAT(mma, Catch::Contains("mma cannot solve unit-peak problems"));
 }
@@ -91,12 +91,12 @@ TEST_CASE("app: unit-rms moment optima carry a family-scan bound, others multist
   CHECK(jp["certificate_detail"]["evidence_starts"] == 3);
   CHECK(jp["certificate_detail"]["evidence_beats_optimum"] == false);
   CHECK(results_json(peak)["inputs"]["optimize"]["evidence_starts"] == 3);
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nevidence_starts = -2\n"), Catch::Contains("key 'optimize.evidence_starts': "));
+  CHECK_THAT(optimize_file.error(dir, "[optimize]\nevidence_starts = -2\n"), Catch::Contains("key 'optimize.evidence_starts': "));
 }
 
 TEST_CASE("app: run_scene optimises each K and reports coefficients, termination and comparison", "[app][optimize]") {
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, "[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2]\nnormalisation = \"unit_peak\"\ncompare_solver = true\n");
+  const SceneResults r = optimize_file.run(dir, "[optimize]\nobjective = \"gmax\"\nharmonics = [1, 2]\nnormalisation = \"unit_peak\"\ncompare_solver = true\n");
   REQUIRE(r.optimize);
   REQUIRE(r.optimize->rows.size() == 2);
   CHECK(r.optimize->rows[1].primary.result.objective == Approx(std::sqrt(1.5)).epsilon(1e-9));
@@ -141,7 +141,7 @@ TEST_CASE("app: run_scene optimises each K and reports coefficients, termination
 TEST_CASE("app: a run that did not converge is shown as NOT converged, never as optimal", "[app][optimize]") {
   TempDir dir;
   // feasibility_tol = 1e-15 is below what rounding allows: the run cannot be proven optimal.
-  const SceneResults r = scene_file.run(dir, "[optimize]\nharmonics = [4, 16]\nfeasibility_tol = 1e-15\n");
+  const SceneResults r = optimize_file.run(dir, "[optimize]\nharmonics = [4, 16]\nfeasibility_tol = 1e-15\n");
   REQUIRE(r.optimize);
   std::size_t not_optimal = 0;
   for (const auto& row : r.optimize->rows) not_optimal += row.primary.optimal() ? 0 : 1;
@@ -157,7 +157,7 @@ TEST_CASE("app: a run that did not converge is shown as NOT converged, never as 
 
 TEST_CASE("app: the map of a Stribeck scene includes the optimum of the largest K", "[app][optimize]") {
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 3]\n\n"
+  const SceneResults r = optimize_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 3]\n\n"
       "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n");
   REQUIRE(r.map);
   REQUIRE(r.map->waveforms.size() == 2);
@@ -169,7 +169,7 @@ TEST_CASE("app: the map takes the largest K that is optimal, not a larger one th
   // One exchange round of 10 evaluations cannot settle K = 8 (its continuum check fails), while
   // K = 1 under unit peak is the sine itself: the map must draw K = 1 and call nothing else optimum.
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 8]\nmax_evaluations = 10\nmax_exchange_rounds = 1\n\n"
+  const SceneResults r = optimize_file.run(dir, "[[waveform]]\nshape = \"sine\"\n\n[optimize]\nharmonics = [1, 8]\nmax_evaluations = 10\nmax_exchange_rounds = 1\n\n"
       "[map]\na_T_range = [0.0, 0.2]\nv0_range = [0.0, 0.25]\ncells = [8, 8]\nboundary_points = 0\narea = false\n");
   REQUIRE(r.optimize->rows.size() == 2);
   REQUIRE(r.optimize->rows[0].primary.optimal());
@@ -187,7 +187,7 @@ TEST_CASE("app: the map takes the largest K that is optimal, not a larger one th
 
 TEST_CASE("app: an infeasible optimisation scene ends with a clear message and no optimum", "[app][optimize]") {
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n");
+  const SceneResults r = optimize_file.run(dir, "[optimize]\nobjective = \"gmax\"\nnormalisation = \"unit_rms\"\nharmonics = 4\ncoefficient_bound = 0.1\n");
   REQUIRE(r.optimize);
   const auto& run = r.optimize->rows.front().primary;
   CHECK(run.result.summary.termination == Termination::infeasible);
@@ -204,7 +204,7 @@ TEST_CASE("app: [optimize.verify] checks the optimum and the exact shapes by sim
   // Unit-peak gmax with K = 1 is the sine itself: its simulated boundary is the sine's.
   const std::string verify = "[optimize.verify]\nv0 = 1.0\nR_T = 10\na_T_range = [0.3, 0.6]\nscan_points = 4\n"
                              "a_T_tol = 1e-3\nduration = 60.0\n";
-  const SceneResults r = scene_file.run(dir, decreasing + "[optimize]\nobjective = \"gmax\"\nharmonics = [1]\n" + verify);
+  const SceneResults r = optimize_file.run(dir, decreasing + "[optimize]\nobjective = \"gmax\"\nharmonics = [1]\n" + verify);
   REQUIRE(r.optimize);
   REQUIRE(r.optimize->verify);
   const ConvergenceOutput& out = *r.optimize->verify;
@@ -254,8 +254,8 @@ TEST_CASE("app: a unit-peak optimum held below peak 1 by a slew bound is not rep
   CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("K = 1 (nlopt): peaks at 0.7, not 1"));
   CHECK(results_json(r)["outputs"]["optimize"]["runs"][0]["result"]["below_unit_peak"] == true);
 
-  const auto cli = test::run_quench("run " + test::shell_quote((dir / "capped.toml").string()) + " --no-plots --out " +
-                                        test::shell_quote((dir / "out").string()),
+  const auto cli = app::test::run_quench("run " + app::test::shell_quote((dir / "capped.toml").string()) + " --no-plots --out " +
+                                        app::test::shell_quote((dir / "out").string()),
                                     dir.path());
   CHECK(cli.status == exit_code::incomplete);
 }
@@ -284,7 +284,7 @@ TEST_CASE("app: an optimum that breaks (32) is INCOMPLETE, and one that keeps it
   // is 0.01 + 0.8/(pi a) - 3 + 37.5 a^2 at a^3 = 0.8/(75 pi): -0.449 (by hand, v0 = 0).
   const std::string scene = "[friction]\nlaw = \"stribeck\"\nmu_s = 0.4\nmu_m = 0.0\nv_m = 0.2\n"
                             "[optimize]\nobjective = \"stribeck_area\"\nharmonics = 1\n";
-  const SceneResults r = scene_file.run(dir, scene);
+  const SceneResults r = optimize_file.run(dir, scene);
   REQUIRE(r.optimize.has_value());
   const auto& c = r.optimize->rows.at(0).primary.result.condition_32;
   REQUIRE(c.has_value());
@@ -298,7 +298,7 @@ TEST_CASE("app: an optimum that breaks (32) is INCOMPLETE, and one that keeps it
   CHECK_THAT(it->message, Catch::Contains("breaks (32)") && Catch::Contains("at a_T = ") && Catch::Contains("stribeck_area"));
 
   // the paper's mu_m = 0.29: the sine keeps (32) (least D 0.8377), no notice and no field
-  const SceneResults ok = scene_file.run(dir, "[optimize]\nobjective = \"stribeck_area\"\nharmonics = 1\n");
+  const SceneResults ok = optimize_file.run(dir, "[optimize]\nobjective = \"stribeck_area\"\nharmonics = 1\n");
   REQUIRE(ok.optimize->rows.at(0).primary.result.condition_32.has_value());
   CHECK(ok.optimize->rows.at(0).primary.result.condition_32->holds());
   CHECK_FALSE(results_json(ok)["outputs"]["optimize"]["runs"][0]["result"].contains("condition_32"));

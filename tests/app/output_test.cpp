@@ -26,7 +26,7 @@ std::size_t entries(const fs::path& dir) {
   return n;
 }
 
-Scene tiny_scene() {
+Scene tiny_scene_spec() {
   Scene s = default_scene("tiny");
   for (ShapeKeyword k : {ShapeKeyword::sine, ShapeKeyword::square}) {
     WaveformSpec w;
@@ -96,7 +96,7 @@ TEST_CASE("app: atomic output: a writer that throws midway leaves the destinatio
 }
 
 TEST_CASE("app: run_scene computes exactly the sections asked, and reports carry them", "[app][jobs]") {
-  const Scene scene = tiny_scene();
+  const Scene scene = tiny_scene_spec();
   const SceneResults r = run_scene(scene);
   REQUIRE(r.table.has_value());
   CHECK_FALSE(r.intervals.has_value());
@@ -142,7 +142,7 @@ TEST_CASE("app: run_scene computes exactly the sections asked, and reports carry
 
 TEST_CASE("app: write_results writes everything into the scene directory", "[app][output]") {
   TempDir dir;
-  const SceneResults r = run_scene(tiny_scene());
+  const SceneResults r = run_scene(tiny_scene_spec());
   const WriteReport report = write_results(r, dir / "tiny", {false});
   for (const char* name : {"result.json", "table.csv", "friction_curves.csv", "map.csv", "boundaries.csv",
                            "friction_curves.gp", "map.gp"})

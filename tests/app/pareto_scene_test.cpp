@@ -17,16 +17,16 @@ using namespace quench::app::test;
 namespace {
 
 /// The error a scene file named pareto.toml with `text` raises.
-const SceneFile scene_file{"pareto.toml"};
+const SceneFile pareto_file{"pareto.toml"};
 
-const char* stribeck = "[system]\nzeta = 0.005\nF = 1.0\n[friction]\nlaw = \"stribeck\"\nmu_s = 0.4\nmu_m = 0.29\nv_m = 0.2\n";
+const char* stribeck_system = "[system]\nzeta = 0.005\nF = 1.0\n[friction]\nlaw = \"stribeck\"\nmu_s = 0.4\nmu_m = 0.29\nv_m = 0.2\n";
 
 }  // namespace
 
 TEST_CASE("app: [pareto] writes the fronts, the shapes, the certified optima and the K -> inf limits", "[app][pareto]") {
   TempDir dir;
   const SceneResults r = run_scene(parse_scene_file(write_file(
-      dir / "p.toml", std::string(stribeck) + "[pareto]\nnormalisation = \"unit_rms\"\nharmonics = [2, 4]\npoints = 9\n")));
+      dir / "p.toml", std::string(stribeck_system) + "[pareto]\nnormalisation = \"unit_rms\"\nharmonics = [2, 4]\npoints = 9\n")));
   REQUIRE(r.pareto);
   REQUIRE(r.pareto->fronts.size() == 2);
   CHECK(r.pareto->objectives.size() == 4);  // a Stribeck law: all four moment objectives
@@ -64,7 +64,7 @@ TEST_CASE("app: [pareto] without a Stribeck law marks gmax and g2 only; errors n
   CHECK(r.pareto->fronts[0].method == ParetoMethod::epsilon_constraint);
   CHECK(r.pareto->fronts[0].points.size() == 5);
   const std::string file = (dir / "pareto.toml").string();
-  CHECK_THAT(scene_file.error(dir, "[pareto]\npoints = 1\n"), Catch::StartsWith(file + ":2: key 'pareto.points': "));
-  CHECK_THAT(scene_file.error(dir, "[pareto]\nharmonics = [0]\n"), Catch::StartsWith(file + ":2: key 'pareto.harmonics': "));
-  CHECK_THAT(scene_file.error(dir, "[pareto]\npoint = 3\n"), Catch::Contains("did you mean 'points'?"));
+  CHECK_THAT(pareto_file.error(dir, "[pareto]\npoints = 1\n"), Catch::StartsWith(file + ":2: key 'pareto.points': "));
+  CHECK_THAT(pareto_file.error(dir, "[pareto]\nharmonics = [0]\n"), Catch::StartsWith(file + ":2: key 'pareto.harmonics': "));
+  CHECK_THAT(pareto_file.error(dir, "[pareto]\npoint = 3\n"), Catch::Contains("did you mean 'points'?"));
 }

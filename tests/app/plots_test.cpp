@@ -27,7 +27,7 @@ namespace {
 std::string friction(const std::string& law) {
   return "\n[friction]\nlaw = \"" + law + "\"\nmu_s = 0.4\nmu_m = 0.29\nv_m = 0.2\n";
 }
-const std::string stribeck = friction("stribeck");
+const std::string stribeck_friction = friction("stribeck");
 
 SceneResults run(const std::string& toml) { return run_scene(parse_scene_string(toml, "plots.toml")); }
 
@@ -95,7 +95,7 @@ TEST_CASE("app plots: a map with two unstable bands per a_T draws each boundary 
           "[app][plots]") {
   // v0 in [-0.25, 0.25]: sliding is unstable for v0 in (a_T, v_upper) and, mirrored, in
   // (-v_upper, -a_T) (the law is odd in v), so each a_T below the nose has two bands.
-  const SceneResults r = run(stribeck + R"(
+  const SceneResults r = run(stribeck_friction + R"(
 [[waveform]]
 shape = "sine"
 [map]
@@ -242,7 +242,7 @@ TEST_CASE("app plots: the Poincare plot data of a long run holds only the tail, 
 }
 
 TEST_CASE("app plots: write_results reports progress while writing files and running each plot", "[app][plots]") {
-  const SceneResults r = run(stribeck + "[[waveform]]\nshape = \"sine\"\n[map]\na_T_range = [0.0, 0.25]\n"
+  const SceneResults r = run(stribeck_friction + "[[waveform]]\nshape = \"sine\"\n[map]\na_T_range = [0.0, 0.25]\n"
                                         "v0_range = [0.0, 0.25]\ncells = [4, 4]\nboundary_points = 5\n");
   std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> calls;
   const ProgressFactory record = [&](const std::string& label) -> ProgressCallback {
@@ -265,7 +265,7 @@ TEST_CASE("app plots: write_results reports progress while writing files and run
 
 TEST_CASE("app plots: a map without traced boundaries keys its unstable cells per waveform, distinguishably",
           "[app][plots]") {
-  const SceneResults r = run(stribeck + "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nshape = \"square\"\n[map]\n"
+  const SceneResults r = run(stribeck_friction + "[[waveform]]\nshape = \"sine\"\n[[waveform]]\nshape = \"square\"\n[map]\n"
                                         "a_T_range = [0.0, 0.25]\nv0_range = [0.0, 0.25]\ncells = [6, 6]\nboundary_points = 0\n");
   const std::string gp = script(plot_scripts(r), "map.gp").content;
   CHECK_THAT(gp, Catch::Contains("title 'unstable, sine'") && Catch::Contains("title 'unstable, square'"));

@@ -17,7 +17,7 @@ using namespace quench::app::test;
 namespace {
 
 /// The error a scene file named robust.toml with `text` raises.
-const SceneFile scene_file{"robust.toml"};
+const SceneFile robust_file{"robust.toml"};
 
 const std::string robust_scene =
     "[friction]\nlaw = \"stribeck\"\n"
@@ -53,11 +53,11 @@ TEST_CASE("app: [optimize.robust] errors name file, line and key", "[app][robust
   TempDir dir;
   const std::string file = (dir / "robust.toml").string();
   const std::string base = "[optimize]\nobjective = \"required_strength\"\nbelt_speeds = [0.1]\n[optimize.robust]\n";
-  CHECK_THAT(scene_file.error(dir, base + "laws = [\"stribek\"]\n"), Catch::StartsWith(file + ":5: key 'optimize.robust.laws': "));
-  CHECK_THAT(scene_file.error(dir, base + "v_m = [0.1]\nv_m_range = [0.1, 0.2]\n"), Catch::Contains("key 'optimize.robust.v_m_range': "));
-  CHECK_THAT(scene_file.error(dir, base + "smoothing = 0.5\n"), Catch::Contains("key 'optimize.robust.smoothing': "));
-  CHECK_THAT(scene_file.error(dir, base + "vm = [0.1]\n"), Catch::Contains("did you mean 'v_m'?"));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\nobjective = \"gmax\"\n[optimize.robust]\nzeta = [0.01]\n"),
+  CHECK_THAT(robust_file.error(dir, base + "laws = [\"stribek\"]\n"), Catch::StartsWith(file + ":5: key 'optimize.robust.laws': "));
+  CHECK_THAT(robust_file.error(dir, base + "v_m = [0.1]\nv_m_range = [0.1, 0.2]\n"), Catch::Contains("key 'optimize.robust.v_m_range': "));
+  CHECK_THAT(robust_file.error(dir, base + "smoothing = 0.5\n"), Catch::Contains("key 'optimize.robust.smoothing': "));
+  CHECK_THAT(robust_file.error(dir, base + "vm = [0.1]\n"), Catch::Contains("did you mean 'v_m'?"));
+  CHECK_THAT(robust_file.error(dir, "[optimize]\nobjective = \"gmax\"\n[optimize.robust]\nzeta = [0.01]\n"),
              Catch::Contains("optimize.robust") && Catch::Contains("minimised objective"));
 }
 
@@ -68,7 +68,7 @@ TEST_CASE("app: a robust scenario without an unstable band names its cause (delt
   const std::string text =
       "[friction]\nlaw = \"stribeck\"\n[optimize]\nobjective = \"full_quench\"\nharmonics = [2]\nnormalisation = \"unit_rms\"\n"
       "evidence_starts = 0\n[optimize.robust]\nlaws = [\"stribeck\"]\ndelta_mu = [0.0]\n";
-  CHECK_THAT(scene_file.error(dir, text), Catch::Contains("robust.toml:8: key 'optimize.robust'") &&
+  CHECK_THAT(robust_file.error(dir, text), Catch::Contains("robust.toml:8: key 'optimize.robust'") &&
                                               Catch::Contains("mu_s - mu_m = 0") &&
                                               Catch::Contains("does not weaken with speed") && !Catch::Contains("this damping"));
 }

@@ -20,13 +20,13 @@ namespace {
 const std::string header =
     "[friction]\nlaw = \"decreasing\"\n\n[[waveform]]\nshape = \"triangle\"\n\n";
 
-const SceneFile scene_file{"sim.toml"};
+const SceneFile simulate_file{"sim.toml"};
 
 }  // namespace
 
 TEST_CASE("app: a [simulate] scene parses with defaults filled in", "[app][simulate]") {
   TempDir dir;
-  const Scene s = scene_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n");
+  const Scene s = simulate_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n");
   REQUIRE(s.simulate);
   CHECK(output_sections(s) == std::vector<std::string>{"simulate"});
   const SimulateSpec& sim = *s.simulate;
@@ -41,14 +41,14 @@ TEST_CASE("app: a [simulate] scene parses with defaults filled in", "[app][simul
   CHECK(sim.integrator.rel_tol == IntegratorOptions{}.rel_tol);
   CHECK(sim.integrator.method == IntegratorOptions{}.method);
   // the embedded pair is chosen by name, from the one vocabulary
-  const Scene d = scene_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+  const Scene d = simulate_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                       "[simulate.integrator]\nmethod = \"dopri5\"\n");
   CHECK(d.simulate->integrator.method == IntegrationMethod::dopri5);
-  CHECK_THAT(scene_file.error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
+  CHECK_THAT(simulate_file.error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                        "[simulate.integrator]\nmethod = \"rk4\"\n"),
              Catch::Contains(":11: key 'simulate.integrator.method'") && Catch::Contains("dopri5, dop853"));
   // a D_T range resolves to its points
-  const Scene r = scene_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T_range = [0, 16]\nD_T_points = 33\n");
+  const Scene r = simulate_file.parse(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T_range = [0, 16]\nD_T_points = 33\n");
   REQUIRE(r.simulate->tangential->D_T.size() == 33);
   CHECK(r.simulate->tangential->D_T[1] == Approx(0.5));
 }
@@ -57,28 +57,28 @@ TEST_CASE("app: [simulate] errors name the key, with suggestions", "[app][simula
   TempDir dir;
   const std::string ok_tangential = "[simulate.tangential]\nwaveform = \"triangle\"\n";
   SECTION("unknown key") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\nt_ned = 5.0\n" + ok_tangential);
+    const std::string e = simulate_file.error(dir, header + "[simulate]\nt_ned = 5.0\n" + ok_tangential);
     CHECK_THAT(e, Catch::Contains("simulate.t_ned") && Catch::Contains("did you mean 't_end'"));
   }
   SECTION("unknown output key") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\n" + ok_tangential + "[simulate.outputs]\npoincar = true\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\n" + ok_tangential + "[simulate.outputs]\npoincar = true\n");
     CHECK_THAT(e, Catch::Contains("simulate.outputs.poincar") && Catch::Contains("poincare"));
   }
   SECTION("effects without friction") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\neffects = [\"damping\"]\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\neffects = [\"damping\"]\n");
     CHECK_THAT(e, Catch::Contains("simulate.effects") && Catch::Contains("friction is required"));
   }
   SECTION("tangential_dither without [simulate.tangential]") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\neffects = [\"friction\", \"tangential_dither\"]\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\neffects = [\"friction\", \"tangential_dither\"]\n");
     CHECK_THAT(e, Catch::Contains("simulate.effects") && Catch::Contains("[simulate.tangential]"));
   }
   SECTION("a waveform label that does not exist") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"trinagle\"\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\n[simulate.tangential]\nwaveform = \"trinagle\"\n");
     CHECK_THAT(e, Catch::Contains("simulate.tangential.waveform") && Catch::Contains("trinagle") &&
                       Catch::Contains("did you mean 'triangle'"));
   }
   SECTION("an unknown effect") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\neffects = [\"friction\", \"dampng\"]\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\neffects = [\"friction\", \"dampng\"]\n");
     CHECK_THAT(e, Catch::Contains("simulate.effects") && Catch::Contains("damping"));
   }
 }
@@ -87,7 +87,7 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
   TempDir dir;
   const std::string base = header + "[simulate]\nt_end = 50.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T = 8.0\n";
   SECTION("all outputs false: nothing observed") {
-    const Scene s = scene_file.parse(dir, base + "[simulate.outputs]\nseries = false\npoincare = false\nverdict = false\n");
+    const Scene s = simulate_file.parse(dir, base + "[simulate.outputs]\nseries = false\npoincare = false\nverdict = false\n");
     const SceneResults r = run_scene(s);
     REQUIRE(r.simulate);
     REQUIRE(r.simulate->runs.size() == 1);
@@ -106,7 +106,7 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     CHECK(r.simulate->sweeps.empty());
   }
   SECTION("poincare = true: one point per dither period") {
-    const Scene s = scene_file.parse(dir, base + "[simulate.outputs]\npoincare = true\n");
+    const Scene s = simulate_file.parse(dir, base + "[simulate.outputs]\npoincare = true\n");
     const SceneResults r = run_scene(s);
     const SimRun& run = r.simulate->runs.at(0);
     const double expected = 50.0 * 10.0 / (2.0 * std::numbers::pi);
@@ -115,9 +115,9 @@ TEST_CASE("app: [simulate] computes only the requested outputs", "[app][simulate
     CHECK(!run.verdict);
   }
   SECTION("poincare_from keeps the section's points from then on; the frequency still sees them all") {
-    const SceneResults all = run_scene(scene_file.parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\n"));
+    const SceneResults all = run_scene(simulate_file.parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\n"));
     const SceneResults tail =
-        run_scene(scene_file.parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\npoincare_from = 40.0\n"));
+        run_scene(simulate_file.parse(dir, base + "[simulate.outputs]\npoincare = true\nfrequency = true\npoincare_from = 40.0\n"));
     const SimRun &a = all.simulate->runs.at(0), &b = tail.simulate->runs.at(0);
     REQUIRE(!b.poincare.empty());
     std::vector<SimPoint> late;
@@ -174,7 +174,7 @@ TEST_CASE("app: an effect not asked for does not enter the model, and a_N = 0 is
   const std::string tangential = "[simulate.tangential]\nwaveform = \"triangle\"\nD_T = 8.0\n";
   const std::string outputs = "[simulate.outputs]\npoincare = true\n";
   const auto scene = [&](const std::string& effects, const std::string& extra) {
-    return scene_file.parse(dir, waveforms + "[simulate]\nt_end = 40.0\nv0 = 1.0\neffects = [" + effects + "]\n" + tangential + extra +
+    return simulate_file.parse(dir, waveforms + "[simulate]\nt_end = 40.0\nv0 = 1.0\neffects = [" + effects + "]\n" + tangential + extra +
                           outputs);
   };
   const Scene plain = scene("\"damping\", \"friction\", \"tangential_dither\"", "");
@@ -217,7 +217,7 @@ TEST_CASE("app: an effect not asked for does not enter the model, and a_N = 0 is
 
 TEST_CASE("app: a small [simulate] D_T sweep produces sweep rows and finite JSON", "[app][simulate]") {
   TempDir dir;
-  const Scene s = scene_file.parse(dir, header +
+  const Scene s = simulate_file.parse(dir, header +
                                  "[simulate]\nt_end = 60.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                  "D_T = [2.0, 8.0, 14.0]\n[simulate.outputs]\nverdict = true\nenergy = true\n"
                                  "frequency = true\nstick_fraction = true\n[simulate.verdict]\nduration = 60.0\n"
@@ -255,7 +255,7 @@ TEST_CASE("app: [simulate.outputs] floquet bisects the Fig. 11 edges and writes 
   // bisected to 1e-3 and must bracket averaging's 5.544 from below (finite-R_T shift, floquet_test)
   // and sit just below averaging's grazing 12.732 (the orbit grazes at 12.60).
   TempDir dir;
-  const Scene s = scene_file.parse(dir, header +
+  const Scene s = simulate_file.parse(dir, header +
                                  "[simulate]\nt_end = 20.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                  "D_T = [4.0, 8.0, 14.0]\n[simulate.outputs]\nfloquet = true\n"
                                  "[simulate.floquet]\nbisection_tol = 1e-3\n");
@@ -302,27 +302,27 @@ TEST_CASE("app: [simulate.floquet] errors name file, line and key", "[app][simul
   TempDir dir;
   const std::string base = header + "[simulate]\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T = [3.0]\n";
   SECTION("tolerance out of range") {
-    const std::string e = scene_file.error(dir, base + "[simulate.floquet]\ntolerance = 0.5\n");
+    const std::string e = simulate_file.error(dir, base + "[simulate.floquet]\ntolerance = 0.5\n");
     CHECK_THAT(e, Catch::Contains("sim.toml:") && Catch::Contains("simulate.floquet.tolerance") && Catch::Contains("1e-3"));
   }
   SECTION("an unknown key") {
-    const std::string e = scene_file.error(dir, base + "[simulate.floquet]\nbisection = 1e-3\n");
+    const std::string e = simulate_file.error(dir, base + "[simulate.floquet]\nbisection = 1e-3\n");
     CHECK_THAT(e, Catch::Contains("simulate.floquet.bisection") && Catch::Contains("bisection_tol"));
   }
   SECTION("a negative bisection tolerance") {
-    const std::string e = scene_file.error(dir, base + "[simulate.floquet]\nbisection_tol = -1.0\n");
+    const std::string e = simulate_file.error(dir, base + "[simulate.floquet]\nbisection_tol = -1.0\n");
     CHECK_THAT(e, Catch::Contains("simulate.floquet.bisection_tol"));
   }
   SECTION("a section phase outside [0, 2 pi)") {
-    const std::string e = scene_file.error(dir, base + "[simulate.floquet]\nsection_phase = 7.0\n");
+    const std::string e = simulate_file.error(dir, base + "[simulate.floquet]\nsection_phase = 7.0\n");
     CHECK_THAT(e, Catch::Contains("sim.toml:") && Catch::Contains("simulate.floquet.section_phase"));
   }
   SECTION("an iteration bound out of range") {
-    const std::string e = scene_file.error(dir, base + "[simulate.floquet]\nmax_iterations = 0\n");
+    const std::string e = simulate_file.error(dir, base + "[simulate.floquet]\nmax_iterations = 0\n");
     CHECK_THAT(e, Catch::Contains("sim.toml:") && Catch::Contains("simulate.floquet.max_iterations"));
   }
   SECTION("floquet without tangential dither") {
-    const std::string e = scene_file.error(dir, header + "[simulate]\neffects = [\"friction\"]\n[simulate.outputs]\nfloquet = true\n");
+    const std::string e = simulate_file.error(dir, header + "[simulate]\neffects = [\"friction\"]\n[simulate.outputs]\nfloquet = true\n");
     CHECK_THAT(e, Catch::Contains("simulate.outputs.floquet") && Catch::Contains("tangential"));
   }
 }
@@ -333,7 +333,7 @@ TEST_CASE("app: the verdict classifies the reported run with the library's class
   // call it steady sliding. The verdict comes from an observer on the reported run, so it is the
   // library's classify_long_run on the same model and initial state, number for number.
   TempDir dir;
-  const Scene s = scene_file.parse(dir, header +
+  const Scene s = simulate_file.parse(dir, header +
                                  "[simulate]\nt_end = 400.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                  "D_T = 12.65\n[simulate.outputs]\nverdict = true\nseries = true\n");
   const SceneResults r = run_scene(s);
@@ -380,7 +380,7 @@ TEST_CASE("app: a run stopped by max_steps is undecided in console, CSV and JSON
   const std::string text = header + "[simulate]\neffects = [\"damping\", \"friction\"]\nt_end = 300.0\nv0 = 1.0\n"
                                     "[simulate.outputs]\nverdict = true\n"
                                     "[simulate.integrator]\nmax_steps = 10\n";
-  const SceneResults r = run_scene(scene_file.parse(dir, text));
+  const SceneResults r = run_scene(simulate_file.parse(dir, text));
   REQUIRE(r.simulate->runs.size() == 1);
   const SimRun& run = r.simulate->runs[0];
   REQUIRE(run.summary.termination == SimTermination::max_steps);
@@ -400,8 +400,8 @@ TEST_CASE("app: a run stopped by max_steps is undecided in console, CSV and JSON
   CHECK_THAT(m, Catch::Contains("1 of 1 runs stopped before t_end = 300") && Catch::Contains(text_number(t_stop, 5)));
 
   const auto scene = write_file(dir / "stopped.toml", text);
-  const auto cli = test::run_quench("run " + test::shell_quote(scene.string()) + " --no-plots --out " +
-                                        test::shell_quote((dir / "out").string()),
+  const auto cli = app::test::run_quench("run " + app::test::shell_quote(scene.string()) + " --no-plots --out " +
+                                        app::test::shell_quote((dir / "out").string()),
                                     dir.path());
   CHECK(cli.status == exit_code::incomplete);
   CHECK_THAT(cli.output, Catch::Contains("undecided"));
@@ -414,7 +414,7 @@ TEST_CASE("app: the Fig. 11 sweep with max_steps = 2000 claims no range and says
   // 2000 stop them all before t = 100 of 2000. The committed result (oscillating from rest on
   // [3.67, 12.60]) must not turn into "none". (The step counts are DOP853's: the method is pinned.)
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, header +
+  const SceneResults r = run_scene(simulate_file.parse(dir, header +
                                                   "[simulate]\nt_end = 2000.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T_range = [0.0, 16.0]\nD_T_points = 33\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nbisection_tol = 1e-3\n"
@@ -453,7 +453,7 @@ TEST_CASE("app: a bisection step on a run that stopped early ends there and is r
   // first step, 12.7, needs ~22 430 (the grazing orbit rejects many steps): with max_steps = 22000
   // the grid is decided and that step is not, so the change stays bracketed by [12.6, 12.8].
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, header +
+  const SceneResults r = run_scene(simulate_file.parse(dir, header +
                                                   "[simulate]\nt_end = 300.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T = [12.0, 12.6, 12.8]\n"
                                                   "[simulate.outputs]\nverdict = true\n[simulate.verdict]\nduration = 60.0\n"
@@ -485,13 +485,13 @@ TEST_CASE("app: runs that reach t_end leave no incomplete notice and the CLI exi
   const std::string text = header + "[simulate]\nt_end = 60.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                     "D_T = [2.0, 8.0, 14.0]\n[simulate.outputs]\nverdict = true\n[simulate.verdict]\n"
                                     "duration = 60.0\nbisection_tol = 0.5\n";
-  const SceneResults r = run_scene(scene_file.parse(dir, text));
+  const SceneResults r = run_scene(simulate_file.parse(dir, text));
   CHECK(r.notices.complete());
   CHECK(r.simulate->sweeps.at(0).complete());
   CHECK(results_json(r)["outputs"]["simulate"]["sweeps"][0]["undecided_runs"].empty());
   const auto scene = write_file(dir / "complete.toml", text);
-  const auto cli = test::run_quench("run " + test::shell_quote(scene.string()) + " --no-plots --out " +
-                                        test::shell_quote((dir / "out").string()),
+  const auto cli = app::test::run_quench("run " + app::test::shell_quote(scene.string()) + " --no-plots --out " +
+                                        app::test::shell_quote((dir / "out").string()),
                                     dir.path());
   CHECK(cli.status == exit_code::ok);
   CHECK_THAT(cli.output, !Catch::Contains("INCOMPLETE"));
@@ -502,7 +502,7 @@ TEST_CASE("app: periodic orbits not found leave the Floquet sweep undecided, not
   // One Newton iteration from averaging's equilibrium (off the orbit by ~1e-4) cannot meet the
   // fixed-point tolerance 1e-11: no orbit is found, so no stability range may be claimed.
   TempDir dir;
-  const SceneResults r = run_scene(scene_file.parse(dir, header +
+  const SceneResults r = run_scene(simulate_file.parse(dir, header +
                                                   "[simulate]\nt_end = 60.0\nv0 = 1.0\n[simulate.tangential]\n"
                                                   "waveform = \"triangle\"\nD_T = [4.0, 8.0, 14.0]\n[simulate.outputs]\n"
                                                   "floquet = true\n[simulate.floquet]\nmax_iterations = 1\n"));
@@ -528,7 +528,7 @@ TEST_CASE("app: a [simulate] run too short for the long-run classifier is undeci
   // is too short for a verdict. Before, the verdict said undecided with no reason and nothing was
   // marked incomplete (exit 0).
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, header +
+  const SceneResults r = simulate_file.run(dir, header +
                                                  "[simulate]\nt_end = 10.0\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\n"
                                                  "D_T = 8.0\n[simulate.outputs]\nverdict = true\n");
   REQUIRE(r.simulate->runs.size() == 1);
@@ -553,11 +553,11 @@ TEST_CASE("app: a dither a run cannot use is refused before anything runs, with 
     return header + "[simulate]\nt_end = " + t_end + "\nv0 = 1.0\n[simulate.tangential]\nwaveform = \"triangle\"\nD_T = 8.0\nR_T = " +
            R_T + "\n";
   };
-  CHECK_THAT(scene_file.error(dir, scene("100.0", "1e-6")),
+  CHECK_THAT(simulate_file.error(dir, scene("100.0", "1e-6")),
              Catch::Contains("key 'simulate.tangential.R_T'") && Catch::Contains("is below 1"));
-  CHECK_THAT(scene_file.error(dir, scene("100.0", "1e300")),
+  CHECK_THAT(simulate_file.error(dir, scene("100.0", "1e300")),
              Catch::Contains("key 'simulate.tangential.R_T'") && Catch::Contains("more than max_steps = 200000000 allows"));
-  CHECK_THAT(scene_file.error(dir, scene("1e12", "10.0")),
+  CHECK_THAT(simulate_file.error(dir, scene("1e12", "10.0")),
              Catch::Contains("t_end = 1e+12 at R_T = 10 is") && Catch::Contains("shorten t_end or raise max_steps"));
-  CHECK(scene_file.error(dir, scene("100.0", "10.0")).empty());
+  CHECK(simulate_file.error(dir, scene("100.0", "10.0")).empty());
 }

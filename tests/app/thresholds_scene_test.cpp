@@ -17,7 +17,7 @@ using quench::app::test::TempDir;
 
 namespace {
 
-const SceneFile scene_file{"thresholds_scene.toml"};
+const SceneFile thresholds_file{"thresholds_scene.toml"};
 
 /// sin^p t's coefficients as a TOML array, every digit kept.
 std::string sine_power_coefficients(int p) {
@@ -44,7 +44,7 @@ std::string spiky_scene() {
 
 TEST_CASE("[thresholds]: a waveform that breaks (32) is named, the sine is not", "[app][thresholds]") {
   TempDir dir;
-  const SceneResults r = scene_file.run(dir, spiky_scene());
+  const SceneResults r = thresholds_file.run(dir, spiky_scene());
   REQUIRE(r.thresholds.has_value());
   REQUIRE(r.thresholds->waveforms.size() == 2);
   const auto& sine = r.thresholds->waveforms[0];

@@ -17,13 +17,13 @@ namespace {
 
 const std::string decreasing_sine = "[friction]\nlaw = \"decreasing\"\n\n[[waveform]]\nshape = \"sine\"\n\n";
 
-const SceneFile scene_file{"verify.toml"};
+const SceneFile verify_file{"verify.toml"};
 
 }  // namespace
 
 TEST_CASE("app: a [verify] scene parses with every default filled in", "[app][verify]") {
   TempDir dir;
-  const Scene s = scene_file.parse(dir, decreasing_sine + "[[waveform]]\nshape = \"square\"\n\n[verify]\nv0 = 1.0\n");
+  const Scene s = verify_file.parse(dir, decreasing_sine + "[[waveform]]\nshape = \"square\"\n\n[verify]\nv0 = 1.0\n");
   REQUIRE(s.verify);
   CHECK(output_sections(s) == std::vector<std::string>{"verify"});
   const ConvergenceSpec& v = *s.verify;
@@ -38,7 +38,7 @@ TEST_CASE("app: a [verify] scene parses with every default filled in", "[app][ve
   CHECK(v.growth.skip == 10.0);
   CHECK(v.growth.integrator.rel_tol == IntegratorOptions{}.rel_tol);
   // the same keys under [optimize.verify], with references instead of waveform labels
-  const Scene o = scene_file.parse(dir, "[friction]\nlaw = \"decreasing\"\n[optimize]\nobjective = \"required_strength\"\n"
+  const Scene o = verify_file.parse(dir, "[friction]\nlaw = \"decreasing\"\n[optimize]\nobjective = \"required_strength\"\n"
                              "belt_speeds = [1.0]\n[optimize.verify]\nv0 = [0.9, 1.1]\nR_T = 20\n"
                              "[optimize.verify.integrator]\nrel_tol = 1e-9\n");
   REQUIRE(o.optimize->verify);
@@ -51,38 +51,38 @@ TEST_CASE("app: a [verify] scene parses with every default filled in", "[app][ve
 TEST_CASE("app: [verify] and [optimize.verify] errors name file, line and key", "[app][verify]") {
   TempDir dir;
   const std::string file = (dir / "verify.toml").string();
-  CHECK(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_t = [10]\n") ==
+  CHECK(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_t = [10]\n") ==
         file + ":9: key 'verify.R_t': unknown key 'R_t', did you mean 'R_T'? (valid: waveform, v0, R_T, a_T_range, "
                "scan_points, a_T_tol, perturbation, duration, skip, integrator)");
-  CHECK(scene_file.error(dir, decreasing_sine + "[verify]\nR_T = [10]\n") ==
+  CHECK(verify_file.error(dir, decreasing_sine + "[verify]\nR_T = [10]\n") ==
         file + ":7: key 'verify.v0': missing: name the belt speeds, v0 = [...] (the boundary in a_T is found at each)");
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [10, 0]\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [10, 0]\n"),
              Catch::StartsWith(file + ":9: key 'verify.R_T': must be > 0, got 0"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [10, 10]\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [10, 10]\n"),
              Catch::StartsWith(file + ":9: key 'verify.R_T': value 10 listed twice"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = [1.0, -1.0]\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = [1.0, -1.0]\n"),
              Catch::StartsWith(file + ":8: key 'verify.v0': must be > 0"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\na_T_range = [1.0, 0.5]\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\na_T_range = [1.0, 0.5]\n"),
              Catch::StartsWith(file + ":9: key 'verify.a_T_range': range needs lo < hi"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\na_T_range = [0.4, 0.5]\na_T_tol = 0.2\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\na_T_range = [0.4, 0.5]\na_T_tol = 0.2\n"),
              Catch::StartsWith(file + ":10: key 'verify.a_T_tol': must be smaller than the a_T_range width"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nscan_points = 1\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nscan_points = 1\n"),
              Catch::StartsWith(file + ":9: key 'verify.scan_points': must be between 2 and 10000"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nduration = 20.0\nskip = 20.0\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nduration = 20.0\nskip = 20.0\n"),
              Catch::StartsWith(file + ":10: key 'verify.skip': must be in [0, duration)"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nwaveform = \"sin\"\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\nwaveform = \"sin\"\n"),
              Catch::StartsWith(file + ":9: key 'verify.waveform': unknown waveform label 'sin', did you mean 'sine'?"));
-  CHECK_THAT(scene_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\n[verify.integrator]\nrel_tol = 0.5\n"),
+  CHECK_THAT(verify_file.error(dir, decreasing_sine + "[verify]\nv0 = 1.0\n[verify.integrator]\nrel_tol = 0.5\n"),
              Catch::StartsWith(file + ":10: key 'verify.integrator.rel_tol': "));
-  CHECK_THAT(scene_file.error(dir, "[friction]\nlaw = \"decreasing\"\n[verify]\nv0 = 1.0\n"),
+  CHECK_THAT(verify_file.error(dir, "[friction]\nlaw = \"decreasing\"\n[verify]\nv0 = 1.0\n"),
              Catch::Contains("key 'waveform': the scene needs at least one [[waveform]]"));
-  CHECK_THAT(scene_file.error(dir, "[simulate]\neffects = [\"friction\"]\n[verify]\nv0 = 1.0\n"),
+  CHECK_THAT(verify_file.error(dir, "[simulate]\neffects = [\"friction\"]\n[verify]\nv0 = 1.0\n"),
              Catch::StartsWith(file + ":3: key 'verify.waveform': needs at least one waveform"));
   // [optimize.verify]: no waveform labels (it verifies the optimum), same value checks
-  CHECK_THAT(scene_file.error(dir, "[optimize]\n[optimize.verify]\nv0 = 1.0\nwaveform = \"sine\"\n"),
+  CHECK_THAT(verify_file.error(dir, "[optimize]\n[optimize.verify]\nv0 = 1.0\nwaveform = \"sine\"\n"),
              Catch::StartsWith(file + ":4: key 'optimize.verify.waveform': unknown key 'waveform'") &&
                  Catch::Contains("references"));
-  CHECK_THAT(scene_file.error(dir, "[optimize]\n[optimize.verify]\nv0 = 1.0\nperturbation = 0.0\n"),
+  CHECK_THAT(verify_file.error(dir, "[optimize]\n[optimize.verify]\nv0 = 1.0\nperturbation = 0.0\n"),
              Catch::StartsWith(file + ":4: key 'optimize.verify.perturbation': must be > 0"));
 }
 
@@ -93,7 +93,7 @@ TEST_CASE("app: [verify] finds the simulated boundary converging to averaging's 
   // docs/guide/verifying-by-simulation.md). Only the lower end lies inside the range; the
   // bisection tolerance 1e-4 resolves errors of 4.5e-3 and 1.1e-3.
   TempDir dir;
-  const Scene s = scene_file.parse(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [20, 10]\na_T_range = [0.3, 0.6]\n"
+  const Scene s = verify_file.parse(dir, decreasing_sine + "[verify]\nv0 = 1.0\nR_T = [20, 10]\na_T_range = [0.3, 0.6]\n"
                                                "scan_points = 4\na_T_tol = 1e-4\nduration = 80.0\n");
   const SceneResults r = run_scene(s);
   REQUIRE(r.verify);
@@ -146,7 +146,7 @@ TEST_CASE("app: growth-rate runs that stop early leave the simulated set undecid
   TempDir dir;
   const std::string search = "[verify]\nwaveform = [\"sine\"]\nv0 = [1.0]\nR_T = [10]\na_T_range = [0.0, 1.5]\n"
                              "scan_points = 4\na_T_tol = 0.1\nduration = 100.0\n";
-  const SceneResults r = run_scene(scene_file.parse(dir, decreasing_sine + search + "[verify.integrator]\nmax_steps = 1500\n"));
+  const SceneResults r = run_scene(verify_file.parse(dir, decreasing_sine + search + "[verify.integrator]\nmax_steps = 1500\n"));
   const ConvergencePoint& p = r.verify->points.at(0);
   CHECK(p.stopped_a_T == std::vector<double>{0.5, 1.0, 1.5});
   CHECK_THAT(console_summary(r), Catch::Contains("undecided") && Catch::Contains("3 growth-rate runs stopped early"));
@@ -155,7 +155,7 @@ TEST_CASE("app: growth-rate runs that stop early leave the simulated set undecid
   CHECK_THAT(r.notices.incomplete[0].message, Catch::Contains("3 growth-rate runs stopped before their duration in 1 of 1"));
   CHECK(results_json(r)["outputs"]["verify"]["points"][0]["stopped_a_T"].size() == 3);
 
-  const SceneResults full = run_scene(scene_file.parse(dir, decreasing_sine + search));
+  const SceneResults full = run_scene(verify_file.parse(dir, decreasing_sine + search));
   CHECK(full.verify->points.at(0).stopped_a_T.empty());
   CHECK(full.verify->points.at(0).simulated.size() == 1);  // close to averaging's [0.447, 1] at tol 0.1
   CHECK(full.notices.complete());

@@ -14,13 +14,12 @@
 
 #include "quench/model/waveform.hpp"
 #include "quench/model/waveform_shapes.hpp"
+#include "compare.hpp"
 
 using namespace quench;
 using std::numbers::pi;
 
 namespace {
-bool close_rel(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
-
 // ∫_a^b f by GSL's QAG (21-point rule) on each piece between `cuts`, to 1e-13 relative.
 double gsl_integral(const std::function<double(double)>& f, double a, double b, const std::vector<double>& cuts) {
   std::vector<double> pts{a};
@@ -70,11 +69,11 @@ TEST_CASE("the closed-form moments agree with brute force", "[waveform_shapes]")
     double peak = 0.0;
     for (int i = 0; i <= 20000; ++i) peak = std::max(peak, std::abs(s.g_half(pi * i / 20000)));
     INFO(to_string(s.kind()));
-    CHECK(close_rel(m.G_max, G_max, 1e-13));
-    CHECK(close_rel(m.mean_G2, mean_G2, 1e-11));
-    CHECK(close_rel(m.rms, rms, 1e-11));
+    CHECK(test::close_rel(m.G_max, G_max, 1e-13));
+    CHECK(test::close_rel(m.mean_G2, mean_G2, 1e-11));
+    CHECK(test::close_rel(m.rms, rms, 1e-11));
     CHECK(m.peak >= peak * (1 - 1e-15));   // a scan can only miss the top
-    CHECK(close_rel(m.peak, peak, 1e-6));  // 20001 nodes: within the scan's resolution
+    CHECK(test::close_rel(m.peak, peak, 1e-6));  // 20001 nodes: within the scan's resolution
   }
 }
 
@@ -104,7 +103,7 @@ TEST_CASE("Fourier H is accurate near tau = 0 (no cancellation)", "[waveform_sha
   double sum_kb = 0.0;
   for (std::size_t j = 0; j < b.size(); ++j) sum_kb += (2.0 * static_cast<double>(j) + 1) * b[j];
   const double tau = 1e-7;  // H ≈ τ²/2 Σ k b_k with relative error O(τ²)
-  CHECK(close_rel(w.H(tau), 0.5 * tau * tau * sum_kb, 1e-10));
+  CHECK(test::close_rel(w.H(tau), 0.5 * tau * tau * sum_kb, 1e-10));
 }
 
 TEST_CASE("recurrence-evaluated series matches direct sums at K = 128", "[waveform_shapes]") {

@@ -7,14 +7,13 @@
 #include "quench/core/quadrature.hpp"
 #include "quench/model/waveform.hpp"
 #include "tolerances.hpp"
+#include "compare.hpp"
 
 using namespace quench;
 using std::numbers::pi;
 using Catch::Matchers::Contains;
 
 namespace {
-bool close_rel(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
-
 // ⟨G²⟩ and G_max by brute force from Waveform::G over a full period (independent of the shape's moments()).
 double brute_mean_G2(const Waveform& w) {
   QuadratureOptions q;
@@ -38,10 +37,10 @@ TEST_CASE("Table 2 of the paper from the exact shapes", "[waveform][table2]") {
   };
   for (const Row& r : rows) {
     const Waveform w = r.w.normalised(r.n);
-    CHECK(close_rel(w.G_max(), r.G_max, test::exact_rel));
-    CHECK(close_rel(w.mean_G2(), r.mean_G2, test::exact_rel));
-    CHECK(close_rel(brute_mean_G2(w), r.mean_G2, 1e-11));  // from G itself
-    CHECK(close_rel(w.G(pi), w.G_max(), test::exact_rel));
+    CHECK(test::close_rel(w.G_max(), r.G_max, test::exact_rel));
+    CHECK(test::close_rel(w.mean_G2(), r.mean_G2, test::exact_rel));
+    CHECK(test::close_rel(brute_mean_G2(w), r.mean_G2, 1e-11));  // from G itself
+    CHECK(test::close_rel(w.G(pi), w.G_max(), test::exact_rel));
   }
 }
 
@@ -67,11 +66,11 @@ TEST_CASE("waveform symmetries: g odd and antiperiodic, G even, zero mean", "[wa
 TEST_CASE("a one-term Fourier series is the exact sine", "[waveform]") {
   const Waveform f = Waveform::fourier({1.0}), s = Waveform::sine();
   for (double t : {1e-9, 0.3, 1.0, 2.0, 3.1}) {
-    CHECK(close_rel(f.g_half(t), s.g_half(t), test::exact_rel));
-    CHECK(close_rel(f.H(t), s.H(t), test::exact_rel));
+    CHECK(test::close_rel(f.g_half(t), s.g_half(t), test::exact_rel));
+    CHECK(test::close_rel(f.H(t), s.H(t), test::exact_rel));
   }
-  CHECK(close_rel(f.peak(), 1.0, test::exact_rel));
-  CHECK(close_rel(f.rms(), std::sqrt(0.5), test::exact_rel));
+  CHECK(test::close_rel(f.peak(), 1.0, test::exact_rel));
+  CHECK(test::close_rel(f.rms(), std::sqrt(0.5), test::exact_rel));
 }
 
 TEST_CASE("band-limited square series: G_max converges to pi/2 from below, peak overshoots (Gibbs)", "[waveform]") {
@@ -94,14 +93,14 @@ TEST_CASE("sampled waveforms: exact for piecewise-linear shapes, O(h^2) for smoo
     std::vector<double> y(n);
     for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = Waveform::triangle().g_half(pi * i / (n - 1));
     const Waveform w = Waveform::sampled(y);
-    CHECK(close_rel(w.G_max(), pi / 4, test::exact_rel));
-    CHECK(close_rel(w.mean_G2(), pi * pi / 30, test::exact_rel));
-    CHECK(close_rel(w.rms(), 1.0 / std::sqrt(3.0), test::exact_rel));
+    CHECK(test::close_rel(w.G_max(), pi / 4, test::exact_rel));
+    CHECK(test::close_rel(w.mean_G2(), pi * pi / 30, test::exact_rel));
+    CHECK(test::close_rel(w.rms(), 1.0 / std::sqrt(3.0), test::exact_rel));
   }
   SECTION("square wave samples (all ones): exact") {
     const Waveform w = Waveform::sampled(std::vector<double>(9, 1.0));
-    CHECK(close_rel(w.G_max(), pi / 2, test::exact_rel));
-    CHECK(close_rel(w.mean_G2(), pi * pi / 12, test::exact_rel));
+    CHECK(test::close_rel(w.G_max(), pi / 2, test::exact_rel));
+    CHECK(test::close_rel(w.mean_G2(), pi * pi / 12, test::exact_rel));
   }
   SECTION("sine: second-order convergence to the Fourier representation") {
     auto error = [](int n) {
@@ -161,13 +160,13 @@ TEST_CASE("assumption 5 violations are reported with where they happen", "[wavef
 
 TEST_CASE("normalisation is exact", "[waveform]") {
   const Waveform w = Waveform::fourier({0.7, 0.2, 0.1});
-  CHECK(close_rel(w.normalised(Normalisation::unit_rms).rms(), 1.0, test::exact_rel));
+  CHECK(test::close_rel(w.normalised(Normalisation::unit_rms).rms(), 1.0, test::exact_rel));
   const std::vector<double> b = w.normalised(Normalisation::unit_rms).sine_coefficients();
   double half_sum = 0.0;
   for (double x : b) half_sum += 0.5 * x * x;
-  CHECK(close_rel(half_sum, 1.0, test::exact_rel));  // (40)
+  CHECK(test::close_rel(half_sum, 1.0, test::exact_rel));  // (40)
   const Waveform p = w.normalised(Normalisation::unit_peak);
-  CHECK(close_rel(p.peak(), 1.0, 1e-12));
+  CHECK(test::close_rel(p.peak(), 1.0, 1e-12));
   // peak found by the scan+refinement vs a dense brute-force scan
   double brute = 0.0;
   for (int i = 0; i <= 200000; ++i) brute = std::max(brute, std::abs(p.g(pi * i / 200000)));

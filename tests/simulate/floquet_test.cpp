@@ -18,14 +18,13 @@
 
 using namespace quench;
 using std::numbers::pi;
-using test::decreasing;
 
 namespace {
 
 // Fig. 11 system: decreasing law, ζ = 0.005, F = 1, v0 = 1, triangle dither at R_T = 10.
 SimulationModel fig11(double D_T, const Waveform& w = Waveform::triangle(), double R = 10.0) {
   SimulationModel m;
-  m.law = &decreasing;
+  m.law = &test::decreasing;
   m.zeta = 0.005;
   m.F = 1.0;
   m.v0 = 1.0;
@@ -106,7 +105,7 @@ TEST_CASE("det M obeys Liouville's formula on sliding orbits and the multipliers
   // D = 2ζ + F μ̄'(v0), with an error ~ 1/R_T² (the averaging error).
   const Waveform sine = Waveform::sine();
   const double a_T = 0.3;
-  const double D = 2 * 0.005 + EffectiveFriction(decreasing, sine, a_T).slope(1.0);
+  const double D = 2 * 0.005 + EffectiveFriction(test::decreasing, sine, a_T).slope(1.0);
   double previous = HUGE_VAL;
   for (double R : {10.0, 20.0, 40.0}) {
     const SimulationModel m = fig11(a_T * R, sine, R);

@@ -11,7 +11,6 @@
 #include "quench/simulate/growth_rate.hpp"
 
 using namespace quench;
-using test::decreasing;
 
 namespace {
 // The Fig. 11 system at dither amplitude D_T, and its averaged equilibrium Z = mu_bar(v0).
@@ -19,8 +18,8 @@ struct Fig11 {
   SimulationModel model;
   double Z;
 };
-Fig11 fig11(double D_T) {
-  return {test::fig11_model(D_T), EffectiveFriction(decreasing, Waveform::triangle(), D_T / 10.0).value(1.0)};
+Fig11 fig11_case(double D_T) {
+  return {test::fig11_model(D_T), EffectiveFriction(test::decreasing, Waveform::triangle(), D_T / 10.0).value(1.0)};
 }
 }  // namespace
 
@@ -31,7 +30,7 @@ TEST_CASE("a perturbation of 1e-6 gives the same linear verdict and rate as 1e-3
   // Reference: ln|λ|/T of the Floquet multipliers (an independent method, no fit). D_T = 3 and
   // 8 are far from any bifurcation; 12.4 is 0.2 below grazing (the orbit's slip margin 0.016).
   for (double D : {3.0, 8.0, 12.4}) {
-    const auto [m, Z] = fig11(D);
+    const auto [m, Z] = fig11_case(D);
     const FloquetResult fl = floquet_stability(m, Z);
     REQUIRE(fl.converged());
     GrowthRateOptions big, small;
@@ -52,7 +51,7 @@ TEST_CASE("a perturbation of 1e-6 gives the same linear verdict and rate as 1e-3
 TEST_CASE("a perturbation run that stops early gives no rate and says it stopped", "[growth_rate]") {
   // 200 steps cannot cover 200 time units at R_T = 10 (the dither period alone is 0.63, and the
   // steps resolve it): the fit has no rate, and the termination tells "stopped" from "no fit possible".
-  const auto [m, Z] = fig11(8.0);
+  const auto [m, Z] = fig11_case(8.0);
   GrowthRateOptions o;
   o.integrator.max_steps = 200;
   const GrowthRate g = estimate_growth_rate(m, Z, o);
@@ -70,7 +69,7 @@ TEST_CASE("a perturbation run that stops early gives no rate and says it stopped
 
 TEST_CASE("a run too short for the section fit gives no_fit, not a rate", "[growth_rate][summary]") {
   // 2 time units at R_T = 10 hold 4 section points: each half of the fit needs 4 on its own
-  const auto [m, Z] = fig11(8.0);
+  const auto [m, Z] = fig11_case(8.0);
   GrowthRateOptions o;
   o.duration = 2.0;
   o.skip = 0.0;

@@ -13,7 +13,7 @@ using std::numbers::pi;
 namespace {
 
 // The paper's Fig. 11 system: decreasing law, v0 = 1, triangle dither at R_T = 10 (D_T = 0: none).
-SimulationModel fig11(double D_T) {
+SimulationModel fig11_at(double D_T) {
   SimulationModel m;
   m.law = &test::decreasing;
   m.v0 = 1.0;
@@ -50,7 +50,7 @@ TEST_CASE("long-run states: steady sliding at a linearly stable point", "[long_r
   CHECK(r.tail_sticks == 0);
   CHECK(r.spread <= r.threshold);
   // Fig. 11 at D_T = 14 from rest: restabilised (paper: from about 13), and pure slip.
-  const LongRun f = classify_long_run(fig11(14.0), {}, 1000.0);
+  const LongRun f = classify_long_run(fig11_at(14.0), {}, 1000.0);
   INFO(f.message);
   CHECK(f.state == LongRunState::steady_sliding);
 }
@@ -64,7 +64,7 @@ TEST_CASE("long-run states: D_T = 12.65 is dither-locked, sticking once per dith
   const double peak = 1.265 * Waveform::triangle().G_max();
   REQUIRE(peak == Approx(0.9935).margin(1e-4));
   for (double t_end : {400.0, 1000.0, 2000.0}) {
-    const LongRun r = classify_long_run(fig11(12.65), {}, t_end);
+    const LongRun r = classify_long_run(fig11_at(12.65), {}, t_end);
     INFO("t_end " << t_end << ": " << r.message);
     CHECK(r.state == LongRunState::dither_locked_stick);
     CHECK(r.period == Approx(2 * pi / 10.0).epsilon(1e-15));
@@ -107,7 +107,7 @@ TEST_CASE("long-run states: a slowly decaying run is decaying at a short t_end a
   // Fig. 11 without dither: D = 2ζ + F μ'(1) = 0.0063 > 0, so steady sliding is stable but the
   // offset from rest (0.3) decays only like exp(−0.00315 t): 0.1 at the tail of a t_end = 400 run,
   // shrinking by exp(−D/2 · 40) = 0.88 < decay_ratio across each half (40 time units) of the tail.
-  const SimulationModel m = fig11(0.0);
+  const SimulationModel m = fig11_at(0.0);
   const double D = damping(m);
   REQUIRE(D == Approx(0.01 - 0.11 / 0.2 * std::exp(-5.0)).epsilon(1e-12));
   const LongRun r = classify_long_run(m, {}, 400.0);
@@ -125,7 +125,7 @@ TEST_CASE("long-run states: a slowly decaying run is decaying at a short t_end a
 TEST_CASE("long-run states: a run that stops early is undecided, and says where and why", "[long_run]") {
   IntegratorOptions few;
   few.max_steps = 200;
-  const LongRun r = classify_long_run(fig11(8.0), {}, 400.0, {}, few);
+  const LongRun r = classify_long_run(fig11_at(8.0), {}, 400.0, {}, few);
   CHECK(r.state == LongRunState::undecided);
   CHECK(r.termination == LongRunTermination::run_stopped);
   CHECK(r.run_termination == SimTermination::max_steps);
@@ -150,11 +150,11 @@ TEST_CASE("long-run states: a converged run keeps its verdict from t_end = 400 t
   };
   const SimulationModel slip = stribeck(0.19), steady = stribeck(0.25);
   const std::vector<Case> cases{{"steady sliding, Stribeck v0 = 0.25", steady, displaced(steady, 0.01), LongRunState::steady_sliding},
-                                {"steady sliding, Fig. 11 D_T = 14", fig11(14.0), {}, LongRunState::steady_sliding},
-                                {"dither-locked, Fig. 11 D_T = 12.65", fig11(12.65), {}, LongRunState::dither_locked_stick},
+                                {"steady sliding, Fig. 11 D_T = 14", fig11_at(14.0), {}, LongRunState::steady_sliding},
+                                {"dither-locked, Fig. 11 D_T = 12.65", fig11_at(12.65), {}, LongRunState::dither_locked_stick},
                                 {"pure slip, Stribeck v0 = 0.19", slip, displaced(slip, 0.01), LongRunState::pure_slip_oscillation},
                                 {"stick-slip, Stribeck v0 = 0.05", stribeck(0.05), {}, LongRunState::stick_slip_oscillation},
-                                {"stick-slip, Fig. 11 D_T = 8", fig11(8.0), {}, LongRunState::stick_slip_oscillation}};
+                                {"stick-slip, Fig. 11 D_T = 8", fig11_at(8.0), {}, LongRunState::stick_slip_oscillation}};
   for (const Case& c : cases) {
     const LongRun a = classify_long_run(c.model, c.initial, 400.0), b = classify_long_run(c.model, c.initial, 1000.0);
     INFO(c.name << "\n  400: " << a.message << "\n  1000: " << b.message);
@@ -196,5 +196,5 @@ TEST_CASE("long-run options are checked", "[long_run]") {
   CHECK_THROWS_AS(bad([](LongRunOptions& o) { o.spread_floor = 0.0; }).validate(), InputError);
   CHECK_THROWS_AS(bad([](LongRunOptions& o) { o.decay_ratio = 1.5; }).validate(), InputError);
   CHECK_NOTHROW(LongRunOptions{}.validate());
-  CHECK_THROWS_AS(LongRunObserver(fig11(0.0), 10.0, 10.0), InputError);  // empty run
+  CHECK_THROWS_AS(LongRunObserver(fig11_at(0.0), 10.0, 10.0), InputError);  // empty run
 }

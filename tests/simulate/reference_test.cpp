@@ -27,7 +27,6 @@ long double time_of(const ReferenceEvent& e) { return static_cast<long double>(e
 /// Constant friction μ₊ = μ_s: the decreasing law with μ_m = μ_s (the exponential's weight is 0).
 const DecreasingLaw constant_friction(0.4, 0.4, 0.2);
 
-SimulationModel fig11() { return test::fig11_model(8.0); }  // triangle dither D_T = 8 at R_T = 10
 /// Undamped, constant friction, a belt so fast (v0 = 50) that the mass slips forward throughout:
 /// x'' + x = F μ_s + D g(R t), a linear equation with closed-form solutions.
 SimulationModel undamped_slip(const Waveform& w, double D, double R) {
@@ -181,7 +180,7 @@ TEST_CASE("reference: stick phases end where the closed-form required force leav
 }
 
 TEST_CASE("reference: long double and __float128 agree on the Fig. 11 run to t = 2000", "[simulate][reference]") {
-  const ReferenceAgreement a = reference_self_agreement(fig11(), {}, 2000.0);
+  const ReferenceAgreement a = reference_self_agreement(test::fig11_model(), {}, 2000.0);
   check_agreement(a);
   CHECK(a.quad.stick_events > 500);
   CHECK(a.quad.reversal_events > 500);
@@ -240,10 +239,10 @@ TEST_CASE("reference: long double and __float128 agree on sine and Fourier runs 
 TEST_CASE("reference: a run restarted from its own state at t1 goes on as the whole run", "[simulate][reference]") {
   // a start t0 ≠ 0 is placed on the forcing's pieces by k = floor(t0/Δ): the restarted run must
   // see the same forcing, in slip (t1 = 100.3) and in a stick (a stick's start)
-  const ReferenceRun whole = reference_simulate(fig11(), {}, 200.0, ReferencePrecision::extended);
-  const ReferenceRun first = reference_simulate(fig11(), {}, 100.3, ReferencePrecision::extended);
+  const ReferenceRun whole = reference_simulate(test::fig11_model(), {}, 200.0, ReferencePrecision::extended);
+  const ReferenceRun first = reference_simulate(test::fig11_model(), {}, 100.3, ReferencePrecision::extended);
   REQUIRE(first.final_state.phase != Phase::stick);
-  const ReferenceRun rest = reference_simulate(fig11(), first.final_state, 200.0, ReferencePrecision::extended);
+  const ReferenceRun rest = reference_simulate(test::fig11_model(), first.final_state, 200.0, ReferencePrecision::extended);
   // the restart starts from the state rounded to double: 1e-16, which the motion does not grow
   CHECK(std::abs(rest.final_state.x - whole.final_state.x) <= 1e-15);
   CHECK(std::abs(rest.final_state.y - whole.final_state.y) <= 1e-15);
@@ -254,7 +253,7 @@ TEST_CASE("reference: a run restarted from its own state at t1 goes on as the wh
   REQUIRE(last_stick != first.events.rend());
   const ReferenceEvent& stick = *last_stick;
   const ReferenceRun from_stick =
-      reference_simulate(fig11(), {stick.t, stick.x, stick.y, Phase::stick}, 200.0, ReferencePrecision::extended);
+      reference_simulate(test::fig11_model(), {stick.t, stick.x, stick.y, Phase::stick}, 200.0, ReferencePrecision::extended);
   REQUIRE(!from_stick.events.empty());
   CHECK(from_stick.events[0].kind == SimEventKind::unstick);
   CHECK(std::abs(from_stick.final_state.x - whole.final_state.x) <= 1e-15);
@@ -262,17 +261,17 @@ TEST_CASE("reference: a run restarted from its own state at t1 goes on as the wh
 }
 
 TEST_CASE("reference: refuses what it does not integrate", "[simulate][reference]") {
-  SimulationModel m = fig11();
+  SimulationModel m = test::fig11_model();
   const test::LinearLaw linear(0.3, 0.05);
   m.law = &linear;
   CHECK_THROWS_AS(reference_simulate(m, {}, 1.0), InputError);  // not a built-in law
-  m = fig11();
+  m = test::fig11_model();
   m.normal = NormalDither{Waveform::sine(), 0.2, 10.0};
   CHECK_THROWS_AS(reference_simulate(m, {}, 1.0), InputError);  // normal dither
-  m = fig11();
+  m = test::fig11_model();
   m.tangential->waveform = Waveform::sampled({0.0, 1.0, 0.0});
   CHECK_THROWS_AS(reference_simulate(m, {}, 1.0), InputError);  // a sampled waveform
-  m = fig11();
+  m = test::fig11_model();
   ReferenceOptions o;
   o.order = 5;
   CHECK_THROWS_AS(reference_simulate(m, {}, 1.0, ReferencePrecision::extended, o), InputError);
@@ -282,10 +281,10 @@ TEST_CASE("reference: refuses what it does not integrate", "[simulate][reference
 TEST_CASE("reference: a run cut by its step bound says so", "[simulate][reference]") {
   ReferenceOptions o;
   o.max_steps = 10;
-  const ReferenceRun r = reference_simulate(fig11(), {}, 100.0, ReferencePrecision::extended, o);
+  const ReferenceRun r = reference_simulate(test::fig11_model(), {}, 100.0, ReferencePrecision::extended, o);
   CHECK(r.termination == ReferenceTermination::max_steps);
   CHECK(r.message.find("step bound 10") != std::string::npos);
   CHECK(r.brief_report().rfind("reference (extended, order 28): max_steps", 0) == 0);
-  const ReferenceRun done = reference_simulate(fig11(), {}, 1.0, ReferencePrecision::quad);
+  const ReferenceRun done = reference_simulate(test::fig11_model(), {}, 1.0, ReferencePrecision::quad);
   CHECK(done.brief_report().find("completed — reached t = 1;") != std::string::npos);
 }

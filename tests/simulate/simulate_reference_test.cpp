@@ -17,19 +17,12 @@ using namespace quench;
 
 namespace {
 
-struct Events : SimObserver {
-  std::vector<SimEvent> events;
-  void on_event(const SimEvent& e) override { events.push_back(e); }
-};
-
 IntegratorOptions tight() {  // the accuracy studies' reference settings (accuracy_systems.hpp)
   IntegratorOptions o;
   o.rel_tol = 1e-13;
   o.abs_tol = 1e-15;
   return o;
 }
-
-SimulationModel fig11() { return test::fig11_model(8.0); }  // triangle dither D_T = 8 at R_T = 10
 
 }  // namespace
 
@@ -40,12 +33,12 @@ TEST_CASE("a long run's time stays on its forcing through its sticks: Fig. 11 ag
   // the two drifted 1.6e-11 apart in time, and x' at t = 2000 was 1.4e-11 off at every tolerance.
   // Now the phase is computed from the clock, so only the integrator's error remains.
   for (IntegrationMethod method : {IntegrationMethod::dop853, IntegrationMethod::taylor}) {
-    Events events;
+    test::Events events;
     IntegratorOptions o = tight();
     o.method = method;
-    const SimulationSummary q = simulate(fig11(), {}, 2000.0, o, &events);
+    const SimulationSummary q = simulate(test::fig11_model(), {}, 2000.0, o, &events);
     REQUIRE(q.termination == SimTermination::completed);
-    const ReferenceRun exact = reference_simulate(fig11(), {}, 2000.0, ReferencePrecision::extended);
+    const ReferenceRun exact = reference_simulate(test::fig11_model(), {}, 2000.0, ReferencePrecision::extended);
     REQUIRE(exact.termination == ReferenceTermination::completed);
     INFO(q.brief_report() << "\n" << exact.brief_report());
     CHECK(std::abs(q.final_state.x - exact.final_state.x) <= test::fig11_vs_reference_abs);

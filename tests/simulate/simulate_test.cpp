@@ -20,11 +20,6 @@ using quench::test::LinearLaw;
 using std::numbers::pi;
 
 namespace {
-struct Events : SimObserver {
-  std::vector<SimEvent> events;
-  void on_event(const SimEvent& e) override { events.push_back(e); }
-};
-
 using test::fig11_model;
 
 }  // namespace
@@ -49,7 +44,7 @@ TEST_CASE("hard case: a start exactly at zero slip inside the static band sticks
   SimulationModel m;
   m.law = &test::stribeck;
   m.v0 = 0.05;
-  Events ev;
+  test::Events ev;
   const double x0 = 0.1;
   simulate(m, {0.0, x0, m.v0, Phase::stick}, 20.0, {}, &ev);
   REQUIRE(!ev.events.empty());
@@ -63,7 +58,7 @@ TEST_CASE("undithered Stribeck stick-slip limit cycle near 0.666 omega0 (paper, 
   SimulationModel m;
   m.law = &test::stribeck;
   m.v0 = 0.05;
-  Events ev;
+  test::Events ev;
   const auto s = simulate(m, {}, 400.0, {}, &ev);
   REQUIRE(s.termination == SimTermination::completed);
   std::vector<double> unstick;
@@ -193,7 +188,7 @@ TEST_CASE("Fig. 11 gap explained: stable steady sliding coexists with a stick-sl
 }
 
 TEST_CASE("no event is missed at loose tolerances: the final state converges with the tolerance", "[simulate][hard]") {
-  // Events are bracketed on the monotone pieces of the dense quartic, not on samples: at rel_tol
+  // test::Events are bracketed on the monotone pieces of the dense quartic, not on samples: at rel_tol
   // 1e-8 a Fig. 11 stick-slip run still follows the 1e-12 trajectory (sampled detection lost it).
   const SimulationModel m = fig11_model(8.0);
   const IntegratorOptions loose = test::at_tolerances(1e-8, 1e-10), tight = test::at_tolerances(1e-12, 1e-14);

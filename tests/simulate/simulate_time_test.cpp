@@ -12,20 +12,12 @@ using namespace quench;
 
 namespace {
 
-SimulationModel fig11() {  // decreasing law, v0 = 1, triangle dither D_T = 8 at R_T = 10
-  SimulationModel m;
-  m.law = &test::decreasing;
-  m.v0 = 1.0;
-  m.tangential = TangentialDither{Waveform::triangle(), 8.0, 10.0};
-  return m;
-}
-
 SimState final_state(const SimState& start, IntegrationMethod method, double rel_tol) {
   IntegratorOptions o;
   o.method = method;
   o.rel_tol = rel_tol;
   o.abs_tol = 1e-2 * rel_tol;
-  const auto s = simulate(fig11(), start, 2000.0, o);
+  const auto s = simulate(test::fig11_model(), start, 2000.0, o);
   REQUIRE(s.termination == SimTermination::completed);
   REQUIRE(s.stick_events > 100);  // the run passes through many events
   return s.final_state;

@@ -20,7 +20,7 @@ using test::loose_to_tight;
 using test::series_of;
 
 namespace {
-const AccuracyStudy& study(const std::string& name) { return test::quick_study<AccuracyLayer::integrator>(name); }
+const AccuracyStudy& integrator_study(const std::string& name) { return test::quick_study<AccuracyLayer::integrator>(name); }
 }  // namespace
 
 TEST_CASE("integrator accuracy studies: every point is a finite error with a positive time", "[accuracy][integrator]") {
@@ -33,18 +33,18 @@ TEST_CASE("integrator accuracy studies: every point is a finite error with a pos
 
 TEST_CASE("integrator accuracy studies: the defaults are the library's", "[accuracy][integrator]") {
   const IntegratorOptions defaults;
-  CHECK(study("integrator_rel_tol_switching").default_setting == defaults.rel_tol);
-  CHECK(study("integrator_rel_tol_amplitude").default_setting == defaults.rel_tol);
-  CHECK(study("integrator_rel_tol_threshold").default_setting == defaults.rel_tol);
-  CHECK(study("integrator_event_tol").default_setting == defaults.event_tol);
-  CHECK(study("integrator_dither_frequency").default_setting == TangentialDither{}.frequency);
-  CHECK(study("integrator_smoothed_friction").default_setting == FrictionSmoothing{}.epsilon);
-  CHECK(study("integrator_work_precision").default_setting == defaults.rel_tol);
+  CHECK(integrator_study("integrator_rel_tol_switching").default_setting == defaults.rel_tol);
+  CHECK(integrator_study("integrator_rel_tol_amplitude").default_setting == defaults.rel_tol);
+  CHECK(integrator_study("integrator_rel_tol_threshold").default_setting == defaults.rel_tol);
+  CHECK(integrator_study("integrator_event_tol").default_setting == defaults.event_tol);
+  CHECK(integrator_study("integrator_dither_frequency").default_setting == TangentialDither{}.frequency);
+  CHECK(integrator_study("integrator_smoothed_friction").default_setting == FrictionSmoothing{}.epsilon);
+  CHECK(integrator_study("integrator_work_precision").default_setting == defaults.rel_tol);
 }
 
 TEST_CASE("integrator accuracy studies: the work-precision diagram has every run x method, errors against the reference",
           "[accuracy][integrator]") {
-  const AccuracyStudy& s = study("integrator_work_precision");
+  const AccuracyStudy& s = integrator_study("integrator_work_precision");
   std::vector<std::string> want;
   for (const char* run : {"fig11", "stribeck", "square"})
     for (const char* method : {"taylor", "dop853", "dopri5"}) want.push_back(std::string(run) + "_" + method);
@@ -65,7 +65,7 @@ TEST_CASE("integrator accuracy studies: the work-precision diagram has every run
 
 TEST_CASE("integrator accuracy studies: the tightest step tolerance beats the loosest", "[accuracy][integrator]") {
   for (const char* name : {"integrator_rel_tol_switching", "integrator_rel_tol_amplitude", "integrator_rel_tol_threshold"}) {
-    const AccuracyStudy& s = study(name);
+    const AccuracyStudy& s = integrator_study(name);
     CHECK(series_of(s) == std::vector<std::string>{"dopri5", "dop853", "taylor"});
     for (const auto& series : series_of(s)) {
       const auto pts = loose_to_tight(s, series);
@@ -76,13 +76,13 @@ TEST_CASE("integrator accuracy studies: the tightest step tolerance beats the lo
     }
   }
   // The event tolerance is not the limit at the default rel_tol: every point within 10x.
-  const auto ev = loose_to_tight(study("integrator_event_tol"), "dop853_rel_tol_" + studies::short_number(IntegratorOptions{}.rel_tol, 2));
+  const auto ev = loose_to_tight(integrator_study("integrator_event_tol"), "dop853_rel_tol_" + studies::short_number(IntegratorOptions{}.rel_tol, 2));
   REQUIRE(ev.size() >= 2);
   for (const auto& p : ev) CHECK(p.error <= 10.0 * ev.back().error);
 }
 
 TEST_CASE("integrator accuracy studies: the slow motion approaches averaging as R_T grows", "[accuracy][integrator]") {
-  const AccuracyStudy& s = study("integrator_dither_frequency");
+  const AccuracyStudy& s = integrator_study("integrator_dither_frequency");
   for (const auto& series : series_of(s)) {
     const auto pts = loose_to_tight(s, series);
     REQUIRE(pts.size() >= 2);
@@ -97,7 +97,7 @@ TEST_CASE("integrator accuracy studies: the slow motion approaches averaging as 
 
 TEST_CASE("integrator accuracy studies: smoothed-friction error falls with eps until it saturates", "[accuracy][integrator]") {
   for (const char* name : {"integrator_smoothed_friction", "integrator_smoothed_friction_dithered"}) {
-    const AccuracyStudy& s = study(name);
+    const AccuracyStudy& s = integrator_study(name);
     for (const char* series : {"amplitude", "stick_fraction"}) {
       const auto pts = loose_to_tight(s, series);
       INFO(name << " " << series);

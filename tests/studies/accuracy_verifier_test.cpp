@@ -15,7 +15,7 @@ using test::loose_to_tight;
 using test::series_of;
 
 namespace {
-const AccuracyStudy& study(const std::string& name) { return test::quick_study<AccuracyLayer::verifier>(name); }
+const AccuracyStudy& verifier_study(const std::string& name) { return test::quick_study<AccuracyLayer::verifier>(name); }
 }  // namespace
 
 TEST_CASE("verifier accuracy studies: every point is a finite error with a positive time", "[accuracy][verifier]") {
@@ -32,7 +32,7 @@ TEST_CASE("verifier accuracy studies: Floquet multipliers converge with rel_tol 
   // both orbits (sliding and sticking); at the default it is far below the stability margins
   // (|1 - max |lambda|| >= 3.8e-3 on these orbits). Event times are refined to rounding whatever
   // event_tol is (hard cases), so every event tolerance gives the reference's multipliers closely.
-  const AccuracyStudy& r = study("verifier_floquet_rel_tol");
+  const AccuracyStudy& r = verifier_study("verifier_floquet_rel_tol");
   REQUIRE(series_of(r).size() == 2);
   for (const auto& series : series_of(r)) {
     const auto pts = loose_to_tight(r, series);
@@ -41,7 +41,7 @@ TEST_CASE("verifier accuracy studies: Floquet multipliers converge with rel_tol 
     CHECK(pts.back().error < pts.front().error);
     CHECK(pts.back().error < 1e-10);  // measured 1.3e-15 and 2.7e-13
   }
-  const AccuracyStudy& e = study("verifier_floquet_event_tol");
+  const AccuracyStudy& e = verifier_study("verifier_floquet_event_tol");
   REQUIRE(series_of(e).size() == 2);
   for (const auto& p : e.points) {
     INFO(p.series << " at " << p.setting);
@@ -55,7 +55,7 @@ TEST_CASE("verifier accuracy studies: the basin fraction's error follows the bin
   // a factor 3 of the binomial expectation sqrt(p(1-p)/N + p(1-p)/2000) (4 deterministic seeds:
   // the rms²/expectation² ratio is a chi-square with 4 degrees of freedom over 4), and smaller at
   // the larger N.
-  const AccuracyStudy& s = study("verifier_basin_sample_size");
+  const AccuracyStudy& s = verifier_study("verifier_basin_sample_size");
   const auto pts = loose_to_tight(s, "random");
   REQUIRE(pts.size() == 2);
   for (const auto& p : pts) {

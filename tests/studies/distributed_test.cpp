@@ -10,6 +10,7 @@
 #include "paper_system.hpp"
 #include "quench/simulate/basin.hpp"
 #include "quench/studies/simulated_map.hpp"
+#include "compare.hpp"
 
 using namespace quench;
 
@@ -27,17 +28,15 @@ struct Reversed {
   }
 };
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 bool same(const LongRun& a, const LongRun& b) {
   return a.state == b.state && a.termination == b.termination && a.message == b.message &&
-         a.run_termination == b.run_termination && same_bits(a.period, b.period) &&
-         same_bits(a.t_tail, b.t_tail) && same_bits(a.t_end, b.t_end) && a.section_points == b.section_points &&
-         same_bits(a.spread, b.spread) && same_bits(a.spread_first, b.spread_first) &&
-         same_bits(a.spread_second, b.spread_second) && same_bits(a.envelope_first, b.envelope_first) &&
-         same_bits(a.envelope_second, b.envelope_second) && same_bits(a.size, b.size) &&
-         same_bits(a.threshold, b.threshold) && a.tail_sticks == b.tail_sticks &&
-         same_bits(a.tail_stick_time, b.tail_stick_time) && same_bits(a.sticks_per_period, b.sticks_per_period);
+         a.run_termination == b.run_termination && quench::test::same_bits(a.period, b.period) &&
+         quench::test::same_bits(a.t_tail, b.t_tail) && quench::test::same_bits(a.t_end, b.t_end) && a.section_points == b.section_points &&
+         quench::test::same_bits(a.spread, b.spread) && quench::test::same_bits(a.spread_first, b.spread_first) &&
+         quench::test::same_bits(a.spread_second, b.spread_second) && quench::test::same_bits(a.envelope_first, b.envelope_first) &&
+         quench::test::same_bits(a.envelope_second, b.envelope_second) && quench::test::same_bits(a.size, b.size) &&
+         quench::test::same_bits(a.threshold, b.threshold) && a.tail_sticks == b.tail_sticks &&
+         quench::test::same_bits(a.tail_stick_time, b.tail_stick_time) && quench::test::same_bits(a.sticks_per_period, b.sticks_per_period);
 }
 
 }  // namespace
@@ -92,15 +91,15 @@ TEST_CASE("distributed: a simulated map through a distributor equals the one in 
   o.R_T = 20.0;
   o.growth.duration = 60.0;
   const Window win{0.2, 1.2, 0.6, 1.4};
-  const SimulatedMap here = simulated_stability_map(test::decreasing, Waveform::triangle(), test::paper, win, 2, 3, o);
+  const SimulatedMap here = simulated_stability_map(quench::test::decreasing, Waveform::triangle(), quench::test::paper, win, 2, 3, o);
   std::size_t calls = 0;
   o.parallel.distribute = Reversed{&calls};
-  const SimulatedMap there = simulated_stability_map(test::decreasing, Waveform::triangle(), test::paper, win, 2, 3, o);
+  const SimulatedMap there = simulated_stability_map(quench::test::decreasing, Waveform::triangle(), quench::test::paper, win, 2, 3, o);
   CHECK(calls == 1);
   REQUIRE(there.rate.size() == 6);
   for (std::size_t c = 0; c < 6; ++c) {
-    CHECK(same_bits(there.rate[c], here.rate[c]));
-    CHECK(same_bits(there.averaging_rate[c], here.averaging_rate[c]));
+    CHECK(quench::test::same_bits(there.rate[c], here.rate[c]));
+    CHECK(quench::test::same_bits(there.averaging_rate[c], here.averaging_rate[c]));
     CHECK(there.valid[c] == here.valid[c]);
   }
   CHECK(there.agreement == here.agreement);

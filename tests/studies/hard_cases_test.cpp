@@ -44,9 +44,9 @@ using std::numbers::pi;
 
 namespace {
 
-using test::decreasing;
-using test::paper;
-using test::stribeck;
+using quench::test::decreasing;
+using quench::test::paper;
+using quench::test::stribeck;
 const FrictionLaw* const both_laws[] = {&stribeck, &decreasing};
 constexpr double mu_s = 0.4, mu_m = 0.29;
 
@@ -113,12 +113,12 @@ TEST_CASE("hard case: square wave jump term is exact at the sign change", "[hard
           INFO("v/(a_T G_max) = " << f);
           REQUIRE(std::isfinite(p.slope));
           CHECK(p.sign_change);
-          CHECK(p.jump_term == Approx(jump).epsilon(test::exact_rel));
+          CHECK(p.jump_term == Approx(jump).epsilon(quench::test::exact_rel));
           CHECK(p.tau1 == Approx(pi / 2 - f * edge / a).margin(4e-15));
         }
         for (double f : {0.3, 0.9}) {
           const auto p = ef.evaluate(f * edge);
-          const auto ref = test::brute_average(*law, *w, a, f * edge);
+          const auto ref = quench::test::brute_average(*law, *w, a, f * edge);
           CHECK(std::abs(p.value - ref.value) <= 1e-10 * value_scale(*law, p));
           CHECK(std::abs(p.slope - ref.slope) <= 1e-9 * slope_scale(*law, p));
         }
@@ -167,7 +167,7 @@ TEST_CASE("hard case: v -> a_T G_max from both sides (triangle): the slope -> +i
     CHECK(std::abs(ef.evaluate(edge * (1 + 1e-14)).slope - at.slope) <= 1e-12 * slope_scale(*law, at));
     const auto below = ef.evaluate(edge * (1 - 1e-12));
     CHECK(std::abs((below.slope - below.jump_term) - at.slope) <= 1e-8 * slope_scale(*law, at));
-    const auto ref = test::brute_average(*law, tri, a, edge * (1 + 1e-3));
+    const auto ref = quench::test::brute_average(*law, tri, a, edge * (1 + 1e-3));
     CHECK(std::abs(ef.evaluate(edge * (1 + 1e-3)).slope - ref.slope) <= 1e-9 * slope_scale(*law, at));
   }
 }
@@ -212,7 +212,7 @@ TEST_CASE("hard case: a_T -> 0 is continuous to the undithered law (jump term 1/
   REQUIRE(at0.size() == 1);
   REQUIRE(tiny.size() == 1);
   CHECK(tiny[0].lo == Approx(1e-12).margin(1e-15));
-  CHECK(tiny[0].hi == Approx(at0[0].hi).epsilon(test::boundary_rel));
+  CHECK(tiny[0].hi == Approx(at0[0].hi).epsilon(quench::test::boundary_rel));
 }
 
 TEST_CASE("hard case: a_T/v_m = 5000 with the decreasing law, against brute-force quadrature and exact ln I",
@@ -230,7 +230,7 @@ TEST_CASE("hard case: a_T/v_m = 5000 with the decreasing law, against brute-forc
     for (double f : {0.1, 0.5, 0.99, 1.0, 1.001, 1.01, 2.0}) {
       const double v = f * a * w.G_max();
       const auto p = ef.evaluate(v);
-      const auto ref = test::brute_average(decreasing, w, a, v);
+      const auto ref = quench::test::brute_average(decreasing, w, a, v);
       INFO("v/(a_T G_max) = " << f);
       REQUIRE(std::isfinite(p.value));
       REQUIRE(std::isfinite(p.slope));
@@ -317,7 +317,7 @@ TEST_CASE("hard case: D at v0 = 0 is finite and exact, even in v0, and zeta = 0 
       const StabilityProblem p(stribeck, Waveform::sine(), s);
       const double expected = 2 * s.zeta + s.F * (2 * mu_s / (pi * a) + stribeck.a1() + 1.5 * stribeck.a3() * a * a);
       INFO("zeta " << s.zeta << " a_T " << a);
-      CHECK(p.damping(a, 0.0) == Approx(expected).epsilon(test::exact_rel));
+      CHECK(p.damping(a, 0.0) == Approx(expected).epsilon(quench::test::exact_rel));
       for (double v0 : {1e-9, 0.03, 0.2, 1.0}) CHECK(p.damping(a, -v0) == p.damping(a, v0));
       const auto both = p.unstable_v0(a, -0.4, 0.4), pos = p.unstable_v0(a, 0.0, 0.4);
       REQUIRE(both.size() == 2 * pos.size());
@@ -466,7 +466,7 @@ TEST_CASE("hard case: R_T = 1000, a linear-law slip phase matches the closed-for
   // x'' + γx' + x = F(μ0 + c v0) + D sin(R t), γ = 2ζ + Fc: particular solution A sin + B cos with
   // A = D(1 − R²)/Δ, B = −DγR/Δ, Δ = (1 − R²)² + γ²R², plus the matrix-exponential homogeneous
   // part. 1 600 dither periods; the step is bounded by a quarter period.
-  const test::LinearSlipCase slip;
+  const quench::test::LinearSlipCase slip;
   SimulationModel m = slip.model();
   const double R = 1000.0, D = 500.0, t1 = 10.0, gamma = 2 * m.zeta + m.F * slip.c;
   m.tangential = TangentialDither{Waveform::sine(), D, R};
@@ -553,7 +553,7 @@ TEST_CASE("hard case: stick-slip chattering (about 1000 short stick phases) obey
   // event times to event_tol·t = 2e-12, times the force's rate D_T R = 300: ~1e-9
   CHECK(check.worst_excess <= 1e-8);
   CHECK(check.worst_unstick <= 1e-8);
-  const IntegratorOptions loose = test::at_tolerances(1e-8, 1e-10), tight = test::at_tolerances(1e-12, 1e-14);
+  const IntegratorOptions loose = quench::test::at_tolerances(1e-8, 1e-10), tight = quench::test::at_tolerances(1e-12, 1e-14);
   const auto a = simulate(m, {}, 200.0, loose), b = simulate(m, {}, 200.0, tight);
   CHECK(a.stick_events == b.stick_events);
   CHECK(a.reversal_events == b.reversal_events);

@@ -16,7 +16,7 @@ using namespace quench;
 using namespace quench::studies;
 
 namespace {
-SimulationModel dithered_model() { return test::fig11_model(4.0); }
+SimulationModel dithered_model() { return quench::test::fig11_model(4.0); }
 
 int polls = 0;
 void count_poll() { ++polls; }
@@ -126,7 +126,7 @@ TEST_CASE("run context: a job records its parts and honours a stop requested bef
   const std::vector<LabelledWaveform> waveforms{{"sine", Waveform::sine()}};
   RunContext ctx;
   ctx.parallel.threads = 2;
-  const ConvergenceOutput out = run_convergence(test::paper, {}, spec, test::decreasing, waveforms, ctx, "check");
+  const ConvergenceOutput out = run_convergence(quench::test::paper, {}, spec, quench::test::decreasing, waveforms, ctx, "check");
   const std::vector<WallTime> times = ctx.stats->timings();
   REQUIRE(times.size() == out.points.size());
   CHECK(times[0].name == "check sine v0=1 R_T=10");
@@ -137,6 +137,6 @@ TEST_CASE("run context: a job records its parts and honours a stop requested bef
   source.request_stop();
   RunContext stopped;
   stopped.stop = source.token();
-  CHECK_THROWS_AS(run_convergence(test::paper, {}, spec, test::decreasing, waveforms, stopped, "check"), Interrupted);
+  CHECK_THROWS_AS(run_convergence(quench::test::paper, {}, spec, quench::test::decreasing, waveforms, stopped, "check"), Interrupted);
   CHECK(stopped.stats->timings().empty());
 }

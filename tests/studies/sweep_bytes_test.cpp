@@ -7,13 +7,12 @@
 
 #include "sweep_bytes.hpp"
 #include "quench/core/error.hpp"
+#include "compare.hpp"
 
 using namespace quench;
 using namespace quench::studies;
 
 namespace {
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Every decoder must reject the record with its last byte cut off and with one byte added.
 template <class Decode>
@@ -53,18 +52,18 @@ TEST_CASE("app: a bisection outcome survives its bytes, with and without a stopp
   a.D_T = 12.7 + 1e-15;
   a.evaluations = 7;
   const BisectionOutcome plain = decode_bisection_outcome(encode_bisection_outcome(a));
-  CHECK(same_bits(plain.D_T, a.D_T));
+  CHECK(quench::test::same_bits(plain.D_T, a.D_T));
   CHECK(plain.evaluations == 7);
   CHECK_FALSE(plain.stopped);
   a.stopped = StoppedRun{12.7, true, true, SimTermination::max_steps, "max_steps reached at t = 41.5", {12.6, 12.8}};
   const std::string bytes = encode_bisection_outcome(a);
   const BisectionOutcome b = decode_bisection_outcome(bytes);
   REQUIRE(b.stopped);
-  CHECK(same_bits(b.stopped->D_T, 12.7));
+  CHECK(quench::test::same_bits(b.stopped->D_T, 12.7));
   CHECK((b.stopped->growth && b.stopped->bisection));
   CHECK(b.stopped->termination == SimTermination::max_steps);
   CHECK(b.stopped->message == a.stopped->message);
-  CHECK((same_bits(b.stopped->bracket.lo, 12.6) && same_bits(b.stopped->bracket.hi, 12.8)));
+  CHECK((quench::test::same_bits(b.stopped->bracket.lo, 12.6) && quench::test::same_bits(b.stopped->bracket.hi, 12.8)));
   check_refuses_damaged(bytes, decode_bisection_outcome);
 }
 
@@ -80,16 +79,16 @@ TEST_CASE("app: a Floquet run and a Floquet edge survive their bytes", "[app][di
   const FloquetResult &f = back.result, &g = run.result;
   CHECK(back.run == 17);
   CHECK((f.termination == g.termination && f.message == g.message && f.kind == g.kind && f.stable == g.stable));
-  CHECK((same_bits(f.period, g.period) && same_bits(f.t0, g.t0) && same_bits(f.residual, g.residual)));
-  for (int i = 0; i < 2; ++i) CHECK(same_bits(f.orbit[i], g.orbit[i]));
-  for (int i = 0; i < 4; ++i) CHECK(same_bits(f.monodromy[i], g.monodromy[i]));
+  CHECK((quench::test::same_bits(f.period, g.period) && quench::test::same_bits(f.t0, g.t0) && quench::test::same_bits(f.residual, g.residual)));
+  for (int i = 0; i < 2; ++i) CHECK(quench::test::same_bits(f.orbit[i], g.orbit[i]));
+  for (int i = 0; i < 4; ++i) CHECK(quench::test::same_bits(f.monodromy[i], g.monodromy[i]));
   for (int i = 0; i < 2; ++i)
-    CHECK((same_bits(f.multipliers[i].real(), g.multipliers[i].real()) && same_bits(f.multipliers[i].imag(), g.multipliers[i].imag())));
+    CHECK((quench::test::same_bits(f.multipliers[i].real(), g.multipliers[i].real()) && quench::test::same_bits(f.multipliers[i].imag(), g.multipliers[i].imag())));
   REQUIRE(f.growth_rate);
-  CHECK(same_bits(*f.growth_rate, *g.growth_rate));
+  CHECK(quench::test::same_bits(*f.growth_rate, *g.growth_rate));
   CHECK((f.sticks == 1 && f.reversals == 2 && f.unsticks == 3 && f.iterations == 4));
-  CHECK((same_bits(f.min_slip, g.min_slip) && same_bits(f.det, g.det) && same_bits(f.liouville, g.liouville)));
-  CHECK((same_bits(back.averaging_rate, run.averaging_rate) && same_bits(back.fit_rate, run.fit_rate) && back.fit_valid));
+  CHECK((quench::test::same_bits(f.min_slip, g.min_slip) && quench::test::same_bits(f.det, g.det) && quench::test::same_bits(f.liouville, g.liouville)));
+  CHECK((quench::test::same_bits(back.averaging_rate, run.averaging_rate) && quench::test::same_bits(back.fit_rate, run.fit_rate) && back.fit_valid));
   check_refuses_damaged(bytes, decode_floquet_run);
 
   FloquetEdge e;
@@ -103,9 +102,9 @@ TEST_CASE("app: a Floquet run and a Floquet edge survive their bytes", "[app][di
   const std::string edge_bytes = encode_floquet_edge(e);
   const FloquetEdge d = decode_floquet_edge(edge_bytes);
   CHECK((d.kind == e.kind && d.stable_below && d.evaluations == 11 && d.undecided_termination == e.undecided_termination));
-  CHECK((same_bits(d.D_T, e.D_T) && same_bits(d.bracket, e.bracket)));
+  CHECK((quench::test::same_bits(d.D_T, e.D_T) && quench::test::same_bits(d.bracket, e.bracket)));
   REQUIRE(d.undecided_at);
-  CHECK(same_bits(*d.undecided_at, 12.65));
+  CHECK(quench::test::same_bits(*d.undecided_at, 12.65));
   check_refuses_damaged(edge_bytes, decode_floquet_edge);
 }
 
@@ -121,12 +120,12 @@ TEST_CASE("app: a boundary search of [verify] survives its bytes into a point", 
   q.R_T = 20.0;
   decode_convergence_search(bytes, q);
   REQUIRE(q.simulated.size() == 2);
-  CHECK((same_bits(q.simulated[1].hi, 1.25) && same_bits(q.simulated[0].lo, 0.31)));
+  CHECK((quench::test::same_bits(q.simulated[1].hi, 1.25) && quench::test::same_bits(q.simulated[0].lo, 0.31)));
   REQUIRE(q.uncertainty.size() == 2);
   CHECK(std::isnan(q.uncertainty[0].hi));
-  CHECK(same_bits(q.uncertainty[1].lo, 2e-4));
+  CHECK(quench::test::same_bits(q.uncertainty[1].lo, 2e-4));
   CHECK(q.stopped_a_T == std::vector<double>{0.77});
-  CHECK(same_bits(q.seconds, 0.042));
+  CHECK(quench::test::same_bits(q.seconds, 0.042));
   CHECK((q.waveform == "square" && q.R_T == 20.0));
   ConvergencePoint r;
   CHECK_THROWS_AS(decode_convergence_search(bytes.substr(0, bytes.size() - 1), r), InputError);

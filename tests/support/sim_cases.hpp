@@ -12,6 +12,12 @@
 
 namespace quench::test {
 
+/// Every event of a run, in order.
+struct Events : SimObserver {
+  std::vector<SimEvent> events;
+  void on_event(const SimEvent& e) override { events.push_back(e); }
+};
+
 /// LinearLaw(0.3, 0.05), ζ = 0.02, belt speed 5, from z0 = (0.1, −0.2) in positive slip: the slip
 /// velocity stays near 5, far from sticking, so the motion solves the linear ODE
 /// z' = A z + b of linear_slip_solution.
@@ -36,8 +42,8 @@ struct LinearSlipCase {
 };
 
 /// The Fig. 11 system: the paper's decreasing law, ζ = 0.005, belt speed 1, a dither of
-/// amplitude D_T at R_T = 10 (the triangle unless `wave` says otherwise).
-inline SimulationModel fig11_model(double D_T, const Waveform& wave = Waveform::triangle()) {
+/// amplitude D_T at R_T = 10 (the triangle unless `wave` says otherwise; D_T = 8 is the figure's).
+inline SimulationModel fig11_model(double D_T = 8.0, const Waveform& wave = Waveform::triangle()) {
   SimulationModel m;
   m.law = &decreasing;
   m.zeta = 0.005;
