@@ -46,11 +46,38 @@ target_compile_options(quench_warnings INTERFACE
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 
+# Build time (docs/architecture.md, "The build"). Most of a clean build is code generation at -O3
+# of what every source instantiates again (the standard library, Eigen, the JSON and TOML parsers,
+# Catch2, pybind11, the scene key tables), not parsing. With one translation unit per target
+# (unity build) that code is generated once per target instead of once per source: every library
+# layer, the app, the program, each test program and the Python module. Two sources of one target
+# must then not define the same name in an anonymous namespace ("redefinition of ... {anonymous}::x"
+# names the pair), and a using-directive at file scope reaches the sources after it.
+# -DQUENCH_UNITY_BUILD=OFF compiles each source alone: an edit then rebuilds that source, not its
+# whole target, and a missing #include that an earlier source of the unit supplied shows up.
+# (Precompiled headers were measured on top of this and saved nothing: a target is one unit.)
+option(QUENCH_UNITY_BUILD "Compile each target (layer, app, program, test program, Python module) as one translation unit" ON)
+# quench_unity(targets...): one translation unit per target
+function(quench_unity)
+  if(QUENCH_UNITY_BUILD)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+endfunction()
+
 # before any target: the install include path below needs CMAKE_INSTALL_INCLUDEDIR set on the
 # first configure too (it is a cache variable, so a second configure hid its absence)
 include(GNUInstallDirs)
 
 configure_file(include/quench/core/version.hpp.in ${PROJECT_BINARY_DIR}/generated/quench/core/version.hpp @ONLY)
+
+# The app is defined first, its sources below: Ninja starts the compilations that are ready in the
+# order their targets are defined, and all are ready at once (none waits for a library it links to
+# be archived). The app's unit is one of the two longest (with src/simulate/simulate.cpp), so it
+# runs beside the library's units instead of alone at the end of a clean build.
+file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp ${PROJECT_SOURCE_DIR}/src/app/sections/*.cpp)
+if(QUENCH_APP_SOURCES)
+  add_library(quench_app STATIC)
+endif()
 
 # --- the library: one static library per layer, numerics only, no I/O ---
 # A layer's public headers are include/quench/<layer>/, its sources src/<layer>/, its tests
@@ -99,11 +126,15 @@ add_library(quench::quench ALIAS quench_lib)
 set_target_properties(quench_lib PROPERTIES EXPORT_NAME quench)
 target_link_libraries(quench_lib INTERFACE quench_core quench_model quench_averaging quench_simulate quench_optimize)
 set(QUENCH_LAYER_TARGETS quench_core quench_model quench_averaging quench_simulate quench_optimize quench_studies)
+quench_unity(${QUENCH_LAYER_TARGETS})
+# The integrator's instantiations (src/simulate/simulate.cpp: one per right-hand side and stepper,
+# minutes of -O3) share little with the layer's other sources; compiled on their own they run
+# beside the rest of the build instead of lengthening the layer's unit.
+set_source_files_properties(src/simulate/simulate.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # --- the app layer: scene files, reports, plots (does I/O) ---
-file(GLOB QUENCH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp ${PROJECT_SOURCE_DIR}/src/app/sections/*.cpp)
 if(QUENCH_APP_SOURCES)
-add_library(quench_app STATIC ${QUENCH_APP_SOURCES})
+target_sources(quench_app PRIVATE ${QUENCH_APP_SOURCES})
 # app's headers are private to the program (src/app/, included as "app/x.hpp")
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/app)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/app ${PROJECT_BINARY_DIR}/layers/app/app SYMBOLIC)
@@ -119,6 +150,7 @@ endif()
 file(GLOB QUENCH_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(quench ${QUENCH_CLI_SOURCES})
 target_link_libraries(quench PRIVATE quench_app CLI11::CLI11 quench_warnings)
+quench_unity(quench_app quench)
 endif()
 
 # --- the Python module (src/python/, pybind11): on when pybind11 and Python's headers are found ---

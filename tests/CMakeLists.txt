@@ -16,6 +16,7 @@ function(quench_layer_tests layer target)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/src/${layer})
   catch_discover_tests(${exe})
   add_dependencies(quench_suite ${exe})
+  quench_unity(${exe})
 endfunction()
 
 quench_layer_tests(core quench_core)

@@ -11,5 +11,13 @@ target_link_libraries(quench_python PRIVATE quench_studies quench_lib quench_war
 # GCC 12 reports a -Wnull-dereference inside pybind11 2.10's numpy.h (multi_array_iterator, used
 # by py::vectorize) once it is inlined here, which SYSTEM does not silence: a false positive in
 # pybind11's code (the strides vector is never empty there), so that one check is off for these
-# sources (source options come after quench_warnings' -Wnull-dereference on the command line).
-set_source_files_properties(${QUENCH_PY_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# sources. A source option comes after quench_warnings' -Wnull-dereference on the command line (a
+# target option would come before it); a source with options of its own is left out of a unity
+# build, so with one the option goes on the generated unit instead.
+if(QUENCH_UNITY_BUILD)
+  quench_unity(quench_python)
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/quench_python.dir/Unity/unity_0_cxx.cxx
+                              PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+else()
+  set_source_files_properties(${QUENCH_PY_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endif()
