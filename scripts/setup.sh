@@ -16,7 +16,10 @@ case "${1-}" in
   *) echo "usage: bash scripts/setup.sh [--tests]" >&2; exit 2 ;;
 esac
 
-# What the program needs to build, link and run: the compiler and CMake, the numerical libraries,
+# What the program needs to build, link and run: the compiler, CMake and Ninja (which, unlike make,
+# compiles a target's sources before the libraries it links are archived, so both cores stay busy
+# from the first minute; make stays for builds that ask for the default generator, such as the
+# installed package's test), the numerical libraries,
 # the header-only parsers, and at run time gnuplot (plots) and pngquant (plots are re-encoded with
 # a 256-colour palette, same look, ~35% of the file, which keeps the committed results/ under
 # 5 MB: tests/results_size.sh). libopenblas0-serial: Ipopt's linear solver (MUMPS) factorises a
@@ -24,7 +27,7 @@ esac
 # (docs/guide/optimal-waveforms.md). Serial, so results do not depend on a thread count.
 # OpenMPI: the program links it for sweeps over ranks (docs/guide/cluster.md); coinor-libipopt-dev
 # pulls it in anyway (through MUMPS).
-packages=(g++ cmake make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
+packages=(g++ cmake ninja-build make pkg-config libeigen3-dev libgsl-dev libnlopt-dev libnlopt-cxx-dev
           coinor-libipopt-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
           liblapack-dev libblas-dev libopenblas0-serial gnuplot-nox pngquant libopenmpi-dev openmpi-bin)
 # The test suite adds Catch2, the Python module's build and its tests (python3-*, pybind11-dev; a
@@ -38,18 +41,45 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+mkdir -p build
 if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}" >&2
+  echo "setup: installing ${missing[*]} (with what they need; log: build/apt.log)" >&2
   sudo_cmd=()
   [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  apt_started=$SECONDS
+  # apt's output goes to the log; its status lines (APT::Status-Fd, on the same stdout: sudo
+  # passes no other descriptor) become one line per 10 % of the download and of the installation.
+  # env: sudo would drop DEBIAN_FRONTEND from the environment. --force-unsafe-io: dpkg does not
+  # sync each unpacked file to disk, which was 40 % of the installation on a fresh 2-core Debian 12
+  # (73 s -> 45 s); what a crash in the middle could leave half-written is a package, which
+  # apt-get install --reinstall mends.
+  : >build/apt.log
+  if ! { "${sudo_cmd[@]}" apt-get update -qq &&
+         "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
+           -o APT::Status-Fd=1 -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"; } 2>>build/apt.log | awk -F: -v logfile=build/apt.log '
+         $1 == "dlstatus" || $1 == "pmstatus" {
+           step = int($3 / 10) * 10
+           if (!($1 in last) || step > last[$1]) {
+             last[$1] = step
+             printf "setup: apt %s %3d%%\n", ($1 == "dlstatus" ? "downloading" : "installing"), step
+             fflush()
+           }
+           next
+         }
+         { print >> logfile }' >&2; then
+    tail -n 30 build/apt.log >&2
+    echo "setup: apt failed (full log: build/apt.log)" >&2
+    exit 1
+  fi
+  echo "setup: packages installed in $(( (SECONDS - apt_started) / 60 ))m$(( (SECONDS - apt_started) % 60 ))s" >&2
 fi
 
 started=$SECONDS
-mkdir -p build
 echo "setup: configuring build/ (Release)" >&2
 configure=(-DCMAKE_BUILD_TYPE=Release)
+# Ninja for a new build/; one that make configured stays with make (CMake cannot switch a build
+# folder's generator), and the progress lines below read both.
+[ -f build/CMakeCache.txt ] || configure+=(-G Ninja)
 [ "$tests" -eq 1 ] && configure+=(-DQUENCH_BUILD_TESTS=ON)  # AUTO would too, now that Catch2 is in
 if ! cmake -S . -B build "${configure[@]}" >build/configure.log 2>&1; then
   tail -n 40 build/configure.log >&2
@@ -61,13 +91,30 @@ target=quench
 [ "$tests" -eq 1 ] && target=quench_suite
 jobs=$(nproc 2>/dev/null || echo 2)
 echo "setup: building $target with $jobs jobs" >&2
-# make's own progress lines, shortened: "[ 42%] src/studies/map_job.cpp", "[ 97%] linking quench"
+# The build tool's progress lines, shortened: "[12/58] src/simulate/simulate.cpp",
+# "[57/58] linking quench" (make's are "[ 42%] ..."); a unity unit is named by its target. Ninja
+# prints a line when a step ends, and one unit can take two minutes: a line every 30 s says how
+# long the build has run.
+(
+  trap 'kill "$nap" 2>/dev/null; exit 0' TERM
+  while :; do
+    sleep 30 & nap=$!
+    wait "$nap"
+    echo "setup: still building, $(( (SECONDS - started) / 60 ))m$(( (SECONDS - started) % 60 ))s so far" >&2
+  done
+) &
+ticker=$!
+trap 'kill "$ticker" 2>/dev/null' EXIT
 set +e
 cmake --build build --target "$target" -j"$jobs" 2>&1 | tee build/build.log | sed -u -n \
-  -e 's#^\(\[ *[0-9]*%\]\) Building CXX object .*\.dir/\(.*\)\.o$#setup: \1 \2#p' \
-  -e 's#^\(\[ *[0-9]*%\]\) Linking CXX [a-z ]* \([^ ]*\)$#setup: \1 linking \2#p' >&2
+  -e 's#^\(\[[ 0-9/%]*\]\) Building CXX object .*/\([^/]*\)\.dir/Unity/unity_[0-9]*_cxx\.cxx\.o$#setup: \1 \2 (its sources as one unit)#p' \
+  -e 's#^\(\[[ 0-9/%]*\]\) Building CXX object .*/\([^/]*\)\.dir/cmake_pch\.hxx\.gch$#setup: \1 \2 (precompiled headers)#p' \
+  -e 's#^\(\[[ 0-9/%]*\]\) Building CXX object .*\.dir/\(.*\)\.o$#setup: \1 \2#p' \
+  -e 's#^\(\[[ 0-9/%]*\]\) Linking CXX [a-z ]* \([^ ]*\)$#setup: \1 linking \2#p' >&2
 status=${PIPESTATUS[0]}
 set -e
+kill "$ticker" 2>/dev/null
+trap - EXIT
 if [ "$status" -ne 0 ]; then
   tail -n 60 build/build.log >&2
   echo "setup: build failed (full log: build/build.log)" >&2
