@@ -24,8 +24,8 @@ TEST_CASE("app progress: the line says done/total, the rate so far and the time 
 TEST_CASE("app progress: a sweep over a second prints progress lines on stderr, none with --quiet",
           "[app][progress][cli]") {
   // bSTAB's oscillator, 8000 initial conditions to t = 1000: a few seconds on 2 cores.
-  app::test::TempDir dir;
-  const auto scene = app::test::write_file(dir / "slow.toml", R"([scene]
+  quench::app::test::TempDir dir;
+  const auto scene = quench::app::test::write_file(dir / "slow.toml", R"([scene]
 name = "slow"
 [system]
 zeta = 0.05
@@ -41,12 +41,12 @@ x_range = [-2.0, 2.0]
 v_range = [0.0, 2.0]
 points = 8000
 )");
-  const std::string args = "run " + app::test::shell_quote(scene.string()) + " --no-plots --out " + app::test::shell_quote(dir.path().string());
-  const app::test::RunResult loud = app::test::run_quench(args, dir.path());
+  const std::string args = "run " + quench::app::test::shell_quote(scene.string()) + " --no-plots --out " + quench::app::test::shell_quote(dir.path().string());
+  const quench::app::test::RunResult loud = quench::app::test::run_quench(args, dir.path());
   REQUIRE(loud.status == 0);
   // Not a terminal: plain lines, one per quarter after the first second, the last one "done".
   CHECK_THAT(loud.output, Catch::Contains("basin: 8000/8000 (100.0%)") && Catch::Contains("/s, done in"));
-  const app::test::RunResult quiet = app::test::run_quench(args + " --quiet", dir.path());
+  const quench::app::test::RunResult quiet = quench::app::test::run_quench(args + " --quiet", dir.path());
   REQUIRE(quiet.status == 0);
   CHECK_THAT(quiet.output, !Catch::Contains("basin: ") && !Catch::Contains("ETA"));
   CHECK_THAT(quiet.output, Catch::Contains("basin stability: 8000 initial conditions"));

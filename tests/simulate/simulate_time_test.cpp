@@ -7,6 +7,7 @@
 #include "paper_params.hpp"
 #include "tolerances.hpp"
 #include "quench/simulate/simulate.hpp"
+#include "sim_cases.hpp"
 
 using namespace quench;
 
