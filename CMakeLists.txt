@@ -114,8 +114,9 @@ quench_layer(averaging USES quench_model PRIVATE_LIBS GSL::gsl)
 # simulate: the event-driven integrator, observers, Floquet, verdicts, basin sampling, and the
 # independent reference integrator (reference.cpp: __float128 through libquadmath, part of g++)
 quench_layer(simulate USES quench_model PRIVATE_LIBS Threads::Threads quadmath)
-# optimize: objectives on averaging, the NLopt and Ipopt back-ends, certificates, Pareto, robust
-quench_layer(optimize USES quench_averaging PRIVATE_LIBS GSL::gsl NLopt::nlopt PkgConfig::IPOPT)
+# optimize: objectives on averaging and, at finite R_T, on the periodic orbit (simulate); the NLopt
+# and Ipopt back-ends, certificates, Pareto, robust
+quench_layer(optimize USES quench_averaging quench_simulate PRIVATE_LIBS GSL::gsl NLopt::nlopt PkgConfig::IPOPT)
 # studies: compositions of the layers above (scenes as plain structs, each section's job,
 # averaging checked by simulation, accuracy studies); still no I/O
 quench_layer(studies USES quench_simulate quench_optimize PRIVATE_LIBS GSL::gsl Threads::Threads)

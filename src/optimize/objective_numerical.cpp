@@ -65,6 +65,22 @@ double gmax_of(std::span<const double> b) {
   return G;
 }
 
+/// Adds sign·∂a/∂b of an end a of an unstable a_T set at v0: the cut a_T = v0/G_max
+/// (analytic), a root of D(v0, a_T) = 0 (implicit function theorem), or a fixed end of the
+/// range (0 or a_T_max: nothing).
+void add_end_gradient(const DampingModel& model, std::span<const double> b, const Waveform& w, double a, double v0,
+                      double sign, std::span<double> grad) {
+  if (!(a > 0.0 && a < model.context().a_T_max)) return;
+  const double G = gmax_of(b);
+  if (near(a, v0 / G)) {
+    for (std::size_t j = 0; j < b.size(); ++j) grad[j] += sign * (-v0 / (G * G) / static_cast<double>(2 * j + 1));
+    return;
+  }
+  const auto dDb = model.dD_db(b, a, v0);
+  const double dDa = model.dD_da(w, a, v0);
+  for (std::size_t j = 0; j < b.size(); ++j) grad[j] += sign * (-dDb[j] / dDa);
+}
+
 class RequiredStrength final : public Objective {
  public:
   explicit RequiredStrength(const ObjectiveContext& c) : c_(c), model_(c_) {}
@@ -95,21 +111,48 @@ class RequiredStrength final : public Objective {
     const auto [worst, worst_v] = strongest(w);
     if (!grad.empty()) {
       std::fill(grad.begin(), grad.end(), 0.0);
-      if (worst > 0.0 && worst < c_.a_T_max) {
-        const double G = gmax_of(b);
-        if (near(worst, worst_v / G)) {  // the cut a_T = v0/G_max
-          for (std::size_t j = 0; j < b.size(); ++j) grad[j] = -worst_v / (G * G) / static_cast<double>(2 * j + 1);
-        } else {  // a root of D(v0, a_T) = 0
-          const auto dDb = model_.dD_db(b, worst, worst_v);
-          const double dDa = model_.dD_da(w, worst, worst_v);
-          for (std::size_t j = 0; j < b.size(); ++j) grad[j] = -dDb[j] / dDa;
-        }
-      }
+      add_end_gradient(model_, b, w, worst, worst_v, 1.0, grad);
     }
     return worst;
   }
 
  private:
+  ObjectiveContext c_;
+  DampingModel model_;
+};
+
+/// The measure of the unstable a_T set in [0, a_T_max] at one belt speed: the R_T → ∞ limit of
+/// the finite-R_T unstable_width (finite_rt.hpp).
+class UnstableWidth final : public Objective {
+ public:
+  explicit UnstableWidth(const ObjectiveContext& c) : c_(c), model_(c_) {}
+  ObjectiveKind kind() const override { return ObjectiveKind::unstable_width; }
+  const char* gradient_method() const override {
+    return "cut: analytic; root of D: implicit function theorem with central differences of D";
+  }
+  double reported_for(const Waveform& w) const override {
+    double width = 0.0;
+    for (const Interval& iv : intervals(w)) width += iv.length();
+    return width;
+  }
+  double evaluate(std::span<const double> b, std::span<double> grad) const override {
+    const Waveform w = Waveform::fourier(std::vector<double>(b.begin(), b.end()));
+    double width = 0.0;
+    if (!grad.empty()) std::fill(grad.begin(), grad.end(), 0.0);
+    for (const Interval& iv : intervals(w)) {
+      width += iv.length();
+      if (grad.empty()) continue;
+      add_end_gradient(model_, b, w, iv.hi, v0(), 1.0, grad);
+      add_end_gradient(model_, b, w, iv.lo, v0(), -1.0, grad);
+    }
+    return width;
+  }
+
+ private:
+  double v0() const { return c_.belt_speeds.front(); }
+  std::vector<Interval> intervals(const Waveform& w) const {
+    return StabilityProblem(*c_.law, w, c_.system, c_.stability).unstable_a_T(v0(), 0.0, c_.a_T_max);
+  }
   ObjectiveContext c_;
   DampingModel model_;
 };
@@ -184,6 +227,14 @@ std::unique_ptr<Objective> make_required_strength(const ObjectiveContext& c) {
   for (double v : c.belt_speeds) require_positive(v, "belt_speeds");
   require_positive(c.a_T_max, "a_T_max");
   return std::make_unique<RequiredStrength>(c);
+}
+
+std::unique_ptr<Objective> make_unstable_width(const ObjectiveContext& c) {
+  require(c.law != nullptr, "friction.law", "unstable_width needs a friction law");
+  require(c.belt_speeds.size() == 1, "belt_speeds", "unstable_width is measured at exactly one belt speed");
+  require_positive(c.belt_speeds.front(), "belt_speeds");
+  require_positive(c.a_T_max, "a_T_max");
+  return std::make_unique<UnstableWidth>(c);
 }
 
 std::unique_ptr<Objective> make_window_area(const ObjectiveContext& c) {

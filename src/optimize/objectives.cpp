@@ -185,6 +185,7 @@ std::unique_ptr<Objective> make_objective(ObjectiveKind kind, const ObjectiveCon
     }
     case ObjectiveKind::required_strength: return detail::make_required_strength(context);
     case ObjectiveKind::window_area: return detail::make_window_area(context);
+    case ObjectiveKind::unstable_width: return detail::make_unstable_width(context);
   }
   throw InputError("objective", "unknown objective");
 }

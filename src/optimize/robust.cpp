@@ -48,7 +48,7 @@ class SmoothMaxObjective final : public Objective {
 
 bool minimised(ObjectiveKind k) {
   return k == ObjectiveKind::required_strength || k == ObjectiveKind::window_area || k == ObjectiveKind::full_quench ||
-         k == ObjectiveKind::stribeck_area;
+         k == ObjectiveKind::stribeck_area || k == ObjectiveKind::unstable_width;
 }
 
 }  // namespace

@@ -60,6 +60,25 @@ TEST_CASE("numerical objectives: implicit-function gradients match differences o
   d.belt_speeds = {0.5, 1.0};
   d.a_T_max = 3.0;
   check_gradient(*make_objective(ObjectiveKind::required_strength, d), b_test, 1e-4);
+  // unstable_width at one speed: Stribeck (both ends roots of D) and decreasing (a root and the cut)
+  c.belt_speeds = {0.1};
+  check_gradient(*make_objective(ObjectiveKind::unstable_width, c), b_test, 1e-4);
+  d.belt_speeds = {1.0};
+  check_gradient(*make_objective(ObjectiveKind::unstable_width, d), b_test, 1e-4);
+}
+
+TEST_CASE("unstable_width is the length of the unstable a_T set at its one belt speed", "[objectives]") {
+  // Stribeck: sliding is unstable where a_T G_max < v0 < √(v2² − a_T² m) ((35), v2 = v_2^S,
+  // m = ⟨G²⟩; b_test satisfies (32), stribeck_area's test above), so at one v0 < v2 the unstable
+  // a_T set is [0, min(v0/G_max, √((v2² − v0²)/m))).
+  ObjectiveContext c = stribeck_context();
+  c.belt_speeds = {0.1};
+  const Waveform w = Waveform::fourier(b_test);
+  const double v2 = stribeck_thresholds(test::stribeck, w, test::paper).v2;
+  const double width = std::min(0.1 / w.G_max(), std::sqrt((v2 * v2 - 0.01) / w.mean_G2()));
+  CHECK(make_objective(ObjectiveKind::unstable_width, c)->evaluate(b_test, {}) == Approx(width).epsilon(1e-6));
+  c.belt_speeds = {0.1, 0.2};
+  CHECK_THROWS_WITH(make_objective(ObjectiveKind::unstable_width, c), Catch::Contains("belt_speeds"));
 }
 
 TEST_CASE("exact Stribeck area formula vs the evaluator's numerical area", "[objectives]") {

@@ -10,6 +10,8 @@
 //   required_strength  minimise max over belt speeds v0 of a*(v0), the least a_T beyond which v0 is
 //                      stable (the top of its unstable a_T set, 0 if none) — numerical, any law
 //   window_area        minimise the area of {D < 0} inside an (a_T, v0) window — numerical, any law
+//   unstable_width     minimise the measure of the unstable a_T set in [0, a_T_max] at one belt
+//                      speed — numerical, any law (its finite-R_T twin: finite_rt.hpp)
 // Gradients: analytic for the first four (chain rule through G_max and m). For the numerical two,
 // each boundary point is either a cut (a_T = v0/G_max: analytic) or a root of D, differentiated by
 // the implicit function theorem with ∂D/∂b and ∂D/∂a_T from central differences of D; tested
@@ -25,24 +27,25 @@
 
 namespace quench {
 
-enum class ObjectiveKind { gmax, g2, stribeck_area, full_quench, required_strength, window_area };
+enum class ObjectiveKind { gmax, g2, stribeck_area, full_quench, required_strength, window_area, unstable_width };
 template <>
 struct EnumNames<ObjectiveKind> {
-  static constexpr std::array<std::pair<ObjectiveKind, std::string_view>, 6> table{
+  static constexpr std::array<std::pair<ObjectiveKind, std::string_view>, 7> table{
       {{ObjectiveKind::gmax, "gmax"},
        {ObjectiveKind::g2, "g2"},
        {ObjectiveKind::stribeck_area, "stribeck_area"},
        {ObjectiveKind::full_quench, "full_quench"},
        {ObjectiveKind::required_strength, "required_strength"},
-       {ObjectiveKind::window_area, "window_area"}}};
+       {ObjectiveKind::window_area, "window_area"},
+       {ObjectiveKind::unstable_width, "unstable_width"}}};
 };
 
 /// What the physical objectives need: the system, the law, the speeds or window.
 struct ObjectiveContext {
   const FrictionLaw* law = nullptr;  ///< required by stribeck_area/full_quench (a StribeckLaw) and the numerical ones
   SystemParams system{};
-  std::vector<double> belt_speeds;   ///< required_strength: the speeds v0 (≥ 1 value, > 0)
-  double a_T_max = 4.0;              ///< required_strength: search range of a_T, (0, ∞)
+  std::vector<double> belt_speeds;   ///< required_strength: the speeds v0 (≥ 1 value, > 0); unstable_width: one
+  double a_T_max = 4.0;              ///< required_strength, unstable_width: search range of a_T, (0, ∞)
   Window window{};                   ///< window_area
   int window_nodes = 48;             ///< window_area: Gauss–Legendre nodes over a_T (fixed, so the gradient is exact for the rule)
   StabilityOptions stability{};

@@ -97,7 +97,7 @@ KeyTable<OptimizeSpec> solver_keys() {
 KeyTable<OptimizeSpec> objective_keys() {
   using O = OptimizeSpec;
   return {
-      scene_key<O>("belt_speeds", [](O& o) -> auto& { return o.belt_speeds; }, "required_strength: the belt speeds v0 to quench",
+      scene_key<O>("belt_speeds", [](O& o) -> auto& { return o.belt_speeds; }, "required_strength: the belt speeds v0 to quench; unstable_width: its one belt speed",
                    checked_by_validation("exclusive with belt_speed_range")),
       custom_key<O>(
           "belt_speed_range", "[lo, hi]", "required_strength: belt speeds equally spaced on [lo, hi]", "lo < hi",
@@ -110,7 +110,7 @@ KeyTable<OptimizeSpec> objective_keys() {
           [](const O& o) { return detail::KeyCodec<Range>::text(o.belt_speed_range); }),
       scene_key<O>("belt_speed_points", [](O& o) -> auto& { return o.belt_speed_points; }, "belt speeds on belt_speed_range",
                    checked_by_validation("in [2, 1000]")),
-      scene_key<O>("a_T_max", [](O& o) -> auto& { return o.a_T_max; }, "required_strength: largest a_T searched",
+      scene_key<O>("a_T_max", [](O& o) -> auto& { return o.a_T_max; }, "required_strength, unstable_width: largest a_T searched",
                    checked_by_validation("> 0")),
       scene_key<O>("window_a_T", [](O& o) -> auto& { return o.window_a_T; }, "window_area: the a_T side of the window",
                    checked_by_validation("0 <= lo < hi")),
@@ -176,6 +176,7 @@ double evaluation_seconds(const OptimizeSpec& spec, const Scene& scene) {
   switch (spec.options.objective) {
     case ObjectiveKind::required_strength: return law * seconds_per_strength_search * static_cast<double>(spec.belt_speeds.size());
     case ObjectiveKind::window_area: return law * seconds_per_window_node * nodes * nodes;
+    case ObjectiveKind::unstable_width: return law * seconds_per_strength_search;  // one speed, both ends
     default: return 0.0;
   }
 }

@@ -234,6 +234,7 @@ std::string objective_label(ObjectiveKind k) {
     case ObjectiveKind::full_quench: return "full-quench strength {/:Italic a}_T^L";
     case ObjectiveKind::required_strength: return "required strength max_{v_0} {/:Italic a}*(v_0)";
     case ObjectiveKind::window_area: return "unstable area in the window";
+    case ObjectiveKind::unstable_width: return "unstable width of {/:Italic a}_T at {/:Italic v}_0";
   }
   return std::string(to_string(k));
 }

@@ -1,0 +1,145 @@
+// The Floquet picture of one waveform at one belt speed and finite R_T: the D_T scan with
+// continuation and the bisection of every change of the stability flag (finite_rt.hpp).
+#include "quench/optimize/finite_rt.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "finite_rt_orbit.hpp"
+#include "quench/core/error.hpp"
+
+namespace quench {
+
+void FiniteRtContext::validate() const {
+  require(law != nullptr, "friction.law", "the finite-R_T evaluator needs a friction law");
+  system.validate();
+  require(std::isfinite(R_T) && R_T > 0.0, "R_T", "must be finite and > 0");
+  require(!belt_speeds.empty(), "belt_speeds", "needs at least one belt speed");
+  for (double v : belt_speeds) require(std::isfinite(v) && v > 0.0, "belt_speeds", "every belt speed must be finite and > 0");
+  require(std::isfinite(D_T_max) && D_T_max > 0.0, "D_T_max", "must be finite and > 0");
+  require(scan_points >= 4 && scan_points <= 10000, "scan_points", "must be in 4 … 10000");
+  require(std::isfinite(edge_tol) && edge_tol > 0.0 && edge_tol < D_T_max, "edge_tol", "must be in (0, D_T_max)");
+  require(difference_step > 0.0 && difference_step < 0.1, "difference_step", "must be in (0, 0.1)");
+  floquet.validate();
+}
+
+double FiniteRtPicture::unstable_width() const {
+  double w = 0.0;
+  for (const Interval& iv : unstable_D_T) w += iv.length();
+  return w;
+}
+
+namespace {
+
+using detail::OrbitStart;
+
+struct GridPoint {
+  double D_T;
+  FloquetResult orbit;
+};
+
+std::vector<GridPoint> scan(const Waveform& w, double v0, const FiniteRtContext& c) {
+  std::vector<GridPoint> grid;
+  OrbitStart start;
+  for (int i = 1; i <= c.scan_points; ++i) {
+    const double D = c.D_T_max * i / c.scan_points;
+    FloquetResult r = detail::solve_orbit(c, w, v0, D, start);
+    start = r.converged() ? OrbitStart(r.orbit) : OrbitStart();
+    grid.push_back({D, std::move(r)});
+  }
+  return grid;
+}
+
+/// A grazing edge is where the sliding orbit's least slip velocity φ reaches 0. A sticking orbit
+/// can coexist with the sliding one just below that point (seen ~1e-7 in D_T wide), and Newton
+/// finds one or the other depending on its start, so the bisected flip is moved to the root of φ:
+/// secant steps on the sliding side (φ is nearly linear in D_T there), kept inside the bracket
+/// [sliding end, non-sliding end], a step onto a non-sliding orbit shrinking the bracket instead.
+void refine_grazing(const Waveform& w, double v0, const FiniteRtContext& c, GridPoint sliding, GridPoint other,
+                    FiniteRtEdge& e, FiniteRtPicture& p) {
+  const auto phi_of = [&](const GridPoint& g) { return detail::least_slip(c, w, v0, g.D_T, g.orbit); };
+  std::optional<double> phi1 = phi_of(sliding);
+  const double step = std::max(10 * c.edge_tol, 1e-6 * sliding.D_T);
+  GridPoint previous{sliding.D_T + (sliding.D_T < other.D_T ? -step : step), {}};
+  previous.orbit = detail::solve_orbit(c, w, v0, previous.D_T, sliding.orbit.orbit);
+  ++p.orbit_solves;
+  std::optional<double> phi0 =
+      previous.orbit.converged() && previous.orbit.kind == OrbitKind::sliding ? phi_of(previous) : std::nullopt;
+  if (!phi0 || !phi1 || *phi0 == *phi1) return;  // keep the bisected flip
+  double root = sliding.D_T;
+  for (int it = 0; it < 30; ++it) {  // bounded: secant converges in a few steps on a near-line
+    root = sliding.D_T - *phi1 * (sliding.D_T - previous.D_T) / (*phi1 - *phi0);
+    const double lo = std::min(sliding.D_T, other.D_T), hi = std::max(sliding.D_T, other.D_T);
+    if (std::abs(other.D_T - sliding.D_T) <= c.edge_tol || std::abs(root - sliding.D_T) <= 0.01 * c.edge_tol) break;
+    const double probe = (root > lo && root < hi) ? root : 0.5 * (lo + hi);
+    GridPoint g{probe, detail::solve_orbit(c, w, v0, probe, sliding.orbit.orbit)};
+    ++p.orbit_solves;
+    const std::optional<double> phi = g.orbit.converged() && g.orbit.kind == OrbitKind::sliding ? phi_of(g) : std::nullopt;
+    if (!phi) {
+      other = std::move(g);
+      continue;
+    }
+    previous = std::move(sliding);
+    phi0 = phi1;
+    sliding = std::move(g);
+    phi1 = phi;
+  }
+  e.D_T = root;
+  e.bracket = std::abs(other.D_T - sliding.D_T);
+}
+
+/// Bisects the flag change between grid points a < b; its kind is grazing when the orbit stops
+/// (or starts) sliding across the final bracket.
+FiniteRtEdge bisect(const Waveform& w, double v0, const FiniteRtContext& c, GridPoint a, GridPoint b, FiniteRtPicture& p) {
+  const int flag_lo = detail::stable_flag(a.orbit);
+  // bounded: 60 halvings reach the rounding of D_T
+  for (int it = 0; it < 60 && b.D_T - a.D_T > c.edge_tol; ++it) {
+    const double mid = 0.5 * (a.D_T + b.D_T);
+    const GridPoint& nearer = (mid - a.D_T <= b.D_T - mid) ? a : b;
+    GridPoint m{mid, detail::solve_orbit(c, w, v0, mid, nearer.orbit.converged() ? OrbitStart(nearer.orbit.orbit) : OrbitStart())};
+    ++p.orbit_solves;
+    if (!m.orbit.converged()) ++p.unfound;
+    (detail::stable_flag(m.orbit) == flag_lo ? a : b) = std::move(m);
+  }
+  FiniteRtEdge e;
+  e.D_T = 0.5 * (a.D_T + b.D_T);
+  e.bracket = b.D_T - a.D_T;
+  e.stable_below = flag_lo == 1;
+  const int sa = detail::sliding_flag(a.orbit), sb = detail::sliding_flag(b.orbit);
+  e.kind = (sa >= 0 && sb >= 0 && sa != sb) ? FiniteRtEdge::Kind::grazing : FiniteRtEdge::Kind::stability;
+  if (e.kind == FiniteRtEdge::Kind::grazing) refine_grazing(w, v0, c, sa == 1 ? a : b, sa == 1 ? b : a, e, p);
+  return e;
+}
+
+}  // namespace
+
+FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const FiniteRtContext& context) {
+  context.validate();
+  FiniteRtPicture p;
+  p.v0 = v0;
+  const std::vector<GridPoint> grid = scan(waveform, v0, context);
+  p.orbit_solves = static_cast<int>(grid.size());
+  for (const GridPoint& g : grid)
+    if (!g.orbit.converged()) ++p.unfound;
+  // Below the first grid point the flag is taken from it (D_T = 0 has no dither to speak of).
+  bool open = detail::stable_flag(grid.front().orbit) == 0;
+  double start = 0.0;
+  for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+    if (detail::stable_flag(grid[i].orbit) == detail::stable_flag(grid[i + 1].orbit)) continue;
+    const FiniteRtEdge e = bisect(waveform, v0, context, grid[i], grid[i + 1], p);
+    p.edges.push_back(e);
+    if (e.stable_below) {
+      open = true;
+      start = e.D_T;
+    } else {
+      p.unstable_D_T.push_back({start, e.D_T});
+      open = false;
+    }
+  }
+  p.stable_at_top = detail::stable_flag(grid.back().orbit) == 1;
+  if (open) p.unstable_D_T.push_back({start, context.D_T_max});
+  return p;
+}
+
+}  // namespace quench
