@@ -3,11 +3,13 @@
 #include "quench/optimize/finite_rt.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "finite_rt_orbit.hpp"
 #include "quench/core/error.hpp"
+#include "quench/core/roots.hpp"
 
 namespace quench {
 
@@ -89,8 +91,8 @@ void refine_grazing(const Waveform& w, double v0, const FiniteRtContext& c, Grid
   e.bracket = std::abs(other.D_T - sliding.D_T);
 }
 
-/// Bisects the flag change between grid points a < b; its kind is grazing when the orbit stops
-/// (or starts) sliding across the final bracket.
+/// Bisects the flag change between grid points a < b (the fallback when φ is not continuous
+/// across the bracket: an orbit in it was not found).
 FiniteRtEdge bisect(const Waveform& w, double v0, const FiniteRtContext& c, GridPoint a, GridPoint b, FiniteRtPicture& p) {
   const int flag_lo = detail::stable_flag(a.orbit);
   // bounded: 60 halvings reach the rounding of D_T
@@ -106,10 +108,57 @@ FiniteRtEdge bisect(const Waveform& w, double v0, const FiniteRtContext& c, Grid
   e.D_T = 0.5 * (a.D_T + b.D_T);
   e.bracket = b.D_T - a.D_T;
   e.stable_below = flag_lo == 1;
-  const int sa = detail::sliding_flag(a.orbit), sb = detail::sliding_flag(b.orbit);
-  e.kind = (sa >= 0 && sb >= 0 && sa != sb) ? FiniteRtEdge::Kind::grazing : FiniteRtEdge::Kind::stability;
-  if (e.kind == FiniteRtEdge::Kind::grazing) refine_grazing(w, v0, c, sa == 1 ? a : b, sa == 1 ? b : a, e, p);
   return e;
+}
+
+/// A stability edge between two found orbits of one kind: Brent on φ = max|λ| − 1, each probe
+/// continued from the last orbit found; an orbit lost on the way falls back to bisection.
+std::optional<FiniteRtEdge> brent_edge(const Waveform& w, double v0, const FiniteRtContext& c, const GridPoint& a,
+                                       const GridPoint& b, FiniteRtPicture& p) {
+  std::array<double, 2> last = a.orbit.orbit;
+  bool lost = false;
+  const auto phi = [&](double D) {
+    if (D == a.D_T) return a.orbit.spectral_radius - 1.0;
+    if (D == b.D_T) return b.orbit.spectral_radius - 1.0;
+    const FloquetResult r = detail::solve_orbit(c, w, v0, D, last);
+    ++p.orbit_solves;
+    if (!r.converged() || r.kind != a.orbit.kind) {
+      lost = true;
+      return std::nan("");  // ends Brent: the caller bisects instead
+    }
+    last = r.orbit;
+    return r.spectral_radius - 1.0;
+  };
+  RootOptions o;
+  o.x_abs_tol = c.edge_tol;
+  o.x_rel_tol = 0.0;
+  o.max_iterations = 100;
+  const RootResult r = find_root(phi, a.D_T, b.D_T, o);
+  if (lost || r.termination != RootTermination::converged) return std::nullopt;
+  FiniteRtEdge e;
+  e.D_T = r.root;
+  e.bracket = c.edge_tol;
+  e.stable_below = detail::stable_flag(a.orbit) == 1;
+  return e;
+}
+
+/// The edge between grid points a < b whose stability flags differ: a grazing edge (the orbit
+/// stops or starts sliding) at the root of the least slip velocity, a stability edge by Brent.
+FiniteRtEdge locate_edge(const Waveform& w, double v0, const FiniteRtContext& c, const GridPoint& a, const GridPoint& b,
+                         FiniteRtPicture& p) {
+  const int sa = detail::sliding_flag(a.orbit), sb = detail::sliding_flag(b.orbit);
+  if (sa >= 0 && sb >= 0 && sa != sb) {
+    FiniteRtEdge e;
+    e.kind = FiniteRtEdge::Kind::grazing;
+    e.D_T = 0.5 * (a.D_T + b.D_T);
+    e.bracket = b.D_T - a.D_T;
+    e.stable_below = detail::stable_flag(a.orbit) == 1;
+    refine_grazing(w, v0, c, sa == 1 ? a : b, sa == 1 ? b : a, e, p);
+    return e;
+  }
+  if (sa >= 0 && sa == sb)
+    if (auto e = brent_edge(w, v0, c, a, b, p)) return *e;
+  return bisect(w, v0, c, a, b, p);
 }
 
 }  // namespace
@@ -118,7 +167,10 @@ FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const Fin
   context.validate();
   FiniteRtPicture p;
   p.v0 = v0;
+  const auto started = std::chrono::steady_clock::now();
   const std::vector<GridPoint> grid = scan(waveform, v0, context);
+  const auto scanned = std::chrono::steady_clock::now();
+  p.scan_seconds = std::chrono::duration<double>(scanned - started).count();
   p.orbit_solves = static_cast<int>(grid.size());
   for (const GridPoint& g : grid)
     if (!g.orbit.converged()) ++p.unfound;
@@ -127,7 +179,7 @@ FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const Fin
   double start = 0.0;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
     if (detail::stable_flag(grid[i].orbit) == detail::stable_flag(grid[i + 1].orbit)) continue;
-    const FiniteRtEdge e = bisect(waveform, v0, context, grid[i], grid[i + 1], p);
+    const FiniteRtEdge e = locate_edge(waveform, v0, context, grid[i], grid[i + 1], p);
     p.edges.push_back(e);
     if (e.stable_below) {
       open = true;
@@ -137,6 +189,7 @@ FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const Fin
       open = false;
     }
   }
+  p.edge_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - scanned).count();
   p.stable_at_top = detail::stable_flag(grid.back().orbit) == 1;
   if (open) p.unstable_D_T.push_back({start, context.D_T_max});
   return p;

@@ -1,6 +1,7 @@
 // The finite-R_T objectives (finite_rt.hpp): values from the Floquet pictures of each belt speed,
 // gradients from the implicit function theorem at the edge that sets the value.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "finite_rt_orbit.hpp"
@@ -73,31 +74,47 @@ const FiniteRtEdge* edge_at(const FiniteRtPicture& p, double D) {
   return nullptr;
 }
 
-class FiniteRtObjective : public Objective {
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+class FiniteRtObjective : public FiniteRtObjectiveBase {
  public:
   explicit FiniteRtObjective(const FiniteRtContext& c) : c_(c) {}
   const char* gradient_method() const override {
     return "implicit function theorem at the edge: max|λ| − 1 (stability) or the least slip velocity (grazing), "
            "central differences of each";
   }
-  /// Counts of the last evaluation whose gradient an orbit search denied (the gradient is then zero).
-  int gradient_failures() const { return gradient_failures_; }
+  FiniteRtWork work() const override { return work_; }
+  const FiniteRtContext& context() const override { return c_; }
 
  protected:
+  /// Counts an evaluation's pictures into the work.
+  void count(const std::vector<FiniteRtPicture>& ps, const FiniteRtPicture& deciding) const {
+    ++work_.evaluations;
+    for (const FiniteRtPicture& p : ps) {
+      work_.orbit_solves += p.orbit_solves;
+      work_.scan_seconds += p.scan_seconds;
+      work_.edge_seconds += p.edge_seconds;
+    }
+    if (!deciding.stable_at_top) ++work_.unstable_at_top;
+  }
   /// Adds sign·dD*/db/R_T of the edge at D (no edge there: a fixed range end, nothing to add).
   void add_edge_gradient(std::span<const double> b, const FiniteRtPicture& p, double D, double sign,
                          std::span<double> grad) const {
     const FiniteRtEdge* e = edge_at(p, D);
     if (e == nullptr) return;
+    const auto started = std::chrono::steady_clock::now();
     const auto g = edge_gradient(c_, b, p.v0, *e);
+    work_.gradient_seconds += seconds_since(started);
     if (!g) {
-      ++gradient_failures_;
+      ++work_.gradient_failures;
       return;
     }
     for (std::size_t j = 0; j < grad.size(); ++j) grad[j] += sign * (*g)[j] / c_.R_T;
   }
   FiniteRtContext c_;
-  mutable int gradient_failures_ = 0;
+  mutable FiniteRtWork work_;  // an Objective is evaluated through const calls, one at a time
 };
 
 class RequiredStrengthAtRt final : public FiniteRtObjective {
@@ -111,7 +128,9 @@ class RequiredStrengthAtRt final : public FiniteRtObjective {
   double evaluate(std::span<const double> b, std::span<double> grad) const override {
     const auto ps = pictures(c_, series(b));
     const FiniteRtPicture& worst = strongest(ps);
+    count(ps, worst);
     if (!grad.empty()) {
+      ++work_.gradients;
       std::fill(grad.begin(), grad.end(), 0.0);
       add_edge_gradient(b, worst, worst.required_D_T(), 1.0, grad);
     }
@@ -135,7 +154,9 @@ class UnstableWidthAtRt final : public FiniteRtObjective {
   }
   double evaluate(std::span<const double> b, std::span<double> grad) const override {
     const FiniteRtPicture p = finite_rt_picture(series(b), c_.belt_speeds.front(), c_);
+    count({p}, p);
     if (!grad.empty()) {
+      ++work_.gradients;
       std::fill(grad.begin(), grad.end(), 0.0);
       for (const Interval& iv : p.unstable_D_T) {
         add_edge_gradient(b, p, iv.hi, 1.0, grad);
@@ -148,7 +169,7 @@ class UnstableWidthAtRt final : public FiniteRtObjective {
 
 }  // namespace
 
-std::unique_ptr<Objective> make_finite_rt_objective(ObjectiveKind kind, const FiniteRtContext& context) {
+std::unique_ptr<FiniteRtObjectiveBase> make_finite_rt_objective(ObjectiveKind kind, const FiniteRtContext& context) {
   context.validate();
   switch (kind) {
     case ObjectiveKind::required_strength: return std::make_unique<RequiredStrengthAtRt>(context);

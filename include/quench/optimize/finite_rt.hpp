@@ -78,6 +78,8 @@ struct FiniteRtPicture {
   std::vector<Interval> unstable_D_T;  ///< max |λ| ≥ 1 or orbit not found, within (0, D_T_max]
   int orbit_solves = 0;                ///< Floquet solves, grid and bisections
   int unfound = 0;                     ///< of which Newton did not converge (counted unstable)
+  double scan_seconds = 0.0;           ///< wall time of the grid's orbit solves
+  double edge_seconds = 0.0;           ///< of the bisections and grazing refinements
   bool stable_at_top = false;          ///< the orbit at D_T_max is stable
   /// The least D_T above which every scanned orbit is stable: the top of the unstable set (0 if
   /// there is none; D_T_max when the orbit at D_T_max is unstable).
@@ -85,11 +87,30 @@ struct FiniteRtPicture {
   double unstable_width() const;
 };
 
+/// What a finite-R_T objective has spent, summed over its evaluations (wall seconds; the belt
+/// speeds' pictures run in parallel, so their seconds add up to more than the elapsed time).
+struct FiniteRtWork {
+  long evaluations = 0, gradients = 0;
+  long orbit_solves = 0;            ///< of the pictures (grid, bisections, refinements)
+  double scan_seconds = 0.0;        ///< the grids' orbit solves
+  double edge_seconds = 0.0;        ///< bisections and grazing refinements
+  double gradient_seconds = 0.0;    ///< the implicit-function differences
+  long gradient_failures = 0;       ///< gradients an orbit search denied (left at zero)
+  long unstable_at_top = 0;         ///< evaluations whose deciding picture was unstable at D_T_max
+};
+
+/// A finite-R_T objective: an Objective with the work it has done.
+class FiniteRtObjectiveBase : public Objective {
+ public:
+  virtual FiniteRtWork work() const = 0;
+  virtual const FiniteRtContext& context() const = 0;
+};
+
 /// The scan and bisections at one belt speed (the waveform as given: no normalisation).
 FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const FiniteRtContext& context);
 
 /// The finite-R_T objective of `kind` (required_strength or unstable_width; others throw
 /// InputError with what they would need).
-std::unique_ptr<Objective> make_finite_rt_objective(ObjectiveKind kind, const FiniteRtContext& context);
+std::unique_ptr<FiniteRtObjectiveBase> make_finite_rt_objective(ObjectiveKind kind, const FiniteRtContext& context);
 
 }  // namespace quench
