@@ -20,6 +20,7 @@ namespace quench::app {
   X(simulate_section)                 \
   X(verify_section)                   \
   X(basin_section)                    \
+  X(finite_rt_section)                \
   X(damping_margin_section)
 
 #define QUENCH_DECLARE_SECTION(factory) SectionModule factory();

@@ -41,10 +41,12 @@ struct GridPoint {
   FloquetResult orbit;
 };
 
+/// The grid D_T = 0, D_T_max/n, …, D_T_max: from zero, since undithered sliding may itself be
+/// unstable (Stribeck below v_2) and an unstable set can end below the first nonzero point.
 std::vector<GridPoint> scan(const Waveform& w, double v0, const FiniteRtContext& c) {
   std::vector<GridPoint> grid;
   OrbitStart start;
-  for (int i = 1; i <= c.scan_points; ++i) {
+  for (int i = 0; i <= c.scan_points; ++i) {
     const double D = c.D_T_max * i / c.scan_points;
     FloquetResult r = detail::solve_orbit(c, w, v0, D, start);
     start = r.converged() ? OrbitStart(r.orbit) : OrbitStart();
@@ -53,13 +55,21 @@ std::vector<GridPoint> scan(const Waveform& w, double v0, const FiniteRtContext&
   return grid;
 }
 
-/// A grazing edge is where the sliding orbit's least slip velocity φ reaches 0. A sticking orbit
-/// can coexist with the sliding one just below that point (seen ~1e-7 in D_T wide), and Newton
-/// finds one or the other depending on its start, so the bisected flip is moved to the root of φ:
-/// secant steps on the sliding side (φ is nearly linear in D_T there), kept inside the bracket
-/// [sliding end, non-sliding end], a step onto a non-sliding orbit shrinking the bracket instead.
-void refine_grazing(const Waveform& w, double v0, const FiniteRtContext& c, GridPoint sliding, GridPoint other,
-                    FiniteRtEdge& e, FiniteRtPicture& p) {
+/// The grazing point between a sliding orbit and a non-sliding one, and the orbits found nearest
+/// to it on each side.
+struct Grazing {
+  double D_T = 0.0;
+  GridPoint sliding, other;
+};
+
+/// Grazing is where the sliding orbit's least slip velocity φ reaches 0. A sticking orbit can
+/// coexist with the sliding one just below that point (seen ~1e-7 in D_T wide), and Newton finds
+/// one or the other depending on its start, so a bisected flip would be start-dependent: secant
+/// steps on the sliding side instead (φ is nearly linear in D_T there), kept inside the bracket
+/// [sliding end, non-sliding end], a step onto a non-sliding orbit shrinking the bracket. Empty
+/// when φ cannot be evaluated at the start.
+std::optional<Grazing> find_grazing(const Waveform& w, double v0, const FiniteRtContext& c, GridPoint sliding,
+                                    GridPoint other, FiniteRtPicture& p) {
   const auto phi_of = [&](const GridPoint& g) { return detail::least_slip(c, w, v0, g.D_T, g.orbit); };
   std::optional<double> phi1 = phi_of(sliding);
   const double step = std::max(10 * c.edge_tol, 1e-6 * sliding.D_T);
@@ -68,7 +78,7 @@ void refine_grazing(const Waveform& w, double v0, const FiniteRtContext& c, Grid
   ++p.orbit_solves;
   std::optional<double> phi0 =
       previous.orbit.converged() && previous.orbit.kind == OrbitKind::sliding ? phi_of(previous) : std::nullopt;
-  if (!phi0 || !phi1 || *phi0 == *phi1) return;  // keep the bisected flip
+  if (!phi0 || !phi1 || *phi0 == *phi1) return std::nullopt;
   double root = sliding.D_T;
   for (int it = 0; it < 30; ++it) {  // bounded: secant converges in a few steps on a near-line
     root = sliding.D_T - *phi1 * (sliding.D_T - previous.D_T) / (*phi1 - *phi0);
@@ -87,8 +97,14 @@ void refine_grazing(const Waveform& w, double v0, const FiniteRtContext& c, Grid
     sliding = std::move(g);
     phi1 = phi;
   }
-  e.D_T = root;
-  e.bracket = std::abs(other.D_T - sliding.D_T);
+  // The non-sliding orbit just past the root, so that both branches are judged next to grazing.
+  const double past = root + (other.D_T > sliding.D_T ? 1.0 : -1.0) * std::max(10 * c.edge_tol, 1e-7 * std::abs(root));
+  if ((past - sliding.D_T) * (other.D_T - past) > 0.0) {
+    GridPoint g{past, detail::solve_orbit(c, w, v0, past, other.orbit.converged() ? OrbitStart(other.orbit.orbit) : OrbitStart())};
+    ++p.orbit_solves;
+    if (g.orbit.converged() && g.orbit.kind != OrbitKind::sliding) other = std::move(g);
+  }
+  return Grazing{root, std::move(sliding), std::move(other)};
 }
 
 /// Bisects the flag change between grid points a < b (the fallback when φ is not continuous
@@ -139,22 +155,45 @@ std::optional<FiniteRtEdge> brent_edge(const Waveform& w, double v0, const Finit
   e.D_T = r.root;
   e.bracket = c.edge_tol;
   e.stable_below = detail::stable_flag(a.orbit) == 1;
+  e.branch = a.orbit.kind;
   return e;
 }
 
-/// The edge between grid points a < b whose stability flags differ: a grazing edge (the orbit
-/// stops or starts sliding) at the root of the least slip velocity, a stability edge by Brent.
+/// The edge between grid points a < b whose stability flags differ. When the orbit stops (or
+/// starts) sliding in between, the grazing point is found first; the flip is at grazing only when
+/// each branch keeps its end's flag up to it, otherwise it is a stability edge on the branch whose
+/// flag changes (Brent between that end and the orbit nearest grazing). Without a kind change:
+/// Brent on the one branch. Bisection when an orbit is missing.
 FiniteRtEdge locate_edge(const Waveform& w, double v0, const FiniteRtContext& c, const GridPoint& a, const GridPoint& b,
                          FiniteRtPicture& p) {
   const int sa = detail::sliding_flag(a.orbit), sb = detail::sliding_flag(b.orbit);
   if (sa >= 0 && sb >= 0 && sa != sb) {
-    FiniteRtEdge e;
-    e.kind = FiniteRtEdge::Kind::grazing;
-    e.D_T = 0.5 * (a.D_T + b.D_T);
-    e.bracket = b.D_T - a.D_T;
-    e.stable_below = detail::stable_flag(a.orbit) == 1;
-    refine_grazing(w, v0, c, sa == 1 ? a : b, sa == 1 ? b : a, e, p);
-    return e;
+    const GridPoint& slide_end = sa == 1 ? a : b;
+    const GridPoint& other_end = sa == 1 ? b : a;
+    if (const auto g = find_grazing(w, v0, c, slide_end, other_end, p)) {
+      const auto flag = [](const GridPoint& x) { return detail::stable_flag(x.orbit); };
+      const GridPoint* lo = nullptr;
+      const GridPoint* hi = nullptr;
+      if (flag(g->sliding) != flag(slide_end)) {  // the sliding branch changes stability before grazing
+        lo = &slide_end;
+        hi = &g->sliding;
+      } else if (flag(g->other) != flag(other_end) && g->other.orbit.converged()) {  // the other branch after it
+        lo = &g->other;
+        hi = &other_end;
+      }
+      if (lo == nullptr) {
+        FiniteRtEdge e;
+        e.kind = FiniteRtEdge::Kind::grazing;
+        e.D_T = g->D_T;
+        e.bracket = std::abs(g->other.D_T - g->sliding.D_T);
+        e.stable_below = flag(a) == 1;
+        return e;
+      }
+      if (lo->D_T > hi->D_T) std::swap(lo, hi);
+      if (auto e = brent_edge(w, v0, c, *lo, *hi, p)) return *e;
+      return bisect(w, v0, c, *lo, *hi, p);
+    }
+    return bisect(w, v0, c, a, b, p);
   }
   if (sa >= 0 && sa == sb)
     if (auto e = brent_edge(w, v0, c, a, b, p)) return *e;
@@ -174,7 +213,7 @@ FiniteRtPicture finite_rt_picture(const Waveform& waveform, double v0, const Fin
   p.orbit_solves = static_cast<int>(grid.size());
   for (const GridPoint& g : grid)
     if (!g.orbit.converged()) ++p.unfound;
-  // Below the first grid point the flag is taken from it (D_T = 0 has no dither to speak of).
+  // The grid starts at D_T = 0: the unstable set opens there when undithered sliding is unstable.
   bool open = detail::stable_flag(grid.front().orbit) == 0;
   double start = 0.0;
   for (std::size_t i = 0; i + 1 < grid.size(); ++i) {

@@ -20,11 +20,11 @@ Waveform series(std::span<const double> b) { return Waveform::fourier(std::vecto
 /// dD*/db by φ(D, b) = φ(D_eval, b) at D_eval (the implicit function theorem on that level set),
 /// the partials by central differences. Empty when an orbit the differences need is not found.
 std::optional<std::vector<double>> level_set_gradient(const FiniteRtContext& c, std::span<const double> b, double v0,
-                                                      FiniteRtEdge::Kind kind, double D, double hD) {
+                                                      const FiniteRtEdge& edge, double D, double hD) {
   const Waveform w = series(b);
   const FloquetResult here = detail::solve_orbit(c, w, v0, D, std::nullopt);
   if (!here.converged()) return std::nullopt;
-  const auto up = edge_function(c, kind, w, v0, D + hD, here), down = edge_function(c, kind, w, v0, D - hD, here);
+  const auto up = edge_function(c, edge, w, v0, D + hD, here), down = edge_function(c, edge, w, v0, D - hD, here);
   if (!up || !down || *up == *down) return std::nullopt;
   const double phi_D = (*up - *down) / (2 * hD);
   double scale = 1e-3;
@@ -33,9 +33,9 @@ std::optional<std::vector<double>> level_set_gradient(const FiniteRtContext& c, 
   std::vector<double> grad(b.size()), bp(b.begin(), b.end());
   for (std::size_t j = 0; j < b.size(); ++j) {
     bp[j] = b[j] + hb;
-    const auto plus = edge_function(c, kind, series(bp), v0, D, here);
+    const auto plus = edge_function(c, edge, series(bp), v0, D, here);
     bp[j] = b[j] - hb;
-    const auto minus = edge_function(c, kind, series(bp), v0, D, here);
+    const auto minus = edge_function(c, edge, series(bp), v0, D, here);
     bp[j] = b[j];
     if (!plus || !minus) return std::nullopt;
     grad[j] = -((*plus - *minus) / (2 * hb)) / phi_D;
@@ -50,11 +50,11 @@ std::optional<std::vector<double>> level_set_gradient(const FiniteRtContext& c, 
 std::optional<std::vector<double>> edge_gradient(const FiniteRtContext& c, std::span<const double> b, double v0,
                                                  const FiniteRtEdge& e) {
   const double hD = c.difference_step * e.D_T;
-  if (e.kind == FiniteRtEdge::Kind::stability) return level_set_gradient(c, b, v0, e.kind, e.D_T, hD);
+  if (e.kind == FiniteRtEdge::Kind::stability) return level_set_gradient(c, b, v0, e, e.D_T, hD);
   const FloquetResult below = detail::solve_orbit(c, series(b), v0, e.D_T - 10 * hD, std::nullopt);
   const double delta = (below.converged() && below.kind == OrbitKind::sliding) ? -10 * hD : 10 * hD;
-  const auto near = level_set_gradient(c, b, v0, e.kind, e.D_T + delta, hD);
-  const auto far = level_set_gradient(c, b, v0, e.kind, e.D_T + 2 * delta, hD);
+  const auto near = level_set_gradient(c, b, v0, e, e.D_T + delta, hD);
+  const auto far = level_set_gradient(c, b, v0, e, e.D_T + 2 * delta, hD);
   if (!near || !far) return std::nullopt;
   std::vector<double> grad(b.size());
   for (std::size_t j = 0; j < b.size(); ++j) grad[j] = 2 * (*near)[j] - (*far)[j];

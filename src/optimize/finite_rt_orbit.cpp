@@ -77,11 +77,14 @@ std::optional<double> least_slip(const FiniteRtContext& c, const Waveform& w, do
   return observer.least();
 }
 
-std::optional<double> edge_function(const FiniteRtContext& c, FiniteRtEdge::Kind kind, const Waveform& w, double v0,
+std::optional<double> edge_function(const FiniteRtContext& c, const FiniteRtEdge& edge, const Waveform& w, double v0,
                                     double D_T, const FloquetResult& near) {
   const FloquetResult r = solve_orbit(c, w, v0, D_T, near.orbit);
   if (!r.converged()) return std::nullopt;
-  if (kind == FiniteRtEdge::Kind::stability) return r.spectral_radius - 1.0;
+  if (edge.kind == FiniteRtEdge::Kind::stability) {
+    if (edge.branch && r.kind != *edge.branch) return std::nullopt;
+    return r.spectral_radius - 1.0;
+  }
   if (r.kind != OrbitKind::sliding) return std::nullopt;
   return least_slip(c, w, v0, D_T, r);
 }

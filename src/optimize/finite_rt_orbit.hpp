@@ -27,10 +27,10 @@ inline int sliding_flag(const FloquetResult& r) {
 std::optional<double> least_slip(const FiniteRtContext& c, const Waveform& w, double v0, double D_T,
                                  const FloquetResult& orbit);
 
-/// φ at a stability edge (max|λ| − 1) or a grazing edge (least slip velocity of the sliding
-/// orbit), at (w, D_T), Newton continued from `near`; empty when the orbit is not found or
-/// (grazing) is not sliding.
-std::optional<double> edge_function(const FiniteRtContext& c, FiniteRtEdge::Kind kind, const Waveform& w, double v0,
+/// φ at a stability edge (max|λ| − 1, on orbits of the edge's branch) or a grazing edge (least
+/// slip velocity of the sliding orbit), at (w, D_T), Newton continued from `near`; empty when the
+/// orbit is not found or is of another kind than φ is defined on.
+std::optional<double> edge_function(const FiniteRtContext& c, const FiniteRtEdge& edge, const Waveform& w, double v0,
                                     double D_T, const FloquetResult& near);
 
 }  // namespace quench::detail

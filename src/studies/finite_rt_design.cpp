@@ -22,8 +22,11 @@ void FiniteRtDesignOptions::validate() const {
 }
 
 bool FiniteRtCandidate::verified() const {
-  return floquet_above && verdict_above && floquet_above->converged() && floquet_above->stable &&
-         slow_steady(verdict_above->state);
+  // A run from rest just above the edge settles slowly (max|λ| near 1): still decaying at its end
+  // is what a stable orbit predicts; a sustained oscillation or no verdict is not.
+  if (!floquet_above || !verdict_above || !floquet_above->converged() || !floquet_above->stable) return false;
+  const LongRunState s = verdict_above->state;
+  return slow_steady(s) || s == LongRunState::decaying;
 }
 
 namespace {

@@ -23,6 +23,7 @@
 // spacing D_T_max/scan_points can be missed; multipliers are accurate to ~10·rel_tol of the map's
 // integrator (floquet.hpp).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "quench/optimize/objectives.hpp"
@@ -69,6 +70,9 @@ struct FiniteRtEdge {
   double D_T = 0.0;          ///< midpoint of the final bracket
   double bracket = 0.0;      ///< its width (≤ edge_tol)
   bool stable_below = false; ///< the side with smaller D_T is stable
+  /// A stability edge's orbit kind (its gradient differentiates orbits of this kind only);
+  /// unset for grazing edges and for edges only bisected.
+  std::optional<OrbitKind> branch;
 };
 
 /// The Floquet picture of one waveform at one belt speed.

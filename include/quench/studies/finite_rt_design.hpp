@@ -26,7 +26,7 @@ struct FiniteRtDesignOptions {
   OptimizerOptions optimizer = default_optimizer();
   int random_starts = 2;    ///< starts beyond averaging's optimum, the sine and the square series, 0 … 64
   /// > 0: each candidate's required amplitude checked by a run from rest to this time at
-  /// (1 + verify_margin)·D*, which must end steady (long_run.hpp); 0 = no runs.
+  /// (1 + verify_margin)·D*, which must end steady or decaying (long_run.hpp); 0 = no runs.
   double verify_t_end = 0.0;
   double verify_margin = 0.05;  ///< in (0, 1)
   void validate() const;        ///< throws InputError naming the field
@@ -50,7 +50,9 @@ struct FiniteRtCandidate {
   /// The checks at (1 + margin)·D* (absent when D* = 0, or at the range's end, or no runs asked for).
   std::optional<FloquetResult> floquet_above;
   std::optional<LongRun> verdict_above;
-  bool verified() const;         ///< both checks present and both say stable/steady
+  /// Both checks present: the orbit stable, and the run steady or still decaying (not a
+  /// sustained oscillation: that would be another attractor the run from rest fell into).
+  bool verified() const;
 };
 
 struct FiniteRtDesign {
