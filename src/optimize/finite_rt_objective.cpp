@@ -63,8 +63,8 @@ std::optional<std::vector<double>> edge_gradient(const FiniteRtContext& c, std::
 
 /// The pictures of every belt speed, in parallel.
 std::vector<FiniteRtPicture> pictures(const FiniteRtContext& c, const Waveform& w) {
-  return parallel_map<FiniteRtPicture>(c.belt_speeds.size(),
-                                       [&](std::size_t i) { return finite_rt_picture(w, c.belt_speeds[i], c); });
+  return parallel_map<FiniteRtPicture>(
+      c.belt_speeds.size(), [&](std::size_t i) { return finite_rt_picture(w, c.belt_speeds[i], c); }, c.parallel);
 }
 
 /// The edge at `D` among the picture's (an end of an unstable interval is one, or a range end).

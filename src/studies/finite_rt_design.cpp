@@ -38,6 +38,7 @@ FiniteRtContext context_at(const FiniteRtDesignOptions& o, double R_T, const Run
   c.R_T = R_T;
   c.D_T_max = o.a_T_max * R_T;
   c.floquet.integrator = ctx.checked(c.floquet.integrator);
+  c.parallel.threads = ctx.parallel.threads;  // the pictures' threads; the distributor is for sweeps
   return c;
 }
 

@@ -72,6 +72,10 @@ std::string floquet_scene(int runs) {
          "[simulate.tangential]\nwaveform = \"triangle\"\nD_T_range = [0.0, 16.0]\nD_T_points = " + std::to_string(runs) +
          "\n[simulate.outputs]\nfloquet = true\n";
 }
+std::string finite_rt_scene(int K, const std::string& belt_speeds) {
+  return "[friction]\nlaw = \"decreasing\"\n[finite_rt]\nR_T = [10]\nharmonics = [" + std::to_string(K) +
+         "]\nbelt_speeds = " + belt_speeds + "\na_T_max = 1.6\nrandom_starts = 0\n";
+}
 std::string quadrature_map_scene(int cells, const std::string& rel_tol) {
   return "[averaging]\nmethod = \"quadrature\"\nrel_tol = " + rel_tol + "\n" + map_scene(cells);
 }
@@ -231,6 +235,8 @@ TEST_CASE("app cost: every section's estimate is within 3x of its measured time 
       {"optimize robust K = 8, 6 scenarios", optimize_scene("objective = \"required_strength\"\nnormalisation = \"unit_rms\"\nharmonics = [8]\nbelt_speed_range = [0.02, 0.17]\nbelt_speed_points = 9\nevidence_starts = 0\n[optimize.robust]\nlaws = [\"stribeck\", \"decreasing\"]\nv_m = [0.15, 0.2, 0.25]\n")},
       {"pareto K = 16, 11 points", pareto_scene(16, 11)},
       {"pareto K = 32, 11 points", pareto_scene(32, 11)},
+      {"finite_rt K = 2, one belt speed", finite_rt_scene(2, "[1.0]")},
+      {"finite_rt K = 4, three belt speeds", finite_rt_scene(4, "[0.6, 0.8, 1.0]")},
       {"floquet 40 runs", floquet_scene(40)},
       {"floquet 160 runs", floquet_scene(160)},
       {"quadrature map 200 x 200 at 1e-10", quadrature_map_scene(200, "1e-10")},

@@ -26,6 +26,7 @@
 #include <optional>
 #include <vector>
 
+#include "quench/core/parallel.hpp"
 #include "quench/optimize/objectives.hpp"
 #include "quench/simulate/floquet.hpp"
 
@@ -53,6 +54,7 @@ struct FiniteRtContext {
   /// The orbit search. Its integrator's rel_tol sets the noise of φ; the default 1e-12 keeps the
   /// differences of a 1e-4 step to ~1e-7 relative.
   FloquetOptions floquet = default_floquet();
+  ParallelOptions parallel{};  ///< the belt speeds' pictures run in parallel with these threads
   void validate() const;  ///< throws InputError naming the field
 
   static FloquetOptions default_floquet() {

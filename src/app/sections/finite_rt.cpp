@@ -113,6 +113,7 @@ FiniteRtOutput run(const Scene& scene, const FiniteRtSpec& spec, BuiltScene& bui
         const std::string label = "finite_rt " + std::string(to_string(n)) + " R_T = " + scene_number(R_T) +
                                   " K = " + std::to_string(K);
         const studies::FiniteRtDesign& d = row.design;
+        ctx.record(label + ": total", d.seconds);
         ctx.record(label + ": local solves, objective excluded", d.optimizer_seconds - d.objective_seconds);
         ctx.record(label + ": orbit scans (summed over belt speeds)", d.work.scan_seconds);
         ctx.record(label + ": edges (summed over belt speeds)", d.work.edge_seconds);
@@ -125,9 +126,9 @@ FiniteRtOutput run(const Scene& scene, const FiniteRtSpec& spec, BuiltScene& bui
 }
 
 /// One design ~ (starts) local solves of (40 + 10 K) evaluations, each a Floquet picture per
-/// belt speed (~5 ms at 24 grid points) and, for a gradient, ~2K + 6 orbit solves more.
+/// belt speed (~8 ms at 24 grid points on one core) and, for a gradient, ~2K + 6 orbit solves more.
 void finite_rt_cost(const FiniteRtSpec& spec, const Scene&, const CostContext&, CostEstimate& out) {
-  constexpr double seconds_per_picture = 5e-3, seconds_per_orbit = 2.5e-4;
+  constexpr double seconds_per_picture = 8.5e-3, seconds_per_orbit = 4e-4;  // measured, one core
   double total = 0.0;
   const double starts = 3.0 + spec.design.random_starts;
   const double pictures = static_cast<double>(spec.belt_speeds.size()) * spec.design.evaluator.scan_points / 24.0;

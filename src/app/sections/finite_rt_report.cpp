@@ -34,7 +34,10 @@ json candidate_json(const FiniteRtCandidate& c) {
                           {"spectral_radius", json_number(c.floquet_above->spectral_radius)},
                           {"stable", c.floquet_above->stable},
                           {"kind", std::string(to_string(c.floquet_above->kind))}};
-  if (c.verdict_above) j["verdict_above"] = long_run_json(*c.verdict_above);
+  if (c.verdict_above)  // the verdict and why; the classifier's measurements stay out (results/ is small)
+    j["verdict_above"] = {{"state", std::string(to_string(c.verdict_above->state))},
+                          {"termination", std::string(to_string(c.verdict_above->termination))},
+                          {"message", c.verdict_above->message}};
   return j;
 }
 
@@ -107,21 +110,28 @@ void finite_rt_csv(const FiniteRtOutput& out, const SceneResults& r, std::vector
         csv.end();
       }
   files.push_back({"finite_rt.csv", csv.take()});
-  // One period of the designed waveforms at the largest K (65 samples: the plot's resolution).
+  // One period of the optimum at the largest K for every R_T, and of averaging's optimum once per
+  // normalisation (it does not depend on R_T; written under the largest R_T): 65 samples, the
+  // plot's resolution.
   Csv wave("normalisation,R_T,candidate,t,g", data_digits(r.scene));
   const int K = largest_K(out);
-  for (const FiniteRtRow& row : out) {
-    if (row.design.harmonics != K) continue;
-    for (const char* name : {"optimum", "averaging_optimum"}) {
-      const FiniteRtCandidate* c = find(row.design, name);
-      if (!c || c->b.empty()) continue;
-      const Waveform w = Waveform::fourier(c->b);
-      for (int i = 0; i <= 64; ++i) {
-        const double t = 2 * std::numbers::pi * i / 64.0;
-        wave.field(std::string(to_string(row.normalisation))).num(row.design.R_T).field(name).num(t).num(w.g(t));
-        wave.end();
-      }
+  const auto samples = [&](const FiniteRtRow& row, const FiniteRtCandidate& c) {
+    const Waveform w = Waveform::fourier(c.b);
+    for (int i = 0; i <= 64; ++i) {
+      const double t = 2 * std::numbers::pi * i / 64.0;
+      wave.field(std::string(to_string(row.normalisation))).num(row.design.R_T).field(c.name).num(t).num(w.g(t));
+      wave.end();
     }
+  };
+  for (const FiniteRtRow& row : out)
+    if (const FiniteRtCandidate* c = find(row.design, "optimum"); row.design.harmonics == K && c && !c->b.empty())
+      samples(row, *c);
+  for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms}) {
+    const FiniteRtRow* last = nullptr;
+    for (const FiniteRtRow& row : out)
+      if (row.normalisation == n && row.design.harmonics == K && (!last || row.design.R_T > last->design.R_T)) last = &row;
+    if (const FiniteRtCandidate* c = last ? find(last->design, "averaging_optimum") : nullptr; c && !c->b.empty())
+      samples(*last, *c);
   }
   files.push_back({"finite_rt_waveforms.csv", wave.take()});
 }
