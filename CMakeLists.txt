@@ -136,6 +136,7 @@ set_source_files_properties(src/simulate/simulate.cpp PROPERTIES SKIP_UNITY_BUIL
 # --- the app layer: scene files, reports, plots (does I/O) ---
 if(QUENCH_APP_SOURCES)
 target_sources(quench_app PRIVATE ${QUENCH_APP_SOURCES})
+set_target_properties(quench_app PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 # app's headers are private to the program (src/app/, included as "app/x.hpp")
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/app)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/app ${PROJECT_BINARY_DIR}/layers/app/app SYMBOLIC)

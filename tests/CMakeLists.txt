@@ -53,7 +53,9 @@ set_tests_properties(install_and_build_consumer PROPERTIES TIMEOUT 300)
 # build/python/ and the interpreter it was built for. No bytecode or pytest cache is written into
 # the source tree.
 if(TARGET quench_python)
-  set(QUENCH_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+  # QUENCH_BINARY: test_scene.py compares run_scene with what the program writes for the same scene
+  set(QUENCH_PY_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+      "QUENCH_BINARY=$<TARGET_FILE:quench>")
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   add_test(NAME python_example_fig9a_and_optimum
@@ -62,7 +64,14 @@ if(TARGET quench_python)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/python_example_output
                    -DFILES=fig9a_map.png,fig9a_D_triangle.png,optimum_gmax_K8.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/python/run_example.cmake)
-  set_tests_properties(python_pytest python_example_fig9a_and_optimum PROPERTIES ENVIRONMENT "${QUENCH_PY_ENV}" TIMEOUT 300)
+  add_test(NAME python_example_finite_rt_study
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                   -DSCRIPT=${PROJECT_SOURCE_DIR}/examples/python/finite_rt_study.py
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/python_example_finite_rt_output
+                   -DFILES=finite_rt_study.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/python/run_example.cmake)
+  set_tests_properties(python_pytest python_example_fig9a_and_optimum python_example_finite_rt_study
+                       PROPERTIES ENVIRONMENT "${QUENCH_PY_ENV}" TIMEOUT 300)
 endif()
 
 # The committed results/ stay under 5 MB (reduced output by default, docs/guide/results.md).

@@ -7,7 +7,8 @@ set_target_properties(quench_python PROPERTIES OUTPUT_NAME quench
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 # pybind11 and Python come in through imported targets, so their headers are SYSTEM includes and
 # the strict warnings apply to the binding code only.
-target_link_libraries(quench_python PRIVATE quench_studies quench_lib quench_warnings)
+# quench_app: run_scene parses, runs and writes scenes as the program does.
+target_link_libraries(quench_python PRIVATE quench_app quench_studies quench_lib quench_warnings)
 # GCC 12 reports a -Wnull-dereference inside pybind11 2.10's numpy.h (multi_array_iterator, used
 # by py::vectorize) once it is inlined here, which SYSTEM does not silence: a false positive in
 # pybind11's code (the strides vector is never empty there), so that one check is off for these

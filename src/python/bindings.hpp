@@ -73,6 +73,7 @@ void bind_optimize(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_verify(py::module_& m);
 void bind_studies(py::module_& m);  // the studies layer (quench_studies)
+void bind_scene(py::module_& m);    // run_scene (scene_bindings.cpp, through the app)
 
 }  // namespace quench::python
 

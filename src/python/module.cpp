@@ -3,6 +3,7 @@
 
 #include "quench/core/gsl_errors.hpp"
 #include "bindings.hpp"
+#include "quench/studies/scene_errors.hpp"
 #include "quench/core/error.hpp"
 #include "quench/core/version.hpp"
 
@@ -73,6 +74,11 @@ void bind_errors(py::module_& m) {
       if (!exc) return;  // the call failed and set its own Python error
       py::setattr(exc, "key", py::str(e.key()));
       PyErr_SetObject(input_error, exc.ptr());
+    } catch (const studies::SceneError& e) {  // a scene's error: the message names file, line and key
+      py::object exc = py::reinterpret_steal<py::object>(PyObject_CallFunction(input_error, "s", e.what()));
+      if (!exc) return;
+      py::setattr(exc, "key", py::str(e.key()));
+      PyErr_SetObject(input_error, exc.ptr());
     }
   });
 }
@@ -109,4 +115,5 @@ PYBIND11_MODULE(quench, m) {
   bind_simulate(m);
   bind_verify(m);
   bind_studies(m);
+  bind_scene(m);
 }

@@ -126,7 +126,7 @@ void bind_optimize(py::module_& m) {
                .def_readonly("condition_32", &R::condition_32,
                              "StribeckBandCheck of the closed form (stribeck_area, full_quench) at b, else None")
                .def_readonly("summary", &R::summary, "OptimizerSummary")
-               .def("optimal", &R::optimal, "summary.termination == 'converged'");
+               .def_property_readonly("optimal", &R::optimal, "summary.termination == 'converged' (data, like every other member)");
   with_repr(r);
 
   const auto release = py::call_guard<py::gil_scoped_release>();

@@ -18,7 +18,7 @@ def test_unit_rms_gmax_is_the_truncated_square_series(K):
                                                          constraints=quench.WaveformConstraints(normalisation="unit_rms")))
     k = 2 * np.arange(K) + 1
     S = np.sum(1.0 / k**2)
-    assert r.optimal(), r.summary.brief_report()
+    assert r.optimal, r.summary.brief_report()
     assert r.objective == pytest.approx(np.sqrt(2 * S), rel=OPTIMUM_REL)
     assert np.allclose(r.b, np.sqrt(2 / S) / k, rtol=COEFFICIENT_REL, atol=0)
 
@@ -30,7 +30,8 @@ def test_unit_peak_gmax_K2_and_its_certificate():
     options = quench.OptimizerOptions(harmonics=2)  # gmax under unit peak: the C++ defaults
     assert options.objective == "gmax" and options.constraints.normalisation == "unit_peak"
     r = quench.optimize_waveform(options)
-    assert r.optimal(), r.summary.brief_report()
+    assert r.optimal, r.summary.brief_report()
+    assert r.optimal is True and "bound method" not in repr(r)  # every member is data
     assert r.summary.brief_report().startswith(r.summary.solver + ": converged — " + r.summary.message + "; ")
     assert r.objective == pytest.approx(np.sqrt(1.5), rel=OPTIMUM_REL)
     c = quench.certify(options, quench.ObjectiveContext(), r.b, r.objective)

@@ -4,6 +4,7 @@
 // triangle at that R_T. The report is finite_rt_report.cpp.
 #include "app/sections/finite_rt.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "app/scene_sections.hpp"
@@ -136,7 +137,11 @@ void finite_rt_cost(const FiniteRtSpec& spec, const Scene&, const CostContext&, 
     const double evaluations = 40.0 + 10.0 * K;
     total += starts * evaluations * (pictures * seconds_per_picture + (2.0 * K + 6.0) * seconds_per_orbit);
   }
-  total *= static_cast<double>(spec.normalisations.size() * spec.R_T.size());
+  // A slower dither makes each orbit longer and, below R_T ~ 3, stick: measured 6x at R_T = 2
+  // against R_T >= 3 in the Stribeck study, 2-3x in the decreasing one), modelled as (4/R_T)^2 below R_T = 4.
+  double per_R_T = 0.0;
+  for (double R : spec.R_T) per_R_T += std::max(1.0, (4.0 / R) * (4.0 / R));
+  total *= static_cast<double>(spec.normalisations.size()) * per_R_T;
   out.parts.push_back({"finite_rt: " + std::to_string(spec.normalisations.size() * spec.R_T.size() * spec.harmonics.size()) +
                            " designs",
                        total, 0.0, ""});
@@ -150,9 +155,13 @@ void finite_rt_incomplete(const FiniteRtOutput& out, const SceneResults&, Notice
     if (!d.optimal())
       notices.mark_incomplete("finite_rt", where + ": not optimal: " + std::string(to_string(d.optimum.summary.termination)) +
                                                " — " + d.optimum.summary.message);
-    for (const studies::FiniteRtCandidate& c : d.candidates)
-      if (c.floquet_above && !c.verified())
+    for (const studies::FiniteRtCandidate& c : d.candidates) {
+      if (c.verdict_above && c.verdict_above->state == LongRunState::undecided)  // no verdict is no answer
+        notices.mark_incomplete("finite_rt", where + ": " + c.name + "'s run from rest above its required amplitude "
+                                                 "has no verdict: " + c.verdict_above->message);
+      else if (c.floquet_above && !c.verified())
         notices.warn("finite_rt", where + ": " + c.name + " is not confirmed just above its required amplitude");
+    }
   }
 }
 

@@ -23,7 +23,6 @@ json maybe(const std::optional<double>& x) { return x ? json_number(*x) : json(n
 
 json candidate_json(const FiniteRtCandidate& c) {
   json j{{"name", c.name},
-         {"b", json_numbers(c.b)},
          {"objective", json_number(c.objective)},
          {"averaging_objective", json_number(c.averaging_objective)},
          {"v0", json_number(c.v0)},
@@ -34,10 +33,10 @@ json candidate_json(const FiniteRtCandidate& c) {
                           {"spectral_radius", json_number(c.floquet_above->spectral_radius)},
                           {"stable", c.floquet_above->stable},
                           {"kind", std::string(to_string(c.floquet_above->kind))}};
-  if (c.verdict_above)  // the verdict and why; the classifier's measurements stay out (results/ is small)
-    j["verdict_above"] = {{"state", std::string(to_string(c.verdict_above->state))},
-                          {"termination", std::string(to_string(c.verdict_above->termination))},
-                          {"message", c.verdict_above->message}};
+  // The verdict only: the classifier's measurements and message stay out (results/ is small).
+  if (c.verdict_above) j["verdict_above"] = std::string(to_string(c.verdict_above->state));
+  // Coefficients for averaging's optimum (the design's own are its "b"; the shapes are exact).
+  if (c.name == "averaging_optimum") j["b"] = json_numbers(c.b);
   return j;
 }
 
