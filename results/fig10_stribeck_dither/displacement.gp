@@ -9,7 +9,7 @@ set grid
 set xlabel '{/:Italic t} (units of 1/{/Symbol w}_0)'
 set ylabel '{/:Italic x}'
 unset key
-set yrange [-0.022117134696241277:0.4644598286210668]
+set yrange [-0.022115602939575214:0.46442766173107947]
 set autoscale xfix
 set multiplot layout 2,2 title 'Fig. 10: Stribeck, v0 = 0.05, D_T = 0.4, R_T = 10 (one x scale for all panels)' noenhanced
 set title 'undithered, v0 = 0.05' noenhanced

@@ -55,7 +55,9 @@ KeyTable<FiniteRtSpec> finite_rt_keys() {
       scene_key<S>("verify_t_end", [](S& s) -> auto& { return s.design.verify_t_end; },
                    "runs from rest to this time just above each required amplitude (0 = none)", at_least(0)),
       scene_key<S>("max_seconds", [](S& s) -> auto& { return s.design.optimizer.max_seconds; },
-                   "wall-time limit of one local solve", checked_by_validation("in (0, 1e6]"))};
+                   "wall-time limit of one local solve", checked_by_validation("in (0, 1e6]")),
+      scene_key<S>("waveforms", [](S& s) -> auto& { return s.waveforms; },
+                   "write finite_rt_waveforms.csv and its plot (the optima over one period)")};
 }
 
 void check_finite_rt(const Section& sec, FiniteRtSpec& s) {
@@ -166,6 +168,11 @@ void finite_rt_incomplete(const FiniteRtOutput& out, const SceneResults&, Notice
 }
 
 }  // namespace
+
+const FiniteRtSpec& finite_rt_spec(const SceneResults& r) {
+  static const auto slots = registered_slots<FiniteRtSpec, FiniteRtOutput>("finite_rt");
+  return *slots.spec(r.scene);
+}
 
 SectionModule finite_rt_section() {
   TypedSection<FiniteRtSpec, FiniteRtOutput> s;

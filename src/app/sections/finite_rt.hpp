@@ -24,6 +24,7 @@ struct FiniteRtSpec {
   Range belt_speed_range{0.0, 0.0};
   int belt_speed_points = 5;
   bool belt_speeds_from_range = false;
+  bool waveforms = true;                  ///< write finite_rt_waveforms.csv and its plot
 };
 
 struct FiniteRtRow {
@@ -33,6 +34,8 @@ struct FiniteRtRow {
 using FiniteRtOutput = std::vector<FiniteRtRow>;
 
 nlohmann::json finite_rt_json(const FiniteRtOutput& out);
+/// The scene's [finite_rt] spec (for the outputs it asks for).
+const FiniteRtSpec& finite_rt_spec(const SceneResults& r);
 /// finite_rt.csv (one row per design and candidate) and finite_rt_waveforms.csv (the optimum and
 /// averaging's optimum over one period, at each normalisation's largest K).
 void finite_rt_csv(const FiniteRtOutput& out, const SceneResults& r, std::vector<OutputFile>& files);

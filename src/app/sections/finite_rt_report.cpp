@@ -28,12 +28,9 @@ json candidate_json(const FiniteRtCandidate& c) {
          {"v0", json_number(c.v0)},
          {"stable_at_top", c.stable_at_top},
          {"verified", c.verified()}};
+  // The checks in brief (results/ is small): the orbit's max |λ| and the run's verdict.
   if (c.floquet_above)
-    j["floquet_above"] = {{"termination", std::string(to_string(c.floquet_above->termination))},
-                          {"spectral_radius", json_number(c.floquet_above->spectral_radius)},
-                          {"stable", c.floquet_above->stable},
-                          {"kind", std::string(to_string(c.floquet_above->kind))}};
-  // The verdict only: the classifier's measurements and message stay out (results/ is small).
+    j["radius_above"] = c.floquet_above->converged() ? json_number(c.floquet_above->spectral_radius) : json(nullptr);
   if (c.verdict_above) j["verdict_above"] = std::string(to_string(c.verdict_above->state));
   // Coefficients for averaging's optimum (the design's own are its "b"; the shapes are exact).
   if (c.name == "averaging_optimum") j["b"] = json_numbers(c.b);
@@ -51,7 +48,7 @@ json design_json(Normalisation n, const FiniteRtDesign& d) {
           {"objective", json_number(d.optimum.objective)},
           {"b", json_numbers(d.optimum.b)},
           {"summary", {{"termination", std::string(to_string(s.termination))}, {"message", s.message},
-                       {"evaluations", s.evaluations}, {"gradient", s.gradient}, {"brief_report", s.brief_report()}}},
+                       {"evaluations", s.evaluations}}},
           {"evidence", {{"starts", d.starts}, {"starts_converged", d.starts_converged},
                         {"best_start", maybe(d.best_start)}, {"worst_start", maybe(d.worst_start)}}},
           // counts only: the wall times are in timings.json
@@ -72,6 +69,15 @@ const char* const candidate_names[] = {"optimum", "averaging_optimum", "square",
 const char* const candidate_styles[] = {"lw 3 pt 7 lc rgb 'black'", "lw 2 dt 4 pt 6 lc rgb '#1f77b4'",
                                         "lw 2 pt 5 lc rgb '#d62728'", "lw 2 pt 9 lc rgb '#2ca02c'",
                                         "lw 2 pt 11 lc rgb '#9467bd'"};
+
+/// The R_T whose optimal waveforms are drawn: the smallest, the middle one and the largest.
+std::vector<double> shown_R_T(const FiniteRtOutput& out) {
+  std::set<double> all;
+  for (const FiniteRtRow& r : out) all.insert(r.design.R_T);
+  const std::vector<double> v(all.begin(), all.end());
+  if (v.size() <= 3) return v;
+  return {v.front(), v[v.size() / 2], v.back()};
+}
 
 int largest_K(const FiniteRtOutput& out) {
   int K = 0;
@@ -109,22 +115,26 @@ void finite_rt_csv(const FiniteRtOutput& out, const SceneResults& r, std::vector
         csv.end();
       }
   files.push_back({"finite_rt.csv", csv.take()});
-  // One period of the optimum at the largest K for every R_T, and of averaging's optimum once per
-  // normalisation (it does not depend on R_T; written under the largest R_T): 65 samples, the
-  // plot's resolution.
+  if (!finite_rt_spec(r).waveforms) return;
+  // One period of the optimum at the largest K at the smallest, a middle and the largest R_T, and
+  // of averaging's optimum once per normalisation (it does not depend on R_T; written under the
+  // largest R_T): 49 samples, enough for 8 harmonics on the plot.
   Csv wave("normalisation,R_T,candidate,t,g", data_digits(r.scene));
   const int K = largest_K(out);
+  const std::vector<double> shown = shown_R_T(out);
   const auto samples = [&](const FiniteRtRow& row, const FiniteRtCandidate& c) {
     const Waveform w = Waveform::fourier(c.b);
-    for (int i = 0; i <= 64; ++i) {
-      const double t = 2 * std::numbers::pi * i / 64.0;
+    for (int i = 0; i <= 48; ++i) {
+      const double t = 2 * std::numbers::pi * i / 48.0;
       wave.field(std::string(to_string(row.normalisation))).num(row.design.R_T).field(c.name).num(t).num(w.g(t));
       wave.end();
     }
   };
-  for (const FiniteRtRow& row : out)
-    if (const FiniteRtCandidate* c = find(row.design, "optimum"); row.design.harmonics == K && c && !c->b.empty())
+  for (const FiniteRtRow& row : out) {
+    const bool shows = std::find(shown.begin(), shown.end(), row.design.R_T) != shown.end();
+    if (const FiniteRtCandidate* c = find(row.design, "optimum"); shows && row.design.harmonics == K && c && !c->b.empty())
       samples(row, *c);
+  }
   for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms}) {
     const FiniteRtRow* last = nullptr;
     for (const FiniteRtRow& row : out)
@@ -159,14 +169,14 @@ void finite_rt_plots(const FiniteRtOutput& out, const SceneResults& r, std::vect
   }
   os << "unset multiplot\n";
   scripts.push_back({"finite_rt.gp", "finite_rt.png", os.str()});
+  if (!finite_rt_spec(r).waveforms) return;
   std::ostringstream ws;
   ws << gnuplot_header(r, "The optimal waveforms at K = " + std::to_string(K) +
                               " over one period at each R_T (solid), beside averaging's optimum (black, dashed).",
                        "finite_rt_waveforms.csv", "finite_rt_waveforms.png", 1000, 420 * static_cast<int>(norms.size()))
      << "set datafile separator ','\nset xlabel 'phase R_T t'\nset ylabel 'g'\nset key outside right noenhanced\n"
      << "set multiplot layout " << norms.size() << ",1\n";
-  std::set<double> rts;
-  for (const FiniteRtRow& row : out) rts.insert(row.design.R_T);
+  const std::vector<double> rts = shown_R_T(out);
   for (const std::string& n : norms) {
     ws << "set title " << gnuplot_quote(n) << " noenhanced\nplot ";
     bool first = true;
@@ -178,7 +188,7 @@ void finite_rt_plots(const FiniteRtOutput& out, const SceneResults& r, std::vect
       first = false;
     }
     ws << ", \\\n     'finite_rt_waveforms.csv' every ::1 using 4:((strcol(1) eq '" << n << "' && strcol(3) eq "
-       << "'averaging_optimum' && abs($2 - " << scene_number(*rts.rbegin()) << ") < 1e-9) ? $5 : NaN) with lines dt 2 lw 2 "
+       << "'averaging_optimum' && abs($2 - " << scene_number(rts.back()) << ") < 1e-9) ? $5 : NaN) with lines dt 2 lw 2 "
        << "lc 'black' title 'averaging optimum'\n";
   }
   ws << "unset multiplot\n";
