@@ -74,7 +74,7 @@ const FiniteRtEdge* edge_at(const FiniteRtPicture& p, double D) {
   return nullptr;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
+double elapsed_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
@@ -106,7 +106,7 @@ class FiniteRtObjective : public FiniteRtObjectiveBase {
     if (e == nullptr) return;
     const auto started = std::chrono::steady_clock::now();
     const auto g = edge_gradient(c_, b, p.v0, *e);
-    work_.gradient_seconds += seconds_since(started);
+    work_.gradient_seconds += elapsed_since(started);
     if (!g) {
       ++work_.gradient_failures;
       return;

@@ -9,6 +9,8 @@ set_target_properties(quench_python PROPERTIES OUTPUT_NAME quench
 # the strict warnings apply to the binding code only.
 # quench_app: run_scene parses, runs and writes scenes as the program does.
 target_link_libraries(quench_python PRIVATE quench_app quench_studies quench_lib quench_warnings)
+# run_scene looks a relative scene path up in the source tree too (a build folder may lie elsewhere)
+target_compile_definitions(quench_python PRIVATE QUENCH_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 # GCC 12 reports a -Wnull-dereference inside pybind11 2.10's numpy.h (multi_array_iterator, used
 # by py::vectorize) once it is inlined here, which SYSTEM does not silence: a false positive in
 # pybind11's code (the strides vector is never empty there), so that one check is off for these

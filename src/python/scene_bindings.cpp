@@ -2,6 +2,7 @@
 // and run as `quench run` does, and its results come back as Python objects: result.json's
 // structure as dicts and lists, every CSV table as a dict of NumPy columns (and as a pandas
 // DataFrame when pandas is installed). write=True also writes results/<scene>/ as the CLI does.
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -80,12 +81,19 @@ void insert_toml(toml::table& t, const std::string& key, const py::handle& v) {
                               std::string(py::str(py::type::of(v))));
 }
 
-/// The project folder this module belongs to (build/python/quench*.so sits two levels below it):
-/// a relative scene path that is not found from the working directory is looked up there.
-fs::path module_root() {
+/// Where a relative scene path not found from the working directory is looked up: QUENCH_HOME,
+/// the folder two levels above this module (build/python/quench*.so in a checkout), and the
+/// source tree the module was built from.
+std::vector<fs::path> project_roots() {
+  std::vector<fs::path> roots;
+  if (const char* home = std::getenv("QUENCH_HOME"); home != nullptr && *home != '\0') roots.emplace_back(home);
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&module_root), &info) == 0 || info.dli_fname == nullptr) return {};
-  return fs::path(info.dli_fname).parent_path().parent_path().parent_path();
+  if (dladdr(reinterpret_cast<void*>(&project_roots), &info) != 0 && info.dli_fname != nullptr)
+    roots.push_back(fs::path(info.dli_fname).parent_path().parent_path().parent_path());
+#ifdef QUENCH_PROJECT_DIR
+  roots.emplace_back(QUENCH_PROJECT_DIR);
+#endif
+  return roots;
 }
 
 app::Scene parse(const py::object& scene) {
@@ -98,7 +106,11 @@ app::Scene parse(const py::object& scene) {
   }
   fs::path path = py::str(py::module_::import("os").attr("fspath")(scene)).cast<std::string>();
   if (path.is_relative() && !fs::exists(path))
-    if (const fs::path root = module_root(); !root.empty() && fs::exists(root / path)) path = root / path;
+    for (const fs::path& root : project_roots())
+      if (fs::exists(root / path)) {
+        path = root / path;
+        break;
+      }
   return app::parse_scene_file(path);
 }
 

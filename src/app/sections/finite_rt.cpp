@@ -101,7 +101,7 @@ void check_finite_rt(const Section& sec, FiniteRtSpec& s) {
   });
 }
 
-FiniteRtOutput run(const Scene& scene, const FiniteRtSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
+FiniteRtOutput run_finite_rt(const Scene& scene, const FiniteRtSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
   FiniteRtOutput out;
   const std::size_t total = spec.normalisations.size() * spec.R_T.size() * spec.harmonics.size();
   const ProgressCallback progress = ctx.progress_for("finite_rt");
@@ -186,7 +186,7 @@ SectionModule finite_rt_section() {
   s.check = check_finite_rt;
   s.works_without_waveforms = true;
   s.slots = registered_slots<FiniteRtSpec, FiniteRtOutput>(s.name);
-  s.run = run;
+  s.run = run_finite_rt;
   s.outputs_json = [](const FiniteRtOutput& out, const SceneResults&) { return finite_rt_json(out); };
   s.csv_files = finite_rt_csv;
   s.plot_scripts = finite_rt_plots;

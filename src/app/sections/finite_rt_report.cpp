@@ -19,7 +19,7 @@ using nlohmann::json;
 using studies::FiniteRtCandidate;
 using studies::FiniteRtDesign;
 
-json maybe(const std::optional<double>& x) { return x ? json_number(*x) : json(nullptr); }
+json optional_number(const std::optional<double>& x) { return x ? json_number(*x) : json(nullptr); }
 
 json candidate_json(const FiniteRtCandidate& c) {
   json j{{"name", c.name},
@@ -50,7 +50,7 @@ json design_json(Normalisation n, const FiniteRtDesign& d) {
           {"summary", {{"termination", std::string(to_string(s.termination))}, {"message", s.message},
                        {"evaluations", s.evaluations}}},
           {"evidence", {{"starts", d.starts}, {"starts_converged", d.starts_converged},
-                        {"best_start", maybe(d.best_start)}, {"worst_start", maybe(d.worst_start)}}},
+                        {"best_start", optional_number(d.best_start)}, {"worst_start", optional_number(d.worst_start)}}},
           // counts only: the wall times are in timings.json
           {"work", {{"evaluations", d.work.evaluations}, {"gradients", d.work.gradients},
                     {"orbit_solves", d.work.orbit_solves}, {"gradient_failures", d.work.gradient_failures},
@@ -58,7 +58,7 @@ json design_json(Normalisation n, const FiniteRtDesign& d) {
           {"candidates", candidates}};
 }
 
-const FiniteRtCandidate* find(const FiniteRtDesign& d, const std::string& name) {
+const FiniteRtCandidate* find_candidate(const FiniteRtDesign& d, const std::string& name) {
   for (const FiniteRtCandidate& c : d.candidates)
     if (c.name == name) return &c;
   return nullptr;
@@ -107,7 +107,7 @@ void finite_rt_csv(const FiniteRtOutput& out, const SceneResults& r, std::vector
   for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms})
     for (const char* name : candidate_names)
       for (const FiniteRtRow* row : rows) {
-        const FiniteRtCandidate* c = row->normalisation == n ? find(row->design, name) : nullptr;
+        const FiniteRtCandidate* c = row->normalisation == n ? find_candidate(row->design, name) : nullptr;
         if (!c) continue;
         csv.field(std::string(to_string(n))).num(row->design.R_T).integer(row->design.harmonics).field(c->name);
         csv.num(c->objective).num(c->averaging_objective).num(c->v0).integer(c->stable_at_top).integer(c->verified());
@@ -132,14 +132,14 @@ void finite_rt_csv(const FiniteRtOutput& out, const SceneResults& r, std::vector
   };
   for (const FiniteRtRow& row : out) {
     const bool shows = std::find(shown.begin(), shown.end(), row.design.R_T) != shown.end();
-    if (const FiniteRtCandidate* c = find(row.design, "optimum"); shows && row.design.harmonics == K && c && !c->b.empty())
+    if (const FiniteRtCandidate* c = find_candidate(row.design, "optimum"); shows && row.design.harmonics == K && c && !c->b.empty())
       samples(row, *c);
   }
   for (Normalisation n : {Normalisation::unit_peak, Normalisation::unit_rms}) {
     const FiniteRtRow* last = nullptr;
     for (const FiniteRtRow& row : out)
       if (row.normalisation == n && row.design.harmonics == K && (!last || row.design.R_T > last->design.R_T)) last = &row;
-    if (const FiniteRtCandidate* c = last ? find(last->design, "averaging_optimum") : nullptr; c && !c->b.empty())
+    if (const FiniteRtCandidate* c = last ? find_candidate(last->design, "averaging_optimum") : nullptr; c && !c->b.empty())
       samples(*last, *c);
   }
   files.push_back({"finite_rt_waveforms.csv", wave.take()});
