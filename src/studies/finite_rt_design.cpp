@@ -73,17 +73,18 @@ std::vector<std::vector<double>> starts(const OptimizerOptions& base, const std:
 /// The candidate's pictures at every belt speed; the deciding one (the largest required D_T, or
 /// the one speed of unstable_width) and the checks above it.
 FiniteRtCandidate score(const std::string& name, const Waveform& w, std::vector<double> b, const FiniteRtContext& c,
-                        const FiniteRtDesignOptions& o, const Objective& at_rt, const Objective& averaging) {
+                        const FiniteRtDesignOptions& o, const Objective& averaging) {
   FiniteRtCandidate k;
   k.name = name;
   k.b = std::move(b);
-  k.objective = at_rt.reported_for(w);
   k.averaging_objective = averaging.reported_for(w);
   std::optional<FiniteRtPicture> deciding;
   for (double v0 : c.belt_speeds) {
     FiniteRtPicture p = finite_rt_picture(w, v0, c);
     if (!deciding || p.required_D_T() > deciding->required_D_T()) deciding = std::move(p);
   }
+  // The objective from these pictures (the objective's own reported_for would compute them again).
+  k.objective = (o.objective == ObjectiveKind::unstable_width ? deciding->unstable_width() : deciding->required_D_T()) / c.R_T;
   k.v0 = deciding->v0;
   k.stable_at_top = deciding->stable_at_top;
   const double D = (1.0 + o.verify_margin) * deciding->required_D_T();
@@ -151,13 +152,13 @@ FiniteRtDesign design_at_finite_rt(const FiniteRtDesignOptions& options, double 
   if (best < runs.size()) d.optimum = runs[best];
   const auto verify_started = Clock::now();
   if (!d.optimum.b.empty())
-    d.candidates.push_back(score("optimum", Waveform::fourier(d.optimum.b), d.optimum.b, c, options, *at_rt, *averaging));
+    d.candidates.push_back(score("optimum", Waveform::fourier(d.optimum.b), d.optimum.b, c, options, *averaging));
   if (!avg_b.empty())
-    d.candidates.push_back(score("averaging_optimum", Waveform::fourier(avg_b), avg_b, c, options, *at_rt, *averaging));
+    d.candidates.push_back(score("averaging_optimum", Waveform::fourier(avg_b), avg_b, c, options, *averaging));
   const Normalisation n = base.constraints.normalisation;
   for (const auto& [name, shape] : {std::pair{"square", Waveform::square()}, std::pair{"sine", Waveform::sine()},
                                     std::pair{"triangle", Waveform::triangle()}})
-    d.candidates.push_back(score(name, shape.normalised(n), {}, c, options, *at_rt, *averaging));
+    d.candidates.push_back(score(name, shape.normalised(n), {}, c, options, *averaging));
   if (!d.candidates.empty() && d.candidates.front().name == "optimum" && !d.candidates.front().stable_at_top) {
     d.optimum.summary.termination = Termination::infeasible;
     d.optimum.summary.message = "no design found that is stable at D_T_max = " + std::to_string(c.D_T_max) +

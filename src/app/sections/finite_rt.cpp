@@ -83,22 +83,18 @@ void check_finite_rt(const Section& sec, FiniteRtSpec& s) {
   if (s.design.objective == ObjectiveKind::unstable_width && s.belt_speeds.size() != 1)
     sec.fail("belt_speeds", "unstable_width is measured at exactly one belt speed");
   s.design.evaluator.belt_speeds = s.belt_speeds;
-  s.design.evaluator.D_T_max = s.design.a_T_max * s.R_T.front();  // validated per R_T below
-  const auto guard = [&](const char* key, auto f) {
-    try {
-      f();
-    } catch (const InputError& e) {
-      sec.fail(key, e.what());
-    }
-  };
-  guard("objective", [&] { s.design.validate(); });
-  guard("edge_tol", [&] {
-    if (!(s.design.evaluator.edge_tol > 0.0)) throw InputError("edge_tol", "must be > 0");
-  });
-  guard("scan_points", [&] {
-    if (s.design.evaluator.scan_points < 4 || s.design.evaluator.scan_points > 10000)
-      throw InputError("scan_points", "must be in [4, 10000]");
-  });
+  try {
+    s.design.validate();
+  } catch (const InputError& e) {
+    std::string problem = e.what();
+    problem.erase(0, e.key().size() + 2);  // what() is "key: problem"
+    sec.fail(e.key(), problem);
+  }
+  const double smallest_D_T_max = s.design.a_T_max * *std::min_element(s.R_T.begin(), s.R_T.end());
+  if (!(s.design.evaluator.edge_tol > 0.0 && s.design.evaluator.edge_tol < smallest_D_T_max))
+    sec.fail("edge_tol", "must be in (0, a_T_max R_T) for every R_T, got " + scene_number(s.design.evaluator.edge_tol));
+  if (s.design.evaluator.scan_points < 4 || s.design.evaluator.scan_points > 10000)
+    sec.fail("scan_points", "must be in [4, 10000], got " + std::to_string(s.design.evaluator.scan_points));
 }
 
 FiniteRtOutput run_finite_rt(const Scene& scene, const FiniteRtSpec& spec, BuiltScene& built, SceneResults&, const RunContext& ctx) {
