@@ -5,10 +5,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "quench/averaging/stability.hpp"
 #include "quench/model/friction.hpp"
 #include "quench/optimize/optimize.hpp"
 #include "quench/simulate/simulate.hpp"
@@ -60,6 +62,9 @@ IntegratorOptions interruptible(IntegratorOptions o);
 /// `o` whose solves check for Ctrl-C (check_signals) from their objective callbacks.
 OptimizerOptions interruptible(OptimizerOptions o);
 
+/// Intervals as [[lo, hi], ...] (a list of pairs, as result.json writes them).
+std::vector<std::array<double, 2>> interval_pairs(const std::vector<Interval>& v);
+
 /// std::vector<double> as a new 1-D float64 array.
 py::array_t<double> to_array(const std::vector<double>& v);
 
@@ -72,7 +77,11 @@ void bind_stability(py::module_& m);
 void bind_optimize(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_verify(py::module_& m);
-void bind_studies(py::module_& m);  // the studies layer (quench_studies)
+void bind_design(py::module_& m);          // Pareto fronts and robust designs
+void bind_basin(py::module_& m);           // basin stability: single, sweep, map
+void bind_studies(py::module_& m);         // the studies layer (quench_studies): convergence
+void bind_simulated_map(py::module_& m);   // studies: stability maps by simulation
+void bind_finite_rt(py::module_& m);       // finite-R_T pictures and design (optimize, studies)
 void bind_scene(py::module_& m);    // run_scene (scene_bindings.cpp, through the app)
 
 }  // namespace quench::python

@@ -1,4 +1,5 @@
-// The Python module `quench`: bindings of the library (quench_lib) only; no scenes, no files.
+// The Python module `quench`: bindings of the library and of the studies layer, and run_scene (the
+// app's scene runner); only run_scene reads or writes files.
 #include <algorithm>
 
 #include "quench/core/gsl_errors.hpp"
@@ -11,10 +12,17 @@ namespace quench::python {
 
 std::vector<std::string> field_names(const py::handle& type) {
   const py::object property = py::module_::import("builtins").attr("property");
+  // Base classes first (an OptimizationRun lists the OptimizationResult's fields, then its own).
+  const py::tuple mro = type.attr("__mro__");
   std::vector<std::string> out;
-  for (const auto& item : py::dict(type.attr("__dict__"))) {
-    const auto name = item.first.cast<std::string>();
-    if (name.rfind("__", 0) != 0 && py::isinstance(item.second, property)) out.push_back(name);
+  for (std::size_t i = mro.size(); i-- > 0;) {
+    if (!py::hasattr(mro[i], "__dict__")) continue;
+    for (const auto& item : py::dict(mro[i].attr("__dict__"))) {
+      const auto name = item.first.cast<std::string>();
+      if (name.rfind("__", 0) != 0 && py::isinstance(item.second, property) &&
+          std::find(out.begin(), out.end(), name) == out.end())
+        out.push_back(name);
+    }
   }
   return out;
 }
@@ -51,6 +59,12 @@ void add_keyword_init(py::handle cls, const char* doc) {
         }
       },
       py::is_method(cls), py::name("__init__"), doc);
+}
+
+std::vector<std::array<double, 2>> interval_pairs(const std::vector<Interval>& v) {
+  std::vector<std::array<double, 2>> out;
+  for (const auto& i : v) out.push_back({i.lo, i.hi});
+  return out;
 }
 
 py::array_t<double> to_array(const std::vector<double>& v) {
@@ -97,10 +111,15 @@ PYBIND11_MODULE(quench, m) {
       "  stability      SystemParams, StabilityProblem (damping D, unstable_v0/unstable_a_T, map,\n"
       "                 unstable_area), stribeck_thresholds, stribeck_condition_32, decreasing_v2,\n"
       "                 numerical_thresholds\n"
-      "  optimisation   OptimizerOptions, optimize_waveform, certify\n"
+      "  optimisation   OptimizerOptions, optimize_waveform, certify(result), pareto_front,\n"
+      "                 optimize_robust\n"
+      "  finite R_T     FiniteRtContext, finite_rt_picture, FiniteRtDesignOptions, design_at_finite_rt\n"
       "  simulation     SimulationModel, simulate, PoincareObserver, TimeSeriesObserver, EventRecorder\n"
       "  verification   estimate_growth_rate, classify_long_run, floquet_stability,\n"
-      "                 run_convergence (the [verify] study of the studies layer)\n\n"
+      "                 run_convergence (the [verify] study of the studies layer),\n"
+      "                 simulated_stability_map, simulated_unstable_a_T\n"
+      "  basins         BasinOptions, basin_stability, basin_sweep, basin_map\n"
+      "  scenes         run_scene (the whole program: result.json as dicts, tables as NumPy)\n\n"
       "Time and speeds are the model's dimensionless units (time in 1/omega0, docs/model.md).\n"
       "Enums are their vocabulary strings (\"unit_peak\", \"gmax\", \"converged\"); sampled values,\n"
       "grids, maps and time series are NumPy float64 arrays. Bad input raises quench.InputError\n"
@@ -114,6 +133,10 @@ PYBIND11_MODULE(quench, m) {
   bind_optimize(m);
   bind_simulate(m);
   bind_verify(m);
+  bind_design(m);
+  bind_basin(m);
   bind_studies(m);
+  bind_simulated_map(m);
+  bind_finite_rt(m);
   bind_scene(m);
 }

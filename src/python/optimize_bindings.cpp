@@ -6,6 +6,15 @@
 namespace quench::python {
 
 namespace {
+/// What optimize_waveform returns to Python: the result and the problem it solved. The context's
+/// law is kept alive by the call's keep_alive on the context argument.
+struct OptimizationRun : OptimizationResult {
+  OptimizerOptions options;
+  ObjectiveContext context;
+};
+}  // namespace
+
+namespace {
 void bind_constraints(py::module_& m) {
   using C = WaveformConstraints;
   auto c = py::class_<C>(m, "WaveformConstraints", "Constraints of waveform design besides assumption 5.")
@@ -128,13 +137,22 @@ void bind_optimize(py::module_& m) {
                .def_readonly("summary", &R::summary, "OptimizerSummary")
                .def_property_readonly("optimal", &R::optimal, "summary.termination == 'converged' (data, like every other member)");
   with_repr(r);
+  auto solved = py::class_<OptimizationRun, R>(m, "OptimizationRun",
+                                            "An OptimizationResult with the problem it solved, so that certify(result) "
+                                            "needs nothing else.")
+                 .def_readonly("options", &OptimizationRun::options, "the OptimizerOptions it ran with")
+                 .def_readonly("context", &OptimizationRun::context, "the ObjectiveContext it ran with");
+  with_repr(solved);
 
   const auto release = py::call_guard<py::gil_scoped_release>();
   m.def(
       "optimize_waveform",
-      [](const O& options, const ObjectiveContext& context) { return optimize_waveform(interruptible(options), context); },
-      py::arg("options") = O{}, py::arg("context") = ObjectiveContext{}, release,
-      "Runs the optimisation. Raises InputError only for misuse; numerical outcomes are in the summary.");
+      [](const O& options, const ObjectiveContext& context) {
+        return OptimizationRun{optimize_waveform(interruptible(options), context), options, context};
+      },
+      py::arg("options") = O{}, py::arg("context") = ObjectiveContext{}, release, py::keep_alive<0, 2>(),
+      "Runs the optimisation; returns an OptimizationRun (the result with its options and context). Raises "
+      "InputError only for misuse; numerical outcomes are in the summary.");
   m.def("start_coefficients", [](StartKind k, int K, Normalisation n, unsigned seed) { return to_array(start_coefficients(k, K, n, seed)); },
         py::arg("kind"), py::arg("K"), py::arg("normalisation"), py::arg("seed") = 1u,
         "Coefficients of a named starting waveform with K harmonics, normalised.");
@@ -174,6 +192,13 @@ void bind_optimize(py::module_& m) {
                 .def_readonly("detail", &Ce::detail, "DualLpCertificate, FamilyScanCertificate or LocalEvidence")
                 .def("brief_report", &Ce::brief_report, "One line: kind, termination and message.");
   with_repr(ce);
+  m.def(
+      "certify",
+      [](const OptimizationRun& run, const CertificateOptions& certificate) {
+        return certify(interruptible(run.options), run.context, run.b, run.objective, certificate);
+      },
+      py::arg("result"), py::arg("certificate_options") = CertificateOptions{}, release,
+      "The certificate of what optimize_waveform returned (it carries its options and context).");
   m.def(
       "certify",
       [](const O& options, const ObjectiveContext& context, const std::vector<double>& b, double objective,

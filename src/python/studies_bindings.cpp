@@ -6,14 +6,6 @@
 
 namespace quench::python {
 
-namespace {
-std::vector<std::array<double, 2>> pairs(const std::vector<Interval>& v) {
-  std::vector<std::array<double, 2>> out;
-  for (const auto& i : v) out.push_back({i.lo, i.hi});
-  return out;
-}
-}  // namespace
-
 void bind_studies(py::module_& m) {
   using studies::ConvergenceSpec;
   using S = ConvergenceSpec;
@@ -40,11 +32,11 @@ void bind_studies(py::module_& m) {
                .def_readonly("waveform", &P::waveform, "its label")
                .def_readonly("v0", &P::v0, "belt speed")
                .def_readonly("R_T", &P::R_T, "dither frequency ratio")
-               .def_property_readonly("simulated", [](const P& x) { return pairs(x.simulated); },
+               .def_property_readonly("simulated", [](const P& x) { return interval_pairs(x.simulated); },
                                       "unstable a_T intervals by simulation (growth rate > 0), [[lo, hi], ...]")
-               .def_property_readonly("uncertainty", [](const P& x) { return pairs(x.uncertainty); },
+               .def_property_readonly("uncertainty", [](const P& x) { return interval_pairs(x.uncertainty); },
                                       "a_T uncertainty of each simulated end (NaN where unknown)")
-               .def_property_readonly("averaging", [](const P& x) { return pairs(x.averaging); },
+               .def_property_readonly("averaging", [](const P& x) { return interval_pairs(x.averaging); },
                                       "unstable a_T intervals by averaging (D < 0)")
                .def_readonly("match", &P::match, "per averaging interval, the simulated one matched to it (-1: none)")
                .def_readonly("stopped_a_T", &P::stopped_a_T, "a_T of probes whose run stopped early (undecided there)")

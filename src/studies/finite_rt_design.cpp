@@ -87,6 +87,8 @@ FiniteRtCandidate score(const std::string& name, const Waveform& w, std::vector<
   k.objective = (o.objective == ObjectiveKind::unstable_width ? deciding->unstable_width() : deciding->required_D_T()) / c.R_T;
   k.v0 = deciding->v0;
   k.stable_at_top = deciding->stable_at_top;
+  k.orbits_unfound = deciding->unfound;
+  k.orbit_solves = deciding->orbit_solves;
   const double D = (1.0 + o.verify_margin) * deciding->required_D_T();
   if (o.verify_t_end <= 0.0 || !(D > 0.0) || D > c.D_T_max || !k.stable_at_top) return k;
   SimulationModel m;
@@ -114,6 +116,21 @@ std::size_t best_of(const std::vector<OptimizationResult>& runs) {
     if (better_kind || (same_kind && runs[i].objective < runs[best].objective)) best = i;
   }
   return best;
+}
+
+/// The optimum is still unstable at D_T_max: no stable design was found. Says whether the orbit
+/// itself was missing (Newton failed: no periodic orbit found) or found and unstable.
+void mark_infeasible(OptimizerSummary& summary, const FiniteRtCandidate& optimum, double D_T_max) {
+  summary.termination = Termination::infeasible;
+  summary.message = "no design found that is stable at D_T_max = " + format_number(D_T_max) + " (a_T_max·R_T) at belt speed " +
+                    format_number(optimum.v0);
+  if (optimum.orbits_unfound > 0)
+    summary.message += ": no periodic orbit found in " + std::to_string(optimum.orbits_unfound) + " of its " +
+                       std::to_string(optimum.orbit_solves) +
+                       " orbit searches (Newton did not converge; counted unstable): check the orbit search's "
+                       "tolerances, or leave that belt speed out";
+  else
+    summary.message += ": raise a_T_max, or the requirement is not met by this K";
 }
 
 }  // namespace
@@ -159,12 +176,8 @@ FiniteRtDesign design_at_finite_rt(const FiniteRtDesignOptions& options, double 
   for (const auto& [name, shape] : {std::pair{"square", Waveform::square()}, std::pair{"sine", Waveform::sine()},
                                     std::pair{"triangle", Waveform::triangle()}})
     d.candidates.push_back(score(name, shape.normalised(n), {}, c, options, *averaging));
-  if (!d.candidates.empty() && d.candidates.front().name == "optimum" && !d.candidates.front().stable_at_top) {
-    d.optimum.summary.termination = Termination::infeasible;
-    d.optimum.summary.message = "no design found that is stable at D_T_max = " + std::to_string(c.D_T_max) +
-                                " (a_T_max·R_T) at belt speed " + std::to_string(d.candidates.front().v0) +
-                                ": raise a_T_max, or the requirement is not met by this K";
-  }
+  if (!d.candidates.empty() && d.candidates.front().name == "optimum" && !d.candidates.front().stable_at_top)
+    mark_infeasible(d.optimum.summary, d.candidates.front(), c.D_T_max);
   d.verify_seconds = std::chrono::duration<double>(Clock::now() - verify_started).count();
   d.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return d;

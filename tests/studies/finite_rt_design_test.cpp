@@ -101,3 +101,21 @@ TEST_CASE("finite-R_T design: a range that cannot stabilise ends infeasible, and
   o = fig11_design();
   CHECK_THROWS_WITH(design_at_finite_rt(o, -1.0, 2, RunContext{}), Catch::Contains("R_T"));
 }
+
+TEST_CASE("finite-R_T design: a belt speed without a periodic orbit found ends infeasible and says why",
+          "[studies][finite_rt]") {
+  // With damping a T-periodic orbit exists, so "no orbit" is in practice an orbit Newton cannot
+  // find: a tolerance below rounding makes every search fail, as a search that never converges
+  // would. The orbits then count as unstable, so no design is stable at D_T_max.
+  FiniteRtDesignOptions o = fig11_design();
+  o.random_starts = 0;
+  o.verify_t_end = 0.0;
+  o.evaluator.floquet.tolerance = 1e-300;
+  const FiniteRtDesign d = design_at_finite_rt(o, 10.0, 2, RunContext{});
+  CHECK(d.optimum.summary.termination == Termination::infeasible);
+  CHECK_THAT(d.optimum.summary.message, Catch::Contains("no periodic orbit found"));
+  const FiniteRtCandidate& best = named(d, "optimum");
+  CHECK(best.orbits_unfound > 0);
+  CHECK_FALSE(best.stable_at_top);
+  CHECK(best.objective == o.a_T_max);  // the range's end, not an edge
+}

@@ -70,7 +70,10 @@ struct FiniteRtEdge {
   enum class Kind { stability, grazing };
   Kind kind = Kind::stability;
   double D_T = 0.0;          ///< midpoint of the final bracket
-  double bracket = 0.0;      ///< its width (≤ edge_tol)
+  /// A stability edge: the final bracket's width (≤ edge_tol). A grazing edge: the distance from
+  /// the sliding orbit at the root to the non-sliding orbit found past it (at least 10·edge_tol;
+  /// the root itself comes from secant steps on the least slip velocity, to within edge_tol).
+  double bracket = 0.0;
   bool stable_below = false; ///< the side with smaller D_T is stable
   /// A stability edge's orbit kind (its gradient differentiates orbits of this kind only);
   /// unset for grazing edges and for edges only bisected.

@@ -47,6 +47,10 @@ struct FiniteRtCandidate {
   double averaging_objective = 0.0;  ///< the same waveform scored by averaging
   double v0 = 0.0;               ///< the belt speed that sets it
   bool stable_at_top = false;    ///< stabilised within D_T_max (else objective is the range's end)
+  /// Orbit searches of the deciding picture that Newton could not converge (counted unstable):
+  /// where they reach D_T_max, no periodic orbit was found there, and the message says so.
+  int orbits_unfound = 0;
+  int orbit_solves = 0;  ///< orbit searches of the deciding picture
   /// The checks at (1 + margin)·D* (absent when D* = 0, or at the range's end, or no runs asked for).
   std::optional<FloquetResult> floquet_above;
   std::optional<LongRun> verdict_above;
