@@ -19,10 +19,12 @@ Waveform series(std::span<const double> b) { return Waveform::fourier(std::vecto
 
 /// dD*/db by φ(D, b) = φ(D_eval, b) at D_eval (the implicit function theorem on that level set),
 /// the partials by central differences. Empty when an orbit the differences need is not found.
+/// `at_D`: the orbit at D when the caller has already solved it.
 std::optional<std::vector<double>> level_set_gradient(const FiniteRtContext& c, std::span<const double> b, double v0,
-                                                      const FiniteRtEdge& edge, double D, double hD) {
+                                                      const FiniteRtEdge& edge, double D, double hD,
+                                                      const FloquetResult* at_D = nullptr) {
   const Waveform w = series(b);
-  const FloquetResult here = detail::solve_orbit(c, w, v0, D, std::nullopt);
+  const FloquetResult here = at_D != nullptr ? *at_D : detail::solve_orbit(c, w, v0, D, std::nullopt);
   if (!here.converged()) return std::nullopt;
   const auto up = edge_function(c, edge, w, v0, D + hD, here), down = edge_function(c, edge, w, v0, D - hD, here);
   if (!up || !down || *up == *down) return std::nullopt;
@@ -52,8 +54,9 @@ std::optional<std::vector<double>> edge_gradient(const FiniteRtContext& c, std::
   const double hD = c.difference_step * e.D_T;
   if (e.kind == FiniteRtEdge::Kind::stability) return level_set_gradient(c, b, v0, e, e.D_T, hD);
   const FloquetResult below = detail::solve_orbit(c, series(b), v0, e.D_T - 10 * hD, std::nullopt);
-  const double delta = (below.converged() && below.kind == OrbitKind::sliding) ? -10 * hD : 10 * hD;
-  const auto near = level_set_gradient(c, b, v0, e, e.D_T + delta, hD);
+  const bool slides_below = below.converged() && below.kind == OrbitKind::sliding;
+  const double delta = slides_below ? -10 * hD : 10 * hD;
+  const auto near = level_set_gradient(c, b, v0, e, e.D_T + delta, hD, slides_below ? &below : nullptr);
   const auto far = level_set_gradient(c, b, v0, e, e.D_T + 2 * delta, hD);
   if (!near || !far) return std::nullopt;
   std::vector<double> grad(b.size());
