@@ -71,3 +71,11 @@ def test_basin_input_errors_name_the_field():
     with pytest.raises(quench.InputError) as e:
         quench.BasinRegion(x_range=[1.0])
     assert e.value.key == "x_range"
+
+
+def test_a_signal_ends_a_long_basin():
+    # 2000 runs to t = 5000 take minutes on two cores; the handler's exception ends the basin at
+    # the next finished run
+    from alarm import ends_on_signal
+    long = quench.BasinOptions(region=OPTIONS.region, points=2000, t_end=5000.0)
+    ends_on_signal(lambda: quench.basin_stability(model(), long))

@@ -70,3 +70,10 @@ def test_bad_input_and_designs_that_cannot_be_stable_say_so():
     d = quench.design_at_finite_rt(design_options(a_T_max=0.8), 10.0, 2)
     assert not d.optimal and d.optimum.summary.termination == "infeasible"
     assert "D_T_max" in d.optimum.summary.message
+
+
+def test_a_signal_ends_a_long_design():
+    # K = 8 with eight random starts at R_T = 3 takes minutes; the optimiser's checks between
+    # evaluations see the handler's exception
+    from alarm import ends_on_signal
+    ends_on_signal(lambda: quench.design_at_finite_rt(design_options(random_starts=8), 3.0, 8))

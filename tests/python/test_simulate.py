@@ -91,27 +91,10 @@ def test_floquet_det_is_liouville_and_stable_where_D_is_positive():
 def test_a_signal_handler_ends_a_long_run():
     # A run of 1e7 time units takes minutes; the SIGALRM handler's exception must end it within
     # 1024 integrator iterations of the alarm, as Ctrl-C (KeyboardInterrupt) would.
-    import signal
-    import time
-
-    class Alarm(Exception):
-        pass
-
-    def handler(signum, frame):
-        raise Alarm()
-
+    from alarm import ends_on_signal
     model = quench.SimulationModel(law=STRIBECK, v0=0.05)
     model.tangential = quench.TangentialDither(quench.Waveform.sine(), 0.4, 10.0)
-    previous = signal.signal(signal.SIGALRM, handler)
-    try:
-        signal.setitimer(signal.ITIMER_REAL, 0.2)
-        started = time.perf_counter()
-        with pytest.raises(Alarm):
-            quench.simulate(model, quench.SimState(), 1e7, quench.IntegratorOptions())
-        assert time.perf_counter() - started < 5.0
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+    ends_on_signal(lambda: quench.simulate(model, quench.SimState(), 1e7, quench.IntegratorOptions()), after=0.2)
 
 
 def test_a_nan_end_time_is_named_as_not_finite():
