@@ -110,6 +110,13 @@ TEST_CASE("app: [finite_rt] refuses bad input with the file, line and key", "[ap
   CHECK_THAT(error("[finite_rt]\nR_T = [10]\nbelt_speeds = [1.0]\nnormalisations = [\"as_given\"]\n"),
              Catch::Contains("finite_rt.normalisations"));
   CHECK_THAT(error("[finite_rt]\nR_T = [10]\nbelt_speed = [1.0]\n"), Catch::Contains("did you mean 'belt_speeds'?"));
+  // the belt-speed keys' combinations, checked as [optimize] checks them
+  CHECK_THAT(error("[finite_rt]\nR_T = [10]\nbelt_speeds = [1.0]\nbelt_speed_points = 3\n"),
+             Catch::Contains("finite_rt.belt_speed_points") && Catch::Contains("only applies with belt_speed_range"));
+  CHECK_THAT(error("[finite_rt]\nR_T = [10]\nbelt_speeds = [1.0]\nbelt_speed_range = [0.5, 1.0]\n"),
+             Catch::Contains("finite_rt.belt_speed_range") && Catch::Contains("exactly one"));
+  CHECK_THAT(error("[finite_rt]\nR_T = [10]\nbelt_speed_range = [0.5, 1.0]\nbelt_speed_points = 101\n"),
+             Catch::Contains("finite_rt.belt_speed_points"));
 }
 
 TEST_CASE("app: [finite_rt] with D_T_max below the edge ends not optimal and says so", "[app][finite_rt]") {

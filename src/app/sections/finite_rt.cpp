@@ -8,6 +8,7 @@
 #include <chrono>
 
 #include "app/scene_sections.hpp"
+#include "app/sections/belt_speed_keys.hpp"
 
 namespace quench::app {
 
@@ -17,7 +18,7 @@ namespace {
 
 KeyTable<FiniteRtSpec> finite_rt_keys() {
   using S = FiniteRtSpec;
-  return {
+  KeyTable<S> keys = {
       scene_key<S>("objective", [](S& s) -> auto& { return s.design.objective; },
                    "required_strength (max over belt speeds of the least a_T = D_T/R_T above which the orbit is stable) or "
                    "unstable_width (measure of the unstable a_T set at one belt speed)",
@@ -27,20 +28,11 @@ KeyTable<FiniteRtSpec> finite_rt_keys() {
       scene_key<S>("harmonics", [](S& s) -> auto& { return s.harmonics; }, "bandwidths K: one design per value",
                    checked_by_validation("at least one, each in [1, 64]")),
       scene_key<S>("normalisations", [](S& s) -> auto& { return s.normalisations; }, "design constraints, one design each",
-                   checked_by_validation("unit_peak and/or unit_rms")),
-      scene_key<S>("belt_speeds", [](S& s) -> auto& { return s.belt_speeds; }, "the belt speeds v0 (unstable_width: one)",
-                   checked_by_validation("exclusive with belt_speed_range; each > 0")),
-      custom_key<S>(
-          "belt_speed_range", "[lo, hi]", "belt speeds equally spaced on [lo, hi]", "lo < hi",
-          [](const Section& sec, S& s) {
-            if (auto r = sec.range("belt_speed_range")) {
-              s.belt_speeds_from_range = true;
-              s.belt_speed_range = *r;
-            }
-          },
-          [](const S& s) { return detail::KeyCodec<Range>::text(s.belt_speed_range); }),
-      scene_key<S>("belt_speed_points", [](S& s) -> auto& { return s.belt_speed_points; }, "belt speeds on belt_speed_range",
-                   checked_by_validation("in [2, 100]")),
+                   checked_by_validation("unit_peak and/or unit_rms"))};
+  const KeyTable<S> speeds = belt_speed_keys<S>("the belt speeds v0 (unstable_width: one)",
+                                                "belt speeds equally spaced on [lo, hi]", "in [2, 100]");
+  keys.insert(keys.end(), speeds.begin(), speeds.end());
+  const KeyTable<S> rest = {
       scene_key<S>("a_T_max", [](S& s) -> auto& { return s.design.a_T_max; },
                    "largest dither strength scanned: D_T up to a_T_max R_T", checked_by_validation("> 0")),
       scene_key<S>("scan_points", [](S& s) -> auto& { return s.design.evaluator.scan_points; },
@@ -58,6 +50,8 @@ KeyTable<FiniteRtSpec> finite_rt_keys() {
                    "wall-time limit of one local solve", checked_by_validation("in (0, 1e6]")),
       scene_key<S>("waveforms", [](S& s) -> auto& { return s.waveforms; },
                    "write finite_rt_waveforms.csv and its plot (the optima over one period)")};
+  keys.insert(keys.end(), rest.begin(), rest.end());
+  return keys;
 }
 
 void check_finite_rt(const Section& sec, FiniteRtSpec& s) {
@@ -70,8 +64,7 @@ void check_finite_rt(const Section& sec, FiniteRtSpec& s) {
   if (s.normalisations.empty()) sec.fail("normalisations", "needs at least one of unit_peak, unit_rms");
   for (Normalisation n : s.normalisations)
     if (n == Normalisation::as_given) sec.fail("normalisations", "a design needs unit_peak or unit_rms, not as_given");
-  if (sec.has("belt_speeds") && sec.has("belt_speed_range"))
-    sec.fail("belt_speed_range", "give exactly one of belt_speeds and belt_speed_range");
+  check_belt_speed_keys(sec);
   if (s.belt_speeds_from_range) {
     if (s.belt_speed_points < 2 || s.belt_speed_points > 100)
       sec.fail("belt_speed_points", "must be in [2, 100], got " + std::to_string(s.belt_speed_points));

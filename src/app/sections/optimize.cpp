@@ -4,6 +4,7 @@
 #include "app/cost_model.hpp"
 #include "app/incomplete.hpp"
 #include "app/scene_sections.hpp"
+#include "app/sections/belt_speed_keys.hpp"
 #include "app/sections/optimize_report.hpp"
 #include "app/sections/shared_tables.hpp"
 
@@ -96,20 +97,9 @@ KeyTable<OptimizeSpec> solver_keys() {
 
 KeyTable<OptimizeSpec> objective_keys() {
   using O = OptimizeSpec;
-  return {
-      scene_key<O>("belt_speeds", [](O& o) -> auto& { return o.belt_speeds; }, "required_strength: the belt speeds v0 to quench; unstable_width: its one belt speed",
-                   checked_by_validation("exclusive with belt_speed_range")),
-      custom_key<O>(
-          "belt_speed_range", "[lo, hi]", "required_strength: belt speeds equally spaced on [lo, hi]", "lo < hi",
-          [](const Section& s, O& o) {
-            if (auto r = s.range("belt_speed_range")) {
-              o.belt_speeds_from_range = true;
-              o.belt_speed_range = *r;
-            }
-          },
-          [](const O& o) { return detail::KeyCodec<Range>::text(o.belt_speed_range); }),
-      scene_key<O>("belt_speed_points", [](O& o) -> auto& { return o.belt_speed_points; }, "belt speeds on belt_speed_range",
-                   checked_by_validation("in [2, 1000]")),
+  KeyTable<O> keys = belt_speed_keys<O>("required_strength: the belt speeds v0 to quench; unstable_width: its one belt speed",
+                                        "required_strength: belt speeds equally spaced on [lo, hi]", "in [2, 10000]");
+  KeyTable<O> rest = {
       scene_key<O>("a_T_max", [](O& o) -> auto& { return o.a_T_max; }, "required_strength, unstable_width: largest a_T searched",
                    checked_by_validation("> 0")),
       scene_key<O>("window_a_T", [](O& o) -> auto& { return o.window_a_T; }, "window_area: the a_T side of the window",
@@ -125,6 +115,8 @@ KeyTable<OptimizeSpec> objective_keys() {
                                    "Also minimise the worst case over scenarios (the Cartesian product of the factors, "
                                    "law-major). Writes robust.csv and robust.png.",
                                    robust_check)};
+  keys.insert(keys.end(), rest.begin(), rest.end());
+  return keys;
 }
 
 KeyTable<OptimizeSpec> optimize_keys() {
@@ -134,12 +126,7 @@ KeyTable<OptimizeSpec> optimize_keys() {
   return keys;
 }
 
-void optimize_check(const Section& s, OptimizeSpec&) {
-  if (s.has("belt_speeds") && s.has("belt_speed_range"))
-    s.fail("belt_speed_range", "give exactly one of belt_speeds and belt_speed_range");
-  if (s.has("belt_speed_points") && !s.has("belt_speed_range"))
-    s.fail("belt_speed_points", "only applies with belt_speed_range = [lo, hi]");
-}
+void optimize_check(const Section& s, OptimizeSpec&) { check_belt_speed_keys(s); }
 
 /// Why a run is not optimal, in one line.
 std::string not_optimal_text(const OptimizeRun& run) {
