@@ -3,6 +3,7 @@
 #include "quench/optimize/finite_rt.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -41,15 +42,26 @@ struct GridPoint {
   FloquetResult orbit;
 };
 
+/// Newton's start at the next point of an evenly spaced grid: the last orbit, extrapolated
+/// linearly from the one before when both were found on one branch (the orbit is smooth in D_T
+/// along a branch, and the secant predictor saves about one Newton step in five; across a change
+/// of kind the last orbit itself is the nearer guess). None when the last orbit was not found.
+OrbitStart continuation_start(const std::vector<GridPoint>& grid) {
+  if (grid.empty() || !grid.back().orbit.converged()) return std::nullopt;
+  const FloquetResult& last = grid.back().orbit;
+  if (grid.size() < 2) return last.orbit;
+  const FloquetResult& before = grid[grid.size() - 2].orbit;
+  if (!before.converged() || before.kind != last.kind) return last.orbit;
+  return std::array<double, 2>{2 * last.orbit[0] - before.orbit[0], 2 * last.orbit[1] - before.orbit[1]};
+}
+
 /// The grid D_T = 0, D_T_max/n, …, D_T_max: from zero, since undithered sliding may itself be
 /// unstable (Stribeck below v_2) and an unstable set can end below the first nonzero point.
 std::vector<GridPoint> scan(const Waveform& w, double v0, const FiniteRtContext& c) {
   std::vector<GridPoint> grid;
-  OrbitStart start;
   for (int i = 0; i <= c.scan_points; ++i) {
     const double D = c.D_T_max * i / c.scan_points;
-    FloquetResult r = detail::solve_orbit(c, w, v0, D, start);
-    start = r.converged() ? OrbitStart(r.orbit) : OrbitStart();
+    FloquetResult r = detail::solve_orbit(c, w, v0, D, continuation_start(grid));
     grid.push_back({D, std::move(r)});
   }
   return grid;
