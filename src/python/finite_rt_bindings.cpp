@@ -112,10 +112,17 @@ void bind_finite_rt_design(py::module_& m) {
                .def_readonly("verdict_above", &Cand::verdict_above, "LongRun of the run from rest there, or None")
                .def_property_readonly("verified", &Cand::verified, "both checks present: orbit stable, run steady or decaying");
   with_repr(k);
+  using A = studies::FiniteRtAccuracy;
+  auto a = py::class_<A>(m, "FiniteRtAccuracy", "What a design's objective values are accurate to, in a_T units.")
+               .def_readonly("edge", &A::edge, "the deciding edge's bisection tolerance, edge_tol/R_T")
+               .def_readonly("grid_spacing", &A::grid_spacing, "D_T_max/scan_points/R_T: narrower unstable sets can be missed")
+               .def_readonly("integrator_rel_tol", &A::integrator_rel_tol, "of the orbits' integrator");
+  with_repr(a);
   using D = studies::FiniteRtDesign;
   auto d = py::class_<D>(m, "FiniteRtDesign", "The design at one (R_T, K).")
                .def_readonly("R_T", &D::R_T, "dither frequency ratio")
                .def_readonly("harmonics", &D::harmonics, "K")
+               .def_readonly("accuracy", &D::accuracy, "FiniteRtAccuracy of its objective values")
                .def_readonly("optimum", &D::optimum, "OptimizationResult of the best local solve (its summary says how it ended)")
                .def_readonly("starts", &D::starts, "local solves")
                .def_readonly("starts_converged", &D::starts_converged, "of which converged")

@@ -142,6 +142,7 @@ FiniteRtDesign design_at_finite_rt(const FiniteRtDesignOptions& options, double 
   d.R_T = R_T;
   d.harmonics = K;
   const FiniteRtContext c = context_at(options, R_T, ctx);
+  d.accuracy = {c.edge_tol / R_T, c.D_T_max / c.scan_points / R_T, c.floquet.integrator.rel_tol};
   OptimizerOptions base = ctx.checked(options.optimizer);
   base.harmonics = K;
   base.objective = options.objective;

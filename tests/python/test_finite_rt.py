@@ -35,6 +35,15 @@ def test_design_at_finite_rt_matches_the_scene():
     assert square.averaging_objective == pytest.approx(2 / np.pi, rel=1e-9)
     assert square.objective < square.averaging_objective
     assert d.work.evaluations > 0 and d.work.orbit_solves > 0
+    # the stated accuracy: the scene's, and the optimum's value re-located with an edge_tol 1000x
+    # tighter lies within it (the edge tolerance edge_tol/R_T = 1e-8 in a_T)
+    assert expected["accuracy"] == {"edge": pytest.approx(d.accuracy.edge, rel=SAME),
+                                    "grid_spacing": pytest.approx(d.accuracy.grid_spacing, rel=SAME),
+                                    "integrator_rel_tol": d.accuracy.integrator_rel_tol}
+    assert d.accuracy.edge == pytest.approx(1e-7 / 10.0) and d.accuracy.grid_spacing == pytest.approx(16.0 / 24 / 10.0)
+    tight = quench.FiniteRtContext(law=LAW, system=SYSTEM, R_T=10.0, belt_speeds=[1.0], D_T_max=16.0, edge_tol=1e-10)
+    again = quench.finite_rt_picture(quench.Waveform.fourier(list(d.optimum.b)), 1.0, tight).required_D_T / 10.0
+    assert abs(again - d.optimum.objective) <= d.accuracy.edge
 
 
 def test_a_picture_edge_separates_a_stable_from_an_unstable_orbit():

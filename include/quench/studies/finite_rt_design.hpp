@@ -59,9 +59,19 @@ struct FiniteRtCandidate {
   bool verified() const;
 };
 
+/// What every objective value of a design is accurate to, in a_T units: its deciding edge is
+/// bisected to `edge` (edge_tol/R_T), from multipliers of orbits integrated at `integrator_rel_tol`;
+/// an unstable set narrower than `grid_spacing` (D_T_max/scan_points/R_T) can be missed.
+struct FiniteRtAccuracy {
+  double edge = 0.0;
+  double grid_spacing = 0.0;
+  double integrator_rel_tol = 0.0;
+};
+
 struct FiniteRtDesign {
   double R_T = 0.0;
   int harmonics = 0;
+  FiniteRtAccuracy accuracy;     ///< of the objective values below
   OptimizationResult optimum;    ///< the best local solve (its summary says how it ended)
   int starts = 0, starts_converged = 0;
   std::optional<double> best_start, worst_start;  ///< spread of the converged starts' optima

@@ -44,6 +44,8 @@ json design_json(Normalisation n, const FiniteRtDesign& d) {
   return {{"normalisation", std::string(to_string(n))},
           {"R_T", json_number(d.R_T)},
           {"K", d.harmonics},
+          {"accuracy", {{"edge", json_number(d.accuracy.edge)}, {"grid_spacing", json_number(d.accuracy.grid_spacing)},
+                        {"integrator_rel_tol", json_number(d.accuracy.integrator_rel_tol)}}},
           {"optimal", d.optimal()},
           {"objective", json_number(d.optimum.objective)},
           {"b", json_numbers(d.optimum.b)},
@@ -91,6 +93,8 @@ json finite_rt_json(const FiniteRtOutput& out) {
   json designs = json::array();
   for (const FiniteRtRow& r : out) designs.push_back(design_json(r.normalisation, r.design));
   return {{"units", "objectives in a_T = D_T/R_T; averaging_objective: the same waveform scored by averaging (R_T -> inf)"},
+          {"accuracy", "per design, in a_T: the deciding edge is bisected to `edge`, from orbits integrated at "
+                       "`integrator_rel_tol`; an unstable set narrower than `grid_spacing` can be missed"},
           {"designs", designs}};
 }
 
