@@ -30,6 +30,7 @@ def test_design_at_finite_rt_matches_the_scene():
     for got, want in zip(d.candidates, expected["candidates"]):
         assert got.objective == pytest.approx(want["objective"], rel=SAME)
         assert got.averaging_objective == pytest.approx(want["averaging_objective"], rel=SAME)
+        assert got.orbits_unfound == want["orbits_unfound"] == 0  # every orbit of these pictures found
     # the square's averaging value 2/pi (1/G_max at v0 = 1), and finite R_T needs less
     square = d.candidates[names.index("square")]
     assert square.averaging_objective == pytest.approx(2 / np.pi, rel=1e-9)

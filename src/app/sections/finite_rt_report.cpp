@@ -27,6 +27,9 @@ json candidate_json(const FiniteRtCandidate& c) {
          {"averaging_objective", json_number(c.averaging_objective)},
          {"v0", json_number(c.v0)},
          {"stable_at_top", c.stable_at_top},
+         // orbit searches Newton lost in the deciding picture (counted unstable): > 0 means the
+         // value may be an overstatement, never an understatement
+         {"orbits_unfound", c.orbits_unfound},
          {"verified", c.verified()}};
   // The checks in brief (results/ is small): the orbit's max |λ| and the run's verdict.
   if (c.floquet_above)
