@@ -8,8 +8,6 @@ namespace quench::python {
 
 namespace {
 
-void signals_between_runs(std::size_t, std::size_t) { check_signals(); }
-
 /// (N, 2) array of initial conditions (x, x').
 py::array_t<double> basin_points_array(const std::vector<BasinPoint>& points) {
   py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
@@ -103,7 +101,7 @@ void bind_basin_runs(py::module_& m) {
       "basin_stability",
       [](const SimulationModel& model, BasinOptions options, unsigned threads) {
         options.integrator = interruptible(options.integrator);
-        return basin_stability(model, options, basin_threads(threads), signals_between_runs);
+        return basin_stability(model, options, basin_threads(threads), check_signals_on_progress);
       },
       py::arg("model"), py::arg("options") = BasinOptions{}, py::arg("threads") = 0u, release,
       "Every initial condition of `options` run to t_end and classified; threads = 0: all cores (the result "
@@ -115,7 +113,7 @@ void bind_basin_runs(py::module_& m) {
         std::vector<double> index(models.size());
         for (std::size_t i = 0; i < models.size(); ++i) index[i] = static_cast<double>(i);
         const auto model_at = [&models](double i) { return models[static_cast<std::size_t>(i)]; };
-        return basin_sweep(model_at, index, options, keep_outcomes, basin_threads(threads), signals_between_runs);
+        return basin_sweep(model_at, index, options, keep_outcomes, basin_threads(threads), check_signals_on_progress);
       },
       py::arg("models"), py::arg("options") = BasinOptions{}, py::arg("keep_outcomes") = false, py::arg("threads") = 0u,
       release,
@@ -125,7 +123,7 @@ void bind_basin_runs(py::module_& m) {
       "basin_map",
       [](const std::vector<SimulationModel>& cells, BasinOptions options, unsigned threads) {
         options.integrator = interruptible(options.integrator);
-        return basin_map(cells, options, basin_threads(threads), signals_between_runs);
+        return basin_map(cells, options, basin_threads(threads), check_signals_on_progress);
       },
       py::arg("cells"), py::arg("options") = BasinOptions{}, py::arg("threads") = 0u, release,
       "The basin in each cell of a parameter map (cells: one model each); cell c draws its initial "

@@ -54,6 +54,8 @@ void def_law_pointer(py::class_<T>& c, const FrictionLaw* T::*field, const char*
 /// Runs Python's signal handlers (taking the GIL), throwing py::error_already_set when one raised
 /// (Ctrl-C: KeyboardInterrupt).
 void check_signals();
+/// check_signals as a progress callback (done, total), for loops that report on the calling thread.
+void check_signals_on_progress(std::size_t done, std::size_t total);
 
 /// `o` with a checkpoint that runs Python's signal handlers (every 1024 integrator iterations), so
 /// Ctrl-C (KeyboardInterrupt) or any exception a handler raises ends a long run. The run is

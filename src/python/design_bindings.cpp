@@ -9,9 +9,6 @@ namespace quench::python {
 
 namespace {
 
-/// Progress callback that lets Ctrl-C (KeyboardInterrupt) end a long front between points.
-void signals_between(std::size_t, std::size_t) { check_signals(); }
-
 void bind_pareto(py::module_& m) {
   auto mp = py::class_<MomentPair>(m, "MomentPair", "(G_max, <G^2>) of one waveform.")
                 .def(py::init<>())
@@ -66,7 +63,7 @@ void bind_pareto(py::module_& m) {
       "pareto_front",
       [](int K, O options) {
         options.optimizer = interruptible(options.optimizer);
-        return pareto_front(K, options, signals_between);
+        return pareto_front(K, options, check_signals_on_progress);
       },
       py::arg("K"), py::arg("options") = O{}, py::call_guard<py::gil_scoped_release>(),
       "The Pareto front of (G_max, <G^2>) at K harmonics. Solver outcomes are in the points.");
@@ -101,7 +98,7 @@ void bind_robust(py::module_& m) {
   m.def(
       "optimize_robust",
       [](const OptimizerOptions& options, const ObjectiveContext& nominal, const O& robust) {
-        robust.validate();
+        robust.validate();  // before the set is built: an empty scenario list has nothing to build
         const ScenarioSet set(options.objective, nominal, robust.scenarios);
         return optimize_robust(interruptible(options), set, robust);
       },

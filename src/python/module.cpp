@@ -67,6 +67,8 @@ std::vector<std::array<double, 2>> interval_pairs(const std::vector<Interval>& v
   return out;
 }
 
+void check_signals_on_progress(std::size_t, std::size_t) { check_signals(); }
+
 py::array_t<double> to_array(const std::vector<double>& v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
 }

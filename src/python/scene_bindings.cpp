@@ -155,7 +155,7 @@ py::dict run_scene_py(const py::object& scene, bool write, const std::optional<s
   const app::Scene s = parse(scene);
   studies::RunContext ctx;
   // Ctrl-C: Python's handlers run at every progress tick of the run's loops (on this thread).
-  ctx.progress = [](const std::string&) -> ProgressCallback { return [](std::size_t, std::size_t) { check_signals(); }; };
+  ctx.progress = [](const std::string&) -> ProgressCallback { return check_signals_on_progress; };
   const app::SceneResults r = app::run_scene(s, ctx);
   py::dict result = from_json(app::results_json(r)).cast<py::dict>();
   py::dict tables;

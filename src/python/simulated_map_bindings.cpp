@@ -59,7 +59,7 @@ void bind_simulated_map(py::module_& m) {
       [](const FrictionLaw& law, const Waveform& waveform, const SystemParams& system, const Window& window, int n_a,
          int n_v, const O& options) {
         return simulated_stability_map(law, waveform, system, window, n_a, n_v, interruptible_map(options),
-                                       [](std::size_t, std::size_t) { check_signals(); });
+                                       check_signals_on_progress);
       },
       py::arg("law"), py::arg("waveform"), py::arg("system"), py::arg("window"), py::arg("n_a"), py::arg("n_v"),
       py::arg("options") = O{}, py::call_guard<py::gil_scoped_release>(),
